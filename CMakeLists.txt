@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(monoscan VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Laser-like range scans, maps and localization from one ordinary camera")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" MONOSCAN_TOP_LEVEL)
+option(MONOSCAN_BUILD_TESTS "Build the GoogleTest suite" ${MONOSCAN_TOP_LEVEL})
+option(MONOSCAN_BUILD_BENCH "Build the Google Benchmark programs" ${MONOSCAN_TOP_LEVEL})
+option(MONOSCAN_WERROR "Treat warnings as errors (CI)" OFF)
+option(MONOSCAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/monoscan.cmake)
+
+# Dependencies: every one is a Debian package installed by scripts/install-deps.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)   # linear algebra for poses, planes, PCA
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)  # images, calibration
+find_package(yaml-cpp REQUIRED)                # dataset.yaml, world files, configs
+find_package(nlohmann_json 3 REQUIRED)         # scans.jsonl, eval metrics
+find_package(CLI11 REQUIRED)                   # the command-line interface
+find_package(ZLIB REQUIRED)                    # gzip CARMEN logs
+find_package(TBB REQUIRED)                     # parallel loops (renderer, batch scan)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # k-d trees for the kNN classifier
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)      # SVM with probabilities (DCT classifier)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+
+# Modules, in the order of DESIGN.md (each uses only modules above it; pipeline does no I/O,
+# so it does not use io).
+add_subdirectory(src/core)
+add_subdirectory(src/camera)
+add_subdirectory(src/features)
+add_subdirectory(src/classify)
+add_subdirectory(src/segment)
+add_subdirectory(src/scan)
+add_subdirectory(src/mapping)
+add_subdirectory(src/localization)
+add_subdirectory(src/planning)
+add_subdirectory(src/sim)
+add_subdirectory(src/io)
+add_subdirectory(src/pipeline)
+add_subdirectory(apps/monoscan)
+
+if(MONOSCAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(MONOSCAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+#pragma once
+// The monoscan subcommands. Each register_<name>() adds one subcommand to the app, with its
+// options and a callback that does the work. Callbacks throw monoscan::Error for bad input
+// (exit 1) and UsageError for wrong arguments (exit 2); main() prints either as one line.
+
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+namespace monoscan::cli {
+
+/// Options shared by every subcommand.
+struct GlobalOptions {
+    bool quiet = false;  ///< no progress bars
+};
+
+/// Arguments that parse but do not make sense together (exit code 2).
+class UsageError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+void register_sim(CLI::App& app, const GlobalOptions& global);
+void register_train(CLI::App& app, const GlobalOptions& global);
+void register_scan(CLI::App& app, const GlobalOptions& global);
+void register_eval(CLI::App& app, const GlobalOptions& global);
+void register_features(CLI::App& app, const GlobalOptions& global);
+void register_fit_range(CLI::App& app, const GlobalOptions& global);
+void register_import(CLI::App& app, const GlobalOptions& global);
+void register_calibrate(CLI::App& app, const GlobalOptions& global);
+void register_mount(CLI::App& app, const GlobalOptions& global);
+void register_camera_info(CLI::App& app, const GlobalOptions& global);
+void register_map(CLI::App& app, const GlobalOptions& global);
+void register_localize(CLI::App& app, const GlobalOptions& global);
+void register_plan(CLI::App& app, const GlobalOptions& global);
+void register_drive(CLI::App& app, const GlobalOptions& global);
+void register_demo(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace monoscan::cli

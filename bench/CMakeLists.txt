@@ -1,0 +1,1 @@
+# Google Benchmark programs: one per hot path (see bench/README.md).

@@ -1,0 +1,70 @@
+#pragma once
+// Dataset folders (docs/dataset-format.md): `dataset.yaml` (camera model and mounting, scan
+// limits, units, sensors) plus the frame table `frames.csv`, with images, masks, depth images
+// and per-column ground truth in files beside them (paths relative to the folder).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera_model.hpp"
+#include "core/pose2.hpp"
+
+namespace monoscan::io {
+
+/// One row of frames.csv. Empty strings mean "not available for this frame".
+struct FrameRecord {
+    int index = 0;                 ///< 0-based position in the table
+    double stamp = 0.0;            ///< seconds
+    std::string image;             ///< colour image (PNG/JPEG), relative path; required
+    std::string mask;              ///< traversability mask PNG (255 trav., 0 obstacle, 128 unknown)
+    std::string depth;             ///< 16-bit depth PNG/PGM, units of DatasetInfo::depth_scale_m
+    std::string truth;             ///< per-column ground truth CSV (see ColumnTruth)
+    std::optional<Pose2> odom;     ///< wheel odometry, odometry frame
+    std::optional<Pose2> gt_pose;  ///< true pose T_world_robot
+};
+
+/// Ground truth per image column (one entry per column, index = column).
+struct ColumnTruth {
+    /// Image row of the first non-floor pixel going up from the bottom of the column; NaN when
+    /// the column has no floor-to-obstacle transition (all floor, or nothing known).
+    std::vector<float> boundary_row;
+    /// Distance along the floor (metres) from the robot's origin to the obstacle's foot seen at
+    /// the boundary; +inf when the floor reaches the horizon or beyond range_max; NaN unknown.
+    std::vector<float> floor_range_m;
+};
+
+struct DatasetInfo {
+    std::string name;          ///< free text
+    std::string source;        ///< e.g. "sim:lab seed 1", "tum-rgbd", "images"
+    CameraModel camera;        ///< intrinsics, distortion, mounting
+    double range_min_m = 0.0;  ///< scans made from this dataset use these limits
+    double range_max_m = 5.0;
+    double depth_scale_m = 0.001;  ///< metres per depth-image unit
+    std::string laser_log;         ///< CARMEN log beside the table, relative path, or ""
+};
+
+struct Dataset {
+    std::filesystem::path root;  ///< the folder
+    DatasetInfo info;
+    std::vector<FrameRecord> frames;
+
+    /// Absolute path of a path stored relative to the folder.
+    std::filesystem::path resolve(const std::string& relative) const { return root / relative; }
+};
+
+/// Reads dataset.yaml and frames.csv from `dir`. Throws monoscan::Error naming the file and
+/// line on a missing file, unknown key, bad number, wrong column count, etc.
+Dataset read_dataset(const std::filesystem::path& dir);
+/// Writes dataset.yaml and frames.csv into dataset.root (atomically, each file).
+void write_dataset(const Dataset& dataset);
+
+ColumnTruth read_column_truth(const std::filesystem::path& csv, int expected_columns);
+void write_column_truth(const std::filesystem::path& csv, const ColumnTruth& truth);
+
+/// Parses a frame range "A:B", "A:", ":B" or "" (all) into [first, last) clamped to
+/// `frame_count`. Throws monoscan::Error on malformed text or an empty selection.
+std::pair<int, int> parse_frame_range(const std::string& text, int frame_count);
+
+}  // namespace monoscan::io

@@ -1,0 +1,3 @@
+monoscan_add_module(localization
+  SOURCES
+  PUBLIC_DEPS monoscan::mapping)

@@ -1,0 +1,3 @@
+monoscan_add_module(mapping
+  SOURCES
+  PUBLIC_DEPS monoscan::core)

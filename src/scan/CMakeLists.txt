@@ -1,0 +1,3 @@
+monoscan_add_module(scan
+  SOURCES
+  PUBLIC_DEPS monoscan::segment monoscan::camera)

@@ -1,0 +1,3 @@
+monoscan_add_module(segment
+  SOURCES
+  PUBLIC_DEPS monoscan::classify ${OpenCV_LIBS})

@@ -1,0 +1,5 @@
+foreach(module core camera features classify segment scan mapping localization planning sim io pipeline apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

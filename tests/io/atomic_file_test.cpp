@@ -1,0 +1,51 @@
+#include "io/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace monoscan::io {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("monoscan_test_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+TEST(AtomicFile, WritesAndReplaces) {
+    const fs::path dir = fresh_dir("atomic");
+    write_file_atomic(dir / "sub" / "a.txt", "one");
+    EXPECT_EQ(slurp(dir / "sub" / "a.txt"), "one");
+    write_file_atomic(dir / "sub" / "a.txt", "two");
+    EXPECT_EQ(slurp(dir / "sub" / "a.txt"), "two");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 1);
+}
+
+TEST(AtomicFile, FailedWriteLeavesOldFileAndNoTemporary) {
+    const fs::path dir = fresh_dir("atomic_fail");
+    write_file_atomic(dir / "a.txt", "old");
+    EXPECT_THROW(write_atomic_with(dir / "a.txt",
+                                   [](const fs::path& tmp) {
+                                       std::ofstream(tmp) << "half";
+                                       throw Error("simulated failure");
+                                   }),
+                 Error);
+    EXPECT_EQ(slurp(dir / "a.txt"), "old");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+}
+
+}  // namespace
+}  // namespace monoscan::io
