@@ -1,1 +1,12 @@
-# Google Benchmark programs: one per hot path (see bench/README.md).
+# Google Benchmark programs, one per hot path: bench/<name>_bench.cpp becomes bench_<name>.
+# Each links the whole library, so a new benchmark needs no change here.
+file(GLOB MONOSCAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${MONOSCAN_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  string(REGEX REPLACE "_bench$" "" name ${name})
+  add_executable(bench_${name} ${source})
+  target_link_libraries(bench_${name} PRIVATE monoscan::pipeline monoscan::io benchmark::benchmark)
+  target_compile_definitions(bench_${name} PRIVATE
+      MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  monoscan_set_warnings(bench_${name})
+endforeach()

@@ -1,3 +1,3 @@
 monoscan_add_module(camera
-  SOURCES
+  SOURCES floor_projection.cpp
   PUBLIC_DEPS monoscan::core ${OpenCV_LIBS})

@@ -1,4 +1,7 @@
+# io reads and writes every module's types; its sources are globbed so that each format can be
+# added as its own file pair without touching this list.
+file(GLOB MONOSCAN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 monoscan_add_module(io
-  SOURCES atomic_file.cpp progress.cpp
-  PUBLIC_DEPS monoscan::core ${OpenCV_LIBS}
+  SOURCES ${MONOSCAN_IO_SOURCES}
+  PUBLIC_DEPS monoscan::core monoscan::camera monoscan::mapping ${OpenCV_LIBS}
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -1,1 +1,1 @@
-# monoscan_add_tests(camera SOURCES <one test file per source file>)
+monoscan_add_tests(camera SOURCES floor_projection_test.cpp)

@@ -1,1 +1,2 @@
-monoscan_add_tests(io SOURCES atomic_file_test.cpp progress_test.cpp)
+file(GLOB MONOSCAN_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+monoscan_add_tests(io SOURCES ${MONOSCAN_IO_TESTS})
