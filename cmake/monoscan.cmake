@@ -3,7 +3,10 @@
 # Warnings for every monoscan target; errors when MONOSCAN_WERROR is on (CI).
 function(monoscan_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wconversion
-                         -Wno-sign-conversion $<$<BOOL:${MONOSCAN_WERROR}>:-Werror>)
+                         -Wno-sign-conversion $<$<BOOL:${MONOSCAN_WERROR}>:-Werror>
+                         # GCC 12 reports false maybe-uninitialized warnings inside libstdc++
+                         # (std::regex, std::function) when the sanitizers instrument the code.
+                         $<$<BOOL:${MONOSCAN_SANITIZE}>:-Wno-maybe-uninitialized>)
 endfunction()
 
 if(MONOSCAN_SANITIZE)

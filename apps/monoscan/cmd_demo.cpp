@@ -1,13 +1,100 @@
-// `monoscan demo`: the end-to-end job: simulate, train, scan, evaluate
+// `monoscan demo`: the end-to-end PixelLaser job on the built-in lab world: sim -> train ->
+// scan -> eval, with the metrics and pictures written to one folder. It runs the same code as
+// the commands (in this process).
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
+namespace {
 
-void register_demo(CLI::App& app, const GlobalOptions& /*global*/) {
-    auto* cmd = app.add_subcommand("demo", "the end-to-end job: simulate, train, scan, evaluate");
-    cmd->callback([] { throw monoscan::Error("'demo' is not implemented yet"); });
+struct DemoOptions {
+    std::filesystem::path out = "demo-out";
+    int train_frames = 20;  ///< PixelLaser 2.1: "typically 20" training images
+    int test_frames = 60;
+    std::string columns = "32";
+};
+
+// Runs `monoscan sim ...` in this process through the sim command's own registration.
+void run_sim_command(std::vector<std::string> args, bool quiet) {
+    CLI::App app;
+    GlobalOptions global;
+    global.quiet = quiet;
+    register_sim(app, global);
+    args.insert(args.begin(), "sim");
+    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments in reverse order
+    app.parse(args);
+}
+
+void run_demo(const DemoOptions& o, bool quiet) {
+    namespace fs = std::filesystem;
+    if (o.train_frames < 1 || o.test_frames < 1)
+        throw UsageError("--train-frames and --test-frames must be at least 1");
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto step = [&](const std::string& what) {
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cout << "[" << static_cast<int>(s) << " s] " << what << std::endl;
+    };
+    const fs::path train = o.out / "lab-train", test = o.out / "lab-test";
+    // Training frames along the world's waypoints one second apart; test frames along the same
+    // loop at another speed and rate, so they see the room from other poses (the lab's start
+    // pose is too close to an obstacle for the simulator's random wander).
+    step("sim: " + std::to_string(o.train_frames) + " training frames (lab, waypoints)");
+    run_sim_command({"--world", "lab", "--out", train.string(), "--frames",
+                     std::to_string(o.train_frames), "--seed", "1", "--trajectory", "waypoints",
+                     "--rate", "1", "--no-sweep", "--sheet-frames", "0"},
+                    quiet);
+    step("sim: " + std::to_string(o.test_frames) + " test frames (lab, waypoints, other poses)");
+    run_sim_command({"--world", "lab", "--out", test.string(), "--frames",
+                     std::to_string(o.test_frames), "--seed", "2", "--trajectory", "waypoints",
+                     "--rate", "2", "--speed", "0.25", "--no-sweep", "--sheet-frames", "0"},
+                    quiet);
+    step("train");
+    TrainOptions to;
+    to.dataset = train;
+    to.out = o.out / "model.yaml";
+    const TrainReport tr = run_train(to, quiet);
+    std::cout << "  " << tr.traversable << " + " << tr.untraversable << " patches, "
+              << tr.file_bytes / 1024 << " kB model\n";
+    step("scan");
+    ScanOptions so;
+    so.model = to.out;
+    so.dataset = test;
+    so.columns = o.columns;
+    so.out = o.out / "scans";
+    const ScanReport sr = run_scan(so, quiet);
+    std::cout << "  " << sr.frames << " frames, " << sr.beams << " beams, median "
+              << sr.median_ms_per_frame << " ms per frame\n";
+    step("eval");
+    EvalOptions eo;
+    eo.dataset = test;
+    eo.scans = so.out;
+    eo.json = o.out / "metrics.json";
+    const EvalReport er = run_eval(eo, quiet);
+    print_metrics(std::cout, er.metrics);
+    step("done: metrics, histograms and overlays in " + o.out.string());
+}
+
+}  // namespace
+
+void register_demo(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "demo", "the end-to-end job on the built-in lab world: sim -> train -> scan -> eval");
+    auto o = std::make_shared<DemoOptions>();
+    cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+    cmd->add_option("--train-frames", o->train_frames, "training frames")->capture_default_str();
+    cmd->add_option("--test-frames", o->test_frames, "test frames")->capture_default_str();
+    cmd->add_option("--columns", o->columns, "beams per scan: N or all")->capture_default_str();
+    cmd->callback([o, &global] { run_demo(*o, global.quiet); });
 }
 
 }  // namespace monoscan::cli

@@ -1,14 +1,25 @@
-// `monoscan features`: accuracy of each feature alone and in pairs (PixelLaser study)
+// `monoscan features`: PixelLaser 2.2's feature study on a labelled dataset
+
+#include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
 
-void register_features(CLI::App& app, const GlobalOptions& /*global*/) {
+void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
-        "features", "accuracy of each feature alone and in pairs (PixelLaser study)");
-    cmd->callback([] { throw monoscan::Error("'features' is not implemented yet"); });
+        "features",
+        "patch accuracy of each feature alone and in pairs (PixelLaser 2.2), best first");
+    auto o = std::make_shared<FeatureStudyOptions>();
+    cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
+    cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");
+    cmd->add_option("--test-frames", o->test_frames,
+                    "test frames A:B (default: the frames after the training frames)");
+    cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
+    cmd->callback(
+        [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });
 }
 
 }  // namespace monoscan::cli

@@ -1,14 +1,61 @@
-// `monoscan import`: bring RGB-D frames or plain images into a dataset folder
+// `monoscan import`: bring RGB-D frames, KITTI road frames or plain images into a dataset folder
+
+#include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "importers.hpp"
 
 namespace monoscan::cli {
+namespace {
+void print(const ImportReport& r, const std::filesystem::path& out) {
+    for (const auto& n : r.notes) std::cout << "  " << n << "\n";
+    std::cout << "imported " << r.frames << " frames -> " << out.string() << "\n";
+}
+}  // namespace
 
-void register_import(CLI::App& app, const GlobalOptions& /*global*/) {
-    auto* cmd =
-        app.add_subcommand("import", "bring RGB-D frames or plain images into a dataset folder");
-    cmd->callback([] { throw monoscan::Error("'import' is not implemented yet"); });
+void register_import(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "import", "bring RGB-D frames, KITTI road frames or plain images into a dataset folder");
+    cmd->require_subcommand(1);
+
+    auto rgbd = std::make_shared<RgbdImportOptions>();
+    auto* r = cmd->add_subcommand(
+        "rgbd",
+        "colour + 16-bit depth pairs (TUM RGB-D, PGM/PNG): floor plane -> labels, mounting");
+    r->add_option("--color", rgbd->color, "glob of colour images")->required();
+    r->add_option("--depth", rgbd->depth, "glob of 16-bit depth images (same count)")->required();
+    r->add_option("--depth-scale", rgbd->depth_scale_m, "metres per depth unit (TUM: 0.0002)")
+        ->required();
+    r->add_option("--camera", rgbd->camera, "camera YAML (intrinsics)")->required();
+    r->add_option("--out", rgbd->out, "dataset folder to write")->required();
+    r->add_option("--floor-tolerance", rgbd->floor_tolerance_m,
+                  "metres from the plane still called floor")
+        ->capture_default_str();
+    r->add_option("--range-max", rgbd->range_max_m, "metres, the dataset's range_max")
+        ->capture_default_str();
+    r->callback([rgbd, &global] { print(import_rgbd(*rgbd, global.quiet), rgbd->out); });
+
+    auto kitti = std::make_shared<KittiImportOptions>();
+    auto* k = cmd->add_subcommand(
+        "kitti", "KITTI road frames with um_road_* labels and the calib file (P2, Tr_cam_to_road)");
+    k->add_option("--images", kitti->images, "glob of colour images")->required();
+    k->add_option("--labels", kitti->labels, "glob of road label images (same count)")->required();
+    k->add_option("--calib", kitti->calib, "KITTI calibration file")->required();
+    k->add_option("--out", kitti->out, "dataset folder to write")->required();
+    k->add_option("--range-max", kitti->range_max_m, "metres, the dataset's range_max")
+        ->capture_default_str();
+    k->callback([kitti, &global] { print(import_kitti(*kitti, global.quiet), kitti->out); });
+
+    auto images = std::make_shared<ImagesImportOptions>();
+    auto* i = cmd->add_subcommand("images", "plain images without labels (for scanning)");
+    i->add_option("--images", images->images, "glob of colour images")->required();
+    i->add_option("--camera", images->camera, "camera YAML with intrinsics and mounting")
+        ->required();
+    i->add_option("--out", images->out, "dataset folder to write")->required();
+    i->add_option("--range-max", images->range_max_m, "metres, the dataset's range_max")
+        ->capture_default_str();
+    i->callback([images, &global] { print(import_images(*images, global.quiet), images->out); });
 }
 
 }  // namespace monoscan::cli

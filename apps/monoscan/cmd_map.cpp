@@ -1,13 +1,148 @@
-// `monoscan map`: build an occupancy grid from scans and poses
+// `monoscan map`: build an occupancy grid from scans and poses (docs/spatial.md)
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/dataset.hpp"
+#include "io/map_render.hpp"
+#include "io/occupancy_map_io.hpp"
+#include "io/progress.hpp"
+#include "io/scan_sequence.hpp"
+#include "mapping/log_odds_update.hpp"
+#include "mapping/map_agreement.hpp"
+#include "mapping/reflection_map.hpp"
+#include "mapping/scan_cut.hpp"
 
 namespace monoscan::cli {
 
-void register_map(CLI::App& app, const GlobalOptions& /*global*/) {
+namespace {
+
+struct MapOptions {
+    std::filesystem::path log, dataset, scans, out, compare;
+    std::string poses = "gt";
+    std::string frames;
+    double resolution_m = 0.05;
+    double fov_deg = 0.0;
+    double max_range_m = 0.0;
+    double compare_radius_m = 4.0;
+    bool reflection = false;
+};
+
+std::filesystem::path with_suffix(const std::filesystem::path& prefix, const char* suffix) {
+    std::filesystem::path p = prefix;
+    p += suffix;
+    return p;
+}
+
+void run_map(const MapOptions& o, const GlobalOptions& global) {
+    if (o.log.empty() == o.dataset.empty())
+        throw UsageError("give either --log or --dataset (with --scans)");
+    if (!o.dataset.empty() && o.scans.empty()) throw UsageError("--dataset needs --scans");
+    if (!o.log.empty() && !o.scans.empty()) throw UsageError("--scans goes with --dataset");
+    if (o.poses != "gt" && o.poses != "odom") throw UsageError("--poses must be gt or odom");
+
+    mapping::MappingConfig config;
+    config.resolution_m = o.resolution_m;
+    config.validate();
+    io::ScanSequence seq = o.log.empty() ? io::read_dataset_sequence(o.dataset, o.scans)
+                                         : io::read_carmen_sequence(o.log, 0.0);
+    const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
+    const mapping::ScanCut cut{o.fov_deg * std::numbers::pi / 180.0, o.max_range_m};
+
+    mapping::LogOddsInserter inserter(config);
+    mapping::OccupancyGrid grid = mapping::make_occupancy_grid(config);
+    mapping::ReflectionMap reflection = mapping::make_reflection_map(config);
+    std::vector<Eigen::Vector2d> path;
+    int inserted = 0, skipped = 0;
+    io::Progress progress("map", static_cast<std::size_t>(last - first), global.quiet);
+    for (int i = first; i < last; ++i) {
+        progress.tick();
+        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
+        const std::optional<Pose2>& pose = o.poses == "gt" ? s.reference : s.odometry;
+        if (!pose) {
+            ++skipped;
+            continue;
+        }
+        RangeScan scan;
+        try {
+            scan = mapping::cut_scan(s.scan, cut);
+            inserter.insert(scan, *pose, grid);
+            if (o.reflection) mapping::insert_reflection_scan(scan, *pose, config, reflection);
+        } catch (const std::invalid_argument& e) {
+            throw Error(seq.source, 0, "scan " + std::to_string(s.index) + ": " + e.what());
+        }
+        path.emplace_back(pose->x, pose->y);
+        ++inserted;
+    }
+    progress.finish();
+    if (inserted == 0)
+        throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
+
+    io::write_occupancy_map(o.out, grid, config);
+    std::cout << "map: " << inserted << " scans inserted (" << skipped << " without a pose), "
+              << grid.geometry().width() << " x " << grid.geometry().height() << " cells of "
+              << config.resolution_m << " m\n"
+              << "wrote " << with_suffix(o.out, ".yaml").string() << ", "
+              << with_suffix(o.out, ".pgm").string() << ", " << with_suffix(o.out, ".png").string()
+              << '\n';
+    if (o.reflection) {
+        // Reflection probability as grey: black = always reflects, white = never, blue = unseen.
+        const mapping::GridGeometry& g = reflection.geometry();
+        cv::Mat image(g.height(), g.width(), CV_8UC3, cv::Scalar(160, 90, 40));
+        for (int y = 0; y < g.height(); ++y)
+            for (int x = 0; x < g.width(); ++x)
+                if (const auto p = mapping::reflection_probability(reflection.at({x, y}), 0.5)) {
+                    const auto v = static_cast<unsigned char>(std::lround(255.0 * (1.0 - *p)));
+                    image.at<cv::Vec3b>(g.height() - 1 - y, x) = {v, v, v};
+                }
+        io::write_image_atomic(with_suffix(o.out, ".reflection.png"), image);
+        std::cout << "wrote " << with_suffix(o.out, ".reflection.png").string() << '\n';
+    }
+    if (!o.compare.empty()) {
+        const io::LoadedMap truth = io::read_occupancy_map(o.compare);
+        const mapping::MapAgreement a = mapping::map_agreement(
+            grid, config, truth.grid, truth.config, path, o.compare_radius_m);
+        std::cout << "agreement with " << o.compare.string() << " within " << o.compare_radius_m
+                  << " m of the path: " << a.agreeing << " / " << a.compared
+                  << " cells = " << 100.0 * a.fraction()
+                  << " %; occupied cells found: " << a.occupied_agreeing << " / "
+                  << a.occupied_compared << '\n';
+    }
+}
+
+}  // namespace
+
+void register_map(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand("map", "build an occupancy grid from scans and poses");
-    cmd->callback([] { throw monoscan::Error("'map' is not implemented yet"); });
+    auto o = std::make_shared<MapOptions>();
+    cmd->add_option("--log", o->log, "CARMEN log (plain or .gz); poses from its FLASER lines");
+    cmd->add_option("--dataset", o->dataset, "dataset folder (poses from frames.csv)");
+    cmd->add_option("--scans", o->scans, "folder with scans.jsonl made by `monoscan scan`");
+    cmd->add_option("--poses", o->poses, "gt (ground truth / corrected) or odom")
+        ->capture_default_str();
+    cmd->add_option("--out", o->out, "output prefix: writes <prefix>.yaml, .pgm and .png")
+        ->required();
+    cmd->add_option("--frames", o->frames, "scans A:B only (0-based, like a Python slice)");
+    cmd->add_option("--resolution", o->resolution_m, "cell size, metres")->capture_default_str();
+    cmd->add_option("--fov-deg", o->fov_deg,
+                    "keep only the central field of view, degrees (camera-like cut; 0 = all)");
+    cmd->add_option("--max-range", o->max_range_m,
+                    "shorten the range limit, metres; hits beyond become free space (0 = keep)");
+    cmd->add_flag("--reflection", o->reflection,
+                  "also build the reflection-probability map (<prefix>.reflection.png)");
+    cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
+    cmd->add_option("--compare-radius", o->compare_radius_m,
+                    "agreement counts cells within this distance of the path, metres")
+        ->capture_default_str();
+    cmd->callback([o, &global] { run_map(*o, global); });
 }
 
 }  // namespace monoscan::cli

@@ -1,13 +1,28 @@
-// `monoscan scan`: turn a dataset's images into range scans
+// `monoscan scan`: turn a dataset's images into range scans with a trained model
+
+#include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
 
-void register_scan(CLI::App& app, const GlobalOptions& /*global*/) {
-    auto* cmd = app.add_subcommand("scan", "turn a dataset's images into range scans");
-    cmd->callback([] { throw monoscan::Error("'scan' is not implemented yet"); });
+void register_scan(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "scan", "turn images into range scans (scans.jsonl, scans.carmen, patches.jsonl)");
+    auto o = std::make_shared<ScanOptions>();
+    cmd->add_option("--model", o->model, "model file from 'monoscan train'")->required();
+    cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
+    cmd->add_option("--frames", o->frames, "frames A:B to scan (default: all)");
+    cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
+        ->capture_default_str();
+    cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->callback([o, &global] {
+        const ScanReport r = run_scan(*o, global.quiet);
+        std::cout << "scanned " << r.frames << " frames, " << r.beams << " beams each, median "
+                  << r.median_ms_per_frame << " ms per frame -> " << o->out.string() << "\n";
+    });
 }
 
 }  // namespace monoscan::cli

@@ -1,14 +1,37 @@
-// `monoscan train`: train a traversability classifier from labelled frames
+// `monoscan train`: train a traversability classifier from labelled frames (PixelLaser 2.1-2.3)
+
+#include <iostream>
+#include <memory>
 
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
 
-void register_train(CLI::App& app, const GlobalOptions& /*global*/) {
-    auto* cmd =
-        app.add_subcommand("train", "train a traversability classifier from labelled frames");
-    cmd->callback([] { throw monoscan::Error("'train' is not implemented yet"); });
+void register_train(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "train", "train a traversability classifier from labelled frames (PixelLaser 2.1-2.3)");
+    auto o = std::make_shared<TrainOptions>();
+    cmd->add_option("--dataset", o->dataset, "dataset folder (frames with masks or truth)")
+        ->required();
+    cmd->add_option("--frames", o->frames, "frames A:B to train on (default: all)");
+    cmd->add_option("--method", o->method, "classifier: knn (PixelLaser's kNN ratio)")
+        ->capture_default_str();
+    cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
+    cmd->add_option("--features", o->features,
+                    "feature set: 'paper' or comma-separated names (see 'monoscan features')")
+        ->capture_default_str();
+    cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
+        ->capture_default_str();
+    cmd->add_option("--threshold", o->threshold, "score below this = obstacle")
+        ->capture_default_str();
+    cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
+    cmd->callback([o, &global] {
+        const TrainReport r = run_train(*o, global.quiet);
+        std::cout << "trained on " << r.frames << " frames: " << r.traversable << " traversable + "
+                  << r.untraversable << " obstacle patches -> " << o->out.string() << " ("
+                  << r.file_bytes / 1024 << " kB)\n";
+    });
 }
 
 }  // namespace monoscan::cli

@@ -1,3 +1,12 @@
 monoscan_add_module(camera
-  SOURCES floor_projection.cpp
+  SOURCES
+    brightness.cpp
+    calibration.cpp
+    floor_from_depth.cpp
+    floor_projection.cpp
+    ipm.cpp
+    mount.cpp
+    omni.cpp
+    range_model.cpp
+    undistort.cpp
   PUBLIC_DEPS monoscan::core ${OpenCV_LIBS})

@@ -1,3 +1,3 @@
 monoscan_add_module(features
-  SOURCES
+  SOURCES feature_set.cpp patch_features.cpp
   PUBLIC_DEPS monoscan::core ${OpenCV_LIBS} Eigen3::Eigen)

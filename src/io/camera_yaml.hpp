@@ -4,14 +4,44 @@
 // optional mounting keys (mount_height_m, mount_pitch_deg, mount_roll_deg, mount_yaw_deg,
 // mount_x_m, mount_y_m). Other keys OpenCV's calibration sample writes (calibration_time,
 // nr_of_frames, avg_reprojection_error, ...) are accepted and ignored; any other key is an error.
+//
+// camera_matrix may be an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data), a plain
+// mapping with rows, cols and data (ROS camera_info files) or a flat list of 9 numbers,
+// row-major, with zero skew and last row 0 0 1. distortion_coefficients holds 4 or 5 terms
+// (k1 k2 p1 p2 [k3]); more are accepted only when the extra terms are zero, since CameraModel
+// models OpenCV's 5-term distortion. Missing mounting keys keep CameraMounting's defaults.
 
 #include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "core/camera_model.hpp"
 
 namespace monoscan::io {
 
+/// Throws monoscan::Error naming the file (and the key's line) on a missing file, a parse error,
+/// a missing or unknown key, a non-finite number or an impossible value (CameraModel::validate).
 CameraModel read_camera_yaml(const std::filesystem::path& path);
+/// Writes atomically; the extension picks cv::FileStorage's format (.yml/.yaml -> YAML).
 void write_camera_yaml(const std::filesystem::path& path, const CameraModel& camera);
+
+/// One mounting key, shared by camera YAML files and dataset.yaml: the key, the field it sets
+/// and the factor from the file's unit (degrees or metres) to the field's (radians, metres).
+struct MountKey {
+    const char* name;
+    double CameraMounting::*field;
+    double to_field;
+};
+std::span<const MountKey> mount_keys();
+
+/// Sets the intrinsics from a row-major 3x3 camera matrix and OpenCV distortion terms, with the
+/// checks described above. Throws monoscan::Error(file, line, ...) when they do not fit.
+void set_intrinsics(CameraModel& camera, const std::vector<double>& camera_matrix,
+                    const std::vector<double>& distortion, const std::string& file, int line);
+
+/// The 1-based line where top-level key `key` starts in the YAML text of `path`, or 0.
+/// cv::FileStorage keeps no line numbers, so errors look the key up in the text.
+int find_yaml_key_line(const std::filesystem::path& path, const std::string& key);
 
 }  // namespace monoscan::io

@@ -36,9 +36,13 @@ struct ColumnTruth {
 };
 
 struct DatasetInfo {
-    std::string name;          ///< free text
-    std::string source;        ///< e.g. "sim:lab seed 1", "tum-rgbd", "images"
-    CameraModel camera;        ///< intrinsics, distortion, mounting
+    std::string name;    ///< free text
+    std::string source;  ///< e.g. "sim:lab seed 1", "tum-rgbd", "images"
+    CameraModel camera;  ///< intrinsics, distortion, mounting
+    /// When not empty, dataset.yaml takes the intrinsics from this OpenCV camera YAML (relative
+    /// to the folder) instead of listing them; write_dataset then writes the reference and the
+    /// mounting only, and does not touch the camera file.
+    std::string camera_file;
     double range_min_m = 0.0;  ///< scans made from this dataset use these limits
     double range_max_m = 5.0;
     double depth_scale_m = 0.001;  ///< metres per depth-image unit
@@ -55,16 +59,23 @@ struct Dataset {
 };
 
 /// Reads dataset.yaml and frames.csv from `dir`. Throws monoscan::Error naming the file and
-/// line on a missing file, unknown key, bad number, wrong column count, etc.
+/// line on a missing file, unknown key, bad number, wrong column count, etc. Every file the
+/// table names (image, mask, depth, truth) and the laser log must exist; their contents are
+/// read later (io/images.hpp, read_column_truth, read_carmen).
 Dataset read_dataset(const std::filesystem::path& dir);
-/// Writes dataset.yaml and frames.csv into dataset.root (atomically, each file).
+/// Writes dataset.yaml and frames.csv into dataset.root (atomically, each file). Throws
+/// std::invalid_argument when the dataset breaks the format's rules (frame indices not 0..n-1,
+/// an empty image path, a comma in a path, impossible camera or limits).
 void write_dataset(const Dataset& dataset);
 
+/// Reads a per-frame truth CSV with exactly `expected_columns` rows (column 0..W-1 in order).
 ColumnTruth read_column_truth(const std::filesystem::path& csv, int expected_columns);
+/// Throws std::invalid_argument when the two vectors differ in length.
 void write_column_truth(const std::filesystem::path& csv, const ColumnTruth& truth);
 
 /// Parses a frame range "A:B", "A:", ":B" or "" (all) into [first, last) clamped to
-/// `frame_count`. Throws monoscan::Error on malformed text or an empty selection.
+/// `frame_count`, like a Python slice (negative numbers count from the end). Throws
+/// monoscan::Error on malformed text or an empty selection.
 std::pair<int, int> parse_frame_range(const std::string& text, int frame_count);
 
 }  // namespace monoscan::io

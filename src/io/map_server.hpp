@@ -28,9 +28,21 @@ struct MapServerMap {
     }
 };
 
-/// Reads `<map>.yaml` and the image it names (relative to the YAML's folder).
+/// Reads `<map>.yaml` and the image it names (relative to the YAML's folder; PGM, PNG or any
+/// 8-bit format OpenCV decodes). Pixels are interpreted exactly as ROS map_server's
+/// image_loader does: the mean of the colour channels c (255 - c when negate), p = (255 - c) /
+/// 255; p > occupied_thresh -> 100, p < free_thresh -> 0, otherwise -1 (trinary, or a fully
+/// transparent pixel) or, in scale mode, int(99 * (p - free_thresh) / (occupied_thresh -
+/// free_thresh)); raw mode stores c itself (as a signed byte, like map_server). Keys: image,
+/// resolution and origin are required, negate (0), occupied_thresh (0.65), free_thresh (0.196) and
+/// mode (trinary) optional; any other key, a resolution <= 0, thresholds outside 0 <= free <
+/// occupied <= 1, a missing or undecodable image is a monoscan::Error naming the file and line.
 MapServerMap read_map(const std::filesystem::path& yaml);
-/// Writes `<prefix>.yaml` and `<prefix>.pgm`, atomically.
+/// Writes `<prefix>.yaml` and `<prefix>.pgm` (binary P5), atomically, as ROS map_saver does:
+/// cells 0..free_thresh*100 -> 254 (free), occupied_thresh*100..100 -> 0 (occupied), anything
+/// else (unknown, in between) -> 205; the YAML says mode trinary, negate 0 and the map's
+/// thresholds, so read_map gives back 0 / 100 / -1. Throws std::invalid_argument on a map
+/// whose size, resolution, origin or thresholds are impossible.
 void write_map(const std::filesystem::path& prefix, const MapServerMap& map);
 
 }  // namespace monoscan::io

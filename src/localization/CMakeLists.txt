@@ -1,3 +1,3 @@
 monoscan_add_module(localization
-  SOURCES
+  SOURCES config.cpp motion_model.cpp likelihood_field.cpp mcl.cpp odometry_noise.cpp
   PUBLIC_DEPS monoscan::mapping)

@@ -1,3 +1,3 @@
 monoscan_add_module(pipeline
-  SOURCES
+  SOURCES pixellaser.cpp evaluation.cpp
   PUBLIC_DEPS monoscan::scan monoscan::classify monoscan::camera monoscan::mapping monoscan::localization monoscan::planning monoscan::sim)

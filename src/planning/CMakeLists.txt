@@ -1,3 +1,3 @@
 monoscan_add_module(planning
-  SOURCES
+  SOURCES config.cpp costmap.cpp astar.cpp avoidance.cpp
   PUBLIC_DEPS monoscan::mapping)

@@ -1,3 +1,3 @@
 monoscan_add_module(scan
-  SOURCES
+  SOURCES boundary_to_scan.cpp
   PUBLIC_DEPS monoscan::segment monoscan::camera)

@@ -1,1 +1,10 @@
-monoscan_add_tests(camera SOURCES floor_projection_test.cpp)
+monoscan_add_tests(camera SOURCES
+  brightness_test.cpp
+  calibration_test.cpp
+  floor_from_depth_test.cpp
+  floor_projection_test.cpp
+  ipm_test.cpp
+  mount_test.cpp
+  omni_test.cpp
+  range_model_test.cpp
+  undistort_test.cpp)

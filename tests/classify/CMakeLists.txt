@@ -1,1 +1,1 @@
-# monoscan_add_tests(classify SOURCES <one test file per source file>)
+monoscan_add_tests(classify SOURCES knn_classifier_test.cpp)

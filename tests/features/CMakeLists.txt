@@ -1,1 +1,1 @@
-# monoscan_add_tests(features SOURCES <one test file per source file>)
+monoscan_add_tests(features SOURCES feature_set_test.cpp patch_features_test.cpp)

@@ -1,1 +1,3 @@
-# monoscan_add_tests(localization SOURCES <one test file per source file>)
+monoscan_add_tests(localization
+  SOURCES config_test.cpp motion_model_test.cpp likelihood_field_test.cpp mcl_test.cpp
+          odometry_noise_test.cpp)

@@ -1,1 +1,1 @@
-# monoscan_add_tests(pipeline SOURCES <one test file per source file>)
+monoscan_add_tests(pipeline SOURCES pixellaser_test.cpp evaluation_test.cpp)

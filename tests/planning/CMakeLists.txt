@@ -1,1 +1,2 @@
-# monoscan_add_tests(planning SOURCES <one test file per source file>)
+monoscan_add_tests(planning
+  SOURCES config_test.cpp costmap_test.cpp astar_test.cpp avoidance_test.cpp)

@@ -1,1 +1,1 @@
-# monoscan_add_tests(scan SOURCES <one test file per source file>)
+monoscan_add_tests(scan SOURCES boundary_to_scan_test.cpp)

@@ -1,1 +1,1 @@
-# monoscan_add_tests(segment SOURCES <one test file per source file>)
+monoscan_add_tests(segment SOURCES mask_boundary_test.cpp column_search_test.cpp)

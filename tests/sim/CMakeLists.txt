@@ -1,1 +1,4 @@
-# monoscan_add_tests(sim SOURCES <one test file per source file>)
+monoscan_add_tests(sim
+  SOURCES world_test.cpp scene_test.cpp texture_test.cpp renderer_test.cpp sensors_test.cpp
+          trajectory_test.cpp contact_sheet_test.cpp builtin_worlds_test.cpp
+  LIBS monoscan::io)

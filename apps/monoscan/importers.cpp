@@ -1,0 +1,285 @@
+#include "importers.hpp"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/floor_from_depth.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/camera_yaml.hpp"
+#include "io/dataset.hpp"
+#include "io/images.hpp"
+#include "io/progress.hpp"
+#include "io/text.hpp"
+#include "pipeline/evaluation.hpp"
+
+namespace monoscan::cli {
+namespace fs = std::filesystem;
+
+namespace {
+std::string frame_name(int i, const char* ext) {
+    std::ostringstream s;
+    s << std::setw(6) << std::setfill('0') << i << ext;
+    return s.str();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Pairs two globs' matches in sorted order; their counts must agree.
+std::pair<std::vector<fs::path>, std::vector<fs::path>> paired(const std::string& a,
+                                                               const std::string& b) {
+    auto first = expand_glob(a);
+    auto second = expand_glob(b);
+    if (first.size() != second.size())
+        throw Error(b, 0,
+                    "matches " + std::to_string(second.size()) + " files but '" + a + "' matches " +
+                        std::to_string(first.size()));
+    return {std::move(first), std::move(second)};
+}
+
+// A new dataset folder with the frame table filled in by the caller.
+io::Dataset new_dataset(const fs::path& out, const std::string& source, const CameraModel& cam,
+                        double range_max_m) {
+    io::Dataset d;
+    d.root = out;
+    d.info.name = out.filename().string();
+    d.info.source = source;
+    d.info.camera = cam;
+    d.info.range_max_m = range_max_m;
+    return d;
+}
+
+// Depth images and label images often have an invalid rim at the bottom of the frame. Going up
+// each column, unknown pixels below the first known one take its label when it is floor, so a
+// column that starts on floor has a known floor-to-obstacle transition (the truth convention).
+void fill_unknown_bottom_rim(Mask& m) {
+    for (int c = 0; c < m.width; ++c) {
+        int r = m.height - 1;
+        while (r >= 0 && m.at(r, c) == Mask::kUnknown) --r;
+        if (r < 0 || m.at(r, c) != Mask::kTraversable) continue;
+        for (int k = r + 1; k < m.height; ++k) m.at(k, c) = Mask::kTraversable;
+    }
+}
+
+// Writes the frame's labels: the mask and the truth derived from it with `cam`.
+void write_labels(io::Dataset& d, io::FrameRecord& rec, const Mask& mask, const CameraModel& cam,
+                  int i) {
+    rec.mask = "masks/" + frame_name(i, ".png");
+    io::write_mask(d.resolve(rec.mask), mask);
+    const pipeline::ColumnReference ref =
+        pipeline::reference_from_mask(mask, cam, d.info.range_max_m);
+    rec.truth = "truth/" + frame_name(i, ".csv");
+    io::write_column_truth(d.resolve(rec.truth), {ref.boundary_row, ref.floor_range_m});
+}
+
+std::string share(const Mask& m, std::uint8_t value) {
+    const auto n = std::count(m.data.begin(), m.data.end(), value);
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1)
+      << 100.0 * static_cast<double>(n) / static_cast<double>(m.data.size()) << "%";
+    return s.str();
+}
+
+std::string mounting_text(const CameraMounting& m) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "height " << m.height_m << " m, pitch "
+      << std::setprecision(2) << m.pitch_rad * 180 / M_PI << " deg, roll "
+      << m.roll_rad * 180 / M_PI << " deg";
+    return s.str();
+}
+}  // namespace
+
+std::vector<fs::path> expand_glob(const std::string& pattern) {
+    glob_t g{};
+    const int rc = ::glob(pattern.c_str(), 0, nullptr, &g);
+    std::vector<fs::path> out;
+    if (rc == 0)
+        for (std::size_t i = 0; i < g.gl_pathc; ++i) out.emplace_back(g.gl_pathv[i]);
+    globfree(&g);
+    if (out.empty()) throw Error(pattern, 0, "no file matches");
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
+    if (!(o.depth_scale_m > 0)) throw Error("--depth-scale must be > 0");
+    const auto [colors, depths] = paired(o.color, o.depth);
+    CameraModel cam = io::read_camera_yaml(o.camera);
+    io::Dataset d = new_dataset(o.out, "rgbd", cam, o.range_max_m);
+    d.info.depth_scale_m = o.depth_scale_m;
+    ImportReport report;
+    std::vector<CameraMounting> mountings;
+    std::vector<cv::Mat> depth_images;
+    io::Progress progress("import", colors.size(), quiet);
+    for (std::size_t k = 0; k < colors.size(); ++k) {
+        const int i = static_cast<int>(k);
+        const cv::Mat bgr = io::read_color_image(colors[k], cam.width, cam.height);
+        const cv::Mat depth = io::read_depth(depths[k], cam.width, cam.height);
+        const camera::FloorPlaneFit fit = camera::fit_floor_plane(depth, o.depth_scale_m, cam);
+        if (!fit.ok()) throw Error(depths[k].string(), 0, "no floor plane: " + fit.reason);
+        mountings.push_back(fit.mounting);
+        io::FrameRecord rec;
+        rec.index = i;
+        rec.stamp = i;
+        rec.image = "images/" + frame_name(i, ".png");
+        io::write_image_atomic(d.resolve(rec.image), bgr);
+        rec.depth = "depth/" + frame_name(i, ".png");
+        io::write_depth(d.resolve(rec.depth), depth);
+        // Labels with this frame's own floor: its true geometry.
+        CameraModel frame_cam = cam;
+        frame_cam.mounting = fit.mounting;
+        Mask mask =
+            camera::floor_mask_from_depth(depth, o.depth_scale_m, frame_cam, o.floor_tolerance_m);
+        fill_unknown_bottom_rim(mask);
+        write_labels(d, rec, mask, frame_cam, i);
+        std::ostringstream note;
+        note << colors[k].filename().string() << ": floor " << fit.inliers << " inliers, rms "
+             << std::fixed << std::setprecision(3) << fit.rms_m << " m; "
+             << mounting_text(fit.mounting) << "; mask floor " << share(mask, Mask::kTraversable)
+             << ", obstacle " << share(mask, Mask::kObstacle) << ", unknown "
+             << share(mask, Mask::kUnknown);
+        report.notes.push_back(note.str());
+        d.frames.push_back(rec);
+        progress.tick();
+    }
+    progress.finish();
+    // One camera for the dataset: the median mounting over the frames.
+    std::vector<double> h, p, r;
+    for (const auto& m : mountings) {
+        h.push_back(m.height_m);
+        p.push_back(m.pitch_rad);
+        r.push_back(m.roll_rad);
+    }
+    d.info.camera.mounting.height_m = median(h);
+    d.info.camera.mounting.pitch_rad = median(p);
+    d.info.camera.mounting.roll_rad = median(r);
+    io::write_dataset(d);
+    report.frames = static_cast<int>(d.frames.size());
+    report.camera = d.info.camera;
+    report.notes.push_back("dataset mounting (median): " + mounting_text(d.info.camera.mounting));
+    return report;
+}
+
+namespace {
+// KITTI calib file: "key: v1 v2 ..." lines.
+std::vector<double> calib_row(const fs::path& path, const std::string& key, std::size_t count) {
+    io::LineReader reader(path);
+    std::string line;
+    while (reader.next(line)) {
+        const auto colon = line.find(':');
+        if (colon == std::string::npos || io::trim(line.substr(0, colon)) != key) continue;
+        const auto fields = io::split_whitespace(std::string_view(line).substr(colon + 1));
+        if (fields.size() != count)
+            throw Error(path.string(), reader.line_number(),
+                        key + ": expected " + std::to_string(count) + " numbers, got " +
+                            std::to_string(fields.size()));
+        std::vector<double> v;
+        for (const auto f : fields)
+            v.push_back(io::parse_finite(f, path.string(), reader.line_number(), key));
+        return v;
+    }
+    throw Error(path.string(), 0, "no '" + key + "' line");
+}
+
+// KITTI road labels: magenta (255,0,255) road -> 255, red (255,0,0) -> 0, anything else 128.
+Mask kitti_mask(const fs::path& path, int width, int height) {
+    const cv::Mat bgr = io::read_color_image(path, width, height);
+    Mask m(width, height, Mask::kUnknown);
+    for (int r = 0; r < height; ++r)
+        for (int c = 0; c < width; ++c) {
+            const cv::Vec3b px = bgr.at<cv::Vec3b>(r, c);
+            const bool red = px[2] > 127, blue = px[0] > 127, green = px[1] > 127;
+            if (red && blue && !green) m.at(r, c) = Mask::kTraversable;
+            if (red && !blue && !green) m.at(r, c) = Mask::kObstacle;
+        }
+    return m;
+}
+}  // namespace
+
+ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
+    const auto [images, labels] = paired(o.images, o.labels);
+    const cv::Mat first = io::read_color_image(images.front());
+    CameraModel cam;
+    cam.width = first.cols;
+    cam.height = first.rows;
+    const auto p2 = calib_row(o.calib, "P2", 12);  // K [R | t], rectified: K is the left 3x3
+    cam.fx = p2[0];
+    cam.cx = p2[2];
+    cam.fy = p2[5];
+    cam.cy = p2[6];
+    // Tr_cam_to_road maps camera points into the road frame (x right, y down, z forward; road
+    // at y = 0): the road plane in the camera frame is -R_row1 . p - t_y = 0, normal up.
+    const auto tr = calib_row(o.calib, "Tr_cam_to_road", 12);
+    Eigen::Vector3d normal(-tr[4], -tr[5], -tr[6]);
+    const double norm = normal.norm();
+    cam.mounting = camera::mounting_from_floor_plane(normal / norm, -tr[7] / norm);
+    try {
+        cam.validate();
+    } catch (const std::invalid_argument& e) {
+        throw Error(o.calib.string(), 0, e.what());
+    }
+    io::Dataset d = new_dataset(o.out, "kitti-road", cam, o.range_max_m);
+    ImportReport report;
+    io::Progress progress("import", images.size(), quiet);
+    for (std::size_t k = 0; k < images.size(); ++k) {
+        const int i = static_cast<int>(k);
+        io::FrameRecord rec;
+        rec.index = i;
+        rec.stamp = i;
+        rec.image = "images/" + frame_name(i, ".png");
+        io::write_image_atomic(d.resolve(rec.image),
+                               io::read_color_image(images[k], cam.width, cam.height));
+        Mask mask = kitti_mask(labels[k], cam.width, cam.height);
+        fill_unknown_bottom_rim(mask);
+        write_labels(d, rec, mask, cam, i);
+        report.notes.push_back(images[k].filename().string() + ": road " +
+                               share(mask, Mask::kTraversable) + ", not road " +
+                               share(mask, Mask::kObstacle) + ", unlabelled " +
+                               share(mask, Mask::kUnknown));
+        d.frames.push_back(rec);
+        progress.tick();
+    }
+    progress.finish();
+    io::write_dataset(d);
+    report.frames = static_cast<int>(d.frames.size());
+    report.camera = cam;
+    report.notes.push_back("mounting from Tr_cam_to_road: " + mounting_text(cam.mounting));
+    return report;
+}
+
+ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
+    const auto images = expand_glob(o.images);
+    const CameraModel cam = io::read_camera_yaml(o.camera);
+    io::Dataset d = new_dataset(o.out, "images", cam, o.range_max_m);
+    io::Progress progress("import", images.size(), quiet);
+    for (std::size_t k = 0; k < images.size(); ++k) {
+        const int i = static_cast<int>(k);
+        io::FrameRecord rec;
+        rec.index = i;
+        rec.stamp = i;
+        rec.image = "images/" + frame_name(i, ".png");
+        io::write_image_atomic(d.resolve(rec.image),
+                               io::read_color_image(images[k], cam.width, cam.height));
+        d.frames.push_back(rec);
+        progress.tick();
+    }
+    progress.finish();
+    io::write_dataset(d);
+    ImportReport report;
+    report.frames = static_cast<int>(d.frames.size());
+    report.camera = cam;
+    return report;
+}
+
+}  // namespace monoscan::cli

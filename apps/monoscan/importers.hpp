@@ -1,0 +1,59 @@
+#pragma once
+// Importers: bring real frames into a dataset folder (docs/dataset-format.md) so that train,
+// scan and eval run on them as on simulated data.
+//  - rgbd: colour + 16-bit depth pairs (TUM RGB-D, Kinect PGM/PNG). The floor plane fitted in
+//    each depth image (camera/floor_from_depth.hpp) labels floor pixels (mask) and gives that
+//    frame's mounting; the dataset's mounting is the per-field median over frames. The truth
+//    CSV is derived from the mask with the frame's own mounting (its true geometry).
+//  - kitti: KITTI road frames with their um_road_* label images (magenta road = traversable,
+//    red = not road, black = unknown) and calib file (P2 intrinsics; Tr_cam_to_road gives the
+//    road plane in the camera frame, hence height and pitch).
+//  - images: plain images, unlabelled (for scanning only).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/camera_model.hpp"
+
+namespace monoscan::cli {
+
+/// Files matching a shell pattern (*, ?, [..]), sorted. Throws monoscan::Error naming the
+/// pattern when nothing matches.
+std::vector<std::filesystem::path> expand_glob(const std::string& pattern);
+
+struct ImportReport {
+    int frames = 0;
+    CameraModel camera;              ///< as written to dataset.yaml
+    std::vector<std::string> notes;  ///< one line per frame (fit quality, labelled share)
+};
+
+struct RgbdImportOptions {
+    std::string color;  ///< glob
+    std::string depth;  ///< glob, same count as color (paired in sorted order)
+    double depth_scale_m = 0.001;
+    std::filesystem::path camera;  ///< OpenCV camera YAML (intrinsics)
+    std::filesystem::path out;
+    double floor_tolerance_m = 0.05;  ///< points within this of the plane are floor
+    double range_max_m = 5.0;
+};
+ImportReport import_rgbd(const RgbdImportOptions& options, bool quiet);
+
+struct KittiImportOptions {
+    std::string images;  ///< glob, e.g. ".../um_0000*.png"
+    std::string labels;  ///< glob of um_road_* images, same count (sorted order)
+    std::filesystem::path calib;
+    std::filesystem::path out;
+    double range_max_m = 30.0;
+};
+ImportReport import_kitti(const KittiImportOptions& options, bool quiet);
+
+struct ImagesImportOptions {
+    std::string images;  ///< glob
+    std::filesystem::path camera;
+    std::filesystem::path out;
+    double range_max_m = 5.0;
+};
+ImportReport import_images(const ImagesImportOptions& options, bool quiet);
+
+}  // namespace monoscan::cli

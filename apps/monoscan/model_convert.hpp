@@ -1,0 +1,164 @@
+#pragma once
+// Model files <-> PixelLaserModel: which key in a model file's `settings` is which field of
+// PixelLaserConfig, and the checks that a file fits the model it describes. Header-only so
+// that the CLI and the end-to-end benchmark share it (io knows the file format, pipeline the
+// model; neither depends on the other).
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/model_file.hpp"
+#include "io/text.hpp"
+#include "pipeline/pixellaser.hpp"
+
+namespace monoscan::cli {
+namespace model_detail {
+using pipeline::PixelLaserModel;
+namespace fs = std::filesystem;
+
+// ---- settings table: every field of PixelLaserConfig, by a stable key ----------------------
+
+struct SettingField {
+    const char* key;
+    std::function<std::string(PixelLaserModel&)> get;
+    std::function<void(PixelLaserModel&, const std::string&, const std::string&, int)> set;
+};
+
+template <typename Ref>
+inline SettingField int_field(const char* key, Ref ref) {
+    return {key, [ref](PixelLaserModel& m) { return std::to_string(ref(m)); },
+            [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
+                ref(m) = static_cast<int>(io::parse_integer(v, f, line, key));
+            }};
+}
+template <typename Ref>
+inline SettingField double_field(const char* key, Ref ref) {
+    return {key, [ref](PixelLaserModel& m) { return io::format_number(ref(m)); },
+            [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
+                ref(m) = io::parse_finite(v, f, line, key);
+            }};
+}
+template <typename Ref>
+inline SettingField bool_field(const char* key, Ref ref) {
+    return {key, [ref](PixelLaserModel& m) { return std::string(ref(m) ? "true" : "false"); },
+            [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
+                if (v != "true" && v != "false")
+                    throw Error(f, line,
+                                std::string(key) + ": expected true or false, got '" + v + "'");
+                ref(m) = v == "true";
+            }};
+}
+
+inline const std::vector<SettingField>& setting_fields() {
+    using M = PixelLaserModel;
+    static const std::vector<SettingField> fields = {
+        int_field("image_width", [](M& m) -> int& { return m.image_width; }),
+        int_field("image_height", [](M& m) -> int& { return m.image_height; }),
+        int_field("patches_per_group", [](M& m) -> int& { return m.config.patches_per_group; }),
+        int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),
+        double_field("knn.threshold", [](M& m) -> double& { return m.config.knn.threshold; }),
+        bool_field("knn.standardize", [](M& m) -> bool& { return m.config.knn.standardize; }),
+        int_field("search.patch_size", [](M& m) -> int& { return m.config.search.patch_size; }),
+        int_field("search.columns", [](M& m) -> int& { return m.config.search.columns; }),
+        int_field("search.row_step_px", [](M& m) -> int& { return m.config.search.row_step_px; }),
+        int_field("search.coarse_step_px",
+                  [](M& m) -> int& { return m.config.search.coarse_step_px; }),
+        bool_field("search.snap_to_edge",
+                   [](M& m) -> bool& { return m.config.search.snap_to_edge; }),
+        int_field("search.snap_radius_px",
+                  [](M& m) -> int& { return m.config.search.snap_radius_px; }),
+        double_field("search.snap_min_gradient",
+                     [](M& m) -> double& { return m.config.search.snap_min_gradient; }),
+        int_field("search.coarse_grid_px",
+                  [](M& m) -> int& { return m.config.search.coarse_grid_px; }),
+        int_field("search.fine_margin_px",
+                  [](M& m) -> int& { return m.config.search.fine_margin_px; }),
+        int_field("search.top_row", [](M& m) -> int& { return m.config.search.top_row; }),
+        double_field("search.raw_offset_px",
+                     [](M& m) -> double& { return m.config.search.raw_offset_px; }),
+        double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),
+        double_field("scan.range_max_m", [](M& m) -> double& { return m.config.scan.range_max_m; }),
+        double_field("scan.boundary_sigma_px",
+                     [](M& m) -> double& { return m.config.scan.boundary_sigma_px; }),
+    };
+    return fields;
+}
+
+}  // namespace model_detail
+
+/// PixelLaserModel -> file contents (every setting of its config, its standardisation, its
+/// samples) with a note of the training data.
+/// File contents -> model: throws monoscan::Error(path, line, ...) on an unknown method or
+/// feature name, an unknown setting, a bad value, or a model that fails validation.
+using model_detail::PixelLaserModel;
+
+inline io::ModelFile to_model_file(const PixelLaserModel& model, const std::string& dataset,
+                                   const std::string& frames, int frame_count) {
+    model.validate();
+    io::ModelFile f;
+    f.method = "knn";
+    for (const auto feature : model.config.features.features)
+        f.features.emplace_back(features::feature_name(feature));
+    PixelLaserModel copy = model;
+    for (const auto& field : model_detail::setting_fields())
+        f.settings.push_back({field.key, field.get(copy), 0});
+    // Record the standardisation the classifier will use, so the file states it exactly.
+    const classify::Standardization st =
+        model.standardization ? *model.standardization
+        : model.config.knn.standardize
+            ? classify::Standardization::fit(model.traversable, model.untraversable, model.dims)
+            : classify::Standardization::identity(model.dims);
+    f.standardization_mean = st.mean;
+    f.standardization_scale = st.scale;
+    f.training_dataset = dataset;
+    f.training_frames = frames;
+    f.training_frame_count = frame_count;
+    f.traversable = model.traversable;
+    f.obstacle = model.untraversable;
+    return f;
+}
+
+inline PixelLaserModel from_model_file(const io::ModelFile& file, const std::filesystem::path& path) {
+    const std::string p = path.string();
+    if (file.method != "knn")
+        throw Error(p, 0, "method '" + file.method + "' is not supported (knn)");
+    PixelLaserModel m;
+    m.config.features.features.clear();
+    for (const auto& name : file.features) {
+        try {
+            m.config.features.features.push_back(features::parse_feature(name));
+        } catch (const std::invalid_argument& e) {
+            throw Error(p, 0, std::string("features: ") + e.what());
+        }
+    }
+    for (const auto& s : file.settings) {
+        const auto& fields = model_detail::setting_fields();
+        const auto it =
+            std::find_if(fields.begin(), fields.end(),
+                         [&](const model_detail::SettingField& f) { return s.key == f.key; });
+        if (it == fields.end()) throw Error(p, s.line, "unknown setting '" + s.key + "'");
+        it->set(m, s.value, p, s.line);
+    }
+    m.dims = static_cast<int>(file.dims());
+    m.traversable = file.traversable;
+    m.untraversable = file.obstacle;
+    m.standardization =
+        classify::Standardization{file.standardization_mean, file.standardization_scale};
+    try {
+        m.config.validate();
+        m.validate();
+    } catch (const std::invalid_argument& e) {
+        throw Error(p, 0, e.what());
+    }
+    return m;
+}
+
+inline PixelLaserModel load_model(const std::filesystem::path& path) {
+    return from_model_file(io::read_model_file(path), path);
+}
+
+}  // namespace monoscan::cli

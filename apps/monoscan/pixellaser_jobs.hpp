@@ -1,0 +1,105 @@
+#pragma once
+// The bodies of the PixelLaser commands (train, scan, eval, features) as functions, so that
+// `monoscan demo` runs exactly what the commands run, without spawning processes. Each reads
+// and writes files (this is the CLI layer); the algorithms live in pipeline/.
+//
+// Errors: bad input throws monoscan::Error naming the file; wrong argument combinations throw
+// cli::UsageError.
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/mask.hpp"
+#include "io/dataset.hpp"
+#include "io/model_file.hpp"
+#include "model_convert.hpp"
+#include "pipeline/evaluation.hpp"
+#include "pipeline/pixellaser.hpp"
+
+namespace monoscan::cli {
+
+// ---- ground truth of a frame ----------------------------------------------------------------
+
+/// What a frame's labels say: per-column boundary and range (truth CSV, else derived from the
+/// mask) and the mask when there is one.
+struct FrameTruth {
+    bool known = false;  ///< false: the frame has neither truth CSV nor mask
+    pipeline::ColumnReference columns;
+    std::optional<Mask> mask;
+};
+FrameTruth load_frame_truth(const io::Dataset& dataset, const io::FrameRecord& frame);
+
+/// Frames [first, last) as training frames (image + true boundary). Throws monoscan::Error
+/// naming frames.csv when a frame has no labels.
+std::vector<pipeline::LabelledFrame> load_labelled_frames(const io::Dataset& dataset, int first,
+                                                          int last, bool quiet);
+
+// ---- commands -------------------------------------------------------------------------------
+
+struct TrainOptions {
+    std::filesystem::path dataset;
+    std::string frames;  ///< "A:B", "" = all
+    std::string method = "knn";
+    std::filesystem::path out;
+    std::string features = "paper";  ///< FeatureSet::parse text
+    int neighbors = 10;
+    double threshold = 0.8;
+    std::uint64_t seed = 1;
+};
+struct TrainReport {
+    int frames = 0;
+    std::size_t traversable = 0, untraversable = 0;  ///< samples
+    std::uintmax_t file_bytes = 0;
+};
+TrainReport run_train(const TrainOptions& options, bool quiet);
+
+struct ScanOptions {
+    std::filesystem::path model;
+    std::filesystem::path dataset;
+    std::string frames;
+    std::string columns = "32";  ///< N or "all"
+    std::filesystem::path out;
+};
+struct ScanReport {
+    int frames = 0;
+    std::size_t beams = 0;           ///< per scan
+    double median_ms_per_frame = 0;  ///< scan() only (prepare + search + ranges)
+};
+ScanReport run_scan(const ScanOptions& options, bool quiet);
+
+struct EvalOptions {
+    std::filesystem::path dataset;
+    std::filesystem::path scans;  ///< folder with scans.jsonl (and patches.jsonl)
+    std::string frames;
+    std::filesystem::path json;  ///< "" = <scans>/metrics.json
+    bool pictures = true;        ///< histograms and overlays
+};
+struct EvalReport {
+    pipeline::EvaluationResult result;
+    nlohmann::json metrics;
+    std::filesystem::path json_path;
+    std::filesystem::path picture_dir;
+};
+EvalReport run_eval(const EvalOptions& options, bool quiet);
+/// The metrics as a table for the terminal.
+void print_metrics(std::ostream& out, const nlohmann::json& metrics);
+
+struct FeatureStudyOptions {
+    std::filesystem::path dataset;
+    std::string frames;       ///< training frames, "" = first half
+    std::string test_frames;  ///< test frames, "" = the frames not used for training
+    std::uint64_t seed = 1;
+};
+pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);
+void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study);
+
+/// "N" or "all" (-> 0 = every column). Throws UsageError otherwise.
+int parse_columns(const std::string& text);
+
+}  // namespace monoscan::cli

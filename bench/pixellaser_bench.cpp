@@ -1,0 +1,123 @@
+// PixelLaser hot paths on a 640x480 frame, single thread: feature preparation, one kNN ratio
+// classification, and whole scans (features + search + snapping + ranges) at 32 columns and at
+// every column. The floor benchmark of bench/floor_bench.cpp (one 3x3 filter2D pass over the
+// same frame size) is registered here as well, so ratios come from one run (DESIGN.md).
+//
+// The frames are synthetic two-texture scenes (noisy carpet below a wavy boundary around the
+// middle of the image, a smooth wall above), the same generator the tests use.
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "../tests/segment/synthetic_scene.hpp"
+#include "pipeline/pixellaser.hpp"
+
+namespace {
+
+using namespace monoscan;
+
+constexpr int kWidth = 640, kHeight = 480;
+
+CameraModel bench_camera() {
+    CameraModel cam;  // 640x480, f = 525
+    cam.mounting.height_m = 0.30;
+    cam.mounting.pitch_rad = 0.25;
+    return cam;
+}
+
+struct Fixture {
+    pipeline::PixelLaserModel model;
+    cv::Mat test;
+    explicit Fixture(int columns) {
+        cv::setNumThreads(1);
+        std::vector<pipeline::LabelledFrame> frames;
+        for (unsigned i = 0; i < 20; ++i) {
+            const auto s = testing::make_scene(kWidth, kHeight, 230.0 + 3 * i, 30.0, 100 + i);
+            frames.push_back({s.bgr, s.boundary});
+        }
+        pipeline::PixelLaserConfig config;
+        config.search.columns = columns;
+        model = pipeline::train_pixellaser(frames, config, 1);
+        test = testing::make_scene(kWidth, kHeight, 250.0, 40.0, 7).bgr;
+    }
+};
+
+void BM_Floor_Filter3x3_640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    cv::Mat frame(kHeight, kWidth, CV_8UC3);
+    cv::RNG rng(1);
+    rng.fill(frame, cv::RNG::UNIFORM, 0, 255);
+    const cv::Mat kernel = cv::Mat::ones(3, 3, CV_32F) / 9.0f;
+    cv::Mat out;
+    for (auto _ : state) {
+        cv::filter2D(frame, out, -1, kernel);
+        benchmark::DoNotOptimize(out.data);
+    }
+}
+BENCHMARK(BM_Floor_Filter3x3_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_PrepareFull_640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat frame = testing::make_scene(kWidth, kHeight, 240.0, 30.0, 3).bgr;
+    features::PatchFeatureExtractor ex(features::FeatureSet::paper_default());
+    for (auto _ : state) {
+        ex.prepare(frame);
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK(BM_PixelLaser_PrepareFull_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_PrepareAllFeatures_640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat frame = testing::make_scene(kWidth, kHeight, 240.0, 30.0, 3).bgr;
+    features::PatchFeatureExtractor ex(features::FeatureSet::all());
+    for (auto _ : state) {
+        ex.prepare(frame);
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK(BM_PixelLaser_PrepareAllFeatures_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_Classify(benchmark::State& state) {
+    const Fixture f(32);
+    const classify::KnnRatioClassifier clf(f.model.traversable, f.model.untraversable, f.model.dims,
+                                           f.model.config.knn, *f.model.standardization);
+    features::PatchFeatureExtractor ex(f.model.config.features);
+    ex.prepare(f.test);
+    std::vector<float> feats;
+    for (int y = 0; y + 20 <= kHeight; y += 10) {
+        for (int x = 0; x + 20 <= kWidth; x += 40) {
+            float v[6];
+            ex.compute(x, y, 20, v);
+            feats.insert(feats.end(), v, v + 6);
+        }
+    }
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(clf.traversable(feats.data() + i));
+        i = (i + 6) % feats.size();
+    }
+}
+BENCHMARK(BM_PixelLaser_Classify)->Unit(benchmark::kMicrosecond);
+
+void scan_benchmark(benchmark::State& state, int columns) {
+    const Fixture f(columns);
+    pipeline::PixelLaserScanner scanner(f.model, bench_camera());
+    for (auto _ : state) {
+        const auto& r = scanner.scan(f.test, 0.0);
+        benchmark::DoNotOptimize(r.scan.ranges.data());
+    }
+    state.counters["patches"] = static_cast<double>(scanner.classified_patches());
+}
+
+void BM_PixelLaser_Scan32Columns_640x480(benchmark::State& state) { scan_benchmark(state, 32); }
+BENCHMARK(BM_PixelLaser_Scan32Columns_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_ScanAllColumns_640x480(benchmark::State& state) { scan_benchmark(state, 0); }
+BENCHMARK(BM_PixelLaser_ScanAllColumns_640x480)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,75 @@
+#include "camera/brightness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace monoscan::camera {
+namespace {
+
+void check_image(const cv::Mat& image) {
+    if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
+        throw std::invalid_argument("brightness: expects an 8-bit image with 1 or 3 channels");
+}
+
+cv::Mat grey_of(const cv::Mat& image) {
+    if (image.channels() == 1) return image;
+    cv::Mat grey;
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    return grey;
+}
+
+}  // namespace
+
+void BrightnessConfig::validate() const {
+    auto require = [](bool ok, const char* field) {
+        if (!ok) throw std::invalid_argument(std::string("brightness: invalid ") + field);
+    };
+    require(target_mean > 0.0 && target_mean < 255.0, "target_mean");
+    require(max_gain >= 1.0 && std::isfinite(max_gain), "max_gain");
+    require(lightmap_sigma_px > 0.0 && std::isfinite(lightmap_sigma_px), "lightmap_sigma_px");
+    require(lightmap_strength >= 0.0 && lightmap_strength <= 1.0, "lightmap_strength");
+    require(lightmap_max_factor >= 1.0 && std::isfinite(lightmap_max_factor),
+            "lightmap_max_factor");
+}
+
+double normalize_brightness(const cv::Mat& image, cv::Mat& out, const BrightnessConfig& cfg) {
+    check_image(image);
+    cfg.validate();
+    const double mean = cv::mean(grey_of(image))[0];
+    const double gain =
+        std::clamp(cfg.target_mean / std::max(mean, 1e-3), 1.0 / cfg.max_gain, cfg.max_gain);
+    image.convertTo(out, image.type(), gain);
+    return gain;
+}
+
+cv::Mat lightmap(const cv::Mat& image, const BrightnessConfig& cfg) {
+    check_image(image);
+    cfg.validate();
+    cv::Mat grey, map;
+    grey_of(image).convertTo(grey, CV_32F);
+    cv::GaussianBlur(grey, map, {0, 0}, cfg.lightmap_sigma_px, cfg.lightmap_sigma_px,
+                     cv::BORDER_REFLECT);
+    return map;
+}
+
+void lightmap_damping(const cv::Mat& image, cv::Mat& out, const BrightnessConfig& cfg) {
+    // Plagemann IV: grey, strongly smoothed copy = lightmap; brightness scaled against it.
+    const cv::Mat map = lightmap(image, cfg);
+    const double mean = std::max(cv::mean(map)[0], 1.0);
+    cv::Mat factor;
+    cv::max(map, 1.0, factor);
+    factor = mean / factor;  // > 1 in dark areas, < 1 in bright ones
+    cv::pow(factor, cfg.lightmap_strength, factor);
+    cv::min(factor, cfg.lightmap_max_factor, factor);
+    cv::max(factor, 1.0 / cfg.lightmap_max_factor, factor);
+    cv::Mat scaled;
+    image.convertTo(scaled, CV_32F);
+    if (image.channels() == 3) cv::cvtColor(factor, factor, cv::COLOR_GRAY2BGR);
+    cv::multiply(scaled, factor, scaled);
+    scaled.convertTo(out, image.type());
+}
+
+}  // namespace monoscan::camera

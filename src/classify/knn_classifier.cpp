@@ -1,0 +1,268 @@
+#include "classify/knn_classifier.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <variant>
+
+#include <nanoflann.hpp>
+
+namespace monoscan::classify {
+
+namespace {
+
+constexpr int kMaxNeighbors = 128;
+constexpr int kMaxDims = 64;
+
+// Row-major float samples as a nanoflann dataset.
+struct Samples {
+    std::vector<float> data;
+    int dims = 0;
+    std::size_t kdtree_get_point_count() const {
+        return data.size() / static_cast<std::size_t>(dims);
+    }
+    float kdtree_get_pt(std::size_t i, std::size_t d) const {
+        return data[i * static_cast<std::size_t>(dims) + d];
+    }
+    template <class Box>
+    bool kdtree_get_bbox(Box& /*box*/) const {
+        return false;
+    }
+};
+
+// nanoflann allocates per query unless the dimension is a template constant, so the common
+// sizes (the paper's 6, the study's 1 and 2) get their own instantiation.
+template <int Dim>
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Samples>,
+                                                 Samples, Dim, std::uint32_t>;
+
+using AnyTree = std::variant<std::unique_ptr<Tree<1>>, std::unique_ptr<Tree<2>>,
+                             std::unique_ptr<Tree<6>>, std::unique_ptr<Tree<-1>>>;
+
+AnyTree make_tree(const Samples& s) {
+    const nanoflann::KDTreeSingleIndexAdaptorParams params(10);
+    switch (s.dims) {
+        case 1:
+            return std::make_unique<Tree<1>>(1, s, params);
+        case 2:
+            return std::make_unique<Tree<2>>(2, s, params);
+        case 6:
+            return std::make_unique<Tree<6>>(6, s, params);
+        default:
+            return std::make_unique<Tree<-1>>(s.dims, s, params);
+    }
+}
+
+// PixelLaser 2.3: mean Euclidean distance to the N nearest samples.
+double mean_knn_distance(const AnyTree& tree, const float* query, int n) {
+    std::array<std::uint32_t, kMaxNeighbors> idx{};
+    std::array<float, kMaxNeighbors> d2{};
+    return std::visit(
+        [&](const auto& t) {
+            nanoflann::KNNResultSet<float, std::uint32_t> result(static_cast<std::size_t>(n));
+            result.init(idx.data(), d2.data());
+            t->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0f, false));
+            double sum = 0.0;
+            const std::size_t count = result.size();
+            for (std::size_t i = 0; i < count; ++i) sum += std::sqrt(static_cast<double>(d2[i]));
+            return count ? sum / static_cast<double>(count) : 0.0;
+        },
+        tree);
+}
+
+KnnScore make_score(double d_trav, double d_untrav) {
+    KnnScore s;
+    s.d_trav = d_trav;
+    s.d_untrav = d_untrav;
+    // PixelLaser 2.3: traversability score; d_untrav / d_trav (see the header for the direction).
+    if (d_trav > 0.0) {
+        s.score = d_untrav / d_trav;
+    } else {
+        s.score = d_untrav > 0.0 ? std::numeric_limits<double>::infinity() : 1.0;
+    }
+    return s;
+}
+
+void check_samples(const std::vector<float>& a, const std::vector<float>& b, int dims) {
+    if (dims < 1 || dims > kMaxDims) {
+        throw std::invalid_argument("knn classifier: dims must be in 1.." +
+                                    std::to_string(kMaxDims));
+    }
+    const auto d = static_cast<std::size_t>(dims);
+    if (a.size() % d != 0 || b.size() % d != 0) {
+        throw std::invalid_argument("knn classifier: sample matrix size is not a multiple of dims");
+    }
+    if (a.empty()) throw std::invalid_argument("knn classifier: no traversable training samples");
+    if (b.empty()) throw std::invalid_argument("knn classifier: no untraversable training samples");
+    for (const float v : a) {
+        if (!std::isfinite(v)) throw std::invalid_argument("knn classifier: non-finite sample");
+    }
+    for (const float v : b) {
+        if (!std::isfinite(v)) throw std::invalid_argument("knn classifier: non-finite sample");
+    }
+}
+
+}  // namespace
+
+// The standardisation is fitted on the pooled training samples (the paper is silent on
+// scaling; see the header).
+static Standardization initial_standardization(const std::vector<float>& a,
+                                               const std::vector<float>& b, int dims,
+                                               const KnnConfig& config) {
+    check_samples(a, b, dims);
+    return config.standardize ? Standardization::fit(a, b, dims) : Standardization::identity(dims);
+}
+
+void KnnConfig::validate() const {
+    if (neighbors < 1 || neighbors > kMaxNeighbors) {
+        throw std::invalid_argument("knn.neighbors must be in 1.." + std::to_string(kMaxNeighbors));
+    }
+    if (!(threshold > 0.0) || !std::isfinite(threshold)) {
+        throw std::invalid_argument("knn.threshold must be a positive number");
+    }
+}
+
+Standardization Standardization::fit(const std::vector<float>& a, const std::vector<float>& b,
+                                     int dims) {
+    Standardization s = identity(dims);
+    const auto d = static_cast<std::size_t>(dims);
+    const std::size_t n = (a.size() + b.size()) / d;
+    if (n == 0) return s;
+    std::vector<double> sum(d, 0.0), sum2(d, 0.0);
+    for (const auto* m : {&a, &b}) {
+        for (std::size_t i = 0; i < m->size(); ++i) sum[i % d] += (*m)[i];
+    }
+    for (std::size_t k = 0; k < d; ++k) s.mean[k] = sum[k] / static_cast<double>(n);
+    for (const auto* m : {&a, &b}) {
+        for (std::size_t i = 0; i < m->size(); ++i) {
+            const double dv = (*m)[i] - s.mean[i % d];
+            sum2[i % d] += dv * dv;
+        }
+    }
+    for (std::size_t k = 0; k < d; ++k) {
+        const double sd = std::sqrt(sum2[k] / static_cast<double>(n));
+        s.scale[k] = sd > 1e-12 * (1.0 + std::abs(s.mean[k])) ? sd : 1.0;
+    }
+    return s;
+}
+
+Standardization Standardization::identity(int dims) {
+    Standardization s;
+    s.mean.assign(static_cast<std::size_t>(dims), 0.0);
+    s.scale.assign(static_cast<std::size_t>(dims), 1.0);
+    return s;
+}
+
+void Standardization::apply(const float* in, float* out) const {
+    for (std::size_t k = 0; k < mean.size(); ++k) {
+        out[k] = static_cast<float>((in[k] - mean[k]) / scale[k]);
+    }
+}
+
+struct KnnRatioClassifier::Impl {
+    KnnConfig config;
+    Standardization standardization;
+    int dims = 0;
+    Samples trav, untrav;  // standardised
+    AnyTree trav_tree, untrav_tree;
+};
+
+KnnRatioClassifier::KnnRatioClassifier(const std::vector<float>& traversable,
+                                       const std::vector<float>& untraversable, int dims,
+                                       const KnnConfig& config)
+    : KnnRatioClassifier(traversable, untraversable, dims, config,
+                         initial_standardization(traversable, untraversable, dims, config)) {}
+
+KnnRatioClassifier::KnnRatioClassifier(const std::vector<float>& traversable,
+                                       const std::vector<float>& untraversable, int dims,
+                                       const KnnConfig& config, Standardization standardization)
+    : impl_(std::make_unique<Impl>()) {
+    config.validate();
+    check_samples(traversable, untraversable, dims);
+    if (standardization.dims() != dims ||
+        standardization.scale.size() != standardization.mean.size()) {
+        throw std::invalid_argument("knn classifier: standardisation has the wrong dimension");
+    }
+    for (const double s : standardization.scale) {
+        if (!(s > 0.0) || !std::isfinite(s)) {
+            throw std::invalid_argument("knn classifier: standardisation scale must be positive");
+        }
+    }
+    impl_->config = config;
+    impl_->standardization = std::move(standardization);
+    impl_->dims = dims;
+    const auto standardize = [&](const std::vector<float>& raw, Samples& out) {
+        out.dims = dims;
+        out.data.resize(raw.size());
+        for (std::size_t i = 0; i < raw.size(); i += static_cast<std::size_t>(dims)) {
+            impl_->standardization.apply(raw.data() + i, out.data.data() + i);
+        }
+    };
+    standardize(traversable, impl_->trav);
+    standardize(untraversable, impl_->untrav);
+    impl_->trav_tree = make_tree(impl_->trav);
+    impl_->untrav_tree = make_tree(impl_->untrav);
+}
+
+KnnRatioClassifier::~KnnRatioClassifier() = default;
+KnnRatioClassifier::KnnRatioClassifier(KnnRatioClassifier&&) noexcept = default;
+KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept = default;
+
+KnnScore KnnRatioClassifier::score_details(const float* features) const {
+    std::array<float, kMaxDims> q{};
+    impl_->standardization.apply(features, q.data());
+    const int n = impl_->config.neighbors;
+    const double d_trav = mean_knn_distance(impl_->trav_tree, q.data(), n);
+    const double d_untrav = mean_knn_distance(impl_->untrav_tree, q.data(), n);
+    return make_score(d_trav, d_untrav);
+}
+
+double KnnRatioClassifier::score(const float* features) const {
+    return score_details(features).score;
+}
+
+bool KnnRatioClassifier::traversable(const float* features) const {
+    // PixelLaser 2.3: scores below the threshold are untraversable.
+    return score(features) >= impl_->config.threshold;
+}
+
+int KnnRatioClassifier::dims() const { return impl_->dims; }
+const KnnConfig& KnnRatioClassifier::config() const { return impl_->config; }
+const Standardization& KnnRatioClassifier::standardization() const {
+    return impl_->standardization;
+}
+std::size_t KnnRatioClassifier::traversable_count() const {
+    return impl_->trav.kdtree_get_point_count();
+}
+std::size_t KnnRatioClassifier::untraversable_count() const {
+    return impl_->untrav.kdtree_get_point_count();
+}
+
+KnnScore brute_force_knn_score(const std::vector<float>& traversable,
+                               const std::vector<float>& untraversable, int dims,
+                               const KnnConfig& config, const Standardization& standardization,
+                               const float* features) {
+    check_samples(traversable, untraversable, dims);
+    std::vector<float> q(static_cast<std::size_t>(dims)), s(static_cast<std::size_t>(dims));
+    standardization.apply(features, q.data());
+    const auto mean_nearest = [&](const std::vector<float>& m) {
+        std::vector<double> dist;
+        for (std::size_t i = 0; i < m.size(); i += static_cast<std::size_t>(dims)) {
+            standardization.apply(m.data() + i, s.data());
+            double d2 = 0.0;
+            for (int k = 0; k < dims; ++k) d2 += (double(s[k]) - q[k]) * (double(s[k]) - q[k]);
+            dist.push_back(std::sqrt(d2));
+        }
+        std::sort(dist.begin(), dist.end());
+        const std::size_t n = std::min<std::size_t>(dist.size(), config.neighbors);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < n; ++i) sum += dist[i];
+        return sum / static_cast<double>(n);
+    };
+    return make_score(mean_nearest(traversable), mean_nearest(untraversable));
+}
+
+}  // namespace monoscan::classify

@@ -1,0 +1,95 @@
+#pragma once
+// The nearest-neighbour ratio classifier of PixelLaser 2.3. Two k-d trees (nanoflann), one per
+// class, hold the training patches' feature vectors. For a patch P, d_trav is the mean
+// Euclidean distance from P to its N nearest traversable samples and d_untrav the same for the
+// untraversable samples; the traversability score is d_untrav / d_trav.
+//
+// Direction of the ratio: the paper writes "the ratio of d_trav/d_untrav" and then "patches
+// whose traversability score is lower than a threshold of 0.8 are considered untraversable".
+// Taken literally, a patch close to the traversable samples (small d_trav) gets a *low* score
+// and would be called untraversable, which contradicts the name "traversability score". We
+// keep the paper's semantics (a traversability score, low = obstacle, threshold 0.8) and so
+// compute it as d_untrav / d_trav: traversable when d_untrav >= 0.8 d_trav, i.e. the patch may
+// be up to 1 / 0.8 = 1.25 times farther from the floor samples than from the obstacle samples
+// and still count as floor. That bias toward "floor" suits a bottom-up search, which stops at
+// the first untraversable patch: a false obstacle shortens the scan.
+//
+// Standardisation: the paper is silent on feature scaling; its six features have very
+// different scales (colour means ~100, variances ~1000, kurtosis ~3), so plain Euclidean
+// distance would be dominated by the variances. The classifier therefore standardises every
+// dimension with the mean and standard deviation of the pooled training samples (z-scores).
+//
+// Thread-safety: const methods may run concurrently.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace monoscan::classify {
+
+struct KnnConfig {
+    int neighbors = 10;       ///< N nearest neighbours per class (PixelLaser Fig. 1 shows 10)
+    double threshold = 0.8;   ///< score below this = untraversable (PixelLaser 2.3)
+    bool standardize = true;  ///< z-score features with the training set's mean / std
+    void validate() const;    ///< throws std::invalid_argument naming the field
+};
+
+/// Per-dimension affine map x -> (x - mean) / scale.
+struct Standardization {
+    std::vector<double> mean;
+    std::vector<double> scale;  ///< > 0
+    /// Mean and standard deviation of the pooled rows (scale 1 where the deviation is ~0).
+    static Standardization fit(const std::vector<float>& a, const std::vector<float>& b, int dims);
+    static Standardization identity(int dims);
+    void apply(const float* in, float* out) const;
+    int dims() const { return static_cast<int>(mean.size()); }
+};
+
+/// d_trav, d_untrav and the score for one query (for tests and visualisation).
+struct KnnScore {
+    double d_trav = 0.0;
+    double d_untrav = 0.0;
+    double score = 0.0;  ///< d_untrav / d_trav (+inf when d_trav = 0 < d_untrav; 1 when both 0)
+};
+
+class KnnRatioClassifier {
+  public:
+    /// `traversable` and `untraversable` are row-major samples with `dims` floats per row, in
+    /// raw (unstandardised) feature units. Throws std::invalid_argument when dims < 1, a
+    /// matrix's size is not a multiple of dims, or a class is empty. A class with fewer samples
+    /// than config.neighbors uses all of them (the mean over what there is).
+    KnnRatioClassifier(const std::vector<float>& traversable,
+                       const std::vector<float>& untraversable, int dims,
+                       const KnnConfig& config = {});
+    /// Same, with a given standardisation (e.g. read from a model file).
+    KnnRatioClassifier(const std::vector<float>& traversable,
+                       const std::vector<float>& untraversable, int dims, const KnnConfig& config,
+                       Standardization standardization);
+    ~KnnRatioClassifier();
+    KnnRatioClassifier(KnnRatioClassifier&&) noexcept;
+    KnnRatioClassifier& operator=(KnnRatioClassifier&&) noexcept;
+
+    /// PixelLaser 2.3 traversability score of a raw feature vector (dims() floats).
+    double score(const float* features) const;
+    KnnScore score_details(const float* features) const;
+    /// score >= threshold.
+    bool traversable(const float* features) const;
+
+    int dims() const;
+    const KnnConfig& config() const;
+    const Standardization& standardization() const;
+    std::size_t traversable_count() const;
+    std::size_t untraversable_count() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Brute-force reference of the same score (tests): exact N nearest by sorting all distances.
+KnnScore brute_force_knn_score(const std::vector<float>& traversable,
+                               const std::vector<float>& untraversable, int dims,
+                               const KnnConfig& config, const Standardization& standardization,
+                               const float* features);
+
+}  // namespace monoscan::classify

@@ -1,0 +1,103 @@
+#pragma once
+// The patch features of PixelLaser 2.2: per 20x20 patch, the mean and variance of each colour
+// channel in RGB and HSV, and the variance and kurtosis of the responses of the nine 3x3 Laws
+// texture filters. A FeatureSet is an ordered list of them: the order is the order of the
+// values in a feature vector, and the text names are stable (model files and the command line
+// use them).
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace monoscan::features {
+
+/// Colour channels. R, G, B are the 8-bit values (0..255); H, S, V are OpenCV's 8-bit HSV
+/// (H in 0..179 is half the hue angle, S and V 0..255). Hue is circular; the paper treats it as
+/// a plain number, and so do we.
+enum class Channel { R, G, B, H, S, V };
+
+/// The nine 3x3 Laws masks are the outer products a^T b of L3 = [1 2 1] (level), E3 = [-1 0 1]
+/// (edge) and S3 = [-1 2 -1] (spot); the first name is the vertical factor, the second the
+/// horizontal one (L3E3 = L3^T E3 responds to vertical edges). They are numbered 1..9 in
+/// row-major order of (L3, E3, S3) x (L3, E3, S3), the order in which Laws' 3x3 masks are
+/// usually listed: 1 L3L3, 2 L3E3, 3 L3S3, 4 E3L3, 5 E3E3, 6 E3S3, 7 S3L3, 8 S3E3, 9 S3S3. So the
+/// paper's "sixth filter" is E3S3 (the paper does not list its numbering; this is the
+/// conventional one). Filters run on the 8-bit grey image (cv::COLOR_BGR2GRAY).
+enum class LawsFilter { L3L3, L3E3, L3S3, E3L3, E3E3, E3S3, S3L3, S3E3, S3S3 };
+
+/// Every feature PixelLaser 2.2 studies. Colour features: mean and variance of a channel over
+/// the patch; texture features: variance and kurtosis (fourth central moment / variance^2, not
+/// excess; 0 for a patch with zero variance) of one Laws filter's response over the patch.
+enum class Feature {
+    RMean,
+    RVar,
+    GMean,
+    GVar,
+    BMean,
+    BVar,
+    HMean,
+    HVar,
+    SMean,
+    SVar,
+    VMean,
+    VVar,
+    L3L3Var,
+    L3L3Kurt,
+    L3E3Var,
+    L3E3Kurt,
+    L3S3Var,
+    L3S3Kurt,
+    E3L3Var,
+    E3L3Kurt,
+    E3E3Var,
+    E3E3Kurt,
+    E3S3Var,
+    E3S3Kurt,
+    S3L3Var,
+    S3L3Kurt,
+    S3E3Var,
+    S3E3Kurt,
+    S3S3Var,
+    S3S3Kurt,
+};
+inline constexpr int kFeatureCount = 30;
+
+/// All features in enum order.
+const std::array<Feature, kFeatureCount>& all_features();
+/// Stable text name, e.g. "red_mean", "laws_e3s3_kurtosis".
+std::string_view feature_name(Feature f);
+/// Inverse of feature_name; throws std::invalid_argument listing the valid names when unknown.
+Feature parse_feature(std::string_view name);
+
+/// What a feature measures, for the extractor.
+struct FeatureInfo {
+    bool is_laws = false;
+    Channel channel = Channel::R;        ///< when !is_laws
+    LawsFilter laws = LawsFilter::L3L3;  ///< when is_laws
+    int moment = 1;                      ///< 1 mean, 2 variance, 4 kurtosis
+};
+FeatureInfo feature_info(Feature f);
+
+struct FeatureSet {
+    std::vector<Feature> features;  ///< order = order of values in a feature vector
+
+    /// PixelLaser 2.2: red and green means and variances, variance and kurtosis of Laws filter 6
+    /// (E3S3): [red_mean, red_var, green_mean, green_var, laws_e3s3_var, laws_e3s3_kurtosis].
+    static FeatureSet paper_default();
+    /// Every feature in enum order (for the feature study).
+    static FeatureSet all();
+    /// Comma-separated names, e.g. "red_mean,red_var,...".
+    std::string to_string() const;
+    /// Parses to_string()'s format (spaces around names allowed) and the word "paper" (the
+    /// default set). Throws std::invalid_argument on an unknown name, a duplicate or an empty
+    /// list.
+    static FeatureSet parse(const std::string& text);
+
+    int dims() const { return static_cast<int>(features.size()); }
+    /// Throws std::invalid_argument when empty or when a feature repeats.
+    void validate() const;
+    bool operator==(const FeatureSet&) const = default;
+};
+
+}  // namespace monoscan::features

@@ -1,0 +1,282 @@
+#include "features/patch_features.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace monoscan::features {
+
+namespace {
+
+constexpr int kLawsBase = 6;  // plane sources 0..5 are colour channels, 6..14 Laws filters
+
+// PixelLaser 2.2 / Laws: L3 = [1 2 1], E3 = [-1 0 1], S3 = [-1 2 -1], applied as correlation
+// (like cv::filter2D). Index = LawsFilter / 3 (vertical factor) and % 3 (horizontal factor).
+constexpr int kLaws1d[3][3] = {{1, 2, 1}, {-1, 0, 1}, {-1, 2, -1}};
+
+int source_of(const FeatureInfo& info) {
+    return info.is_laws ? kLawsBase + static_cast<int>(info.laws) : static_cast<int>(info.channel);
+}
+
+int reflect101(int i, int n) {
+    if (i < 0) return -i;
+    if (i >= n) return 2 * n - 2 - i;
+    return i;
+}
+
+void check_image(const cv::Mat& bgr) {
+    if (bgr.empty() || bgr.type() != CV_8UC3) {
+        throw std::invalid_argument(
+            "patch features: the image must be a non-empty 8-bit BGR image");
+    }
+    if (bgr.cols < 3 || bgr.rows < 3) {
+        throw std::invalid_argument("patch features: the image must be at least 3x3 pixels");
+    }
+}
+
+// Mean, variance and kurtosis from exact integer power sums of n values (see header).
+struct Moments {
+    double mean, var, kurt;
+};
+inline Moments moments_from_sums(std::uint64_t s1u, std::uint64_t s2u, std::uint64_t s3u,
+                                 std::uint64_t s4u, int n, bool want_kurtosis) {
+    const auto nn = static_cast<std::uint64_t>(n);
+    const auto s1 = static_cast<std::int64_t>(s1u);  // true sum fits; two's complement
+    // n * S2 - S1^2 >= 0 and < 2^64, so modular arithmetic gives it exactly.
+    const std::uint64_t var_num = nn * s2u - s1u * s1u;
+    const double dn = static_cast<double>(n);
+    Moments m{};
+    m.mean = static_cast<double>(s1) / dn;
+    m.var = static_cast<double>(var_num) / (dn * dn);
+    m.kurt = 0.0;
+    if (want_kurtosis && var_num != 0) {
+        const double mu = m.mean;
+        const double e2 = static_cast<double>(s2u) / dn;
+        const double e3 = static_cast<double>(static_cast<std::int64_t>(s3u)) / dn;
+        const double e4 = static_cast<double>(s4u) / dn;
+        const double m4 = e4 - 4.0 * mu * e3 + 6.0 * mu * mu * e2 - 3.0 * mu * mu * mu * mu;
+        m.kurt = std::max(0.0, m4) / (m.var * m.var);
+    }
+    return m;
+}
+
+}  // namespace
+
+PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(set)) {
+    set_.validate();
+    // One plane per source channel used, keeping the powers its features need.
+    std::vector<int> plane_of_source(kLawsBase + 9, -1);
+    for (const Feature f : set_.features) {
+        const FeatureInfo info = feature_info(f);
+        const int src = source_of(info);
+        const int powers = info.moment == 4 ? 4 : 2;
+        if (plane_of_source[src] < 0) {
+            plane_of_source[src] = static_cast<int>(channel_of_plane_.size());
+            channel_of_plane_.push_back(src);
+            powers_of_plane_.push_back(powers);
+        } else {
+            int& p = powers_of_plane_[plane_of_source[src]];
+            p = std::max(p, powers);
+        }
+        feature_plane_.push_back(plane_of_source[src]);
+        feature_moment_.push_back(info.moment);
+        if (info.is_laws) need_grey_ = true;
+        if (!info.is_laws && src >= 3) need_hsv_ = true;
+    }
+    for (const int p : powers_of_plane_) {
+        offset_of_plane_.push_back(slots_);
+        slots_ += p;
+    }
+}
+
+void PatchFeatureExtractor::allocate(int width, int height) {
+    if (width == width_ && height == height_ && !integral_.empty()) return;
+    width_ = width;
+    height_ = height;
+    integral_.assign(static_cast<std::size_t>(height + 1) * (width + 1) * slots_, 0);
+    row_values_.assign(static_cast<std::size_t>(width) * channel_of_plane_.size(), 0);
+    vertical_.assign(3 * static_cast<std::size_t>(width), 0);
+    if (need_hsv_) hsv_.create(height, width, CV_8UC3);
+    if (need_grey_) grey_.create(height, width, CV_8UC1);
+}
+
+void PatchFeatureExtractor::prepare(const cv::Mat& bgr) { prepare_rows(bgr, 0); }
+
+void PatchFeatureExtractor::prepare_rows(const cv::Mat& bgr, int top_row) {
+    check_image(bgr);
+    allocate(bgr.cols, bgr.rows);
+    bgr_ = bgr;
+    top_ = height_;
+    grey_top_ = height_;
+    extend_up(top_row);
+}
+
+void PatchFeatureExtractor::extend_up(int top_row) {
+    top_row = std::clamp(top_row, 0, height_);
+    if (top_row >= top_) return;
+    process_rows(top_row, top_);
+    top_ = top_row;
+}
+
+void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
+    const int w = width_;
+    if (need_hsv_) {
+        const cv::Range rows(row_begin, row_end);
+        cv::Mat dst = hsv_.rowRange(rows);
+        cv::cvtColor(bgr_.rowRange(rows), dst, cv::COLOR_BGR2HSV);
+    }
+    if (need_grey_) {
+        const int lo = std::max(0, row_begin - 1);
+        if (lo < grey_top_) {
+            const cv::Range rows(lo, grey_top_);
+            cv::Mat dst = grey_.rowRange(rows);
+            cv::cvtColor(bgr_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
+            grey_top_ = lo;
+        }
+    }
+    const std::size_t planes = channel_of_plane_.size();
+    const std::size_t row_stride = static_cast<std::size_t>(w + 1) * slots_;
+    int* vertical = vertical_.data();
+    for (int r = row_end - 1; r >= row_begin; --r) {
+        // 1. Channel values of this row, one int32 row per plane.
+        const std::uint8_t* bgr_row = bgr_.ptr<std::uint8_t>(r);
+        const std::uint8_t* hsv_row = need_hsv_ ? hsv_.ptr<std::uint8_t>(r) : nullptr;
+        bool vertical_done = false;
+        for (std::size_t p = 0; p < planes; ++p) {
+            std::int32_t* out = row_values_.data() + p * w;
+            const int src = channel_of_plane_[p];
+            if (src < kLawsBase) {
+                // BGR storage: R is byte 2, G 1, B 0; HSV bytes 0, 1, 2.
+                const std::uint8_t* base = src < 3 ? bgr_row + (2 - src) : hsv_row + (src - 3);
+                for (int c = 0; c < w; ++c) out[c] = base[3 * c];
+                continue;
+            }
+            if (!vertical_done) {
+                // Vertical L3, E3, S3 combinations of grey rows r-1, r, r+1 (reflect-101).
+                const std::uint8_t* up = grey_.ptr<std::uint8_t>(reflect101(r - 1, height_));
+                const std::uint8_t* mid = grey_.ptr<std::uint8_t>(r);
+                const std::uint8_t* down = grey_.ptr<std::uint8_t>(reflect101(r + 1, height_));
+                for (int c = 0; c < w; ++c) {
+                    const int a = up[c], b = mid[c], d = down[c];
+                    vertical[c] = a + 2 * b + d;
+                    vertical[w + c] = d - a;
+                    vertical[2 * w + c] = 2 * b - a - d;
+                }
+                vertical_done = true;
+            }
+            const int filter = src - kLawsBase;
+            const int* v = vertical + static_cast<std::size_t>(filter / 3) * w;
+            const int* h = kLaws1d[filter % 3];
+            for (int c = 0; c < w; ++c) {
+                const int cl = reflect101(c - 1, w), cr = reflect101(c + 1, w);
+                out[c] = h[0] * v[cl] + h[1] * v[c] + h[2] * v[cr];
+            }
+        }
+        // 2. Integral row r = integral row r + 1 + running row sums of the powers.
+        std::uint64_t* dst = integral_.data() + static_cast<std::size_t>(r) * row_stride;
+        const std::uint64_t* below = dst + row_stride;
+        std::uint64_t acc[64] = {};
+        assert(slots_ <= 64);
+        for (int k = 0; k < slots_; ++k) dst[k] = 0;
+        for (int c = 0; c < w; ++c) {
+            std::uint64_t* o = dst + static_cast<std::size_t>(c + 1) * slots_;
+            const std::uint64_t* b = below + static_cast<std::size_t>(c + 1) * slots_;
+            int k = 0;
+            for (std::size_t p = 0; p < planes; ++p) {
+                const auto v =
+                    static_cast<std::uint64_t>(static_cast<std::int64_t>(row_values_[p * w + c]));
+                std::uint64_t pw = v;
+                for (int e = 0; e < powers_of_plane_[p]; ++e, ++k) {
+                    acc[k] += pw;
+                    o[k] = b[k] + acc[k];
+                    pw *= v;
+                }
+            }
+        }
+    }
+}
+
+bool PatchFeatureExtractor::patch_fits(int x, int y, int size) const {
+    return size > 0 && x >= 0 && y >= top_ && x + size <= width_ && y + size <= height_;
+}
+
+void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
+    assert(patch_fits(x, y, size));
+    const std::size_t row_stride = static_cast<std::size_t>(width_ + 1) * slots_;
+    // Rows [y, y + size) = integral row y minus row y + size; columns [x, x + size).
+    const std::uint64_t* a = integral_.data() + static_cast<std::size_t>(y) * row_stride;
+    const std::uint64_t* b = a + static_cast<std::size_t>(size) * row_stride;
+    const std::size_t left = static_cast<std::size_t>(x) * slots_;
+    const std::size_t right = static_cast<std::size_t>(x + size) * slots_;
+    const int n = size * size;
+    std::uint64_t sums[4];
+    for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
+        const int p = feature_plane_[i];
+        const int off = offset_of_plane_[p];
+        const int powers = feature_moment_[i] == 4 ? 4 : 2;
+        for (int e = 0; e < powers; ++e) {
+            const int k = off + e;
+            sums[e] = a[right + k] - a[left + k] - b[right + k] + b[left + k];
+        }
+        const Moments m = moments_from_sums(sums[0], sums[1], powers == 4 ? sums[2] : 0,
+                                            powers == 4 ? sums[3] : 0, n, powers == 4);
+        const int moment = feature_moment_[i];
+        out[i] = static_cast<float>(moment == 1 ? m.mean : moment == 2 ? m.var : m.kurt);
+    }
+}
+
+std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet& set, int x, int y,
+                                            int size) {
+    check_image(bgr);
+    set.validate();
+    if (size <= 0 || x < 0 || y < 0 || x + size > bgr.cols || y + size > bgr.rows) {
+        throw std::invalid_argument("reference_patch_features: the patch is outside the image");
+    }
+    cv::Mat hsv, grey;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    std::vector<float> out;
+    for (const Feature f : set.features) {
+        const FeatureInfo info = feature_info(f);
+        std::vector<double> values;
+        for (int r = y; r < y + size; ++r) {
+            for (int c = x; c < x + size; ++c) {
+                double v = 0.0;
+                if (!info.is_laws) {
+                    const int ch = static_cast<int>(info.channel);
+                    v = ch < 3 ? bgr.at<cv::Vec3b>(r, c)[2 - ch] : hsv.at<cv::Vec3b>(r, c)[ch - 3];
+                } else {
+                    const int* vk = kLaws1d[static_cast<int>(info.laws) / 3];
+                    const int* hk = kLaws1d[static_cast<int>(info.laws) % 3];
+                    for (int i = -1; i <= 1; ++i) {
+                        for (int j = -1; j <= 1; ++j) {
+                            v += vk[i + 1] * hk[j + 1] *
+                                 grey.at<std::uint8_t>(reflect101(r + i, grey.rows),
+                                                       reflect101(c + j, grey.cols));
+                        }
+                    }
+                }
+                values.push_back(v);
+            }
+        }
+        double mean = 0.0;
+        for (const double v : values) mean += v;
+        mean /= static_cast<double>(values.size());
+        double m2 = 0.0, m4 = 0.0;
+        for (const double v : values) {
+            const double d = v - mean;
+            m2 += d * d;
+            m4 += d * d * d * d;
+        }
+        m2 /= static_cast<double>(values.size());
+        m4 /= static_cast<double>(values.size());
+        const double kurt = m2 > 0.0 ? m4 / (m2 * m2) : 0.0;
+        out.push_back(static_cast<float>(info.moment == 1 ? mean : info.moment == 2 ? m2 : kurt));
+    }
+    return out;
+}
+
+}  // namespace monoscan::features

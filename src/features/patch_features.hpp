@@ -1,0 +1,78 @@
+#pragma once
+// Patch features in O(1) per patch (PixelLaser 2.2). prepare() runs once per frame: it makes the
+// channel images the feature set needs (R, G, B, H, S, V, grey and the Laws responses) and
+// integral images of each channel's powers (up to the 2nd for mean/variance, the 4th for
+// kurtosis). compute() then gives any patch's feature vector from 4 corners per power.
+//
+// Integral images hold exact integer sums (8-bit channels and integer Laws responses) in
+// unsigned 64-bit with wrap-around: a patch sum is a difference of corners, exact modulo 2^64,
+// and every true patch sum fits, so the moments are exact before the final double arithmetic.
+// The integrals run from the image's bottom row upward, so a caller searching bottom-up can
+// prepare only the rows it needs (prepare_rows) and extend them upward later (extend_up).
+//
+// Not thread-safe while preparing; compute() is const and may run concurrently.
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "features/feature_set.hpp"
+
+namespace monoscan::features {
+
+class PatchFeatureExtractor {
+  public:
+    explicit PatchFeatureExtractor(FeatureSet set);
+
+    /// Prepares the whole frame (CV_8UC3, BGR). Reuses buffers: no allocation after the first
+    /// frame of a given size. Throws std::invalid_argument on an empty or non-8UC3 image.
+    void prepare(const cv::Mat& bgr);
+    /// Prepares only rows [top_row, height) (integrals from the bottom). top_row is clamped.
+    void prepare_rows(const cv::Mat& bgr, int top_row);
+    /// Extends the prepared rows upward to [top_row, height) for the frame given to the last
+    /// prepare call (which must still be alive and unchanged). No-op when already prepared.
+    void extend_up(int top_row);
+    /// First prepared row (0 after prepare()).
+    int prepared_top() const { return top_; }
+
+    /// Feature vector (dims() floats, in FeatureSet order) of the size x size patch with
+    /// top-left (x, y). The patch must lie inside the image and in the prepared rows (checked
+    /// by assert only: this is the hot path; use patch_fits() first).
+    void compute(int x, int y, int size, float* out) const;
+    bool patch_fits(int x, int y, int size) const;
+
+    int dims() const { return set_.dims(); }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    const FeatureSet& feature_set() const { return set_; }
+
+  private:
+    void allocate(int width, int height);
+    void process_rows(int row_begin, int row_end);  // rows [row_begin, row_end), bottom-up
+
+    FeatureSet set_;
+    int width_ = 0, height_ = 0;
+    int top_ = 0;  // first prepared row; height_ when nothing is prepared
+    cv::Mat bgr_;  // header of the current frame (shares its data)
+    bool need_hsv_ = false, need_grey_ = false;
+    cv::Mat hsv_, grey_;  // full-size buffers, filled for prepared rows (+1 row margin for grey)
+    int grey_top_ = 0;
+    std::vector<int> channel_of_plane_;    // source per plane: 0..5 = R G B H S V, 6..14 = Laws
+    std::vector<int> powers_of_plane_;     // highest power kept per plane (2 or 4)
+    std::vector<int> offset_of_plane_;     // first integral slot of the plane
+    int slots_ = 0;                        // integral values per pixel (sum of powers)
+    std::vector<std::uint64_t> integral_;  // (height+1) x (width+1) x slots_, bottom-up
+    // Where each output feature reads: plane index and moment.
+    std::vector<int> feature_plane_, feature_moment_;
+    std::vector<std::int32_t> row_values_;  // scratch: one row of channel values per plane
+    std::vector<int> vertical_;             // scratch: vertical L3, E3, S3 sums of one row
+};
+
+/// Slow, obvious reference for tests: converts the image, filters it by direct 3x3 loops
+/// (border: reflect-101, as OpenCV's default) and computes the moments of the patch by two-pass
+/// loops in double. Same conventions as PatchFeatureExtractor.
+std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet& set, int x, int y,
+                                            int size);
+
+}  // namespace monoscan::features

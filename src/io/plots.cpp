@@ -1,0 +1,195 @@
+#include "io/plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace monoscan::io {
+namespace {
+const cv::Scalar kBlack(0, 0, 0);
+const cv::Scalar kGrey(120, 120, 120);
+const cv::Scalar kLight(225, 225, 225);
+const cv::Scalar kBar(180, 110, 40);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+std::string format_tick(double v) {
+    char buf[32];
+    const double a = std::abs(v);
+    if (a != 0.0 && (a >= 1e4 || a < 1e-2))
+        std::snprintf(buf, sizeof buf, "%.1e", v);
+    else if (a >= 100 || v == std::round(v))
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+    else if (a >= 1)
+        std::snprintf(buf, sizeof buf, "%.1f", v);
+    else
+        std::snprintf(buf, sizeof buf, "%.2f", v);
+    return buf;
+}
+
+// A "nice" tick step (1, 2 or 5 x 10^k) giving about `target` ticks over `span`.
+double nice_step(double span, int target) {
+    const double raw = span / std::max(1, target);
+    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double f : {1.0, 2.0, 5.0, 10.0})
+        if (raw <= f * mag) return f * mag;
+    return 10.0 * mag;
+}
+
+void text(cv::Mat& img, const std::string& s, cv::Point at, double scale, const cv::Scalar& color,
+          int thickness = 1) {
+    cv::putText(img, s, at, kFont, scale, color, thickness, cv::LINE_AA);
+}
+
+int text_width(const std::string& s, double scale, int thickness = 1) {
+    int baseline = 0;
+    return cv::getTextSize(s, kFont, scale, thickness, &baseline).width;
+}
+}  // namespace
+
+std::vector<int> histogram_counts(std::span<const float> values, int bins, double lo, double hi) {
+    if (bins < 1) throw std::invalid_argument("histogram: bins < 1");
+    if (!(hi > lo)) throw std::invalid_argument("histogram: hi <= lo");
+    std::vector<int> counts(static_cast<std::size_t>(bins), 0);
+    for (const float v : values) {
+        if (!std::isfinite(v)) continue;
+        const double t = (static_cast<double>(v) - lo) / (hi - lo) * bins;
+        const int b = std::clamp(static_cast<int>(std::floor(t)), 0, bins - 1);
+        ++counts[static_cast<std::size_t>(b)];
+    }
+    return counts;
+}
+
+cv::Mat draw_histogram(std::span<const float> values, const HistogramStyle& style) {
+    const auto counts = histogram_counts(values, style.bins, style.lo, style.hi);
+    int outside = 0;
+    for (const float v : values)
+        if (std::isfinite(v) && (v < style.lo || v > style.hi)) ++outside;
+    const int max_count = std::max(1, *std::max_element(counts.begin(), counts.end()));
+
+    cv::Mat img(style.height_px, style.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+    const int left = 92, right = 20, top = 50, bottom = 60;  // room for 5-digit counts
+    const cv::Rect plot(left, top, style.width_px - left - right, style.height_px - top - bottom);
+
+    // y axis: nice ticks on the counts, with grid lines.
+    const double ystep = nice_step(max_count, 5);
+    const double ymax = std::ceil(max_count / ystep) * ystep;
+    for (double y = 0; y <= ymax + 1e-9; y += ystep) {
+        const int py = plot.y + plot.height - static_cast<int>(std::lround(y / ymax * plot.height));
+        cv::line(img, {plot.x, py}, {plot.x + plot.width, py}, kLight, 1);
+        const std::string label = format_tick(y);
+        text(img, label, {plot.x - 8 - text_width(label, 0.45), py + 5}, 0.45, kBlack);
+    }
+    // Bars.
+    const double bin_px = static_cast<double>(plot.width) / style.bins;
+    for (int b = 0; b < style.bins; ++b) {
+        const int h = static_cast<int>(std::lround(counts[b] / ymax * plot.height));
+        if (h == 0) continue;
+        const int x0 = plot.x + static_cast<int>(std::lround(b * bin_px));
+        const int x1 = plot.x + static_cast<int>(std::lround((b + 1) * bin_px)) - 1;
+        cv::rectangle(img, {x0, plot.y + plot.height - h}, {std::max(x0, x1), plot.y + plot.height},
+                      kBar, cv::FILLED);
+    }
+    // x axis: nice ticks on the value range.
+    const double xstep = nice_step(style.hi - style.lo, 8);
+    for (double x = std::ceil(style.lo / xstep) * xstep; x <= style.hi + 1e-9 * xstep; x += xstep) {
+        const int px =
+            plot.x +
+            static_cast<int>(std::lround((x - style.lo) / (style.hi - style.lo) * plot.width));
+        cv::line(img, {px, plot.y + plot.height}, {px, plot.y + plot.height + 5}, kBlack, 1);
+        const std::string label = format_tick(std::abs(x) < 1e-12 ? 0.0 : x);
+        text(img, label, {px - text_width(label, 0.45) / 2, plot.y + plot.height + 22}, 0.45,
+             kBlack);
+    }
+    cv::rectangle(img, plot, kGrey, 1);
+
+    // Title, axis labels, notes.
+    text(img, style.title, {(style.width_px - text_width(style.title, 0.65, 2)) / 2, 30}, 0.65,
+         kBlack, 2);
+    text(img, style.xlabel,
+         {plot.x + (plot.width - text_width(style.xlabel, 0.55)) / 2, style.height_px - 14}, 0.55,
+         kBlack);
+    cv::Mat ylabel(30, text_width(style.ylabel, 0.55) + 10, CV_8UC3, cv::Scalar(255, 255, 255));
+    text(ylabel, style.ylabel, {5, 20}, 0.55, kBlack);
+    cv::rotate(ylabel, ylabel, cv::ROTATE_90_COUNTERCLOCKWISE);
+    if (ylabel.rows <= plot.height) {
+        const int y0 = plot.y + (plot.height - ylabel.rows) / 2;
+        ylabel.copyTo(img(cv::Rect(4, y0, ylabel.cols, ylabel.rows)));
+    }
+    std::vector<std::string> notes = style.notes;
+    if (outside > 0)
+        notes.push_back(std::to_string(outside) + " outside the range, counted in the end bins");
+    int y = plot.y + 20;
+    for (const auto& n : notes) {
+        text(img, n, {plot.x + plot.width - 10 - text_width(n, 0.45), y}, 0.45, kBlack);
+        y += 20;
+    }
+    return img;
+}
+
+cv::Mat to_bgr(const cv::Mat& image) {
+    cv::Mat out;
+    if (image.channels() == 1)
+        cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
+    else if (image.channels() == 4)
+        cv::cvtColor(image, out, cv::COLOR_BGRA2BGR);
+    else
+        out = image.clone();
+    if (out.depth() != CV_8U) out.convertTo(out, CV_8U);
+    return out;
+}
+
+void draw_polyline(cv::Mat& bgr, std::span<const int> columns, std::span<const float> rows,
+                   const cv::Scalar& color, int thickness) {
+    const std::size_t n = std::min(columns.size(), rows.size());
+    std::vector<cv::Point> run;
+    const auto flush = [&] {
+        if (run.size() == 1) cv::circle(bgr, run[0], thickness, color, cv::FILLED, cv::LINE_AA);
+        if (run.size() > 1) cv::polylines(bgr, run, false, color, thickness, cv::LINE_AA);
+        run.clear();
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(rows[i])) {
+            flush();
+            continue;
+        }
+        run.emplace_back(columns[i], static_cast<int>(std::lround(rows[i])));
+    }
+    flush();
+}
+
+void tint_rect(cv::Mat& bgr, const cv::Rect& rect, const cv::Scalar& color, double alpha) {
+    const cv::Rect r = rect & cv::Rect(0, 0, bgr.cols, bgr.rows);
+    if (r.empty()) return;
+    cv::Mat roi = bgr(r);
+    cv::Mat fill(roi.size(), roi.type(), color);
+    cv::addWeighted(fill, alpha, roi, 1.0 - alpha, 0.0, roi);
+}
+
+void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::string>>& entries) {
+    int w = 0;
+    for (const auto& e : entries) w = std::max(w, text_width(e.second, 0.5));
+    const cv::Rect box(6, 6, w + 42, 22 * static_cast<int>(entries.size()) + 8);
+    tint_rect(bgr, box, cv::Scalar(255, 255, 255), 0.75);
+    int y = box.y + 18;
+    for (const auto& [color, label] : entries) {
+        cv::line(bgr, {box.x + 6, y - 5}, {box.x + 28, y - 5}, color, 3, cv::LINE_AA);
+        text(bgr, label, {box.x + 34, y}, 0.5, kBlack);
+        y += 22;
+    }
+}
+
+cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns,
+                         std::span<const float> true_rows, std::span<const int> found_columns,
+                         std::span<const float> found_rows) {
+    cv::Mat out = to_bgr(image);
+    const cv::Scalar green(0, 200, 0), red(0, 0, 255);
+    draw_polyline(out, true_columns, true_rows, green, 2);
+    draw_polyline(out, found_columns, found_rows, red, 2);
+    draw_legend(out, {{green, "true boundary"}, {red, "found boundary"}});
+    return out;
+}
+
+}  // namespace monoscan::io

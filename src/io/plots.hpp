@@ -1,0 +1,54 @@
+#pragma once
+// Pictures for reports: histograms (PixelLaser Fig. 5) and image overlays (a boundary drawn
+// over its frame, tinted patches, a legend). Every function returns a new 8-bit BGR image and
+// leaves its inputs alone; write it with io::write_image_atomic.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace monoscan::io {
+
+struct HistogramStyle {
+    int bins = 40;
+    double lo = 0.0;  ///< left edge of the first bin; values below go to the first bin
+    double hi = 1.0;  ///< right edge of the last bin; values above go to the last bin
+    std::string title;
+    std::string xlabel;
+    std::string ylabel = "count";
+    std::vector<std::string> notes;  ///< extra lines printed in the top right corner
+    int width_px = 720;
+    int height_px = 440;
+};
+
+/// A bar chart of `values` (non-finite values are skipped) with labelled axes and ticks. Values
+/// outside [lo, hi] are counted in the edge bins and the number of such values is noted.
+/// Throws std::invalid_argument when bins < 1 or hi <= lo.
+cv::Mat draw_histogram(std::span<const float> values, const HistogramStyle& style);
+
+/// Bin counts as draw_histogram counts them (clamped into the edge bins).
+std::vector<int> histogram_counts(std::span<const float> values, int bins, double lo, double hi);
+
+/// A copy of `image` (grey or BGR, 8-bit) as BGR.
+cv::Mat to_bgr(const cv::Mat& image);
+
+/// Draws a polyline through (columns[i], rows[i]); NaN rows break the line, and a point between
+/// two breaks is drawn as a dot. In place.
+void draw_polyline(cv::Mat& bgr, std::span<const int> columns, std::span<const float> rows,
+                   const cv::Scalar& color, int thickness = 2);
+
+/// Blends `color` into the rectangle (clipped to the image) with weight alpha. In place.
+void tint_rect(cv::Mat& bgr, const cv::Rect& rect, const cv::Scalar& color, double alpha = 0.4);
+
+/// A legend box in the top left: one coloured swatch and label per entry. In place.
+void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::string>>& entries);
+
+/// Draws the true boundary (green) and the found boundary (red) over `image`, with a legend:
+/// the picture `monoscan eval` writes per frame.
+cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns,
+                         std::span<const float> true_rows, std::span<const int> found_columns,
+                         std::span<const float> found_rows);
+
+}  // namespace monoscan::io

@@ -1,0 +1,54 @@
+#include "io/scan_sequence.hpp"
+
+#include "core/error.hpp"
+#include "io/carmen.hpp"
+#include "io/dataset.hpp"
+#include "io/scans_jsonl.hpp"
+
+namespace monoscan::io {
+
+ScanSequence read_carmen_sequence(const std::filesystem::path& log, double max_range_override_m) {
+    CarmenReadOptions options;
+    options.max_range_override_m = max_range_override_m;
+    const CarmenLog carmen = read_carmen(log, options);
+    ScanSequence seq;
+    seq.source = log.string();
+    int index = 0;
+    for (const CarmenLaser& laser : carmen.lasers) {
+        if (laser.kind == CarmenLaser::Kind::kRear) continue;  // front-facing laser only
+        PosedScan s;
+        s.index = index++;
+        s.scan = laser.scan;
+        s.reference = laser.laser_pose;
+        s.odometry = laser.robot_pose;
+        seq.scans.push_back(std::move(s));
+    }
+    if (seq.scans.empty()) throw Error(seq.source, 0, "no front laser scans in the log");
+    return seq;
+}
+
+ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
+                                   const std::filesystem::path& scans_dir) {
+    const Dataset dataset = read_dataset(dataset_dir);
+    const std::filesystem::path jsonl = scans_dir / "scans.jsonl";
+    const std::vector<ScanRecord> records = read_scans_jsonl(jsonl);
+    ScanSequence seq;
+    seq.source = jsonl.string();
+    for (const ScanRecord& r : records) {
+        if (r.frame < 0 || r.frame >= static_cast<int>(dataset.frames.size()))
+            throw Error(jsonl.string(), 0,
+                        "scan of frame " + std::to_string(r.frame) + " is not in " +
+                            (dataset_dir / "frames.csv").string());
+        const FrameRecord& f = dataset.frames[static_cast<std::size_t>(r.frame)];
+        PosedScan s;
+        s.index = r.frame;
+        s.scan = r.scan;
+        s.reference = f.gt_pose;
+        s.odometry = f.odom;
+        seq.scans.push_back(std::move(s));
+    }
+    if (seq.scans.empty()) throw Error(jsonl.string(), 0, "no scans");
+    return seq;
+}
+
+}  // namespace monoscan::io

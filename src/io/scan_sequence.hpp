@@ -1,0 +1,38 @@
+#pragma once
+// A sequence of range scans with the poses they were taken at, from either source the spatial
+// commands (map, localize) accept: a CARMEN log (front laser; the FLASER pose is the laser's
+// reference pose, the odometry fields are the robot's odometry) or a dataset folder plus the
+// scans.jsonl that `monoscan scan` wrote for it (poses from the frame table).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/range_scan.hpp"
+
+namespace monoscan::io {
+
+struct PosedScan {
+    int index = 0;                   ///< frame index (dataset) or laser message index (log)
+    RangeScan scan;                  ///< in the robot frame (T_robot_sensor = identity)
+    std::optional<Pose2> reference;  ///< T_world_robot from ground truth / corrected poses
+    std::optional<Pose2> odometry;   ///< wheel odometry pose
+};
+
+struct ScanSequence {
+    std::string source;  ///< the file or folder, for messages
+    std::vector<PosedScan> scans;
+};
+
+/// FLASER (or ROBOTLASER1) scans of a CARMEN log; reference = the laser pose, odometry = the
+/// robot pose fields. `max_range_override_m` > 0 replaces the log's maximum range.
+ScanSequence read_carmen_sequence(const std::filesystem::path& log, double max_range_override_m);
+
+/// `scans_dir`/scans.jsonl matched to `dataset_dir`'s frame table by frame index. Throws
+/// monoscan::Error naming the file when a scan's frame is not in the table.
+ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
+                                   const std::filesystem::path& scans_dir);
+
+}  // namespace monoscan::io

@@ -1,0 +1,39 @@
+#include "localization/config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace monoscan::localization {
+
+namespace {
+void require(bool ok, const char* field, const char* rule) {
+    if (!ok) throw std::invalid_argument(std::string("LocalizationConfig.") + field + ": " + rule);
+}
+bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
+bool positive(double v) { return v > 0.0 && std::isfinite(v); }
+}  // namespace
+
+void LocalizationConfig::validate() const {
+    require(particles >= 1, "particles", "must be >= 1");
+    require(non_negative(alpha1), "alpha1", "must be >= 0");
+    require(non_negative(alpha2), "alpha2", "must be >= 0");
+    require(non_negative(alpha3), "alpha3", "must be >= 0");
+    require(non_negative(alpha4), "alpha4", "must be >= 0");
+    require(positive(max_odom_jump_m), "max_odom_jump_m", "must be > 0");
+    require(positive(max_odom_jump_rad), "max_odom_jump_rad", "must be > 0");
+    require(beams >= 1, "beams", "must be >= 1");
+    require(positive(sigma_hit_m), "sigma_hit_m", "must be > 0");
+    require(z_hit > 0.0 && z_hit <= 1.0, "z_hit", "must be in (0, 1]");
+    require(z_rand > 0.0 && z_rand <= 1.0, "z_rand", "must be in (0, 1]");
+    require(positive(max_distance_m), "max_distance_m", "must be > 0");
+    require(positive(log_likelihood_scale), "log_likelihood_scale", "must be > 0");
+    require(resample_neff_fraction >= 0.0 && resample_neff_fraction <= 1.0,
+            "resample_neff_fraction", "must be in [0, 1]");
+    require(non_negative(init_sigma_xy_m), "init_sigma_xy_m", "must be >= 0");
+    require(non_negative(init_sigma_theta_rad), "init_sigma_theta_rad", "must be >= 0");
+    require(positive(cluster_bin_m), "cluster_bin_m", "must be > 0");
+    require(positive(converged_spread_m), "converged_spread_m", "must be > 0");
+}
+
+}  // namespace monoscan::localization

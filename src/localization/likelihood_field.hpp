@@ -1,0 +1,53 @@
+#pragma once
+// The likelihood field of a map (Probabilistic Robotics 6.4): for every cell, the distance to
+// the nearest surface cell (an occupied cell with a non-occupied 4-neighbour), precomputed once
+// with an exact Euclidean distance transform and saturated at max_distance_m. Points outside the
+// map read max_distance_m. Also keeps the list of free cells, from which global localization draws
+// its initial particles.
+
+#include <vector>
+
+#include "mapping/config.hpp"
+#include "mapping/grid_geometry.hpp"
+#include "mapping/log_odds_update.hpp"
+
+namespace monoscan::localization {
+
+class LikelihoodField {
+  public:
+    /// Cells are occupied / free by `thresholds`' occupied_thresh / free_thresh. Throws
+    /// std::invalid_argument for max_distance_m <= 0.
+    LikelihoodField(const mapping::OccupancyGrid& grid, const mapping::MappingConfig& thresholds,
+                    double max_distance_m);
+
+    const mapping::GridGeometry& geometry() const { return geometry_; }
+    double max_distance() const { return max_distance_m_; }
+
+    /// Distance (metres) from the world point's cell to the nearest surface cell centre, at most
+    /// max_distance(). Cheap: one cell lookup.
+    float distance(double x_m, double y_m) const {
+        const double fx = (x_m - origin_x_) * inv_resolution_;
+        const double fy = (y_m - origin_y_) * inv_resolution_;
+        if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return max_distance_f_;
+        return distances_[static_cast<std::size_t>(static_cast<int>(fy)) * width_ +
+                          static_cast<std::size_t>(static_cast<int>(fx))];
+    }
+
+    /// Row-major offsets of the free cells.
+    const std::vector<std::size_t>& free_cells() const { return free_cells_; }
+    std::size_t occupied_count() const { return occupied_count_; }
+    bool is_free(double x_m, double y_m) const;
+
+  private:
+    mapping::GridGeometry geometry_;
+    std::vector<float> distances_;
+    std::vector<std::uint8_t> free_;
+    std::vector<std::size_t> free_cells_;
+    std::size_t occupied_count_ = 0;
+    double max_distance_m_ = 0.0;
+    float max_distance_f_ = 0.0f;
+    double origin_x_ = 0.0, origin_y_ = 0.0, inv_resolution_ = 1.0;
+    int width_ = 0, height_ = 0;
+};
+
+}  // namespace monoscan::localization

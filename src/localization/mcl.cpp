@@ -1,0 +1,233 @@
+#include "localization/mcl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace monoscan::localization {
+
+namespace {
+constexpr double kTableMaxU = 60.0;  // beyond, exp(-u/2) is negligible next to z_rand
+constexpr int kTableSize = 4096;
+}  // namespace
+
+MonteCarloLocalizer::MonteCarloLocalizer(const LocalizationConfig& config,
+                                         const LikelihoodField& field)
+    : config_(config), field_(field), rng_(config.seed) {
+    config_.validate();
+    // Precomputed log p(u), u = d^2 / sigma^2, so a beam costs a lookup instead of exp + log.
+    log_p_table_.resize(kTableSize + 1);
+    table_step_inv_ = kTableSize / kTableMaxU;
+    for (int i = 0; i <= kTableSize; ++i) {
+        const double u = i / table_step_inv_;
+        log_p_table_[i] =
+            static_cast<float>(std::log(config_.z_hit * std::exp(-0.5 * u) + config_.z_rand));
+    }
+    beams_.reserve(static_cast<std::size_t>(config_.beams));
+}
+
+void MonteCarloLocalizer::initialize_pose(const Pose2& T_map_robot) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const int n = config_.particles;
+    particles_.assign(n, {});
+    for (Particle& p : particles_) {
+        p.pose = Pose2(T_map_robot.x + config_.init_sigma_xy_m * normal(rng_),
+                       T_map_robot.y + config_.init_sigma_xy_m * normal(rng_),
+                       T_map_robot.theta + config_.init_sigma_theta_rad * normal(rng_));
+        p.weight = 1.0 / n;
+    }
+    last_odom_.reset();
+}
+
+void MonteCarloLocalizer::initialize_global() {
+    const auto& free = field_.free_cells();
+    if (free.empty()) throw std::invalid_argument("MonteCarloLocalizer: the map has no free cell");
+    const mapping::GridGeometry& g = field_.geometry();
+    std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int n = config_.particles;
+    particles_.assign(n, {});
+    for (Particle& p : particles_) {
+        const std::size_t k = free[pick(rng_)];
+        const int cx = static_cast<int>(k % static_cast<std::size_t>(g.width()));
+        const int cy = static_cast<int>(k / static_cast<std::size_t>(g.width()));
+        p.pose = Pose2(g.origin().x() + (cx + unit(rng_)) * g.resolution(),
+                       g.origin().y() + (cy + unit(rng_)) * g.resolution(),
+                       (2.0 * unit(rng_) - 1.0) * std::numbers::pi);
+        p.weight = 1.0 / n;
+    }
+    last_odom_.reset();
+}
+
+void MonteCarloLocalizer::select_beams(const RangeScan& scan, const Pose2& T_robot_sensor) {
+    beams_.clear();
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < scan.size(); ++i) valid += scan.is_hit(i);
+    if (valid == 0) return;
+    const std::size_t wanted = std::min<std::size_t>(valid, config_.beams);
+    const double var_hit = config_.sigma_hit_m * config_.sigma_hit_m;
+    // The k-th chosen beam is the floor(k * valid / wanted)-th valid one: evenly spread.
+    std::size_t seen = 0, next = 0, chosen = 0;
+    for (std::size_t i = 0; i < scan.size() && chosen < wanted; ++i) {
+        if (!scan.is_hit(i)) continue;
+        if (seen++ != next) continue;
+        ++chosen;
+        next = chosen * valid / wanted;
+        const double r = scan.ranges[i], a = scan.angle(i);
+        const Eigen::Vector2d p =
+            T_robot_sensor * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+        double var = var_hit;
+        if (i < scan.sigmas.size() && std::isfinite(scan.sigmas[i]))
+            var += double(scan.sigmas[i]) * scan.sigmas[i];
+        beams_.push_back({p.x(), p.y(), 1.0 / var});
+    }
+}
+
+double MonteCarloLocalizer::log_likelihood(const Pose2& pose) const {
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    double sum = 0.0;
+    for (const Beam& b : beams_) {
+        const double d = field_.distance(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y);
+        const double u = d * d * b.inv_var;
+        // Likelihood field model: p = z_hit exp(-d^2 / 2 sigma^2) + z_rand (unnormalised).
+        const double fi = std::min(u * table_step_inv_, double(kTableSize));
+        sum += log_p_table_[static_cast<std::size_t>(fi + 0.5)];
+    }
+    return sum;
+}
+
+UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& scan,
+                                         const Pose2& T_robot_sensor) {
+    if (particles_.empty()) throw std::logic_error("MonteCarloLocalizer: not initialised");
+    scan.validate();
+    UpdateResult result;
+
+    // Prediction: odometry motion model.
+    if (last_odom_) {
+        const OdometryDelta delta = odometry_delta(*last_odom_, odom);
+        const double turn = std::abs(normalize_angle(odom.theta - last_odom_->theta));
+        if (std::abs(delta.trans) > config_.max_odom_jump_m || turn > config_.max_odom_jump_rad) {
+            result.status = UpdateStatus::kOdometryJump;
+        } else if (delta.trans != 0.0 || delta.rot1 != 0.0 || delta.rot2 != 0.0) {
+            for (Particle& p : particles_)
+                p.pose = sample_motion_model_odometry(p.pose, delta, config_, rng_);
+        }
+    }
+    last_odom_ = odom;
+
+    // Correction: likelihood field.
+    select_beams(scan, T_robot_sensor);
+    result.beams_used = static_cast<int>(beams_.size());
+    if (beams_.empty()) {
+        if (result.status == UpdateStatus::kOk) result.status = UpdateStatus::kNoBeams;
+    } else {
+        const std::size_t n = particles_.size();
+        log_weights_.resize(n);
+        double best = -INFINITY;
+        for (std::size_t i = 0; i < n; ++i) {
+            log_weights_[i] = std::log(particles_[i].weight) +
+                              config_.log_likelihood_scale * log_likelihood(particles_[i].pose);
+            best = std::max(best, log_weights_[i]);
+        }
+        double total = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            particles_[i].weight = std::exp(log_weights_[i] - best);
+            total += particles_[i].weight;
+        }
+        double sum_sq = 0.0;
+        for (Particle& p : particles_) {
+            p.weight /= total;
+            sum_sq += p.weight * p.weight;
+        }
+        result.neff = 1.0 / sum_sq;
+        if (result.neff < config_.resample_neff_fraction * double(n)) {
+            low_variance_resample(particles_, scratch_, rng_);
+            particles_.swap(scratch_);
+            result.resampled = true;
+        }
+    }
+    if (result.neff == 0.0) {
+        double sum_sq = 0.0;
+        for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
+        result.neff = 1.0 / sum_sq;
+    }
+    result.estimate = estimate();
+    result.spread_m = spread();
+    result.converged = result.spread_m < config_.converged_spread_m;
+    return result;
+}
+
+void MonteCarloLocalizer::low_variance_resample(const std::vector<Particle>& particles,
+                                                std::vector<Particle>& out, std::mt19937_64& rng) {
+    const std::size_t n = particles.size();
+    out.resize(n);
+    if (n == 0) return;
+    const double step = 1.0 / double(n);
+    const double r = std::uniform_real_distribution<double>(0.0, step)(rng);
+    double c = particles[0].weight;
+    std::size_t i = 0;
+    for (std::size_t m = 0; m < n; ++m) {
+        const double u = r + double(m) * step;
+        while (u > c && i + 1 < n) c += particles[++i].weight;
+        out[m] = {particles[i].pose, step};
+    }
+}
+
+Pose2 MonteCarloLocalizer::estimate() const {
+    if (particles_.empty()) return {};
+    // Densest bin of the position histogram, then the weighted mean over its 3x3 neighbourhood,
+    // so a multi-modal cloud yields its main mode rather than the mean between modes.
+    const double bin = config_.cluster_bin_m;
+    std::map<std::pair<long, long>, double> mass;
+    auto key = [bin](const Pose2& p) {
+        return std::make_pair(static_cast<long>(std::floor(p.x / bin)),
+                              static_cast<long>(std::floor(p.y / bin)));
+    };
+    for (const Particle& p : particles_) mass[key(p.pose)] += p.weight;
+    std::pair<long, long> best_bin{};
+    double best = -1.0;
+    for (const auto& [k, w] : mass) {
+        double around = 0.0;
+        for (long dy = -1; dy <= 1; ++dy)
+            for (long dx = -1; dx <= 1; ++dx) {
+                const auto it = mass.find({k.first + dx, k.second + dy});
+                if (it != mass.end()) around += it->second;
+            }
+        if (around > best) {
+            best = around;
+            best_bin = k;
+        }
+    }
+    double w_sum = 0.0, x = 0.0, y = 0.0, c = 0.0, s = 0.0;
+    for (const Particle& p : particles_) {
+        const auto k = key(p.pose);
+        if (std::abs(k.first - best_bin.first) > 1 || std::abs(k.second - best_bin.second) > 1)
+            continue;
+        w_sum += p.weight;
+        x += p.weight * p.pose.x;
+        y += p.weight * p.pose.y;
+        c += p.weight * std::cos(p.pose.theta);
+        s += p.weight * std::sin(p.pose.theta);
+    }
+    return {x / w_sum, y / w_sum, std::atan2(s, c)};
+}
+
+double MonteCarloLocalizer::spread() const {
+    double w = 0.0, mx = 0.0, my = 0.0;
+    for (const Particle& p : particles_) {
+        w += p.weight;
+        mx += p.weight * p.pose.x;
+        my += p.weight * p.pose.y;
+    }
+    if (w <= 0.0) return 0.0;
+    mx /= w;
+    my /= w;
+    double var = 0.0;
+    for (const Particle& p : particles_)
+        var += p.weight * ((p.pose.x - mx) * (p.pose.x - mx) + (p.pose.y - my) * (p.pose.y - my));
+    return std::sqrt(var / w);
+}
+
+}  // namespace monoscan::localization

@@ -1,0 +1,29 @@
+#include "mapping/config.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace monoscan::mapping {
+
+namespace {
+void require(bool ok, const char* field, const char* rule) {
+    if (!ok) throw std::invalid_argument(std::string("MappingConfig.") + field + ": " + rule);
+}
+}  // namespace
+
+void MappingConfig::validate() const {
+    require(resolution_m > 0.0 && std::isfinite(resolution_m), "resolution_m", "must be > 0");
+    require(growth_margin_cells >= 0, "growth_margin_cells", "must be >= 0");
+    require(p_hit > 0.5 && p_hit < 1.0, "p_hit", "must be in (0.5, 1)");
+    require(p_miss > 0.0 && p_miss < 0.5, "p_miss", "must be in (0, 0.5)");
+    require(log_odds_min < 0.0, "log_odds_min", "must be < 0");
+    require(log_odds_max > 0.0, "log_odds_max", "must be > 0");
+    require(default_sigma_m >= 0.0 && std::isfinite(default_sigma_m), "default_sigma_m",
+            "must be >= 0");
+    require(sigma_cutoff > 0.0, "sigma_cutoff", "must be > 0");
+    require(free_thresh > 0.0 && free_thresh < occupied_thresh && occupied_thresh < 1.0,
+            "free_thresh/occupied_thresh", "need 0 < free_thresh < occupied_thresh < 1");
+}
+
+}  // namespace monoscan::mapping

@@ -1,0 +1,363 @@
+#include "pipeline/pixellaser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace monoscan::pipeline {
+
+namespace {
+
+void check_frame(const LabelledFrame& f, std::size_t index) {
+    const std::string where = "training frame " + std::to_string(index) + ": ";
+    if (f.bgr.empty() || f.bgr.type() != CV_8UC3) {
+        throw std::invalid_argument(where + "the image must be a non-empty 8-bit BGR image");
+    }
+    if (f.boundary_row.size() != static_cast<std::size_t>(f.bgr.cols)) {
+        throw std::invalid_argument(where + "the boundary has " +
+                                    std::to_string(f.boundary_row.size()) +
+                                    " columns but the image is " + std::to_string(f.bgr.cols) +
+                                    " pixels wide (mask of the wrong size?)");
+    }
+}
+
+// Per-frame seed: frames are sampled independently of how many patches earlier frames had.
+std::uint64_t frame_seed(std::uint64_t seed, std::size_t index) {
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (index + 1);  // splitmix64
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+struct Samples {
+    std::vector<float> trav, untrav;
+};
+
+// PixelLaser 2.1 + 2.2: features of the sampled patches of each frame.
+Samples sample_features(const std::vector<LabelledFrame>& frames, const features::FeatureSet& set,
+                        int patch_size, int per_group, std::uint64_t seed) {
+    if (frames.empty()) throw std::invalid_argument("training data: no frames");
+    for (std::size_t i = 0; i < frames.size(); ++i) check_frame(frames[i], i);
+    features::PatchFeatureExtractor extractor(set);
+    std::vector<float> f(static_cast<std::size_t>(set.dims()));
+    Samples out;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const LabelledFrame& frame = frames[i];
+        const auto patches =
+            sample_training_patches(frame.bgr.cols, frame.bgr.rows, frame.boundary_row, patch_size,
+                                    per_group, frame_seed(seed, i));
+        if (patches.empty()) continue;
+        extractor.prepare(frame.bgr);
+        for (const PatchSample& p : patches) {
+            extractor.compute(p.x, p.y, patch_size, f.data());
+            auto& dst = p.traversable ? out.trav : out.untrav;
+            dst.insert(dst.end(), f.begin(), f.end());
+        }
+    }
+    return out;
+}
+
+void check_classes(const Samples& s) {
+    if (s.trav.empty()) {
+        throw std::invalid_argument(
+            "training data: no traversable patches (no frame has floor below a known boundary)");
+    }
+    if (s.untrav.empty()) {
+        throw std::invalid_argument(
+            "training data: no untraversable patches (no frame has a known floor boundary with "
+            "room for a patch above it)");
+    }
+}
+
+// Keeps the listed columns of row-major samples.
+std::vector<float> select_dims(const std::vector<float>& m, int dims,
+                               const std::vector<int>& keep) {
+    const std::size_t rows = m.size() / static_cast<std::size_t>(dims);
+    std::vector<float> out;
+    out.reserve(rows * keep.size());
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (const int k : keep) out.push_back(m[r * dims + k]);
+    }
+    return out;
+}
+
+classify::KnnRatioClassifier make_classifier(const PixelLaserModel& m) {
+    if (m.standardization) {
+        return classify::KnnRatioClassifier(m.traversable, m.untraversable, m.dims, m.config.knn,
+                                            *m.standardization);
+    }
+    return classify::KnnRatioClassifier(m.traversable, m.untraversable, m.dims, m.config.knn);
+}
+
+// The search's systematic offset between its raw row and the true boundary, measured on the
+// training frames themselves (see ColumnSearchConfig::raw_offset_px).
+double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
+    constexpr int kColumns = 64;
+    const classify::KnnRatioClassifier classifier = make_classifier(model);
+    features::PatchFeatureExtractor extractor(model.config.features);
+    std::vector<double> offsets;
+    for (const LabelledFrame& f : frames) {
+        segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, classifier,
+                                     model.config.search, kColumns, offsets);
+    }
+    return segment::median_offset(std::move(offsets));
+}
+
+}  // namespace
+
+void PixelLaserConfig::validate() const {
+    features.validate();
+    knn.validate();
+    search.validate();
+    scan.validate();
+    if (patches_per_group < 1) throw std::invalid_argument("patches_per_group must be >= 1");
+}
+
+void PixelLaserModel::validate() const {
+    config.validate();
+    if (dims != config.features.dims()) {
+        throw std::invalid_argument("model: dims (" + std::to_string(dims) +
+                                    ") does not match the feature set (" +
+                                    std::to_string(config.features.dims()) + " features)");
+    }
+    const auto d = static_cast<std::size_t>(dims);
+    if (traversable.size() % d != 0 || untraversable.size() % d != 0) {
+        throw std::invalid_argument("model: sample data is not a whole number of feature rows");
+    }
+    if (traversable.empty()) throw std::invalid_argument("model: no traversable samples");
+    if (untraversable.empty()) throw std::invalid_argument("model: no untraversable samples");
+    if (standardization && standardization->dims() != dims) {
+        throw std::invalid_argument("model: standardisation does not match the feature set");
+    }
+}
+
+std::vector<PatchSample> sample_training_patches(int width, int height,
+                                                 const std::vector<float>& boundary_row,
+                                                 int patch_size, int per_group,
+                                                 std::uint64_t seed) {
+    const int s = patch_size;
+    if (width < s || height < s || s < 1) return {};
+    std::mt19937_64 rng(seed);
+    const auto uniform = [&](int lo, int hi) {  // inclusive
+        return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+    };
+    // Columns with a known boundary; b = first non-floor row.
+    std::vector<int> near, any;
+    for (int c = 0; c < width && c < static_cast<int>(boundary_row.size()); ++c) {
+        const float b = boundary_row[c];
+        if (!std::isfinite(b)) continue;
+        any.push_back(c);
+        const int bi = static_cast<int>(b);
+        if (bi - s + 1 >= 0 && bi + 1 + s <= height) near.push_back(c);
+    }
+    std::vector<PatchSample> out;
+    const auto left_of = [&](int c) { return std::clamp(c - s / 2, 0, width - s); };
+    // PixelLaser 2.1: 32 patches immediately above and 32 immediately below the boundary.
+    if (!near.empty()) {
+        for (int k = 0; k < per_group; ++k) {
+            const int c = near[rng() % near.size()];
+            const int b = static_cast<int>(boundary_row[c]);
+            out.push_back({left_of(c), b - s + 1, false});
+            out.push_back({left_of(c), b + 1, true});
+        }
+    }
+    // ... and 32 further away on each side (at least one patch from the boundary).
+    if (!any.empty()) {
+        for (int side = 0; side < 2; ++side) {
+            int made = 0;
+            for (int attempt = 0; attempt < 8 * per_group && made < per_group; ++attempt) {
+                const int c = any[rng() % any.size()];
+                const int b = static_cast<int>(boundary_row[c]);
+                if (side == 0) {
+                    const int hi = b - 2 * s + 1;  // patch bottom at least s above the boundary
+                    if (hi < 0) continue;
+                    out.push_back({left_of(c), uniform(0, hi), false});
+                } else {
+                    const int lo = b + 1 + s;
+                    if (lo > height - s) continue;
+                    out.push_back({left_of(c), uniform(lo, height - s), true});
+                }
+                ++made;
+            }
+        }
+    }
+    return out;
+}
+
+PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
+                                 const PixelLaserConfig& config, std::uint64_t seed) {
+    config.validate();
+    for (std::size_t i = 1; i < frames.size(); ++i) {
+        if (frames[i].bgr.size() != frames[0].bgr.size()) {
+            throw std::invalid_argument("training data: frames differ in size");
+        }
+    }
+    Samples s = sample_features(frames, config.features, config.search.patch_size,
+                                config.patches_per_group, seed);
+    check_classes(s);
+    PixelLaserModel model;
+    model.config = config;
+    model.dims = config.features.dims();
+    model.traversable = std::move(s.trav);
+    model.untraversable = std::move(s.untrav);
+    if (config.knn.standardize) {
+        model.standardization =
+            classify::Standardization::fit(model.traversable, model.untraversable, model.dims);
+    }
+    model.image_width = frames[0].bgr.cols;
+    model.image_height = frames[0].bgr.rows;
+    model.config.search.raw_offset_px = measure_raw_offset(model, frames);
+    return model;
+}
+
+struct PixelLaserScanner::Impl {
+    PixelLaserConfig config;
+    CameraModel camera;
+    std::optional<camera::RowRangeFit> fit;
+    classify::KnnRatioClassifier classifier;
+    features::PatchFeatureExtractor extractor;
+    segment::ColumnSearcher searcher;
+    scan::BeamLayout layout;
+    Result result;
+    bool have_frame = false;
+
+    static segment::ColumnSearchConfig search_config(const PixelLaserModel& m,
+                                                     const CameraModel& camera,
+                                                     const scan::BeamLayout& layout) {
+        segment::ColumnSearchConfig c = m.config.search;
+        // No floor above the horizon: search only below it.
+        c.top_row = std::max(c.top_row, layout.horizon_row);
+        if (c.top_row > camera.height - c.patch_size) {
+            throw std::invalid_argument(
+                "camera: fewer than one patch of image rows lies below the horizon (row " +
+                std::to_string(layout.horizon_row) + " of " + std::to_string(camera.height) + ")");
+        }
+        return c;
+    }
+
+    Impl(const PixelLaserModel& m, const CameraModel& cam, scan::BeamLayout lay)
+        : config(m.config),
+          camera(cam),
+          classifier(make_classifier(m)),
+          extractor(m.config.features),
+          searcher(search_config(m, cam, lay)),
+          layout(std::move(lay)) {}
+};
+
+namespace {
+scan::BeamLayout checked_layout(const PixelLaserModel& model, const CameraModel& camera) {
+    model.validate();
+    camera.validate();
+    if (model.image_width > 0 &&
+        (model.image_width != camera.width || model.image_height != camera.height)) {
+        throw std::invalid_argument(
+            "the model was trained on " + std::to_string(model.image_width) + "x" +
+            std::to_string(model.image_height) + " images but the camera is " +
+            std::to_string(camera.width) + "x" + std::to_string(camera.height));
+    }
+    return scan::beam_columns(camera, model.config.search.columns, model.config.search.patch_size);
+}
+}  // namespace
+
+PixelLaserScanner::PixelLaserScanner(const PixelLaserModel& model, const CameraModel& camera)
+    : impl_(std::make_unique<Impl>(model, camera, checked_layout(model, camera))) {}
+
+PixelLaserScanner::PixelLaserScanner(const PixelLaserModel& model, const CameraModel& camera,
+                                     const camera::RowRangeFit& fit)
+    : PixelLaserScanner(model, camera) {
+    if (!fit.ok) throw std::invalid_argument("row-range fit is not ok: " + fit.reason);
+    impl_->fit = fit;
+}
+
+PixelLaserScanner::~PixelLaserScanner() = default;
+
+const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, double stamp) {
+    Impl& m = *impl_;
+    if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols != m.camera.width ||
+        bgr.rows != m.camera.height) {
+        throw std::invalid_argument("scan: the image must be 8-bit BGR of the camera's size " +
+                                    std::to_string(m.camera.width) + "x" +
+                                    std::to_string(m.camera.height));
+    }
+    // Features are prepared lazily from the bottom: the search extends them upward as needed.
+    m.extractor.prepare_rows(bgr, m.camera.height - m.config.search.patch_size);
+    m.have_frame = true;
+    // PixelLaser 2.4: bottom-up column search with edge snapping.
+    m.searcher.search(bgr, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
+    // PixelLaser 2.5: boundary rows -> ranges.
+    m.result.scan =
+        m.fit ? scan::boundary_to_scan(m.result.boundary, m.layout, *m.fit, m.config.scan, stamp)
+              : scan::boundary_to_scan(m.result.boundary, m.layout, m.camera, m.config.scan, stamp);
+    return m.result;
+}
+
+double PixelLaserScanner::patch_score(int x, int y) const {
+    Impl& m = *impl_;
+    if (!m.have_frame) throw std::invalid_argument("patch_score: call scan() first");
+    const int s = m.config.search.patch_size;
+    if (x < 0 || y < 0 || x + s > m.camera.width || y + s > m.camera.height) {
+        throw std::invalid_argument("patch_score: the patch does not fit in the image");
+    }
+    m.extractor.extend_up(y);
+    std::vector<float> f(static_cast<std::size_t>(m.extractor.dims()));
+    m.extractor.compute(x, y, s, f.data());
+    return m.classifier.score(f.data());
+}
+
+bool PixelLaserScanner::patch_traversable(int x, int y) const {
+    return patch_score(x, y) >= impl_->config.knn.threshold;
+}
+
+const PixelLaserConfig& PixelLaserScanner::config() const { return impl_->config; }
+const scan::BeamLayout& PixelLaserScanner::layout() const { return impl_->layout; }
+std::size_t PixelLaserScanner::classified_patches() const {
+    return impl_->searcher.classified_patches();
+}
+
+FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
+                           const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
+                           std::uint64_t seed) {
+    config.validate();
+    const features::FeatureSet all = features::FeatureSet::all();
+    const int s = config.search.patch_size;
+    const Samples tr = sample_features(train, all, s, config.patches_per_group, seed);
+    const Samples te = sample_features(test, all, s, config.patches_per_group, seed + 1);
+    check_classes(tr);
+    if (te.trav.empty() && te.untrav.empty()) {
+        throw std::invalid_argument("feature study: no test patches");
+    }
+    const int d = all.dims();
+    FeatureStudy study;
+    study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
+    study.test_patches = (te.trav.size() + te.untrav.size()) / d;
+    const auto accuracy = [&](const std::vector<int>& keep) {
+        const int k = static_cast<int>(keep.size());
+        const classify::KnnRatioClassifier clf(select_dims(tr.trav, d, keep),
+                                               select_dims(tr.untrav, d, keep), k, config.knn);
+        std::size_t right = 0;
+        for (const auto* m : {&te.trav, &te.untrav}) {
+            const bool truth = m == &te.trav;
+            const std::vector<float> x = select_dims(*m, d, keep);
+            for (std::size_t i = 0; i < x.size(); i += keep.size()) {
+                if (clf.traversable(x.data() + i) == truth) ++right;
+            }
+        }
+        return static_cast<double>(right) / static_cast<double>(study.test_patches);
+    };
+    for (int i = 0; i < d; ++i) {
+        study.singles.push_back({{all.features[i]}, accuracy({i})});
+        for (int j = i + 1; j < d; ++j) {
+            study.pairs.push_back({{all.features[i], all.features[j]}, accuracy({i, j})});
+        }
+    }
+    const auto best_first = [](const FeatureScore& a, const FeatureScore& b) {
+        return a.accuracy > b.accuracy;
+    };
+    std::stable_sort(study.singles.begin(), study.singles.end(), best_first);
+    std::stable_sort(study.pairs.begin(), study.pairs.end(), best_first);
+    return study;
+}
+
+}  // namespace monoscan::pipeline

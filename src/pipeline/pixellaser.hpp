@@ -1,0 +1,130 @@
+#pragma once
+// PixelLaser (Wang, Dodds, ...: "PixelLaser: computing range from monocular texture") as one
+// pipeline: training-patch sampling (2.1), features (2.2), the kNN ratio classifier (2.3),
+// bottom-up column search with edge snapping (2.4, 3.2) and boundary -> range scan (2.5).
+//
+//   PixelLaserModel model = train_pixellaser(frames, config, seed);
+//   PixelLaserScanner scanner(model, camera);
+//   const auto& result = scanner.scan(bgr, stamp);  // result.scan, result.boundary
+//
+// No I/O: model files are written and read by io (model_file.hpp) from PixelLaserModel.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "classify/knn_classifier.hpp"
+#include "core/camera_model.hpp"
+#include "core/range_scan.hpp"
+#include "features/feature_set.hpp"
+#include "features/patch_features.hpp"
+#include "scan/boundary_to_scan.hpp"
+#include "segment/column_search.hpp"
+
+namespace monoscan::pipeline {
+
+struct PixelLaserConfig {
+    features::FeatureSet features = features::FeatureSet::paper_default();
+    classify::KnnConfig knn;
+    segment::ColumnSearchConfig search;
+    scan::ScanConfig scan;
+    int patches_per_group = 32;  ///< PixelLaser 2.1: 32 above, 32 below, 32 + 32 further away
+    void validate() const;       ///< throws std::invalid_argument naming the field
+};
+
+/// A training frame: the image and the true boundary row per image column (the first non-floor
+/// row from the bottom, NaN = none), e.g. from segment::boundary_from_mask.
+struct LabelledFrame {
+    cv::Mat bgr;                      ///< CV_8UC3
+    std::vector<float> boundary_row;  ///< one per image column
+};
+
+struct PixelLaserModel {
+    PixelLaserConfig config;
+    int dims = 0;                    ///< = config.features.dims()
+    std::vector<float> traversable;  ///< training samples, row-major, raw feature units
+    std::vector<float> untraversable;
+    /// The z-score map used by the classifier; empty = fit from the samples when scanning.
+    std::optional<classify::Standardization> standardization;
+    int image_width = 0, image_height = 0;  ///< size of the training frames (0 = unknown)
+    /// Throws std::invalid_argument when dims does not match the feature set or the sample
+    /// matrices, or a class is empty.
+    void validate() const;
+};
+
+/// PixelLaser 2.1 patch sampling: per frame, at patches_per_group random columns with a known
+/// boundary, the patch immediately above the boundary (untraversable) and immediately below
+/// (traversable); at another patches_per_group columns, one patch further above and one further
+/// below. Deterministic for a seed. Throws std::invalid_argument when there are no frames, a
+/// frame is not CV_8UC3, its boundary_row size differs from its width, frames differ in size,
+/// or a class ends up empty (e.g. no frame has a boundary).
+PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
+                                 const PixelLaserConfig& config, std::uint64_t seed);
+
+/// Where the training patches of one frame lie (top-left corners), for visualising and for
+/// patch-accuracy evaluation around a true boundary.
+struct PatchSample {
+    int x = 0, y = 0;
+    bool traversable = false;
+};
+std::vector<PatchSample> sample_training_patches(int width, int height,
+                                                 const std::vector<float>& boundary_row,
+                                                 int patch_size, int patches_per_group,
+                                                 std::uint64_t seed);
+
+/// Turns frames into range scans with a trained model. Reuses buffers between frames: no
+/// allocation per frame after the first. Not thread-safe (one scanner per thread).
+class PixelLaserScanner {
+  public:
+    /// Throws std::invalid_argument when the model is invalid, the camera is invalid, the
+    /// model's training size differs from the camera's, or the camera's horizon leaves no floor
+    /// rows in the image (horizon at or below the bottom row).
+    PixelLaserScanner(const PixelLaserModel& model, const CameraModel& camera);
+    /// Ranges from the fitted row-to-range model instead of the camera's mounting (the camera
+    /// still gives the bearings).
+    PixelLaserScanner(const PixelLaserModel& model, const CameraModel& camera,
+                      const camera::RowRangeFit& fit);
+    ~PixelLaserScanner();
+
+    struct Result {
+        RangeScan scan;
+        segment::Boundary boundary;  ///< per beam: boundary.columns[i] is beam i's column
+    };
+    /// Throws std::invalid_argument when the image is not CV_8UC3 of the camera's size.
+    const Result& scan(const cv::Mat& bgr, double stamp);
+    /// After scan(): the traversability score (PixelLaser 2.3) of the patch with top-left (x, y)
+    /// of the current frame; prepares the rest of the frame on first use. Throws
+    /// std::invalid_argument when the patch does not fit in the image.
+    double patch_score(int x, int y) const;
+    bool patch_traversable(int x, int y) const;
+
+    const PixelLaserConfig& config() const;
+    const scan::BeamLayout& layout() const;
+    std::size_t classified_patches() const;  ///< by the last scan()
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// PixelLaser 2.2's study: patch classification accuracy of each feature alone and of each
+/// pair, training on patches sampled (2.1) from `train` and testing on patches sampled from
+/// `test`, with the kNN ratio classifier of `knn`.
+struct FeatureScore {
+    std::vector<features::Feature> features;  ///< one or two
+    double accuracy = 0.0;                    ///< fraction of test patches classified right
+};
+struct FeatureStudy {
+    std::vector<FeatureScore> singles;  ///< every feature, best first
+    std::vector<FeatureScore> pairs;    ///< every pair, best first
+    std::size_t train_patches = 0, test_patches = 0;
+};
+FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
+                           const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
+                           std::uint64_t seed);
+
+}  // namespace monoscan::pipeline

@@ -1,0 +1,251 @@
+#include "segment/column_search.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace monoscan::segment {
+
+namespace {
+
+constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+// The extractor is extended upward in chunks of this many rows, to amortise the per-call work.
+constexpr int kExtendChunkRows = 24;
+
+void require(bool ok, const char* field, const std::string& what) {
+    if (!ok) throw std::invalid_argument(std::string("search.") + field + " " + what);
+}
+
+// Grey level of a pixel, BT.601 weights as cv::COLOR_BGR2GRAY.
+inline double grey_at(const cv::Mat& image, int r, int c) {
+    if (image.type() == CV_8UC1) return image.at<std::uint8_t>(r, c);
+    const cv::Vec3b& p = image.at<cv::Vec3b>(r, c);
+    return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
+}
+
+}  // namespace
+
+void ColumnSearchConfig::validate() const {
+    require(patch_size >= 3, "patch_size", "must be >= 3");
+    require(columns >= 0, "columns", "must be >= 0 (0 = every column)");
+    require(row_step_px >= 1, "row_step_px", "must be >= 1");
+    require(coarse_step_px >= row_step_px && coarse_step_px <= patch_size, "coarse_step_px",
+            "must be in [row_step_px, patch_size]");
+    require(snap_radius_px >= 0, "snap_radius_px", "must be >= 0");
+    require(snap_min_gradient >= 0.0, "snap_min_gradient", "must be >= 0");
+    require(coarse_grid_px >= 1, "coarse_grid_px", "must be >= 1");
+    require(fine_margin_px >= 0, "fine_margin_px", "must be >= 0");
+    require(top_row >= 0, "top_row", "must be >= 0");
+}
+
+std::vector<int> evenly_spaced_columns(int width, int count) {
+    if (width <= 0) throw std::invalid_argument("evenly_spaced_columns: width must be > 0");
+    if (count <= 0 || count > width) count = width;
+    std::vector<int> cols(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) {
+        cols[i] = static_cast<int>(std::floor((i + 0.5) * width / count));
+    }
+    return cols;
+}
+
+float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient) {
+    if (!std::isfinite(row) || image.empty()) return row;
+    const int h = image.rows;
+    const int c0 = std::max(0, x - 2), c1 = std::min(image.cols - 1, x + 2);
+    const int center = static_cast<int>(std::lround(row));
+    // Edge between rows r and r + 1 uses rows r - 1 .. r + 2.
+    const int r_lo = std::max(1, center - radius_px);
+    const int r_hi = std::min(h - 3, center + radius_px);
+    double best = -1.0;
+    int best_r = center;
+    for (int r = r_lo; r <= r_hi; ++r) {
+        double upper = 0.0, lower = 0.0;
+        for (int c = c0; c <= c1; ++c) {
+            upper += grey_at(image, r - 1, c) + grey_at(image, r, c);
+            lower += grey_at(image, r + 1, c) + grey_at(image, r + 2, c);
+        }
+        const double g = std::abs(upper - lower) / (2.0 * (c1 - c0 + 1));
+        // Ties go to the row nearer the classifier's estimate.
+        if (g > best || (g == best && std::abs(r - double(row)) < std::abs(best_r - double(row)))) {
+            best = g;
+            best_r = r;
+        }
+    }
+    return best >= min_gradient ? static_cast<float>(best_r) : row;
+}
+
+ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
+
+bool ColumnSearcher::traversable_at(int x, int y) {
+    const int s = config_.patch_size;
+    const int left = std::clamp(x - s / 2, 0, width_ - s);
+    if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
+    extractor_->compute(left, y, s, feature_.data());
+    ++classified_;
+    return classifier_->traversable(feature_.data());
+}
+
+float ColumnSearcher::search_from(int x, int y0, int coarse) {
+    const int s = config_.patch_size;
+    const int bottom = height_ - s;  // lowest patch row
+    y0 = std::clamp(y0, top_, bottom);
+    // PixelLaser 2.4: classify upward until the first untraversable patch. y_trav is the patch
+    // row known traversable (bottom + coarse: "below the image"), y_untrav the one known not.
+    int y_trav = bottom + coarse, y_untrav = 0;
+    if (traversable_at(x, y0)) {
+        y_trav = y0;
+        int y = y0;
+        for (;;) {
+            if (y == top_) return kNone;  // floor up to the top of the search region
+            y = std::max(top_, y - coarse);
+            if (!traversable_at(x, y)) break;
+            y_trav = y;
+        }
+        y_untrav = y;
+    } else {
+        // Started inside an obstacle (coarse-to-fine start above the boundary): go down.
+        y_untrav = y0;
+        int y = y0;
+        while (y < bottom) {
+            y = std::min(bottom, y + coarse);
+            if (traversable_at(x, y)) {
+                y_trav = y;
+                break;
+            }
+            y_untrav = y;
+        }
+    }
+    // Refine inside (y_untrav, y_trav) by bisection to row_step resolution.
+    while (y_trav - y_untrav > config_.row_step_px && y_trav <= bottom) {
+        const int mid = (y_trav + y_untrav) / 2;
+        if (traversable_at(x, mid))
+            y_trav = mid;
+        else
+            y_untrav = mid;
+    }
+    // A patch is called untraversable when about half of it shows obstacle, so the first
+    // non-floor row sits near the middle of the patch at the change.
+    const double change = 0.5 * (y_trav + y_untrav);
+    const double row = change + 0.5 * s - 1.0 + config_.raw_offset_px;
+    return static_cast<float>(std::clamp(row, static_cast<double>(top_), height_ - 1.0));
+}
+
+void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor& extractor,
+                            const classify::KnnRatioClassifier& classifier,
+                            const std::vector<int>& columns, Boundary& out) {
+    if (classifier.dims() != extractor.dims()) {
+        throw std::invalid_argument(
+            "column search: the classifier's feature count (" + std::to_string(classifier.dims()) +
+            ") differs from the extractor's (" + std::to_string(extractor.dims()) + ")");
+    }
+    if (bgr.cols != extractor.width() || bgr.rows != extractor.height()) {
+        throw std::invalid_argument("column search: the image is not the prepared frame's size");
+    }
+    if (extractor.height() < config_.patch_size || extractor.width() < config_.patch_size) {
+        throw std::invalid_argument("column search: the image is smaller than one patch");
+    }
+    extractor_ = &extractor;
+    classifier_ = &classifier;
+    width_ = extractor.width();
+    height_ = extractor.height();
+    top_ = std::min(config_.top_row, height_ - config_.patch_size);
+    feature_.resize(static_cast<std::size_t>(extractor.dims()));
+    classified_ = 0;
+
+    const std::size_t n = columns.size();
+    out.columns = columns;
+    out.rows.assign(n, kNone);
+    out.raw_rows.assign(n, kNone);
+    for (const int c : columns) {
+        if (c < 0 || c >= width_)
+            throw std::invalid_argument("column search: column outside image");
+    }
+    // Coarse-to-fine (DESIGN.md "Where the time goes"): columns whose spacing is below the
+    // coarse grid are searched only near the boundary interpolated from the coarse columns.
+    std::vector<std::size_t> coarse;
+    std::size_t stride = 1;
+    if (n > 1) {
+        const double spacing = static_cast<double>(std::abs(columns.back() - columns.front())) /
+                               static_cast<double>(n - 1);
+        stride = std::max<std::size_t>(
+            1, static_cast<std::size_t>(config_.coarse_grid_px / std::max(spacing, 1e-9)));
+    }
+    for (std::size_t i = 0; i < n; i += stride) coarse.push_back(i);
+    if (!coarse.empty() && coarse.back() != n - 1 && n > 0) coarse.push_back(n - 1);
+
+    const int bottom = height_ - config_.patch_size;
+    for (const std::size_t i : coarse) {
+        out.raw_rows[i] = search_from(columns[i], bottom, config_.coarse_step_px);
+    }
+    // Columns in between start just below the predicted boundary and step by twice that margin,
+    // so a good prediction costs 3 classifications (floor, obstacle, one bisection).
+    const int fine_step =
+        std::clamp(2 * config_.fine_margin_px, config_.row_step_px, config_.coarse_step_px);
+    for (std::size_t k = 0; k + 1 < coarse.size(); ++k) {
+        const std::size_t a = coarse[k], b = coarse[k + 1];
+        const float ra = out.raw_rows[a], rb = out.raw_rows[b];
+        for (std::size_t i = a + 1; i < b; ++i) {
+            // Start near the boundary interpolated from the two neighbours; across a jump
+            // (a nearer obstacle on one side) start below the lower of the two, so the search
+            // from below still meets the nearer obstacle first.
+            double predicted;
+            if (std::isnan(ra) && std::isnan(rb)) {
+                predicted = static_cast<double>(top_);
+            } else if (std::isnan(ra) || std::isnan(rb)) {
+                predicted = std::isnan(ra) ? rb : ra;
+            } else if (std::abs(ra - rb) > static_cast<float>(config_.patch_size)) {
+                predicted = std::max(ra, rb);
+            } else {
+                const double t = static_cast<double>(i - a) / static_cast<double>(b - a);
+                predicted = ra + t * (rb - ra);
+            }
+            // Invert search_from's row formula: the patch row whose middle is the boundary.
+            const double patch_row =
+                predicted - config_.raw_offset_px + 1.0 - 0.5 * config_.patch_size;
+            const int y0 = static_cast<int>(std::lround(patch_row)) + config_.fine_margin_px;
+            out.raw_rows[i] = search_from(columns[i], y0, fine_step);
+        }
+    }
+    // PixelLaser 3.2: snap to the strongest nearby intensity edge.
+    for (std::size_t i = 0; i < n; ++i) {
+        out.rows[i] = config_.snap_to_edge
+                          ? snap_to_edge(bgr, columns[i], out.raw_rows[i], config_.snap_radius_px,
+                                         config_.snap_min_gradient)
+                          : out.raw_rows[i];
+    }
+    extractor_ = nullptr;
+    classifier_ = nullptr;
+}
+
+void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
+                         features::PatchFeatureExtractor& extractor,
+                         const classify::KnnRatioClassifier& classifier, ColumnSearchConfig config,
+                         int columns, std::vector<double>& offsets) {
+    if (truth.size() != static_cast<std::size_t>(bgr.cols)) {
+        throw std::invalid_argument("collect_raw_offsets: truth needs one row per image column");
+    }
+    config.snap_to_edge = false;
+    config.raw_offset_px = 0.0;
+    ColumnSearcher searcher(config);
+    extractor.prepare(bgr);
+    Boundary b;
+    searcher.search(bgr, extractor, classifier, evenly_spaced_columns(bgr.cols, columns), b);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+        const float t = truth[b.columns[i]];
+        if (std::isfinite(t) && std::isfinite(b.raw_rows[i])) {
+            offsets.push_back(static_cast<double>(t) - b.raw_rows[i]);
+        }
+    }
+}
+
+double median_offset(std::vector<double> offsets) {
+    if (offsets.empty()) return 0.0;
+    const auto mid = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
+    std::nth_element(offsets.begin(), mid, offsets.end());
+    return *mid;
+}
+
+}  // namespace monoscan::segment

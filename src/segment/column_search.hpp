@@ -1,0 +1,106 @@
+#pragma once
+// Bottom-up column search and edge snapping (PixelLaser 2.4, 3.2). For each chosen image column
+// x, 20x20 patches centred on the column (left edge x - size/2) are classified upward from the
+// bottom of the image until the first untraversable one; the boundary row is placed inside the
+// step where the classification changed, then snapped to the strongest vertical intensity edge
+// within a few pixels (Fig. 4's red contour), when that edge is strong enough.
+//
+// Row step: the paper steps by whole patches. We classify upward in steps of `row_step_px`
+// (default 5 = patch/4): a finer step localises the change to +-2.5 px before snapping instead
+// of +-10 px, at 4x the classifications; `coarse_step_px` (default = patch size) first finds the
+// change at patch resolution and then refines only inside that interval, which costs about
+// log2(patch/row_step) extra classifications rather than 4x. See docs/pixellaser.md.
+//
+// Full resolution (many columns) uses coarse-to-fine: columns on a coarse grid are searched
+// from the bottom, the others only around the boundary interpolated from their coarse
+// neighbours (DESIGN.md "Where the time goes").
+
+#include <vector>
+
+#include "classify/knn_classifier.hpp"
+#include "features/patch_features.hpp"
+
+namespace monoscan::segment {
+
+struct ColumnSearchConfig {
+    int patch_size = 20;              ///< pixels, square patches (PixelLaser 2.1)
+    int columns = 32;                 ///< number of image columns searched; 0 = every column
+    int row_step_px = 5;              ///< final resolution of the bottom-up search
+    int coarse_step_px = 20;          ///< first pass step (<= patch_size so no row is skipped)
+    bool snap_to_edge = true;         ///< PixelLaser 3.2 edge snapping
+    int snap_radius_px = 6;           ///< search the edge within +-radius of the classifier's row
+    double snap_min_gradient = 12.0;  ///< grey levels per pixel; weaker edges are not snapped
+    int coarse_grid_px = 16;          ///< coarse-to-fine: spacing of the fully searched columns
+    int fine_margin_px = 5;           ///< coarse-to-fine: start this far below the interpolated row
+    int top_row = 0;                  ///< search region: rows >= top_row (e.g. below the horizon)
+    /// Added to the classifier's boundary row before snapping. A patch that straddles the
+    /// boundary is often called floor (its mixed colours give it a high, floor-like variance),
+    /// so the raw row sits above the true one by a texture-dependent amount;
+    /// train_pixellaser measures it on the training frames (median of true - raw).
+    double raw_offset_px = 0.0;
+    void validate() const;  ///< throws std::invalid_argument naming the field
+};
+
+/// The floor boundary per chosen column. rows[i] belongs to columns[i]: the image row of the
+/// first non-floor pixel (as in the truth CSV), NaN = no boundary found (floor reaches the
+/// top of the search region). raw_rows are the rows before edge snapping.
+struct Boundary {
+    std::vector<int> columns;
+    std::vector<float> rows;
+    std::vector<float> raw_rows;
+    std::size_t size() const { return columns.size(); }
+};
+
+/// Evenly spaced columns for a column count (0 = every column): column centres of `count`
+/// equal slices of the width, so patches centred on them stay inside the image.
+std::vector<int> evenly_spaced_columns(int width, int count);
+
+/// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).
+class ColumnSearcher {
+  public:
+    explicit ColumnSearcher(ColumnSearchConfig config);
+
+    /// Searches `columns` (any order; values in [0, width)) of the frame the extractor was
+    /// prepared on (bgr is needed for edge snapping; the extractor may be prepared lazily:
+    /// rows are extended upward as the search needs them). classifier.dims() must equal
+    /// extractor.dims() (std::invalid_argument otherwise).
+    void search(const cv::Mat& bgr, features::PatchFeatureExtractor& extractor,
+                const classify::KnnRatioClassifier& classifier, const std::vector<int>& columns,
+                Boundary& out);
+
+    /// Number of patches classified by the last search (for benchmarks and tests).
+    std::size_t classified_patches() const { return classified_; }
+    const ColumnSearchConfig& config() const { return config_; }
+
+  private:
+    // Classifies the patch centred on column x with top row y (extends the extractor upward).
+    bool traversable_at(int x, int y);
+    // Brackets and refines the transition in column x starting from patch row y0; returns the
+    // raw boundary row or NaN when the floor reaches the top of the search region.
+    float search_from(int x, int y0, int step);
+
+    ColumnSearchConfig config_;
+    std::size_t classified_ = 0;
+    std::vector<float> feature_;                            // scratch feature vector
+    features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
+    const classify::KnnRatioClassifier* classifier_ = nullptr;
+    int width_ = 0, height_ = 0, top_ = 0;
+};
+
+/// For calibrating ColumnSearchConfig::raw_offset_px on a labelled frame: searches `columns`
+/// evenly spaced columns without snapping and offset, and appends true - raw for every column
+/// where both are finite. `truth` has one row per image column.
+void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
+                         features::PatchFeatureExtractor& extractor,
+                         const classify::KnnRatioClassifier& classifier, ColumnSearchConfig config,
+                         int columns, std::vector<double>& offsets);
+/// Median of the collected offsets (0 when there are none).
+double median_offset(std::vector<double> offsets);
+
+/// PixelLaser 3.2 edge snapping: the strongest grey-level edge between rows r and r + 1 of
+/// column x (averaged over columns x-2..x+2, difference of 2-row sums) for r within +-radius
+/// of `row`; returns r (the first non-floor row at that edge), or `row` unchanged when no edge
+/// reaches min_gradient (grey levels per pixel). `image` is CV_8UC1 (grey) or CV_8UC3 (BGR).
+float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient);
+
+}  // namespace monoscan::segment

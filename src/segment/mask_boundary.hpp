@@ -1,0 +1,17 @@
+#pragma once
+// Ground-truth floor boundary from a traversability mask: per column, the row of the first
+// non-traversable pixel going up from the bottom (the convention of the dataset's truth CSV).
+
+#include <vector>
+
+#include "core/mask.hpp"
+
+namespace monoscan::segment {
+
+/// One entry per column (index = column). Going up from the bottom row, the row of the first
+/// pixel that is not traversable (value != 255); NaN when the whole column is traversable, or
+/// when that first pixel is unknown (128): then the transition is not known. Throws
+/// std::invalid_argument when the mask is empty or its data size is not width * height.
+std::vector<float> boundary_from_mask(const Mask& mask);
+
+}  // namespace monoscan::segment

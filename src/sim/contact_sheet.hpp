@@ -1,0 +1,21 @@
+#pragma once
+// Pictures of what the simulator renders: a frame with its ground truth overlaid (obstacle
+// pixels tinted red, the boundary row drawn green) and a grid of such frames.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sim/renderer.hpp"
+
+namespace monoscan::sim {
+
+/// The frame's image with obstacle pixels tinted red and the boundary row marked green.
+cv::Mat overlay_truth(const RenderedFrame& frame);
+
+/// A grid of overlay_truth() images, `columns` wide, each scaled by `scale`; above each, the
+/// plain image and the overlay side by side when `pairs` is true.
+cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, double scale,
+                      bool pairs = true);
+
+}  // namespace monoscan::sim

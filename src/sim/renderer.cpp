@@ -1,0 +1,424 @@
+#include "sim/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/random.hpp"
+#include "sim/texture.hpp"
+
+namespace monoscan::sim {
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+float luminance(const Rgb& c) { return 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]; }
+
+/// Runs fn(begin, end) over [0, n) in blocks, on several cores when `parallel`. Work items are
+/// independent, so the result does not depend on the split.
+template <typename Fn>
+void for_blocks(int n, bool parallel, const Fn& fn) {
+    if (!parallel) {
+        fn(0, n);
+        return;
+    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 8),
+                      [&](const tbb::blocked_range<int>& r) { fn(r.begin(), r.end()); });
+}
+
+/// 8-bit output for a linear value in [0, 1]: a gamma 2.2 curve with a gentle toe, as webcams
+/// deliver.
+struct ToneCurve {
+    static constexpr int kSize = 4096;
+    std::array<std::uint8_t, kSize> lut{};
+    ToneCurve() {
+        for (int i = 0; i < kSize; ++i) {
+            const double x = static_cast<double>(i) / (kSize - 1);
+            const double y = std::pow(x, 1.0 / 2.2) * (0.96 + 0.04 * x);
+            lut[static_cast<std::size_t>(i)] =
+                static_cast<std::uint8_t>(std::clamp(std::lround(255.0 * y), 0L, 255L));
+        }
+    }
+    std::uint8_t operator()(float x) const {
+        const int i = static_cast<int>(std::clamp(x, 0.0f, 1.0f) * (kSize - 1) + 0.5f);
+        return lut[static_cast<std::size_t>(i)];
+    }
+};
+
+const ToneCurve& tone_curve() {
+    static const ToneCurve curve;
+    return curve;
+}
+
+/// Points on a light's disc: a Vogel spiral, the first four spread over the quadrants so they
+/// make a good early test for "fully lit" / "fully shadowed".
+std::array<Eigen::Vector2d, 12> light_samples() {
+    std::array<Eigen::Vector2d, 12> s;
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    const int order[12] = {11, 5, 8, 2, 0, 1, 3, 4, 6, 7, 9, 10};
+    for (int k = 0; k < 12; ++k) {
+        const int i = order[k];
+        const double r = std::sqrt((i + 0.5) / 12.0), a = i * golden;
+        s[static_cast<std::size_t>(k)] = {r * std::cos(a), r * std::sin(a)};
+    }
+    return s;
+}
+
+}  // namespace
+
+struct Renderer::Trace {
+    cv::Mat radiance;  ///< CV_32FC3, BGR, linear
+    Mask mask, footprint;
+    cv::Mat depth;
+    std::vector<double> row_luma;
+};
+
+Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& config)
+    : scene_(std::move(world)), camera_(camera), config_(config) {
+    camera_.validate();
+    config_.validate();
+    const Eigen::Isometry3d T_robot_camera = camera_.T_robot_camera();
+    camera_robot_ = T_robot_camera.translation();
+    const auto n = static_cast<std::size_t>(camera_.width) * camera_.height;
+    rays_robot_.resize(n);
+    vignette_.resize(n);
+    const double corner = std::hypot(std::max(camera_.cx, camera_.width - camera_.cx),
+                                     std::max(camera_.cy, camera_.height - camera_.cy));
+    for_blocks(camera_.height, config_.parallel, [&](int r0, int r1) {
+        for (int v = r0; v < r1; ++v)
+            for (int u = 0; u < camera_.width; ++u) {
+                const auto i = static_cast<std::size_t>(v) * camera_.width + u;
+                const Eigen::Vector3d ray = camera_.ray(Eigen::Vector2d(u, v));
+                rays_robot_[i] = (T_robot_camera.linear() * ray).cast<float>();
+                const double rn = std::hypot(u - camera_.cx, v - camera_.cy) / corner;
+                // Natural vignetting falls roughly with the fourth power of the field angle;
+                // a quadratic in the radius is its webcam-sized approximation.
+                vignette_[i] = static_cast<float>(1.0 - config_.vignetting * rn * rn);
+            }
+    });
+    bake_light_map();
+}
+
+Eigen::Vector3f Renderer::direct_light(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
+    Eigen::Vector3f e = Eigen::Vector3f::Zero();
+    for (const PointLight& l : scene_.world().lights) {
+        const Eigen::Vector3d to = l.position - p;
+        const double d2 = to.squaredNorm();
+        const double cosine = n.dot(to) / std::sqrt(d2);
+        if (cosine <= 0.0) continue;
+        const auto w = static_cast<float>(l.intensity * cosine / d2);
+        e += w * Eigen::Vector3f(l.color[0], l.color[1], l.color[2]);
+    }
+    return e;
+}
+
+void Renderer::bake_light_map() {
+    const World& w = scene_.world();
+    lm_min_ = scene_.bounds_min() - Eigen::Vector2d::Constant(0.5);
+    const Eigen::Vector2d extent = scene_.bounds_max() + Eigen::Vector2d::Constant(0.5) - lm_min_;
+    lm_cell_ = std::max(config_.light_map_cell_m, std::sqrt(extent.x() * extent.y() / 1.5e6));
+    lm_nx_ = static_cast<int>(std::ceil(extent.x() / lm_cell_)) + 1;
+    lm_ny_ = static_cast<int>(std::ceil(extent.y() / lm_cell_)) + 1;
+    light_map_.assign(static_cast<std::size_t>(lm_nx_) * lm_ny_, Eigen::Vector3f::Zero());
+    const auto samples = light_samples();
+    for_blocks(lm_ny_, config_.parallel, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < lm_nx_; ++x) {
+                const Eigen::Vector3d p(lm_min_.x() + x * lm_cell_, lm_min_.y() + y * lm_cell_,
+                                        1e-4);
+                if (scene_.prism_at(p.head<2>()) >= 0) continue;  // inside a wall: never seen
+                // Bounced light is weaker close to the foot of an obstacle (contact shadow).
+                const double near = scene_.distance_to_obstacle(p.head<2>(), 0.05);
+                const double ao = 1.0 - 0.45 * std::exp(-std::max(near, 0.0) / 0.12);
+                Eigen::Vector3f e = Eigen::Vector3f::Constant(static_cast<float>(w.ambient * ao));
+                for (const PointLight& l : w.lights) {
+                    const Eigen::Vector3d to = l.position - p;
+                    const double d2 = to.squaredNorm();
+                    const double direct = l.intensity * to.z() / (std::sqrt(d2) * d2);
+                    if (direct < 1e-3) continue;
+                    double visible = 1.0;
+                    if (config_.shadows) {
+                        auto lit = [&](int k) {
+                            const Eigen::Vector3d q =
+                                l.position + Eigen::Vector3d(l.radius_m * samples[k].x(),
+                                                             l.radius_m * samples[k].y(), 0.0);
+                            return scene_.occluded(p, q) ? 0 : 1;
+                        };
+                        int count = 0;
+                        for (int k = 0; k < 4; ++k) count += lit(k);
+                        if (count == 0 || count == 4) {
+                            visible = count / 4.0;
+                        } else {  // penumbra: all samples
+                            for (int k = 4; k < 12; ++k) count += lit(k);
+                            visible = count / 12.0;
+                        }
+                    }
+                    e += static_cast<float>(direct * visible) *
+                         Eigen::Vector3f(l.color[0], l.color[1], l.color[2]);
+                }
+                light_map_[static_cast<std::size_t>(y) * lm_nx_ + x] = e;
+            }
+    });
+}
+
+Eigen::Vector3f Renderer::floor_irradiance(double x, double y) const {
+    const double gx = std::clamp((x - lm_min_.x()) / lm_cell_, 0.0, lm_nx_ - 1.001);
+    const double gy = std::clamp((y - lm_min_.y()) / lm_cell_, 0.0, lm_ny_ - 1.001);
+    const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+    const auto fx = static_cast<float>(gx - ix), fy = static_cast<float>(gy - iy);
+    const auto i = static_cast<std::size_t>(iy) * lm_nx_ + ix;
+    const Eigen::Vector3f a = light_map_[i] + fx * (light_map_[i + 1] - light_map_[i]);
+    const Eigen::Vector3f b =
+        light_map_[i + lm_nx_] + fx * (light_map_[i + lm_nx_ + 1] - light_map_[i + lm_nx_]);
+    return a + fy * (b - a);
+}
+
+void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
+                          bool with_truth, std::uint64_t seed) const {
+    const World& world = scene_.world();
+    const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
+    const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
+    const Eigen::Vector3d origin(cam_xy.x(), cam_xy.y(), camera_robot_.z());
+    const double inv_f = 1.0 / camera_.fx;
+    const Material& floor_material =
+        world.materials[static_cast<std::size_t>(world.floor_material)];
+    const RenderConfig& cfg = config_;
+    for (int v = row_begin; v < row_end; ++v) {
+        auto* rad = out.radiance.ptr<cv::Vec3f>(v);
+        auto* depth = with_truth ? out.depth.ptr<std::uint16_t>(v) : nullptr;
+        double row_luma = 0.0;
+        for (int u = 0; u < camera_.width; ++u) {
+            const auto idx = static_cast<std::size_t>(v) * camera_.width + u;
+            const Eigen::Vector3f& r = rays_robot_[idx];
+            const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
+            const Hit hit = scene_.cast(origin, d, 1e4);
+            const Eigen::Vector3d p = origin + hit.t * d;
+            const double length = d.norm();
+            const double cos_incidence = std::abs(hit.normal.dot(d)) / length;
+            // Pixel footprint on the surface: distance / focal length, stretched by the
+            // incidence (geometric mean of the two directions).
+            const double footprint =
+                hit.t * length * inv_f / std::sqrt(std::max(cos_incidence, 0.02));
+            Rgb albedo{0, 0, 0};
+            Eigen::Vector3f e = Eigen::Vector3f::Zero();
+            std::uint8_t label = Mask::kUnknown;
+            switch (hit.surface) {
+                case Surface::kFloor:
+                    albedo = texture_albedo(floor_material, p.x(), p.y(), footprint, 0u);
+                    e = floor_irradiance(p.x(), p.y());
+                    label = Mask::kTraversable;
+                    break;
+                case Surface::kSide:
+                case Surface::kTop:
+                case Surface::kBottom: {
+                    const Prism& prism = scene_.prisms()[static_cast<std::size_t>(hit.prism)];
+                    const Material& m = world.materials[static_cast<std::size_t>(prism.material)];
+                    const auto salt = static_cast<std::uint32_t>(hit.prism + 1);
+                    if (hit.surface == Surface::kSide) {
+                        albedo = texture_albedo(m, hit.tangent, p.z(), footprint, salt);
+                        // Contact darkening near the floor for things standing on it.
+                        const double contact =
+                            prism.z_min > 0.0 ? 1.0 : 1.0 - 0.4 * std::exp(-p.z() / 0.06);
+                        e = Eigen::Vector3f::Constant(static_cast<float>(world.ambient * contact));
+                    } else {
+                        albedo = texture_albedo(m, p.x(), p.y(), footprint, salt);
+                        const double ambient =
+                            hit.surface == Surface::kTop ? world.ambient : 0.5 * world.ambient;
+                        e = Eigen::Vector3f::Constant(static_cast<float>(ambient));
+                    }
+                    e += direct_light(p, hit.normal);
+                    label = Mask::kObstacle;
+                    break;
+                }
+                case Surface::kCeiling:
+                    albedo = world.ceiling_color;
+                    e = Eigen::Vector3f::Constant(static_cast<float>(1.5 * world.ambient));
+                    break;
+                case Surface::kNone:
+                    albedo = {0.02f, 0.02f, 0.02f};
+                    e = Eigen::Vector3f::Ones();
+                    break;
+            }
+            const cv::Vec3f pixel(albedo[2] * e.z(), albedo[1] * e.y(), albedo[0] * e.x());
+            rad[u] = pixel;
+            row_luma += 0.0722 * pixel[0] + 0.7152 * pixel[1] + 0.2126 * pixel[2];
+            if (!with_truth) continue;
+            out.mask.at(v, u) = label;
+            std::uint8_t foot_label = label;
+            if (label == Mask::kTraversable) {
+                const int over = scene_.prism_at(p.head<2>());
+                if (over >= 0) foot_label = Mask::kObstacle;
+            }
+            out.footprint.at(v, u) = foot_label;
+            // Kinect-like depth: camera z (= t, rays have unit z), with holes on dark and
+            // grazing surfaces and outside the working range; noise grows with z^2.
+            std::uint16_t mm = 0;
+            const bool seen = hit.surface != Surface::kNone && hit.t >= cfg.depth_min_m &&
+                              hit.t <= cfg.depth_max_m && cos_incidence > 0.15 &&
+                              luminance(albedo) > 0.04f;
+            if (seen) {
+                const double sigma = 0.0012 + 0.0019 * (hit.t - 0.4) * (hit.t - 0.4);
+                const double z = hit.t + sigma * fast_normal(mix64(seed ^ (idx * 0x9e37u + 7u)));
+                mm = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000.0), 1L, 65535L));
+            }
+            depth[u] = mm;
+        }
+        out.row_luma[static_cast<std::size_t>(v)] = row_luma;
+    }
+}
+
+RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::uint64_t seed,
+                               const Pose2* T_world_robot_shutter_open) const {
+    const int w = camera_.width, h = camera_.height;
+    Trace trace;
+    trace.radiance.create(h, w, CV_32FC3);
+    trace.mask = Mask(w, h);
+    trace.footprint = Mask(w, h);
+    trace.depth.create(h, w, CV_16UC1);
+    trace.row_luma.assign(static_cast<std::size_t>(h), 0.0);
+    for_blocks(h, config_.parallel,
+               [&](int r0, int r1) { trace_rows(T_world_robot, r0, r1, trace, true, seed); });
+
+    // Motion blur: average the radiance over poses from shutter-open to now.
+    const int blur_n = config_.motion_blur_samples;
+    if (blur_n >= 2 && T_world_robot_shutter_open != nullptr) {
+        const Pose2& a = *T_world_robot_shutter_open;
+        cv::Mat sum = trace.radiance.clone();
+        Trace sub;
+        sub.radiance.create(h, w, CV_32FC3);
+        sub.row_luma.assign(static_cast<std::size_t>(h), 0.0);
+        for (int k = 0; k < blur_n - 1; ++k) {
+            const double f = static_cast<double>(k) / (blur_n - 1);
+            const Pose2 pose(a.x + f * (T_world_robot.x - a.x), a.y + f * (T_world_robot.y - a.y),
+                             a.theta + f * normalize_angle(T_world_robot.theta - a.theta));
+            for_blocks(h, config_.parallel,
+                       [&](int r0, int r1) { trace_rows(pose, r0, r1, sub, false, seed); });
+            sum += sub.radiance;
+        }
+        trace.radiance = sum / static_cast<double>(blur_n);
+    }
+
+    RenderedFrame frame;
+    double luma = 0.0;
+    for (double l : trace.row_luma) luma += l;
+    luma /= static_cast<double>(w) * h;
+    double exposure = config_.auto_exposure ? config_.exposure_target / std::max(luma, 1e-4) : 1.0;
+    // Auto-exposure hunts slowly around its target, as webcams do when the scene changes.
+    exposure *= 1.0 + config_.exposure_drift *
+                          std::sin(2.0 * std::numbers::pi * time_s / config_.exposure_period_s);
+    exposure = std::clamp(exposure, 0.02, 50.0);
+    frame.exposure = exposure;
+
+    if (config_.blur_sigma_px > 0.0)
+        cv::GaussianBlur(trace.radiance, trace.radiance, cv::Size(0, 0), config_.blur_sigma_px);
+
+    frame.image.create(h, w, CV_8UC3);
+    const ToneCurve& curve = tone_curve();
+    const auto read2 = static_cast<float>(config_.noise_read * config_.noise_read);
+    const auto shot = static_cast<float>(config_.noise_shot);
+    const bool noisy = read2 > 0.0f || shot > 0.0f;
+    for_blocks(h, config_.parallel, [&](int r0, int r1) {
+        for (int v = r0; v < r1; ++v) {
+            const auto* rad = trace.radiance.ptr<cv::Vec3f>(v);
+            auto* out = frame.image.ptr<cv::Vec3b>(v);
+            for (int u = 0; u < w; ++u) {
+                const auto idx = static_cast<std::size_t>(v) * w + u;
+                const auto gain = static_cast<float>(exposure) * vignette_[idx];
+                const std::uint64_t hash = mix64(seed * 0x100000001b3ull + idx);
+                for (int ch = 0; ch < 3; ++ch) {
+                    float x = rad[u][ch] * gain;
+                    if (noisy) {
+                        const float sigma = std::sqrt(shot * std::max(x, 0.0f) + read2);
+                        x += sigma * fast_normal(mix64(hash + static_cast<std::uint64_t>(ch)));
+                    }
+                    out[u][ch] = curve(x);
+                }
+            }
+        }
+    });
+    if (config_.jpeg_quality > 0) {
+        std::vector<std::uint8_t> buffer;
+        cv::imencode(".jpg", frame.image, buffer, {cv::IMWRITE_JPEG_QUALITY, config_.jpeg_quality});
+        frame.image = cv::imdecode(buffer, cv::IMREAD_COLOR);
+    }
+
+    // Ground truth per column (definitions in the header).
+    frame.boundary_row.assign(static_cast<std::size_t>(w), kNaN);
+    frame.floor_range_m.assign(static_cast<std::size_t>(w), kNaN);
+    frame.foot_robot.assign(static_cast<std::size_t>(w),
+                            Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    const Eigen::Matrix3d R_robot_camera = camera_.T_robot_camera().linear();
+    const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
+    const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
+    const Pose2 T_robot_world = T_world_robot.inverse();
+    for (int u = 0; u < w; ++u) {
+        int row = -1;
+        for (int v = h - 1; v >= 0; --v)
+            if (trace.mask.at(v, u) != Mask::kTraversable) {
+                row = v;
+                break;
+            }
+        const auto cu = static_cast<std::size_t>(u);
+        if (row < 0 || trace.mask.at(row, u) == Mask::kUnknown) {
+            // The floor runs to the top of the image or meets the ceiling/nothing: no obstacle
+            // within range when the last floor pixel is already beyond range_max.
+            const int top = row < 0 ? 0 : row + 1;
+            if (top < h) {
+                const Eigen::Vector3d d = R_robot_camera * camera_.ray(Eigen::Vector2d(u, top));
+                if (d.z() < 0.0) {
+                    const double t = -camera_robot_.z() / d.z();
+                    const Eigen::Vector2d floor_point = camera_robot_.head<2>() + t * d.head<2>();
+                    if (row >= 0 || floor_point.norm() > config_.range_max_m)
+                        frame.floor_range_m[cu] = kInfF;
+                }
+            }
+            continue;
+        }
+        frame.boundary_row[cu] = static_cast<float>(row);
+        // The boundary pixel's own ray: where it meets the side of an obstacle standing on the
+        // floor, the foot is straight below the hit (this also holds on silhouette edges).
+        const Eigen::Vector3f& r = rays_robot_[static_cast<std::size_t>(row) * w + cu];
+        const Eigen::Vector3d d_pixel(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
+        const Eigen::Vector3d cam_world(cam_xy.x(), cam_xy.y(), camera_robot_.z());
+        const Hit seen = scene_.cast(cam_world, d_pixel, 1e4);
+        Eigen::Vector2d foot_world;
+        if (seen.surface == Surface::kSide &&
+            scene_.prisms()[static_cast<std::size_t>(seen.prism)].z_min <= 0.0) {
+            foot_world = (cam_world + seen.t * d_pixel).head<2>();
+        } else {
+            // Otherwise (a floating obstacle): along the floor under the ray through the
+            // boundary pixel's lower edge to the first obstacle standing on the floor.
+            const Eigen::Vector3d d_robot =
+                R_robot_camera * camera_.ray(Eigen::Vector2d(u, row + 0.5));
+            Eigen::Vector2d dir(c * d_robot.x() - s * d_robot.y(),
+                                s * d_robot.x() + c * d_robot.y());
+            if (dir.norm() < 1e-12) continue;
+            dir.normalize();
+            const Hit foot =
+                scene_.cast(Eigen::Vector3d(cam_xy.x(), cam_xy.y(), 1e-3),
+                            Eigen::Vector3d(dir.x(), dir.y(), 0.0), config_.range_max_m + 50.0);
+            if (foot.surface != Surface::kSide) continue;
+            foot_world = cam_xy + foot.t * dir;
+        }
+        const Eigen::Vector2d foot_robot = T_robot_world * foot_world;
+        frame.foot_robot[cu] = foot_robot;
+        const double range = foot_robot.norm();
+        frame.floor_range_m[cu] = range > config_.range_max_m ? kInfF : static_cast<float>(range);
+    }
+    frame.mask = std::move(trace.mask);
+    frame.footprint_mask = std::move(trace.footprint);
+    frame.depth_mm = trace.depth;
+    return frame;
+}
+
+}  // namespace monoscan::sim

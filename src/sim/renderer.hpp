@@ -1,0 +1,87 @@
+#pragma once
+// Renders what the robot's camera sees in a world, with the ground truth for every stage.
+//
+// Each pixel's ray comes from CameraModel::ray() (distortion removed), so the image, the mask
+// and the ranges use exactly the geometry the rest of the pipeline assumes. Lighting: ambient
+// with contact darkening plus point lights; on the floor the lights cast soft shadows, baked
+// once per Renderer into a floor light map (the world is static). Then the camera: optical
+// softness, auto-exposure with slow hunting over time, vignetting, shot + read noise, a gamma
+// curve, optional motion blur and JPEG round trip.
+//
+// Ground truth definitions (docs/sim.md):
+//  - mask: 255 where the pixel's centre ray meets the floor, 0 where it meets an obstacle,
+//    128 where it meets the ceiling or nothing;
+//  - boundary_row[u]: the first row, going up from the bottom, whose mask is not 255 (rows
+//    below are floor); NaN when the column is all floor or the floor meets the ceiling/nothing;
+//  - foot_robot[u] / floor_range_m[u]: the obstacle's foot is the floor point straight below
+//    where the boundary pixel's ray meets the side of an obstacle standing on the floor (for a
+//    floating obstacle: the plan footprint of the ray through (u, boundary_row + 0.5) cast
+//    along the floor to the first standing obstacle); its distance from the robot origin is
+//    the floor range (+inf beyond range_max or when the floor meets nothing);
+//  - depth_mm: camera z of the hit in millimetres, 0 outside the Kinect-like range, on dark or
+//    grazing surfaces.
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/camera_model.hpp"
+#include "core/mask.hpp"
+#include "core/pose2.hpp"
+#include "sim/scene.hpp"
+
+namespace monoscan::sim {
+
+struct RenderedFrame {
+    cv::Mat image;        ///< CV_8UC3, BGR
+    Mask mask;            ///< what each pixel's ray meets (see above)
+    Mask footprint_mask;  ///< like mask, but floor under an overhang (table top, seat) is 0
+    cv::Mat depth_mm;     ///< CV_16UC1, millimetres, 0 = no reading
+    std::vector<float> boundary_row;          ///< per column
+    std::vector<float> floor_range_m;         ///< per column
+    std::vector<Eigen::Vector2d> foot_robot;  ///< obstacle foot, robot frame; NaN when none
+    double exposure = 1.0;                    ///< the exposure factor applied to this frame
+};
+
+class Renderer {
+  public:
+    /// Builds the scene and bakes the floor light map (about 0.1-0.5 s for a room).
+    /// Throws std::invalid_argument for a bad world, camera or config.
+    Renderer(World world, const CameraModel& camera, const RenderConfig& config);
+
+    /// The frame seen from pose T_world_robot at time `time_s` (drives exposure hunting);
+    /// `seed` draws the sensor noise. With motion blur on, `T_world_robot_shutter_open` is the
+    /// pose when the shutter opened (the image averages poses from it to T_world_robot; the
+    /// ground truth is for T_world_robot). Deterministic for equal arguments, threads or not.
+    RenderedFrame render(const Pose2& T_world_robot, double time_s, std::uint64_t seed,
+                         const Pose2* T_world_robot_shutter_open = nullptr) const;
+
+    const Scene& scene() const { return scene_; }
+    const CameraModel& camera() const { return camera_; }
+    const RenderConfig& config() const { return config_; }
+
+    /// Floor irradiance (light map, bilinear) at world point (x, y).
+    Eigen::Vector3f floor_irradiance(double x, double y) const;
+
+  private:
+    struct Trace;
+    void trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
+                    bool with_truth, std::uint64_t seed) const;
+    void bake_light_map();
+    Eigen::Vector3f direct_light(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
+
+    Scene scene_;
+    CameraModel camera_;
+    RenderConfig config_;
+    std::vector<Eigen::Vector3f> rays_robot_;  ///< per pixel, camera ray in the robot frame
+    std::vector<float> vignette_;              ///< per pixel brightness factor
+    Eigen::Vector3d camera_robot_{0, 0, 0};    ///< camera centre in the robot frame
+    // Floor light map over the scene bounds.
+    double lm_cell_ = 0.04;
+    int lm_nx_ = 1, lm_ny_ = 1;
+    Eigen::Vector2d lm_min_{0, 0};
+    std::vector<Eigen::Vector3f> light_map_;
+};
+
+}  // namespace monoscan::sim

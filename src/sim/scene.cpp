@@ -1,0 +1,352 @@
+#include "sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace monoscan::sim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Vector2d perp(const Eigen::Vector2d& a) { return {-a.y(), a.x()}; }
+
+/// Plan half extents of the prism's axis-aligned bounding box.
+Eigen::Vector2d aabb_half(const Prism& p) {
+    if (p.shape == Prism::Shape::kCircle) return {p.half.x(), p.half.x()};
+    const double ax = std::abs(p.axis.x()), ay = std::abs(p.axis.y());
+    return {ax * p.half.x() + ay * p.half.y(), ay * p.half.x() + ax * p.half.y()};
+}
+
+std::array<Eigen::Vector2d, 4> rect_corners(const Prism& p) {
+    const Eigen::Vector2d u = p.axis * p.half.x(), v = perp(p.axis) * p.half.y();
+    return {p.center + u + v, p.center - u + v, p.center - u - v, p.center + u - v};
+}
+
+}  // namespace
+
+Prism to_prism(const Wall& wall) {
+    Prism p;
+    const Eigen::Vector2d along = wall.to - wall.from;
+    const double length = along.norm();
+    p.center = 0.5 * (wall.from + wall.to);
+    p.axis = along / length;
+    // Half the thickness added at each end closes the corners where walls meet; a zero
+    // thickness still gets 5 mm so that rays cannot slip through.
+    const double half_thickness = std::max(0.5 * wall.thickness_m, 0.0025);
+    p.half = {0.5 * length + half_thickness, half_thickness};
+    p.z_min = 0.0;
+    p.z_max = wall.height_m;
+    p.material = wall.material;
+    p.bound_radius = p.half.norm();
+    return p;
+}
+
+Prism to_prism(const Box& box) {
+    Prism p;
+    p.center = box.center;
+    p.axis = {std::cos(box.yaw_rad), std::sin(box.yaw_rad)};
+    p.half = 0.5 * box.size_m;
+    p.z_min = box.z_min_m;
+    p.z_max = box.z_min_m + box.height_m;
+    p.material = box.material;
+    p.bound_radius = p.half.norm();
+    return p;
+}
+
+Prism to_prism(const Cylinder& c) {
+    Prism p;
+    p.shape = Prism::Shape::kCircle;
+    p.center = c.center;
+    p.half = {c.radius_m, c.radius_m};
+    p.z_min = c.z_min_m;
+    p.z_max = c.z_min_m + c.height_m;
+    p.material = c.material;
+    p.bound_radius = c.radius_m;
+    return p;
+}
+
+double prism_distance(const Prism& p, const Eigen::Vector2d& point) {
+    const Eigen::Vector2d rel = point - p.center;
+    if (p.shape == Prism::Shape::kCircle) return rel.norm() - p.half.x();
+    const Eigen::Vector2d q(std::abs(rel.dot(p.axis)) - p.half.x(),
+                            std::abs(rel.dot(perp(p.axis))) - p.half.y());
+    const Eigen::Vector2d outside = q.cwiseMax(0.0);
+    return outside.norm() + std::min(std::max(q.x(), q.y()), 0.0);
+}
+
+bool prisms_overlap(const Prism& a, const Prism& b, double tol) {
+    if (std::min(a.z_max, b.z_max) - std::max(a.z_min, b.z_min) <= tol) return false;
+    using S = Prism::Shape;
+    if (a.shape == S::kCircle && b.shape == S::kCircle)
+        return (a.center - b.center).norm() < a.half.x() + b.half.x() - tol;
+    if (a.shape == S::kCircle) return prism_distance(b, a.center) < a.half.x() - tol;
+    if (b.shape == S::kCircle) return prism_distance(a, b.center) < b.half.x() - tol;
+    // Separating axis test on the four edge normals of two rectangles.
+    const auto ca = rect_corners(a), cb = rect_corners(b);
+    for (const Eigen::Vector2d& axis : {a.axis, perp(a.axis), b.axis, perp(b.axis)}) {
+        double amin = kInf, amax = -kInf, bmin = kInf, bmax = -kInf;
+        for (int k = 0; k < 4; ++k) {
+            amin = std::min(amin, ca[k].dot(axis));
+            amax = std::max(amax, ca[k].dot(axis));
+            bmin = std::min(bmin, cb[k].dot(axis));
+            bmax = std::max(bmax, cb[k].dot(axis));
+        }
+        if (std::min(amax, bmax) - std::max(amin, bmin) <= tol) return false;
+    }
+    return true;
+}
+
+bool intersect_prism(const Prism& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                     double t_min, Hit& hit) {
+    const Eigen::Vector2d rel(o.x() - p.center.x(), o.y() - p.center.y());
+    const Eigen::Vector2d dir(d.x(), d.y());
+    double t_enter = -kInf, t_exit = kInf;
+    Eigen::Vector2d enter_normal(0, 0);
+    double tangent_at_enter = 0.0;
+    if (p.shape == Prism::Shape::kRect) {
+        const Eigen::Vector2d ax = p.axis, ay = perp(p.axis);
+        const double pos[2] = {rel.dot(ax), rel.dot(ay)};
+        const double vel[2] = {dir.dot(ax), dir.dot(ay)};
+        int enter_axis = -1;
+        double enter_sign = 0.0;
+        for (int i = 0; i < 2; ++i) {
+            const double h = p.half[i];
+            if (std::abs(vel[i]) < 1e-15) {
+                if (std::abs(pos[i]) > h) return false;
+                continue;
+            }
+            double t1 = (-h - pos[i]) / vel[i], t2 = (h - pos[i]) / vel[i];
+            double sign = -1.0;  // entering through the -h face when moving in +
+            if (t1 > t2) {
+                std::swap(t1, t2);
+                sign = 1.0;
+            }
+            if (t1 > t_enter) {
+                t_enter = t1;
+                enter_axis = i;
+                enter_sign = sign;
+            }
+            t_exit = std::min(t_exit, t2);
+            if (t_enter > t_exit) return false;
+        }
+        if (enter_axis >= 0) {
+            enter_normal = enter_sign * (enter_axis == 0 ? ax : ay);
+            // Along the face: the other local coordinate, offset per face so that opposite
+            // faces do not show the same texture.
+            const int other = 1 - enter_axis;
+            tangent_at_enter = pos[other] + t_enter * vel[other] +
+                               (enter_axis * 2 + (enter_sign > 0 ? 1 : 0)) * 7.31;
+        }
+    } else {
+        const double r = p.half.x();
+        const double a = dir.squaredNorm();
+        const double c = rel.squaredNorm() - r * r;
+        if (a < 1e-30) {
+            if (c > 0.0) return false;
+        } else {
+            const double b = rel.dot(dir);
+            const double disc = b * b - a * c;
+            if (disc < 0.0) return false;
+            const double s = std::sqrt(disc);
+            t_enter = (-b - s) / a;
+            t_exit = (-b + s) / a;
+            const Eigen::Vector2d at = rel + t_enter * dir;
+            enter_normal = at / r;
+            tangent_at_enter = std::atan2(at.y(), at.x()) * r;
+        }
+    }
+    if (t_exit <= t_min) return false;
+    // Side face: the ray enters the footprint at a height inside the prism.
+    if (t_enter > t_min && t_enter < hit.t) {
+        const double z = o.z() + t_enter * d.z();
+        if (z >= p.z_min && z <= p.z_max) {
+            hit.t = t_enter;
+            hit.surface = Surface::kSide;
+            hit.normal = {enter_normal.x(), enter_normal.y(), 0.0};
+            hit.tangent = tangent_at_enter;
+            return true;
+        }
+    }
+    // Top or bottom face: the ray crosses the prism's top/bottom plane inside the footprint.
+    const double lo = std::max(t_enter, t_min);
+    if (d.z() < 0.0) {
+        const double t_top = (p.z_max - o.z()) / d.z();
+        if (t_top >= lo && t_top <= t_exit && t_top < hit.t) {
+            hit.t = t_top;
+            hit.surface = Surface::kTop;
+            hit.normal = {0, 0, 1};
+            return true;
+        }
+    } else if (d.z() > 0.0 && p.z_min > 0.0) {
+        const double t_bottom = (p.z_min - o.z()) / d.z();
+        if (t_bottom >= lo && t_bottom <= t_exit && t_bottom < hit.t) {
+            hit.t = t_bottom;
+            hit.surface = Surface::kBottom;
+            hit.normal = {0, 0, -1};
+            return true;
+        }
+    }
+    return false;
+}
+
+Scene::Scene(World world) : world_(std::move(world)) {
+    if (auto problem = find_world_problem(world_))
+        throw std::invalid_argument("world '" + world_.name + "': " + problem->item + ": " +
+                                    problem->message);
+    for (const Wall& w : world_.walls) prisms_.push_back(to_prism(w));
+    for (const Box& b : world_.boxes) prisms_.push_back(to_prism(b));
+    for (const Cylinder& c : world_.cylinders) prisms_.push_back(to_prism(c));
+
+    min_ = Eigen::Vector2d(kInf, kInf);
+    max_ = -min_;
+    for (const Prism& p : prisms_) {
+        const Eigen::Vector2d h = aabb_half(p);
+        min_ = min_.cwiseMin(p.center - h);
+        max_ = max_.cwiseMax(p.center + h);
+    }
+    if (prisms_.empty()) min_ = max_ = Eigen::Vector2d::Zero();
+    min_ -= Eigen::Vector2d::Constant(0.05);
+    max_ += Eigen::Vector2d::Constant(0.05);
+    const Eigen::Vector2d extent = max_ - min_;
+    cell_ = std::max(0.2, std::sqrt(extent.x() * extent.y() / 65536.0));
+    nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_)));
+
+    // CSR fill: a prism goes into every cell its footprint may touch (cells whose centre lies
+    // within half a diagonal of the shape).
+    std::vector<std::vector<int>> cells(static_cast<std::size_t>(nx_) * ny_);
+    const double reach = 0.7072 * cell_ + 1e-9;
+    for (int i = 0; i < static_cast<int>(prisms_.size()); ++i) {
+        const Prism& p = prisms_[i];
+        const Eigen::Vector2d h = aabb_half(p);
+        const int x0 = std::max(0, static_cast<int>((p.center.x() - h.x() - min_.x()) / cell_));
+        const int x1 =
+            std::min(nx_ - 1, static_cast<int>((p.center.x() + h.x() - min_.x()) / cell_));
+        const int y0 = std::max(0, static_cast<int>((p.center.y() - h.y() - min_.y()) / cell_));
+        const int y1 =
+            std::min(ny_ - 1, static_cast<int>((p.center.y() + h.y() - min_.y()) / cell_));
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const Eigen::Vector2d centre = min_ + cell_ * Eigen::Vector2d(x + 0.5, y + 0.5);
+                if (prism_distance(p, centre) <= reach)
+                    cells[static_cast<std::size_t>(y) * nx_ + x].push_back(i);
+            }
+    }
+    cell_start_.assign(cells.size() + 1, 0);
+    for (std::size_t c = 0; c < cells.size(); ++c)
+        cell_start_[c + 1] = cell_start_[c] + static_cast<int>(cells[c].size());
+    cell_items_.reserve(static_cast<std::size_t>(cell_start_.back()));
+    for (const auto& c : cells) cell_items_.insert(cell_items_.end(), c.begin(), c.end());
+}
+
+template <bool kAnyHit>
+Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max,
+                    bool include_floor) const {
+    constexpr double kTMin = 1e-7;
+    Hit best;
+    best.t = t_max;
+    if (include_floor) {
+        if (d.z() < 0.0) {
+            const double t = -o.z() / d.z();
+            if (t > kTMin && t < best.t) {
+                best.t = t;
+                best.surface = Surface::kFloor;
+                best.normal = {0, 0, 1};
+            }
+        } else if (d.z() > 0.0 && world_.ceiling_height_m) {
+            const double t = (*world_.ceiling_height_m - o.z()) / d.z();
+            if (t > kTMin && t < best.t) {
+                best.t = t;
+                best.surface = Surface::kCeiling;
+                best.normal = {0, 0, -1};
+            }
+        }
+    }
+    if (prisms_.empty()) return best;
+
+    // Clip the footprint to the grid.
+    double t0 = kTMin, t1 = best.t;
+    const double pos[2] = {o.x(), o.y()}, vel[2] = {d.x(), d.y()};
+    const double lo[2] = {min_.x(), min_.y()}, hi[2] = {max_.x(), max_.y()};
+    for (int i = 0; i < 2; ++i) {
+        if (std::abs(vel[i]) < 1e-15) {
+            if (pos[i] < lo[i] || pos[i] > hi[i]) return best;
+            continue;
+        }
+        double a = (lo[i] - pos[i]) / vel[i], b = (hi[i] - pos[i]) / vel[i];
+        if (a > b) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    if (t0 > t1) return best;
+
+    // 2-D DDA over the cells the footprint crosses (Amanatides & Woo).
+    const double sx = o.x() + t0 * d.x(), sy = o.y() + t0 * d.y();
+    int ix = std::clamp(static_cast<int>((sx - min_.x()) / cell_), 0, nx_ - 1);
+    int iy = std::clamp(static_cast<int>((sy - min_.y()) / cell_), 0, ny_ - 1);
+    const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
+    const double delta_x = std::abs(d.x()) > 1e-15 ? cell_ / std::abs(d.x()) : kInf;
+    const double delta_y = std::abs(d.y()) > 1e-15 ? cell_ / std::abs(d.y()) : kInf;
+    double next_x = kInf, next_y = kInf;
+    if (std::abs(d.x()) > 1e-15)
+        next_x = (min_.x() + (ix + (step_x > 0 ? 1 : 0)) * cell_ - o.x()) / d.x();
+    if (std::abs(d.y()) > 1e-15)
+        next_y = (min_.y() + (iy + (step_y > 0 ? 1 : 0)) * cell_ - o.y()) / d.y();
+    for (;;) {
+        const int c = iy * nx_ + ix;
+        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            const int i = cell_items_[k];
+            if (intersect_prism(prisms_[i], o, d, kTMin, best)) {
+                best.prism = i;
+                if constexpr (kAnyHit) return best;
+            }
+        }
+        const double t_exit = std::min(next_x, next_y);
+        if (best.t <= t_exit || t_exit > t1) break;
+        if (next_x < next_y) {
+            ix += step_x;
+            next_x += delta_x;
+            if (ix < 0 || ix >= nx_) break;
+        } else {
+            iy += step_y;
+            next_y += delta_y;
+            if (iy < 0 || iy >= ny_) break;
+        }
+    }
+    return best;
+}
+
+Hit Scene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                double t_max) const {
+    return traverse<false>(origin, direction, t_max, true);
+}
+
+bool Scene::occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+    return traverse<true>(from, to - from, 1.0 - 1e-6, false).hit();
+}
+
+double Scene::distance_to_obstacle(const Eigen::Vector2d& point, double below_height_m) const {
+    double best = kInf;
+    for (const Prism& p : prisms_)
+        if (p.z_min < below_height_m) best = std::min(best, prism_distance(p, point));
+    return best;
+}
+
+int Scene::prism_at(const Eigen::Vector2d& point) const {
+    const Eigen::Vector2d rel = (point - min_) / cell_;
+    if (rel.x() < 0 || rel.y() < 0 || rel.x() >= nx_ || rel.y() >= ny_) return -1;
+    const int c = static_cast<int>(rel.y()) * nx_ + static_cast<int>(rel.x());
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
+        if (prism_distance(prisms_[cell_items_[k]], point) < 0.0) return cell_items_[k];
+    return -1;
+}
+
+bool Scene::in_collision(const Eigen::Vector2d& point, double radius_m,
+                         double below_height_m) const {
+    return distance_to_obstacle(point, below_height_m) < radius_m;
+}
+
+}  // namespace monoscan::sim

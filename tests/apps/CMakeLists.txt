@@ -1,0 +1,12 @@
+# End-to-end tests of the monoscan command line: they run the built binary (sim -> train -> scan
+# -> eval on a tiny dataset, --help, bad input) and check exit codes, outputs and messages.
+add_executable(test_apps cli_test.cpp)
+target_link_libraries(test_apps PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+                      GTest::gtest GTest::gtest_main)
+target_include_directories(test_apps PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(test_apps PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
+    MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+    MONOSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_apps monoscan)
+monoscan_set_warnings(test_apps)
+gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,230 @@
+// The monoscan binary end to end: sim -> train -> scan -> eval on a tiny simulated dataset,
+// --help on the PixelLaser commands, and bad input (one-line errors, exit codes 1 / 2).
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct CmdResult {
+    int code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+fs::path work_dir() {
+    static const fs::path dir = [] {
+        const fs::path d = fs::temp_directory_path() / "monoscan_cli_test";
+        fs::remove_all(d);
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+CmdResult monoscan(const std::string& args) {
+    const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
+    const std::string cmd = std::string("'") + MONOSCAN_BIN + "' -q " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    CmdResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+int lines(const std::string& s) {
+    int n = 0;
+    for (const char c : s) n += c == '\n';
+    return n;
+}
+
+// One tiny lab dataset (6 frames, 320x240) and a model trained on its first 3 frames, shared
+// by the tests below.
+class Cli : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        const CmdResult sim = monoscan("sim --world lab --out '" + data().string() +
+                                       "' --frames 6 --size 320x240 --rate 1 --no-sweep "
+                                       "--sheet-frames 0");
+        ASSERT_EQ(sim.code, 0) << sim.err;
+        const CmdResult train = monoscan("train --dataset '" + data().string() +
+                                         "' --frames 0:3 --out '" + model().string() + "'");
+        ASSERT_EQ(train.code, 0) << train.err;
+    }
+    static fs::path data() { return work_dir() / "lab"; }
+    static fs::path model() { return work_dir() / "model.yaml"; }
+};
+
+TEST_F(Cli, ScanAndEvalEndToEnd) {
+    ASSERT_TRUE(fs::exists(model()));
+    const fs::path scans = work_dir() / "scans";
+    const CmdResult scan =
+        monoscan("scan --model '" + model().string() + "' --dataset '" + data().string() +
+                 "' --frames 3:6 --columns 16 --out '" + scans.string() + "'");
+    ASSERT_EQ(scan.code, 0) << scan.err;
+    for (const char* f : {"scans.jsonl", "scans.carmen", "patches.jsonl"})
+        EXPECT_TRUE(fs::exists(scans / f)) << f;
+    std::ifstream jsonl(scans / "scans.jsonl");
+    std::string line;
+    int records = 0;
+    while (std::getline(jsonl, line)) {
+        const auto j = nlohmann::json::parse(line);
+        EXPECT_EQ(j.at("ranges").size(), 16u);
+        EXPECT_EQ(j.at("columns").size(), 16u);
+        ++records;
+    }
+    EXPECT_EQ(records, 3);
+    EXPECT_NE(slurp(scans / "scans.carmen").find("FLASER 16 "), std::string::npos);
+
+    const fs::path json = work_dir() / "eval" / "metrics.json";
+    const CmdResult eval = monoscan("eval --dataset '" + data().string() + "' --scans '" +
+                                    scans.string() + "' --json '" + json.string() + "'");
+    ASSERT_EQ(eval.code, 0) << eval.err;
+    EXPECT_NE(eval.out.find("boundary error"), std::string::npos);
+    const auto m = nlohmann::json::parse(slurp(json));
+    for (const char* key : {"frames", "columns", "boundary_px_mean", "boundary_px_median",
+                            "range_m_mean", "range_m_median", "patch_accuracy", "confusion"})
+        EXPECT_TRUE(m.contains(key)) << key;
+    EXPECT_EQ(m.at("frames").get<int>(), 3);
+    EXPECT_EQ(m.at("confusion").size(), 2u);
+    EXPECT_GT(m.at("patch_accuracy").get<double>(), 0.5);
+    EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_boundary_px.png"));
+    EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_range_m.png"));
+    EXPECT_TRUE(fs::exists(json.parent_path() / "overlays" / "000003.png"));
+}
+
+TEST_F(Cli, FeatureStudyPrintsATable) {
+    const CmdResult r =
+        monoscan("features --dataset '" + data().string() + "' --frames 0:2 --test-frames 2:4");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("red_mean"), std::string::npos);
+    EXPECT_NE(r.out.find("Pairs"), std::string::npos);
+}
+
+TEST(CliHelp, EveryPixelLaserCommandHasHelp) {
+    for (const char* cmd : {"sim", "train", "scan", "eval", "features", "fit-range", "import",
+                            "import rgbd", "import kitti", "import images", "demo"}) {
+        const CmdResult r = monoscan(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
+        EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;
+    }
+}
+
+TEST(CliFitRange, FitsExactHyperbola) {
+    const fs::path pairs = work_dir() / "pairs.csv";
+    std::ofstream out(pairs);
+    out << "row,distance_m\n";
+    for (int row = 260; row <= 460; row += 20)
+        out << row << "," << 300.0 / (row - 240) + 0.1 << "\n";
+    out.close();
+    const CmdResult r = monoscan("fit-range --pairs '" + pairs.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("horizon = 240.0"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, MissingFilesAreOneLineErrorsNamingTheFile) {
+    const CmdResult r = monoscan("scan --model /nonexistent/model.yaml --dataset '" +
+                                 data().string() + "' --out '" + (work_dir() / "x").string() + "'");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("/nonexistent/model.yaml"), std::string::npos) << r.err;
+    const CmdResult d = monoscan("train --dataset /nonexistent/data --out '" +
+                                 (work_dir() / "m.yaml").string() + "'");
+    EXPECT_EQ(d.code, 1);
+    EXPECT_EQ(lines(d.err), 1) << d.err;
+    EXPECT_NE(d.err.find("/nonexistent/data"), std::string::npos) << d.err;
+}
+
+TEST_F(Cli, BadFramesAndColumns) {
+    const CmdResult r = monoscan("train --dataset '" + data().string() + "' --frames x:y --out '" +
+                                 (work_dir() / "m.yaml").string() + "'");
+    EXPECT_TRUE(r.code == 1 || r.code == 2) << r.code;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    const CmdResult c =
+        monoscan("scan --model '" + model().string() + "' --dataset '" + data().string() +
+                 "' --columns many --out '" + (work_dir() / "x").string() + "'");
+    EXPECT_EQ(c.code, 2) << c.err;
+}
+
+TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
+    std::string text = slurp(model());
+    const auto at = text.find("red_mean, ");
+    ASSERT_NE(at, std::string::npos);
+    text.erase(at, 10);
+    const fs::path bad = work_dir() / "bad_model.yaml";
+    std::ofstream(bad) << text;
+    const CmdResult r = monoscan("scan --model '" + bad.string() + "' --dataset '" +
+                                 data().string() + "' --out '" + (work_dir() / "x").string() + "'");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("bad_model.yaml"), std::string::npos) << r.err;
+}
+
+// A copy of the dataset whose frames.csv points at other masks and no truth.
+fs::path copy_with_masks(const fs::path& from, const std::string& name, const cv::Mat& mask) {
+    const fs::path to = work_dir() / name;
+    fs::remove_all(to);
+    fs::copy(from, to, fs::copy_options::recursive);
+    std::ifstream in(to / "frames.csv");
+    std::ostringstream table;
+    std::string line;
+    std::getline(in, line);
+    table << line << "\n";
+    int i = 0;
+    while (std::getline(in, line)) {
+        // index,stamp,image,mask,depth,truth,...: new mask, no truth.
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) f.push_back(cell);
+        while (f.size() < 12) f.emplace_back();
+        f[3] = "alt_masks/" + std::to_string(i) + ".png";
+        f[5] = "";
+        fs::create_directories(to / "alt_masks");
+        cv::imwrite((to / f[3]).string(), mask);
+        for (std::size_t k = 0; k < f.size(); ++k) table << (k ? "," : "") << f[k];
+        table << "\n";
+        ++i;
+    }
+    in.close();
+    std::ofstream(to / "frames.csv") << table.str();
+    return to;
+}
+
+TEST_F(Cli, TrainingDataWithOneClassEmpty) {
+    const fs::path d = copy_with_masks(data(), "all_floor", cv::Mat(240, 320, CV_8UC1, 255));
+    const CmdResult r = monoscan("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
+                                 (work_dir() / "m.yaml").string() + "'");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST_F(Cli, MaskOfTheWrongSize) {
+    const fs::path d = copy_with_masks(data(), "small_masks", cv::Mat(24, 32, CV_8UC1, 255));
+    const CmdResult r = monoscan("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
+                                 (work_dir() / "m.yaml").string() + "'");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("alt_masks/0.png"), std::string::npos) << r.err;
+}
+
+}  // namespace

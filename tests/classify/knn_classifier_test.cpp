@@ -1,0 +1,95 @@
+#include "classify/knn_classifier.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+namespace monoscan::classify {
+namespace {
+
+// Two overlapping Gaussian classes with very different per-dimension scales.
+std::vector<float> gaussian_samples(int n, int dims, double offset, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<float> out;
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < dims; ++d) {
+            const double scale = d % 2 == 0 ? 100.0 : 0.5;
+            out.push_back(static_cast<float>((g(rng) + offset) * scale + 10.0 * d));
+        }
+    }
+    return out;
+}
+
+TEST(KnnRatioClassifier, MatchesBruteForce) {
+    for (const int dims : {1, 2, 6, 9}) {
+        const auto trav = gaussian_samples(300, dims, 0.0, 1);
+        const auto untrav = gaussian_samples(250, dims, 1.0, 2);
+        const KnnConfig config{.neighbors = 7};
+        const KnnRatioClassifier clf(trav, untrav, dims, config);
+        const auto queries = gaussian_samples(50, dims, 0.5, 3);
+        for (std::size_t i = 0; i < queries.size(); i += dims) {
+            const KnnScore fast = clf.score_details(queries.data() + i);
+            const KnnScore slow = brute_force_knn_score(trav, untrav, dims, config,
+                                                        clf.standardization(), queries.data() + i);
+            EXPECT_NEAR(fast.d_trav, slow.d_trav, 1e-4 * (1 + slow.d_trav)) << dims;
+            EXPECT_NEAR(fast.d_untrav, slow.d_untrav, 1e-4 * (1 + slow.d_untrav)) << dims;
+            EXPECT_NEAR(fast.score, slow.score, 1e-4 * (1 + slow.score)) << dims;
+            EXPECT_EQ(clf.traversable(queries.data() + i), slow.score >= config.threshold);
+        }
+    }
+}
+
+TEST(KnnRatioClassifier, ScoreDirectionAndThreshold) {
+    // One dimension: floor samples near 0, obstacle samples near 10.
+    const std::vector<float> trav = {0.0f, 0.1f, -0.1f}, untrav = {10.0f, 10.1f, 9.9f};
+    const KnnRatioClassifier clf(trav, untrav, 1, {.neighbors = 1, .standardize = false});
+    const float near_floor = 1.0f, near_obstacle = 9.0f, middle = 5.0f;
+    EXPECT_GT(clf.score(&near_floor), 1.0);  // d_untrav / d_trav: high = traversable
+    EXPECT_TRUE(clf.traversable(&near_floor));
+    EXPECT_FALSE(clf.traversable(&near_obstacle));
+    EXPECT_NEAR(clf.score(&middle), 1.0, 1e-6);
+    EXPECT_TRUE(clf.traversable(&middle));  // 1.0 >= 0.8: ties lean to floor
+    const KnnScore s = clf.score_details(&near_obstacle);
+    EXPECT_NEAR(s.d_trav, 8.9, 1e-5);
+    EXPECT_NEAR(s.d_untrav, 0.9, 1e-5);
+}
+
+TEST(KnnRatioClassifier, StandardisationIsZScoreOfPooledSamples) {
+    const std::vector<float> a = {0.0f, 100.0f}, b = {2.0f, 300.0f};
+    const Standardization s = Standardization::fit(a, b, 2);
+    EXPECT_DOUBLE_EQ(s.mean[0], 1.0);
+    EXPECT_DOUBLE_EQ(s.mean[1], 200.0);
+    EXPECT_DOUBLE_EQ(s.scale[0], 1.0);
+    EXPECT_DOUBLE_EQ(s.scale[1], 100.0);
+    float out[2];
+    const float in[2] = {3.0f, 0.0f};
+    s.apply(in, out);
+    EXPECT_FLOAT_EQ(out[0], 2.0f);
+    EXPECT_FLOAT_EQ(out[1], -2.0f);
+}
+
+TEST(KnnRatioClassifier, FewerSamplesThanNeighboursUsesAll) {
+    const std::vector<float> trav = {0.0f, 2.0f}, untrav = {10.0f};
+    const KnnRatioClassifier clf(trav, untrav, 1, {.neighbors = 5, .standardize = false});
+    const float q = 0.0f;
+    const KnnScore s = clf.score_details(&q);
+    EXPECT_NEAR(s.d_trav, 1.0, 1e-6);
+    EXPECT_NEAR(s.d_untrav, 10.0, 1e-6);
+}
+
+TEST(KnnRatioClassifier, BadInputIsRejected) {
+    const std::vector<float> some = {1.0f, 2.0f}, none;
+    EXPECT_THROW(KnnRatioClassifier(none, some, 1), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier(some, none, 1), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier({1.0f, 2.0f, 3.0f}, some, 2), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier(some, some, 0), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier(some, some, 1, {.neighbors = 0}), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier(some, some, 1, {.threshold = -1.0}), std::invalid_argument);
+    EXPECT_THROW(KnnRatioClassifier(some, some, 1, {}, Standardization::identity(2)),
+                 std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monoscan::classify

@@ -1,0 +1,118 @@
+#include "features/patch_features.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace monoscan::features {
+namespace {
+
+cv::Mat random_image(int w, int h, unsigned seed) {
+    cv::Mat img(h, w, CV_8UC3);
+    cv::RNG rng(seed);
+    rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+    return img;
+}
+
+void expect_close(const std::vector<float>& a, const float* b, const FeatureSet& set) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const double tol = 1e-4 * (1.0 + std::abs(a[i]));
+        EXPECT_NEAR(a[i], b[i], tol) << feature_name(set.features[i]);
+    }
+}
+
+TEST(PatchFeatures, MatchesSlowReferenceOnRandomImages) {
+    const FeatureSet set = FeatureSet::all();
+    PatchFeatureExtractor ex(set);
+    std::mt19937 rng(7);
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+        const cv::Mat img = random_image(61, 47, seed);
+        ex.prepare(img);
+        std::vector<float> fast(static_cast<std::size_t>(set.dims()));
+        for (int k = 0; k < 12; ++k) {
+            const int size = 3 + static_cast<int>(rng() % 18);
+            // Include the borders (reflect-101 Laws responses) and interior patches.
+            const int x = k == 0 ? 0 : static_cast<int>(rng() % (img.cols - size + 1));
+            const int y =
+                k == 1 ? img.rows - size : static_cast<int>(rng() % (img.rows - size + 1));
+            ex.compute(x, y, size, fast.data());
+            expect_close(reference_patch_features(img, set, x, y, size), fast.data(), set);
+        }
+    }
+}
+
+TEST(PatchFeatures, StructuredImageWithLargeMeansMatchesReference) {
+    // Smooth bright gradients stress the cancellation in the raw-moment formulas.
+    cv::Mat img(40, 50, CV_8UC3);
+    for (int r = 0; r < img.rows; ++r) {
+        for (int c = 0; c < img.cols; ++c) {
+            img.at<cv::Vec3b>(r, c) = cv::Vec3b(static_cast<std::uint8_t>(200 + (r % 7)),
+                                                static_cast<std::uint8_t>(240 + (c % 5)),
+                                                static_cast<std::uint8_t>(250 - (r + c) % 3));
+        }
+    }
+    const FeatureSet set = FeatureSet::all();
+    PatchFeatureExtractor ex(set);
+    ex.prepare(img);
+    std::vector<float> fast(static_cast<std::size_t>(set.dims()));
+    ex.compute(5, 7, 20, fast.data());
+    expect_close(reference_patch_features(img, set, 5, 7, 20), fast.data(), set);
+}
+
+TEST(PatchFeatures, FlatPatchHasZeroVarianceAndKurtosis) {
+    const cv::Mat img(30, 30, CV_8UC3, cv::Scalar(10, 20, 30));
+    const FeatureSet set = FeatureSet::parse("red_mean,red_var,laws_e3s3_var,laws_e3s3_kurtosis");
+    PatchFeatureExtractor ex(set);
+    ex.prepare(img);
+    float f[4];
+    ex.compute(4, 4, 20, f);
+    EXPECT_FLOAT_EQ(f[0], 30.0f);
+    EXPECT_FLOAT_EQ(f[1], 0.0f);
+    EXPECT_FLOAT_EQ(f[2], 0.0f);
+    EXPECT_FLOAT_EQ(f[3], 0.0f);
+}
+
+TEST(PatchFeatures, LazyBottomUpPreparationEqualsFullPreparation) {
+    const cv::Mat img = random_image(64, 48, 3);
+    const FeatureSet set = FeatureSet::paper_default();
+    PatchFeatureExtractor full(set), lazy(set);
+    full.prepare(img);
+    lazy.prepare_rows(img, 40);
+    EXPECT_EQ(lazy.prepared_top(), 40);
+    EXPECT_FALSE(lazy.patch_fits(0, 20, 20));
+    lazy.extend_up(25);
+    lazy.extend_up(3);
+    EXPECT_TRUE(lazy.patch_fits(0, 3, 20));
+    float a[6], b[6];
+    for (int y = 3; y + 20 <= 48; y += 5) {
+        full.compute(10, y, 20, a);
+        lazy.compute(10, y, 20, b);
+        for (int i = 0; i < 6; ++i) EXPECT_EQ(a[i], b[i]) << "row " << y << " feature " << i;
+    }
+}
+
+TEST(PatchFeatures, ReusesBuffersAcrossFramesOfTheSameSize) {
+    const FeatureSet set = FeatureSet::paper_default();
+    PatchFeatureExtractor ex(set);
+    const cv::Mat a = random_image(32, 32, 5), b = random_image(32, 32, 6);
+    ex.prepare(a);
+    ex.prepare(b);
+    float f[6];
+    ex.compute(2, 3, 20, f);
+    expect_close(reference_patch_features(b, set, 2, 3, 20), f, set);
+}
+
+TEST(PatchFeatures, BadInputIsRejected) {
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    EXPECT_THROW(ex.prepare(cv::Mat()), std::invalid_argument);
+    EXPECT_THROW(ex.prepare(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
+    EXPECT_THROW(PatchFeatureExtractor(FeatureSet{}), std::invalid_argument);
+    const cv::Mat img = random_image(20, 20, 1);
+    EXPECT_THROW(reference_patch_features(img, FeatureSet::paper_default(), 5, 5, 20),
+                 std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monoscan::features

@@ -1,0 +1,179 @@
+#include "io/camera_yaml.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include <opencv2/core.hpp>
+
+#include "io_test_util.hpp"
+
+namespace monoscan::io {
+namespace {
+namespace fs = std::filesystem;
+using testing::expect_error;
+using testing::read_text;
+using testing::scratch_dir;
+using testing::write_text;
+
+const fs::path kLeft =
+    fs::path(MONOSCAN_SHARED_DATA) / "calib" / "opencv-left" / "left_intrinsics.yml";
+
+TEST(CameraYaml, ReadsOpenCvCalibrationSampleOutput) {
+    if (!fs::exists(kLeft)) GTEST_SKIP() << "no shared data";
+    const CameraModel c = read_camera_yaml(kLeft);
+    EXPECT_EQ(c.width, 640);
+    EXPECT_EQ(c.height, 480);
+    EXPECT_NEAR(c.fx, 535.916, 1e-3);
+    EXPECT_NEAR(c.fy, 535.916, 1e-3);
+    EXPECT_NEAR(c.cx, 342.283, 1e-3);
+    EXPECT_NEAR(c.cy, 235.571, 1e-3);
+    EXPECT_NEAR(c.distortion[0], -0.26637260909660682, 1e-15);
+    EXPECT_NEAR(c.distortion[4], 0.23839153080878486, 1e-15);
+    EXPECT_EQ(c.mounting.height_m, CameraMounting{}.height_m);  // no mounting keys: defaults
+}
+
+CameraModel sample() {
+    CameraModel c;
+    c.width = 320;
+    c.height = 240;
+    c.fx = 300.25;
+    c.fy = 301.5;
+    c.cx = 160.125;
+    c.cy = 119.75;
+    c.distortion = {-0.3, 0.12, 0.001, -0.0005, -0.02};
+    c.mounting.height_m = 0.55;
+    c.mounting.pitch_rad = 20.0 * std::numbers::pi / 180.0;
+    c.mounting.roll_rad = 1.0 * std::numbers::pi / 180.0;
+    c.mounting.yaw_rad = -2.0 * std::numbers::pi / 180.0;
+    c.mounting.x_m = 0.12;
+    c.mounting.y_m = 0.01;
+    return c;
+}
+
+TEST(CameraYaml, RoundTripAndOpenCvCanReadIt) {
+    const fs::path dir = scratch_dir();
+    const CameraModel c = sample();
+    write_camera_yaml(dir / "cam.yml", c);
+    const CameraModel r = read_camera_yaml(dir / "cam.yml");
+    EXPECT_EQ(r.width, c.width);
+    EXPECT_EQ(r.height, c.height);
+    EXPECT_DOUBLE_EQ(r.fx, c.fx);
+    EXPECT_DOUBLE_EQ(r.cy, c.cy);
+    for (std::size_t i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(r.distortion[i], c.distortion[i]);
+    EXPECT_NEAR(r.mounting.pitch_rad, c.mounting.pitch_rad, 1e-12);
+    EXPECT_NEAR(r.mounting.yaw_rad, c.mounting.yaw_rad, 1e-12);
+    EXPECT_NEAR(r.mounting.height_m, c.mounting.height_m, 1e-12);
+
+    // Plain OpenCV reads the same matrices.
+    cv::FileStorage fs((dir / "cam.yml").string(), cv::FileStorage::READ);
+    ASSERT_TRUE(fs.isOpened());
+    cv::Mat K, D;
+    fs["camera_matrix"] >> K;
+    fs["distortion_coefficients"] >> D;
+    EXPECT_EQ(static_cast<int>(fs["image_width"]), 320);
+    EXPECT_DOUBLE_EQ(K.at<double>(0, 0), c.fx);
+    EXPECT_DOUBLE_EQ(K.at<double>(1, 2), c.cy);
+    EXPECT_EQ(D.total(), 5u);
+    EXPECT_DOUBLE_EQ(D.at<double>(4), c.distortion[4]);
+    EXPECT_NEAR(static_cast<double>(fs["mount_pitch_deg"]), 20.0, 1e-12);
+}
+
+TEST(CameraYaml, AcceptsFlatListsAndFourTerms) {
+    const fs::path f = scratch_dir() / "c.yaml";
+    write_text(f,
+               "%YAML:1.0\n---\nimage_width: 10\nimage_height: 8\n"
+               "camera_matrix: [5, 0, 4.5, 0, 6, 3.5, 0, 0, 1]\n"
+               "distortion_coefficients: [0.1, 0.2, 0.0, 0.0]\nmount_height_m: 1.5\n");
+    const CameraModel c = read_camera_yaml(f);
+    EXPECT_DOUBLE_EQ(c.fy, 6.0);
+    EXPECT_DOUBLE_EQ(c.distortion[1], 0.2);
+    EXPECT_DOUBLE_EQ(c.distortion[4], 0.0);
+    EXPECT_DOUBLE_EQ(c.mounting.height_m, 1.5);
+}
+
+class BadCameraYaml : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        file = scratch_dir() / "cam.yml";
+        write_camera_yaml(file, sample());
+        text = read_text(file);
+    }
+    void replace(const std::string& from, const std::string& to) {
+        std::string t = text;
+        const auto at = t.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        t.replace(at, from.size(), to);
+        write_text(file, t);
+    }
+    int line_of(const std::string& key) const {
+        std::istringstream in(read_text(file));
+        std::string line;
+        for (int n = 1; std::getline(in, line); ++n)
+            if (line.rfind(key, 0) == 0) return n;
+        return -1;
+    }
+    fs::path file;
+    std::string text;
+};
+
+TEST_F(BadCameraYaml, UnknownKeyWithLine) {
+    replace("mount_x_m", "mount_z_m");
+    expect_error([&] { read_camera_yaml(file); }, file, line_of("mount_z_m"),
+                 "unknown key 'mount_z_m'");
+}
+
+TEST_F(BadCameraYaml, NaNNumber) {
+    replace("mount_height_m: ", "mount_height_m: .nan #");
+    expect_error([&] { read_camera_yaml(file); }, file, line_of("mount_height_m"), "NaN");
+}
+
+TEST_F(BadCameraYaml, NegativeFocalLengthAndSize) {
+    replace("image_width: 320", "image_width: -320");
+    expect_error([&] { read_camera_yaml(file); }, file, line_of("image_width"),
+                 "positive whole number");
+    write_text(file, text);
+    text = read_text(file);
+    replace("data: [ 3.0025", "data: [ -3.0025");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "fx");
+}
+
+TEST_F(BadCameraYaml, WrongMatrixShapeOrMissing) {
+    replace("rows: 3", "rows: 1");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "camera_matrix");
+    write_text(file, "%YAML:1.0\n---\nimage_width: 10\nimage_height: 8\n");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "missing camera_matrix");
+    write_text(file,
+               "%YAML:1.0\n---\nimage_width: 10\nimage_height: 8\n"
+               "camera_matrix: [5, 0.5, 4.5, 0, 6, 3.5, 0, 0, 1]\n");
+    expect_error([&] { read_camera_yaml(file); }, file, 5, "zero skew");
+    write_text(file,
+               "%YAML:1.0\n---\nimage_width: 10\nimage_height: 8\n"
+               "camera_matrix: [5, 0, 4.5, 0, 6, 3.5, 0, 0, 1]\n"
+               "distortion_coefficients: [0, 0, 0, 0, 0, 0.3, 0, 0]\n");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "5-term");
+}
+
+TEST_F(BadCameraYaml, TruncatedOrGarbageOrMissing) {
+    write_text(file, text.substr(0, text.find("data:") + 12));
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "");
+    write_text(file, "\x01\x02 not yaml [[[");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "");
+    expect_error([&] { read_camera_yaml(file.parent_path() / "none.yml"); }, "none.yml", 0,
+                 "file not found");
+}
+
+}  // namespace
+}  // namespace monoscan::io
+
+namespace monoscan::io {
+namespace {
+TEST(CameraYaml, DamagedFilesNeverCrash) {
+    const fs::path file = testing::scratch_dir() / "cam.yml";
+    write_camera_yaml(file, sample());
+    const int rejected = testing::expect_no_crash(file, testing::read_text(file), 40,
+                                                  [&] { read_camera_yaml(file); });
+    EXPECT_GT(rejected, 10);
+}
+}  // namespace
+}  // namespace monoscan::io

@@ -1,0 +1,149 @@
+#include "localization/mcl.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "localization/odometry_noise.hpp"
+#include "synthetic_world.hpp"
+
+namespace monoscan::localization {
+namespace {
+
+// A drive around the room's free middle: along the bottom, then up the right side, then left.
+std::vector<Pose2> drive_path() {
+    std::vector<Pose2> poses;
+    for (int i = 0; i <= 25; ++i) poses.emplace_back(0.7 + 0.1 * i, 0.5, 0.0);
+    for (int i = 1; i <= 4; ++i) poses.emplace_back(3.2, 0.5 + 0.05 * i, std::numbers::pi / 8 * i);
+    for (int i = 1; i <= 11; ++i) poses.emplace_back(3.2, 0.7 + 0.2 * i, std::numbers::pi / 2);
+    for (int i = 1; i <= 8; ++i) poses.emplace_back(3.2 - 0.1 * i, 2.9 + 0.1 * i, 2.3);
+    return poses;
+}
+
+double position_error(const Pose2& a, const Pose2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(MonteCarloLocalizer, TracksWithNoisyOdometry) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    LocalizationConfig c;
+    c.particles = 200;
+    MonteCarloLocalizer mcl(c, field);
+    const auto truth = drive_path();
+    const auto odom = noisy_odometry(truth, {}, 7);
+    mcl.initialize_pose(Pose2(truth[0].x + 0.1, truth[0].y - 0.1, truth[0].theta + 0.05));
+    double error_sum = 0.0, heading_sum = 0.0;
+    int counted = 0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+        const RangeScan scan = testing::cast_scan(room, truth[k], 91, std::numbers::pi, 6.0);
+        const UpdateResult r = mcl.update(odom[k], scan);
+        EXPECT_EQ(r.status, UpdateStatus::kOk);
+        EXPECT_EQ(r.beams_used, 60) << k;
+        if (k >= 5) {
+            error_sum += position_error(r.estimate, truth[k]);
+            heading_sum += std::abs(normalize_angle(r.estimate.theta - truth[k].theta));
+            ++counted;
+        }
+    }
+    EXPECT_LT(error_sum / counted, 0.05);
+    EXPECT_LT(heading_sum / counted, 2.0 * std::numbers::pi / 180.0);
+}
+
+TEST(MonteCarloLocalizer, GlobalLocalizationConverges) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    LocalizationConfig c;
+    c.particles = 2000;
+    c.beams = 40;
+    MonteCarloLocalizer mcl(c, field);
+    mcl.initialize_global();
+    const auto truth = drive_path();
+    const auto odom = noisy_odometry(truth, {}, 3);
+    int converged_at = -1;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+        const RangeScan scan =
+            testing::cast_scan(room, truth[k], 72, 2.0 * std::numbers::pi * 71 / 72, 6.0);
+        const UpdateResult r = mcl.update(odom[k], scan);
+        if (converged_at < 0 && position_error(r.estimate, truth[k]) < 0.2 && r.converged)
+            converged_at = static_cast<int>(k);
+    }
+    EXPECT_GE(converged_at, 0);
+    EXPECT_LE(converged_at, 30);
+    EXPECT_LT(position_error(mcl.estimate(), truth.back()), 0.1);
+}
+
+TEST(MonteCarloLocalizer, CameraLikeScansWithSigmasTrack) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    LocalizationConfig c;
+    c.particles = 200;
+    MonteCarloLocalizer mcl(c, field);
+    const auto truth = drive_path();
+    const auto odom = noisy_odometry(truth, {}, 11);
+    mcl.initialize_pose(truth[0]);
+    std::mt19937_64 rng(2);
+    double error_sum = 0.0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+        RangeScan scan = testing::cast_scan(room, truth[k], 64, std::numbers::pi / 3, 4.0);
+        for (float& r : scan.ranges) {  // camera-like: sigma grows with range squared
+            const float sigma = 0.02f + 0.02f * (std::isfinite(r) ? r * r : 0.0f);
+            scan.sigmas.push_back(sigma);
+            if (std::isfinite(r)) r += sigma * std::normal_distribution<float>(0.0f, 1.0f)(rng);
+        }
+        error_sum += position_error(mcl.update(odom[k], scan).estimate, truth[k]);
+    }
+    EXPECT_LT(error_sum / double(truth.size()), 0.1);
+}
+
+TEST(MonteCarloLocalizer, ReportsNoBeamsJumpsAndMisuse) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    LocalizationConfig c;
+    c.particles = 50;
+    MonteCarloLocalizer mcl(c, field);
+    RangeScan empty = testing::cast_scan(room, Pose2(1, 1, 0), 10, 1.0, 4.0);
+    EXPECT_THROW(mcl.update(Pose2(), empty), std::logic_error);
+    mcl.initialize_pose(Pose2(1, 1, 0));
+    for (float& r : empty.ranges) r = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(mcl.update(Pose2(), empty).status, UpdateStatus::kNoBeams);
+    const RangeScan scan = testing::cast_scan(room, Pose2(1, 1, 0), 10, 1.0, 4.0);
+    EXPECT_EQ(mcl.update(Pose2(50.0, 0.0, 0.0), scan).status, UpdateStatus::kOdometryJump);
+    EXPECT_EQ(mcl.update(Pose2(50.1, 0.0, 0.0), scan).status, UpdateStatus::kOk);
+    RangeScan bad = scan;
+    bad.sigmas = {1.0f};
+    EXPECT_THROW(mcl.update(Pose2(), bad), std::invalid_argument);
+}
+
+// Low-variance resampling: particle i is copied floor(N w_i) or ceil(N w_i) times.
+TEST(MonteCarloLocalizer, LowVarianceResamplingProperties) {
+    std::mt19937_64 rng(9);
+    for (int trial = 0; trial < 50; ++trial) {
+        const int n = 10 + trial;
+        std::vector<Particle> particles(n);
+        double total = 0.0;
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        for (int i = 0; i < n; ++i) {
+            particles[i].pose = Pose2(i, 0, 0);
+            particles[i].weight = trial % 3 == 0 && i % 4 ? 0.0 : u(rng);
+            total += particles[i].weight;
+        }
+        for (auto& p : particles) p.weight /= total;
+        std::vector<Particle> out;
+        MonteCarloLocalizer::low_variance_resample(particles, out, rng);
+        ASSERT_EQ(out.size(), particles.size());
+        std::vector<int> count(n, 0);
+        for (const auto& p : out) {
+            ++count[static_cast<int>(p.pose.x)];
+            EXPECT_DOUBLE_EQ(p.weight, 1.0 / n);
+        }
+        for (int i = 0; i < n; ++i) {
+            const double expected = n * particles[i].weight;
+            EXPECT_GE(count[i], std::floor(expected - 1e-9));
+            EXPECT_LE(count[i], std::ceil(expected + 1e-9));
+        }
+    }
+}
+
+}  // namespace
+}  // namespace monoscan::localization

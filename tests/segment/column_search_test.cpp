@@ -1,0 +1,128 @@
+#include "segment/column_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "synthetic_scene.hpp"
+
+namespace monoscan::segment {
+namespace {
+
+using features::FeatureSet;
+using features::PatchFeatureExtractor;
+
+// Classifier trained on patches right above and below the scene's true boundary.
+classify::KnnRatioClassifier train_on(const testing::SyntheticScene& scene, int size) {
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(scene.bgr);
+    std::vector<float> trav, untrav, f(6);
+    for (int c = size / 2; c + size / 2 < scene.bgr.cols; c += 3) {
+        const int b = static_cast<int>(scene.boundary[c]);
+        const int x = c - size / 2;
+        ex.compute(x, b - size + 1, size, f.data());
+        untrav.insert(untrav.end(), f.begin(), f.end());
+        ex.compute(x, b + 1, size, f.data());
+        trav.insert(trav.end(), f.begin(), f.end());
+        ex.compute(x, scene.bgr.rows - size, size, f.data());
+        trav.insert(trav.end(), f.begin(), f.end());
+    }
+    return classify::KnnRatioClassifier(trav, untrav, 6, {.neighbors = 5});
+}
+
+// The search's raw-row offset calibrated on the training scene (as train_pixellaser does).
+ColumnSearchConfig calibrated(const testing::SyntheticScene& scene,
+                              const classify::KnnRatioClassifier& clf, ColumnSearchConfig c) {
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    std::vector<double> offsets;
+    collect_raw_offsets(scene.bgr, scene.boundary, ex, clf, c, 32, offsets);
+    EXPECT_GT(offsets.size(), 16u);
+    c.raw_offset_px = median_offset(offsets);
+    return c;
+}
+
+double mean_error(const Boundary& b, const std::vector<float>& truth) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) sum += std::abs(b.rows[i] - truth[b.columns[i]]);
+    return sum / static_cast<double>(b.size());
+}
+
+TEST(ColumnSearch, FindsTheKnownBoundaryWithinOnePixel) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 1);
+    const auto test = testing::make_scene(160, 120, 55.0, 12.0, 2);
+    const auto clf = train_on(scene, 20);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare_rows(test.bgr, 100);
+    ColumnSearcher searcher(calibrated(scene, clf, {}));
+    Boundary b;
+    searcher.search(test.bgr, ex, clf, evenly_spaced_columns(160, 16), b);
+    ASSERT_EQ(b.size(), 16u);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+        EXPECT_NEAR(b.rows[i], test.boundary[b.columns[i]], 1.0) << "column " << b.columns[i];
+        EXPECT_NEAR(b.raw_rows[i], test.boundary[b.columns[i]], 6.0) << "column " << b.columns[i];
+    }
+    EXPECT_GT(searcher.classified_patches(), 16u);
+}
+
+TEST(ColumnSearch, EveryColumnWithCoarseToFine) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 3);
+    const auto test = testing::make_scene(160, 120, 60.0, 15.0, 4);
+    const auto clf = train_on(scene, 20);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(test.bgr);
+    ColumnSearcher searcher(calibrated(scene, clf, {.columns = 0}));
+    Boundary b;
+    searcher.search(test.bgr, ex, clf, evenly_spaced_columns(160, 0), b);
+    ASSERT_EQ(b.size(), 160u);
+    EXPECT_LT(mean_error(b, test.boundary), 1.0);
+    // Coarse-to-fine classifies far fewer patches than a bottom-up search of every column.
+    EXPECT_LT(searcher.classified_patches(), 160u * 6u);
+}
+
+TEST(ColumnSearch, AllFloorGivesNoBoundary) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 5);
+    const auto clf = train_on(scene, 20);
+    // A frame of carpet only: take the bottom 60 rows of a scene twice.
+    const auto floor_scene = testing::make_scene(160, 240, 10.0, 0.0, 6);
+    const cv::Mat floor = floor_scene.bgr.rowRange(120, 240).clone();
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(floor);
+    ColumnSearcher searcher({});
+    Boundary b;
+    searcher.search(floor, ex, clf, {40, 80}, b);
+    EXPECT_TRUE(std::isnan(b.rows[0]));
+    EXPECT_TRUE(std::isnan(b.rows[1]));
+}
+
+TEST(ColumnSearch, SnapToEdge) {
+    cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
+    grey.rowRange(0, 16).setTo(200);  // rows 0..15 obstacle, 16.. floor: boundary row 15
+    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 15.0f);
+    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 12.0f, 6, 10.0), 15.0f);
+    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 30.0f, 6, 10.0), 30.0f);   // edge out of reach
+    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 14.0f, 6, 500.0), 14.0f);  // edge too weak
+    cv::Mat bgr;
+    cv::Mat channels[] = {grey, grey, grey};
+    cv::merge(channels, 3, bgr);
+    EXPECT_FLOAT_EQ(snap_to_edge(bgr, 0, 18.0f, 6, 10.0), 15.0f);
+}
+
+TEST(ColumnSearch, BadInputIsRejected) {
+    EXPECT_THROW(ColumnSearcher({.row_step_px = 0}), std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.patch_size = 20, .coarse_step_px = 30}), std::invalid_argument);
+    EXPECT_THROW(evenly_spaced_columns(0, 3), std::invalid_argument);
+    const auto scene = testing::make_scene(64, 48, 25.0, 2.0, 7);  // patches fit around b
+    const auto clf = train_on(scene, 20);
+    PatchFeatureExtractor other(FeatureSet::parse("red_mean"));
+    other.prepare(scene.bgr);
+    ColumnSearcher searcher({});
+    Boundary b;
+    EXPECT_THROW(searcher.search(scene.bgr, other, clf, {10}, b), std::invalid_argument);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(scene.bgr);
+    EXPECT_THROW(searcher.search(scene.bgr, ex, clf, {64}, b), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monoscan::segment

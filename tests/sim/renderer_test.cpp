@@ -1,0 +1,178 @@
+#include "sim/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "camera/floor_projection.hpp"
+#include "test_world.hpp"
+
+namespace monoscan::sim {
+namespace {
+
+RenderConfig fast_config() {
+    RenderConfig c;
+    c.parallel = false;
+    c.light_map_cell_m = 0.08;  // coarse enough for fast tests, fine enough for the shadow test
+    return c;
+}
+
+class RendererTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        renderer_ = new Renderer(testing::small_room(), testing::small_camera(), fast_config());
+    }
+    static void TearDownTestSuite() {
+        delete renderer_;
+        renderer_ = nullptr;
+    }
+    static Renderer* renderer_;
+};
+Renderer* RendererTest::renderer_ = nullptr;
+
+const Pose2 kPoses[] = {{1.0, 1.0, 0.3}, {1.5, 2.5, -0.2}, {5.0, 4.0, -2.5}, {2.0, 2.6, 1.5708}};
+
+TEST_F(RendererTest, BoundaryMatchesCameraProjectionOfTheObstacleFoot) {
+    // The renderer's ground truth agrees with CameraModel: the true foot points projected
+    // through the camera fall on the rendered mask's floor/obstacle edge (row + 0.5).
+    double sum = 0.0;
+    int n = 0;
+    for (const Pose2& pose : kPoses) {
+        const RenderedFrame f = renderer_->render(pose, 0.0, 1);
+        for (int u = 0; u < f.mask.width; ++u) {
+            const Eigen::Vector2d& foot = f.foot_robot[static_cast<std::size_t>(u)];
+            if (!foot.allFinite()) continue;
+            const auto px = camera::floor_to_pixel(renderer_->camera(), foot);
+            ASSERT_TRUE(px);
+            // Silhouette columns (the foot projects into another column) are not edges of
+            // the foot.
+            if (std::abs(px->x() - u) > 0.5) continue;
+            const double err =
+                std::abs(px->y() - (f.boundary_row[static_cast<std::size_t>(u)] + 0.5));
+            sum += err;
+            ++n;
+        }
+    }
+    ASSERT_GT(n, 300);
+    EXPECT_LE(sum / n, 0.5);
+    std::printf("foot projection vs mask edge: %.3f px mean over %d columns\n", sum / n, n);
+}
+
+TEST_F(RendererTest, InversePerspectiveOfTheBoundaryGivesTheTrueRange) {
+    // A perfect boundary detector + pixel_to_floor at the boundary pixel's lower edge recovers
+    // the true floor range to within the range spanned by one pixel row.
+    int n = 0, within = 0;
+    for (const Pose2& pose : kPoses) {
+        const RenderedFrame f = renderer_->render(pose, 0.0, 1);
+        for (int u = 0; u < f.mask.width; ++u) {
+            const float range = f.floor_range_m[static_cast<std::size_t>(u)];
+            const float row = f.boundary_row[static_cast<std::size_t>(u)];
+            if (!std::isfinite(range) || !std::isfinite(row)) continue;
+            const auto p = camera::pixel_to_floor(renderer_->camera(), {u, row + 0.5});
+            const auto above = camera::pixel_to_floor(renderer_->camera(), {u, row - 0.5});
+            const auto below = camera::pixel_to_floor(renderer_->camera(), {u, row + 1.5});
+            ASSERT_TRUE(p && below);
+            const double one_row = above ? above->norm() - below->norm() : 1.0;
+            ++n;
+            if (std::abs(p->norm() - range) <= 0.5 * one_row + 1e-3) ++within;
+        }
+    }
+    ASSERT_GT(n, 300);
+    EXPECT_GE(within, 0.95 * n);
+}
+
+TEST_F(RendererTest, BoundaryIsTheFirstNonFloorPixelFromTheBottom) {
+    const RenderedFrame f = renderer_->render(kPoses[0], 0.0, 1);
+    for (int u = 0; u < f.mask.width; ++u) {
+        const float row = f.boundary_row[static_cast<std::size_t>(u)];
+        if (!std::isfinite(row)) continue;
+        const int r = static_cast<int>(row);
+        EXPECT_NE(f.mask.at(r, u), Mask::kTraversable);
+        for (int v = r + 1; v < f.mask.height; ++v) EXPECT_EQ(f.mask.at(v, u), Mask::kTraversable);
+    }
+}
+
+TEST_F(RendererTest, SameSeedSameBytesAnyThreads) {
+    const RenderedFrame a = renderer_->render(kPoses[1], 0.4, 42);
+    const RenderedFrame b = renderer_->render(kPoses[1], 0.4, 42);
+    const Renderer parallel(testing::small_room(), testing::small_camera(), [] {
+        RenderConfig c = fast_config();
+        c.parallel = true;
+        return c;
+    }());
+    const RenderedFrame c = parallel.render(kPoses[1], 0.4, 42);
+    const RenderedFrame d = renderer_->render(kPoses[1], 0.4, 43);
+    auto same = [](const cv::Mat& x, const cv::Mat& y) {
+        return cv::norm(x, y, cv::NORM_INF) == 0;
+    };
+    EXPECT_TRUE(same(a.image, b.image));
+    EXPECT_TRUE(same(a.image, c.image));
+    EXPECT_TRUE(same(a.depth_mm, c.depth_mm));
+    EXPECT_EQ(a.mask.data, c.mask.data);
+    EXPECT_FALSE(same(a.image, d.image));  // noise follows the seed
+    EXPECT_EQ(a.mask.data, d.mask.data);   // the truth does not
+}
+
+TEST_F(RendererTest, DepthIsCameraZOfTheFloor) {
+    const RenderedFrame f = renderer_->render(kPoses[0], 0.0, 1);
+    const CameraModel& cam = renderer_->camera();
+    const Eigen::Isometry3d T_camera_robot = cam.T_robot_camera().inverse();
+    int n = 0;
+    for (int v = 0; v < f.mask.height; v += 3)
+        for (int u = 0; u < f.mask.width; u += 3) {
+            const std::uint16_t mm = f.depth_mm.at<std::uint16_t>(v, u);
+            if (mm == 0 || f.mask.at(v, u) != Mask::kTraversable) continue;
+            const auto p = camera::pixel_to_floor(cam, {u, v});
+            ASSERT_TRUE(p);
+            const double z = (T_camera_robot * Eigen::Vector3d(p->x(), p->y(), 0.0)).z();
+            EXPECT_NEAR(mm * 0.001, z, 0.006 + 0.01 * z * z);
+            EXPECT_GE(z, 0.49);
+            ++n;
+        }
+    EXPECT_GT(n, 50);
+}
+
+TEST_F(RendererTest, LooksLikeACameraImage) {
+    const RenderedFrame f = renderer_->render(kPoses[0], 0.0, 1);
+    ASSERT_EQ(f.image.type(), CV_8UC3);
+    cv::Mat gray;
+    cv::cvtColor(f.image, gray, cv::COLOR_BGR2GRAY);
+    const cv::Mat floor_mask(f.mask.height, f.mask.width, CV_8UC1,
+                             const_cast<std::uint8_t*>(f.mask.data.data()));
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(gray, mean, stddev, floor_mask == 255);
+    EXPECT_GT(mean[0], 40.0);
+    EXPECT_LT(mean[0], 210.0);
+    EXPECT_GT(stddev[0], 3.0);  // texture + noise, no flat colours
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(gray, &lo, &hi);
+    EXPECT_LT(lo, hi - 40);
+}
+
+TEST_F(RendererTest, FloorUnderATableIsVisibleButNotTraversable) {
+    const RenderedFrame f = renderer_->render(kPoses[3], 0.0, 1);
+    int under = 0;
+    for (std::size_t i = 0; i < f.mask.data.size(); ++i)
+        if (f.mask.data[i] == Mask::kTraversable && f.footprint_mask.data[i] == Mask::kObstacle)
+            ++under;
+    EXPECT_GT(under, 20);
+}
+
+TEST_F(RendererTest, ShadowsDarkenTheFloorBehindObstacles) {
+    // The floor at (3.45, 2.85) lies in the 0.5 m box's shadow from the light at (2, 2, 2.4);
+    // the floor at (2.0, 1.0) sees both lights.
+    RenderConfig no_shadows = fast_config();
+    no_shadows.shadows = false;
+    const Renderer flat(testing::small_room(), testing::small_camera(), no_shadows);
+    EXPECT_NEAR(renderer_->floor_irradiance(2.0, 1.0).x(), flat.floor_irradiance(2.0, 1.0).x(),
+                1e-4);
+    EXPECT_LT(renderer_->floor_irradiance(3.45, 2.85).x(),
+              flat.floor_irradiance(3.45, 2.85).x() - 0.15f);
+}
+
+}  // namespace
+}  // namespace monoscan::sim

@@ -1,0 +1,109 @@
+#include "sim/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sim/random.hpp"
+#include "test_world.hpp"
+
+namespace monoscan::sim {
+namespace {
+
+/// Slow reference: march along the ray in 1 mm steps and report the first point inside a
+/// prism or below the floor.
+double dense_first_hit(const Scene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                       double t_max) {
+    const double step = 0.001 / d.norm();
+    for (double t = step; t < t_max; t += step) {
+        const Eigen::Vector3d p = o + t * d;
+        if (p.z() <= 0.0) return t;
+        if (scene.world().ceiling_height_m && p.z() >= *scene.world().ceiling_height_m) return t;
+        for (const Prism& prism : scene.prisms())
+            if (p.z() >= prism.z_min && p.z() <= prism.z_max &&
+                prism_distance(prism, p.head<2>()) <= 0.0)
+                return t;
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+TEST(Scene, CastAgreesWithDenseSampling) {
+    const Scene scene(testing::small_room());
+    Rng rng(7);
+    int compared = 0;
+    for (int i = 0; i < 150; ++i) {
+        const Eigen::Vector3d o(rng.uniform(0.3, 5.7), rng.uniform(0.3, 4.7),
+                                rng.uniform(0.05, 1.2));
+        if (scene.prism_at(o.head<2>()) >= 0) continue;
+        const double a = rng.uniform(-M_PI, M_PI), e = rng.uniform(-0.6, 0.4);
+        const Eigen::Vector3d d(std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e));
+        const Hit hit = scene.cast(o, d, 20.0);
+        ASSERT_TRUE(hit.hit());
+        const double ref = dense_first_hit(scene, o, d, 20.0);
+        EXPECT_NEAR(hit.t, ref, 0.0015) << "ray " << i;
+        ++compared;
+    }
+    EXPECT_GT(compared, 100);
+}
+
+TEST(Scene, HitsAThinLegAndTheTableTop) {
+    const Scene scene(testing::small_room());
+    // Horizontal ray at 0.2 m straight at the 12 mm leg at (2.6, 1.5).
+    Hit hit = scene.cast({1.0, 1.5, 0.2}, {1, 0, 0});
+    EXPECT_EQ(hit.surface, Surface::kSide);
+    EXPECT_NEAR(hit.t, 1.6 - 0.012, 1e-9);
+    // Above the leg's top it passes.
+    hit = scene.cast({1.0, 1.5, 0.5}, {1, 0, 0});
+    EXPECT_GT(hit.t, 2.0);
+    // Looking up from under the table top: its bottom face at 0.7 m.
+    hit = scene.cast({2.0, 4.0, 0.3}, {0, 0, 1});
+    EXPECT_EQ(hit.surface, Surface::kBottom);
+    EXPECT_NEAR(hit.t, 0.4, 1e-9);
+    // Looking down onto the first box's top.
+    hit = scene.cast({3.0, 2.5, 1.5}, {0, 0, -1});
+    EXPECT_EQ(hit.surface, Surface::kTop);
+    EXPECT_NEAR(hit.t, 1.0, 1e-9);
+}
+
+TEST(Scene, DistanceAndCollision) {
+    const Scene scene(testing::small_room());
+    // 0.3 m right of the first box's +x face (box 0.6 x 0.4 at (3, 2.5)).
+    EXPECT_NEAR(scene.distance_to_obstacle({3.6, 2.5}), 0.3, 1e-9);
+    EXPECT_LT(scene.distance_to_obstacle({3.0, 2.5}), 0.0);
+    EXPECT_TRUE(scene.in_collision({3.0, 2.5}));
+    EXPECT_TRUE(scene.in_collision({3.5, 2.5}, 0.25));
+    EXPECT_FALSE(scene.in_collision({3.5, 2.5}, 0.15));
+    // The table top is above a 0.5 m robot: no collision under it.
+    EXPECT_FALSE(scene.in_collision({2.0, 4.0}, 0.1, 0.5));
+    EXPECT_TRUE(scene.in_collision({2.0, 4.0}, 0.1));
+    EXPECT_EQ(scene.prism_at({3.0, 2.5}), 4);  // four walls come first
+    EXPECT_EQ(scene.prism_at({1.0, 1.0}), -1);
+}
+
+TEST(Scene, OccludedSegments) {
+    const Scene scene(testing::small_room());
+    EXPECT_TRUE(scene.occluded({2.0, 2.5, 0.1}, {4.0, 2.5, 0.1}));   // through the box
+    EXPECT_FALSE(scene.occluded({2.0, 2.5, 0.6}, {4.0, 2.5, 0.6}));  // over it
+    EXPECT_FALSE(scene.occluded({1.0, 1.0, 0.1}, {1.5, 1.0, 0.1}));
+}
+
+TEST(Scene, BadWorldThrows) {
+    World w = testing::small_room();
+    w.walls[0].to = w.walls[0].from;
+    EXPECT_THROW(Scene{w}, std::invalid_argument);
+}
+
+TEST(Prism, OverlapTests) {
+    Box a{{0, 0}, {1, 1}, 0.0, 1.0, 0.0, 0};
+    Box b = a;
+    b.center = {1.0, 0.0};  // touching faces
+    EXPECT_FALSE(prisms_overlap(to_prism(a), to_prism(b)));
+    b.center = {0.9, 0.0};
+    EXPECT_TRUE(prisms_overlap(to_prism(a), to_prism(b)));
+    b.center = {1.2, 0.0};
+    b.yaw_rad = M_PI / 4;  // the turned box's corner pokes 7 mm into a
+    EXPECT_TRUE(prisms_overlap(to_prism(a), to_prism(b)));
+    b.center = {1.25, 1.25};
+    EXPECT_FALSE(prisms_overlap(to_prism(a), to_prism(b)));
+}
+
+}  // namespace
+}  // namespace monoscan::sim
