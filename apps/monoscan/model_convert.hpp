@@ -122,7 +122,8 @@ inline io::ModelFile to_model_file(const PixelLaserModel& model, const std::stri
     return f;
 }
 
-inline PixelLaserModel from_model_file(const io::ModelFile& file, const std::filesystem::path& path) {
+inline PixelLaserModel from_model_file(const io::ModelFile& file,
+                                       const std::filesystem::path& path) {
     const std::string p = path.string();
     if (file.method != "knn")
         throw Error(p, 0, "method '" + file.method + "' is not supported (knn)");
