@@ -2,6 +2,7 @@
 // --help on the PixelLaser commands, and bad input (one-line errors, exit codes 1 / 2).
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +32,9 @@ std::string slurp(const fs::path& p) {
 
 fs::path work_dir() {
     static const fs::path dir = [] {
-        const fs::path d = fs::temp_directory_path() / "monoscan_cli_test";
+        // One folder per process: ctest runs the tests of this file in parallel processes.
+        const fs::path d =
+            fs::temp_directory_path() / ("monoscan_cli_test_" + std::to_string(getpid()));
         fs::remove_all(d);
         fs::create_directories(d);
         return d;
