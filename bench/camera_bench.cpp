@@ -1,9 +1,9 @@
 // Undistortion + inverse perspective mapping of a 640x480 frame (Visual SLAM with cheap
 // cameras 3), each as one cv::remap through maps cached at start-up, reported as a ratio to the
-// floor benchmark (one 3x3 filter pass, bench/floor_bench.cpp) measured in the same run.
+// floor benchmark (one 3x3 filter pass, bench/floor.hpp) measured in the same run.
 //
-// The floor benchmark is compiled into this program from its own file (with its
-// BENCHMARK_MAIN disabled), so the ratio always compares against the same code.
+// The floor benchmark comes from bench/floor.hpp, so the ratio always compares against the
+// same code.
 
 #include <benchmark/benchmark.h>
 
@@ -19,9 +19,7 @@
 #include "camera/ipm.hpp"
 #include "camera/undistort.hpp"
 
-#undef BENCHMARK_MAIN
-#define BENCHMARK_MAIN() static_assert(true)
-#include "floor_bench.cpp"  // NOLINT(bugprone-suspicious-include): BM_Floor_Filter3x3_640x480
+#include "floor.hpp"
 
 namespace {
 

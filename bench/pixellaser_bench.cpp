@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "floor.hpp"
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -43,20 +45,6 @@ struct Fixture {
         test = testing::make_scene(kWidth, kHeight, 250.0, 40.0, 7).bgr;
     }
 };
-
-void BM_Floor_Filter3x3_640x480(benchmark::State& state) {
-    cv::setNumThreads(1);
-    cv::Mat frame(kHeight, kWidth, CV_8UC3);
-    cv::RNG rng(1);
-    rng.fill(frame, cv::RNG::UNIFORM, 0, 255);
-    const cv::Mat kernel = cv::Mat::ones(3, 3, CV_32F) / 9.0f;
-    cv::Mat out;
-    for (auto _ : state) {
-        cv::filter2D(frame, out, -1, kernel);
-        benchmark::DoNotOptimize(out.data);
-    }
-}
-BENCHMARK(BM_Floor_Filter3x3_640x480)->Unit(benchmark::kMillisecond);
 
 void BM_PixelLaser_PrepareFull_640x480(benchmark::State& state) {
     cv::setNumThreads(1);
