@@ -1,8 +1,18 @@
-// The simulator's hot path: one 640x480 frame of the lab world with shadows, on one core.
-// Compare with BM_Floor_Filter3x3_640x480 (bench_floor) run in the same session.
+// The simulator's hot path: one 640x480 frame of the lab world with shadows (floor, walls,
+// boxes and cylinders: baked light maps) on ONE thread (a tbb::global_control of 1 thread, so
+// the renderer's parallel code path runs serially), and the bake itself. The floor benchmark of
+// bench/floor.hpp runs in the same program, and the ratio to it is printed at the end:
+//
+//   bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
+#include "floor.hpp"
+#include "ratio_reporter.hpp"
+
+#include <cmath>
+
+#include <tbb/global_control.h>
 #include <opencv2/core.hpp>
 
 #include "io/world_yaml.hpp"
@@ -10,16 +20,22 @@
 
 namespace {
 
+/// The lab world's render settings with shadows on.
+monoscan::sim::RenderConfig lab_config(const monoscan::sim::World& world) {
+    monoscan::sim::RenderConfig config = world.render;
+    config.shadows = true;
+    return config;
+}
+
 void BM_Sim_RenderLab_640x480(benchmark::State& state) {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
     cv::setNumThreads(1);
     const monoscan::sim::World world = monoscan::io::load_world("lab");
-    monoscan::sim::RenderConfig config = world.render;
-    config.parallel = false;  // the target is one core
-    config.shadows = true;
-    const monoscan::sim::Renderer renderer(world, world.camera, config);
+    const monoscan::sim::Renderer renderer(world, world.camera, lab_config(world));
     const auto poses = world.waypoints;
     std::uint64_t i = 0;
     for (auto _ : state) {
+        // Each waypoint, facing the next one: views across the room, of walls and furniture.
         const auto& p = poses[i % poses.size()];
         const auto& q = poses[(i + 1) % poses.size()];
         const monoscan::Pose2 pose(p.x(), p.y(), std::atan2(q.y() - p.y(), q.x() - p.x()));
@@ -28,19 +44,18 @@ void BM_Sim_RenderLab_640x480(benchmark::State& state) {
         ++i;
     }
 }
-BENCHMARK(BM_Sim_RenderLab_640x480)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Sim_RenderLab_640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
-void BM_Sim_BuildLab_LightMap(benchmark::State& state) {
+void BM_Sim_BakeLab_LightMaps(benchmark::State& state) {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
     const monoscan::sim::World world = monoscan::io::load_world("lab");
-    monoscan::sim::RenderConfig config = world.render;
-    config.parallel = false;
     for (auto _ : state) {
-        const monoscan::sim::Renderer renderer(world, world.camera, config);
+        const monoscan::sim::Renderer renderer(world, world.camera, lab_config(world));
         benchmark::DoNotOptimize(&renderer);
     }
 }
-BENCHMARK(BM_Sim_BuildLab_LightMap)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Sim_BakeLab_LightMaps)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return monoscan::bench::run_with_ratios(argc, argv); }

@@ -1,8 +1,11 @@
 // Hot paths of the spatial modules (docs/spatial.md): inserting one 640-beam camera-like scan
 // into an occupancy grid, one MCL update with 1000 particles and 60 beams, A* across a
-// 400 x 400 grid. Run bench_floor in the same session for the ratio to the 3x3 filter floor.
+// 400 x 400 grid. The floor benchmark (bench/floor.hpp, one 3x3 filter2D pass over a 640x480
+// frame) is registered here too, so the ratios come from one run (DESIGN.md, Benchmarks).
 
 #include <benchmark/benchmark.h>
+
+#include "floor.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -70,12 +73,15 @@ void BM_Spatial_InsertScan640(benchmark::State& state) {
 }
 BENCHMARK(BM_Spatial_InsertScan640)->Unit(benchmark::kMillisecond);
 
+// state.range(0) = 1: beams without a return (about half of this scan) are free rays
+// (sphere-traced, the default); 0: only the hits count (the first session's model).
 void BM_Spatial_MclUpdate1000x60(benchmark::State& state) {
     const mapping::OccupancyGrid world = room();
     const localization::LikelihoodField field(world, mapping::MappingConfig{}, 2.0);
     localization::LocalizationConfig config;
     config.particles = 1000;
     config.beams = 60;
+    if (state.range(0) == 0) config.free_ray_max_m = 0.0;
     localization::MonteCarloLocalizer mcl(config, field);
     const Pose2 truth(2.0, 4.0, 0.3);
     mcl.initialize_pose(truth);
@@ -87,7 +93,11 @@ void BM_Spatial_MclUpdate1000x60(benchmark::State& state) {
         benchmark::DoNotOptimize(r.estimate.x);
     }
 }
-BENCHMARK(BM_Spatial_MclUpdate1000x60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Spatial_MclUpdate1000x60)
+    ->ArgName("free_rays")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Spatial_AStar400x400(benchmark::State& state) {
     const mapping::GridGeometry g(0.05, Eigen::Vector2d::Zero(), 400, 400);

@@ -4,7 +4,7 @@ add_executable(monoscan
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp)
-target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::io CLI11::CLI11)
+target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11)
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")
 monoscan_set_warnings(monoscan)
 # CLI11 is header-only and heavy; one precompiled header keeps the per-command files cheap.

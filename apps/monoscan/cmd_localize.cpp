@@ -35,6 +35,7 @@ struct LocalizeOptions {
     bool global = false;
     double fov_deg = 0.0, max_range_m = 0.0;
     double sigma_hit_m = -1.0;
+    localization::LocalizationConfig filter;  ///< knobs exposed as options below
     int skip = 20;
     std::uint64_t seed = 1;
 };
@@ -71,12 +72,16 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
     const mapping::ScanCut cut{o.fov_deg * std::numbers::pi / 180.0, o.max_range_m};
 
-    localization::LocalizationConfig config;
+    localization::LocalizationConfig config = o.filter;
     config.particles = o.particles;
     config.beams = o.beams;
     config.seed = o.seed;
     if (o.sigma_hit_m > 0) config.sigma_hit_m = o.sigma_hit_m;
-    config.validate();
+    try {
+        config.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
 
     // Odometry: the sequence's own, or synthesized from the reference poses with noise.
     std::vector<Pose2> odometry;
@@ -144,7 +149,7 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     std::ostringstream csv;
     csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
     double error_sum = 0.0, heading_sum = 0.0;
-    int counted = 0, jumps = 0, no_beams = 0, converged_at = -1;
+    int counted = 0, jumps = 0, no_beams = 0, no_returns = 0, converged_at = -1;
     bool converged = false;
     io::Progress progress("localize", static_cast<std::size_t>(last - first), global.quiet);
     for (int i = first; i < last; ++i) {
@@ -160,8 +165,11 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
         if (step == 0 && png_steps.count(-1)) draw_step(-1, s.reference, mcl.estimate());
         const localization::UpdateResult r =
             mcl.update(odometry[static_cast<std::size_t>(step)], scan);
+        bool any_return = false;
+        for (std::size_t b = 0; b < scan.size() && !any_return; ++b) any_return = scan.is_hit(b);
         jumps += r.status == localization::UpdateStatus::kOdometryJump;
         no_beams += r.status == localization::UpdateStatus::kNoBeams;
+        no_returns += !any_return && r.status != localization::UpdateStatus::kNoBeams;
         converged = r.converged;
         csv << s.index << ',' << scan.stamp << ',' << r.estimate.x << ',' << r.estimate.y << ','
             << r.estimate.theta << '\n';
@@ -183,6 +191,9 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
               << (o.global ? "global" : "tracking") << " start; wrote " << o.out.string() << '\n';
     if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
     if (no_beams) std::cout << "warning: " << no_beams << " scans without usable beams\n";
+    if (no_returns)
+        std::cout << "note: " << no_returns
+                  << " scans without any return within range (free rays only)\n";
     if (counted > 0)
         std::cout << "error after the first " << o.skip << " scans: mean position "
                   << error_sum / counted << " m, mean |heading| "
@@ -220,6 +231,16 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--fov-deg", o->fov_deg, "keep only the central field of view, degrees");
     cmd->add_option("--max-range", o->max_range_m, "shorten the range limit, metres");
     cmd->add_option("--sigma-hit", o->sigma_hit_m, "likelihood field end point sigma, metres");
+    cmd->add_option("--min-neff-ratio", o->filter.min_neff_ratio,
+                    "adaptive tempering: keep this fraction of the effective sample size per "
+                    "update (0 = off)")
+        ->capture_default_str();
+    cmd->add_option("--spread-sigma-gain", o->filter.spread_sigma_gain,
+                    "sensor sigma grows by this times the particle spread (0 = off)")
+        ->capture_default_str();
+    cmd->add_option("--free-ray-max", o->filter.free_ray_max_m,
+                    "use no-return beams as free rays up to this many metres (0 = off)")
+        ->capture_default_str();
     cmd->add_option("--skip", o->skip, "scans left out of the error metric at the start")
         ->capture_default_str();
     cmd->add_option("--png", o->png, "prefix for particle cloud pictures (<prefix>_step<k>.png)");

@@ -14,6 +14,7 @@
 #include "camera/mount.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "io/camera_yaml.hpp"
 #include "io/images.hpp"
 #include "io/progress.hpp"
@@ -21,8 +22,6 @@
 
 namespace monoscan::cli {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct MountOptions {
     std::filesystem::path camera;

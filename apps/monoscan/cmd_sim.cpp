@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -218,7 +220,12 @@ void run_sim(const SimOptions& o, bool quiet) {
     io::write_dataset(dataset);
     if (!sheet.empty()) {
         const auto path = o.contact_sheet.empty() ? o.out / "contact_sheet.png" : o.contact_sheet;
-        io::write_image_atomic(path, sim::contact_sheet(sheet, 2, o.sheet_scale));
+        // Maximum PNG compression: contact sheets go into docs, where size matters.
+        const cv::Mat image = sim::contact_sheet(sheet, 2, o.sheet_scale);
+        io::write_atomic_with(path, [&](const std::filesystem::path& tmp) {
+            if (!cv::imwrite(tmp.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9}))
+                throw Error(path.string(), 0, "cannot write the contact sheet");
+        });
     }
     progress.finish();
 }

@@ -25,6 +25,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")
         ->capture_default_str();
+    cmd->add_option("--confirm", o->confirm_patches,
+                    "untraversable patches in a row that end a column's search (1 = the paper's "
+                    "first one; 2 ignores a lone misclassified floor patch)")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

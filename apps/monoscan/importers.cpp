@@ -73,6 +73,16 @@ void fill_unknown_bottom_rim(Mask& m) {
 }
 
 // Writes the frame's labels: the mask and the truth derived from it with `cam`.
+// A new frame record numbered i, with its colour image written into the dataset.
+io::FrameRecord write_frame_image(io::Dataset& d, const cv::Mat& bgr, int i) {
+    io::FrameRecord rec;
+    rec.index = i;
+    rec.stamp = i;
+    rec.image = "images/" + frame_name(i, ".png");
+    io::write_image_atomic(d.resolve(rec.image), bgr);
+    return rec;
+}
+
 void write_labels(io::Dataset& d, io::FrameRecord& rec, const Mask& mask, const CameraModel& cam,
                   int i) {
     rec.mask = "masks/" + frame_name(i, ".png");
@@ -129,11 +139,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
         const camera::FloorPlaneFit fit = camera::fit_floor_plane(depth, o.depth_scale_m, cam);
         if (!fit.ok()) throw Error(depths[k].string(), 0, "no floor plane: " + fit.reason);
         mountings.push_back(fit.mounting);
-        io::FrameRecord rec;
-        rec.index = i;
-        rec.stamp = i;
-        rec.image = "images/" + frame_name(i, ".png");
-        io::write_image_atomic(d.resolve(rec.image), bgr);
+        io::FrameRecord rec = write_frame_image(d, bgr, i);
         rec.depth = "depth/" + frame_name(i, ".png");
         io::write_depth(d.resolve(rec.depth), depth);
         // Labels with this frame's own floor: its true geometry.
@@ -203,6 +209,20 @@ Mask kitti_mask(const fs::path& path, int width, int height) {
             if (red && blue && !green) m.at(r, c) = Mask::kTraversable;
             if (red && !blue && !green) m.at(r, c) = Mask::kObstacle;
         }
+    // The road labels end in a full-width "not road" band a few rows high at the bottom of the
+    // image (rows 371/372-374 in both shared frames), under the road the car stands on. No real
+    // road image has a bottom row without road, so rows below the lowest row with any road are
+    // the labelling's rim: unknown, not obstacle (fill_unknown_bottom_rim then extends the road).
+    int r = height - 1;
+    auto has_road = [&](int row) {
+        for (int c = 0; c < width; ++c)
+            if (m.at(row, c) == Mask::kTraversable) return true;
+        return false;
+    };
+    while (r >= 0 && !has_road(r)) --r;
+    if (r >= 0)
+        for (int k = r + 1; k < height; ++k)
+            for (int c = 0; c < width; ++c) m.at(k, c) = Mask::kUnknown;
     return m;
 }
 }  // namespace
@@ -234,12 +254,8 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
     io::Progress progress("import", images.size(), quiet);
     for (std::size_t k = 0; k < images.size(); ++k) {
         const int i = static_cast<int>(k);
-        io::FrameRecord rec;
-        rec.index = i;
-        rec.stamp = i;
-        rec.image = "images/" + frame_name(i, ".png");
-        io::write_image_atomic(d.resolve(rec.image),
-                               io::read_color_image(images[k], cam.width, cam.height));
+        io::FrameRecord rec =
+            write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
         Mask mask = kitti_mask(labels[k], cam.width, cam.height);
         fill_unknown_bottom_rim(mask);
         write_labels(d, rec, mask, cam, i);
@@ -265,12 +281,8 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
     io::Progress progress("import", images.size(), quiet);
     for (std::size_t k = 0; k < images.size(); ++k) {
         const int i = static_cast<int>(k);
-        io::FrameRecord rec;
-        rec.index = i;
-        rec.stamp = i;
-        rec.image = "images/" + frame_name(i, ".png");
-        io::write_image_atomic(d.resolve(rec.image),
-                               io::read_color_image(images[k], cam.width, cam.height));
+        io::FrameRecord rec =
+            write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
         d.frames.push_back(rec);
         progress.tick();
     }

@@ -78,6 +78,8 @@ inline const std::vector<SettingField>& setting_fields() {
         int_field("search.fine_margin_px",
                   [](M& m) -> int& { return m.config.search.fine_margin_px; }),
         int_field("search.top_row", [](M& m) -> int& { return m.config.search.top_row; }),
+        int_field("search.confirm_patches",
+                  [](M& m) -> int& { return m.config.search.confirm_patches; }),
         double_field("search.raw_offset_px",
                      [](M& m) -> double& { return m.config.search.raw_offset_px; }),
         double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),

@@ -247,6 +247,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     }
     config.knn.neighbors = o.neighbors;
     config.knn.threshold = o.threshold;
+    config.search.confirm_patches = o.confirm_patches;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -617,6 +618,15 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     };
     table("Single features, best first", study.singles);
     table("Pairs, best first", study.pairs);
+    table("Forward selection from the best pair (each row adds the feature that helps most)",
+          study.forward);
+    if (!study.forward.empty()) {
+        out << "To train on the last set: monoscan train --features ";
+        const auto& last = study.forward.back().features;
+        for (std::size_t i = 0; i < last.size(); ++i)
+            out << (i ? "," : "") << features::feature_name(last[i]);
+        out << " ...\n";
+    }
 }
 
 }  // namespace monoscan::cli

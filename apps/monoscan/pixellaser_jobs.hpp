@@ -50,6 +50,7 @@ struct TrainOptions {
     std::string features = "paper";  ///< FeatureSet::parse text
     int neighbors = 10;
     double threshold = 0.8;
+    int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
     std::uint64_t seed = 1;
 };
 struct TrainReport {

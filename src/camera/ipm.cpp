@@ -8,11 +8,10 @@
 
 #include "camera/floor_projection.hpp"
 #include "camera/range_model.hpp"
+#include "core/units.hpp"
 
 namespace monoscan::camera {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Floor length covered by the pixel at (column, row) along the column: the range difference
 // between its upper and lower edges (+inf when the upper edge is at or above the horizon).

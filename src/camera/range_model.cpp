@@ -8,11 +8,10 @@
 #include <Eigen/Dense>
 
 #include "camera/floor_projection.hpp"
+#include "core/units.hpp"
 
 namespace monoscan::camera {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 RowRangeFit failed(std::string reason) {
     RowRangeFit fit;

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "io/atomic_file.hpp"
 #include "io/text.hpp"
 
@@ -17,8 +18,6 @@ namespace monoscan::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 constexpr std::array<MountKey, 6> kMountKeys{{
     {"mount_height_m", &CameraMounting::height_m, 1.0},

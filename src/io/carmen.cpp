@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "io/atomic_file.hpp"
 #include "io/text.hpp"
 
@@ -17,7 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDefaultFovDeg = 180.0;
 
 // PARAM names for an old-style laser (FLASER = front, RLASER = rear).

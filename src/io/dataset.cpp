@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "monoscan-dataset";
+constexpr const char* kDatasetFormat = "monoscan-dataset";
 constexpr int kVersion = 1;
 constexpr const char* kFramesHeader =
     "index,stamp,image,mask,depth,truth,odom_x,odom_y,odom_theta,gt_x,gt_y,gt_theta";
@@ -114,9 +114,9 @@ DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
         const int line = yaml_line(item.first);
         const YAML::Node& value = item.second;
         if (key == "format") {
-            if (yaml_string(value, file, key) != kFormat)
+            if (yaml_string(value, file, key) != kDatasetFormat)
                 throw Error(file, line,
-                            std::string("format: expected '") + kFormat + "', got '" +
+                            std::string("format: expected '") + kDatasetFormat + "', got '" +
                                 yaml_string(value, file, key) + "'");
             have_format = true;
         } else if (key == "version") {
@@ -150,7 +150,7 @@ DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
             throw Error(file, line, "unknown key '" + key + "'");
         }
     }
-    if (!have_format) throw Error(file, 0, std::string("missing 'format: ") + kFormat + "'");
+    if (!have_format) throw Error(file, 0, std::string("missing 'format: ") + kDatasetFormat + "'");
     if (!have_version) throw Error(file, 0, "missing 'version: 1'");
     if (!have_camera) throw Error(file, 0, "missing 'camera'");
     if (info.range_min_m < 0 || info.range_max_m <= info.range_min_m)
@@ -166,7 +166,7 @@ void emit_number(YAML::Emitter& out, const char* key, double value) {
 std::string dataset_yaml_text(const DatasetInfo& info) {
     YAML::Emitter out;
     out << YAML::BeginMap;
-    out << YAML::Key << "format" << YAML::Value << kFormat;
+    out << YAML::Key << "format" << YAML::Value << kDatasetFormat;
     out << YAML::Key << "version" << YAML::Value << kVersion;
     out << YAML::Key << "name" << YAML::Value << info.name;
     out << YAML::Key << "source" << YAML::Value << info.source;

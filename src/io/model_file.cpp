@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-constexpr const char* kFormat = "monoscan-model";
+constexpr const char* kModelFormat = "monoscan-model";
 
 int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
 
@@ -173,8 +173,8 @@ ModelFile read_model_file(const fs::path& path) {
                 "training", "samples"},
                "the model file");
     const auto format = scalar<std::string>(path, required(path, root, "format"), "format");
-    if (format != kFormat)
-        fail(path, root["format"], "format is '" + format + "', expected '" + kFormat + "'");
+    if (format != kModelFormat)
+        fail(path, root["format"], "format is '" + format + "', expected '" + kModelFormat + "'");
     const auto version = scalar<int>(path, required(path, root, "version"), "version");
     if (version != ModelFile::kVersion)
         fail(path, root["version"],
@@ -235,7 +235,7 @@ void write_model_file(const fs::path& path, const ModelFile& m) {
     YAML::Emitter out;
     out.SetDoublePrecision(17);
     out << YAML::BeginMap;
-    out << YAML::Key << "format" << YAML::Value << kFormat;
+    out << YAML::Key << "format" << YAML::Value << kModelFormat;
     out << YAML::Key << "version" << YAML::Value << ModelFile::kVersion;
     out << YAML::Key << "method" << YAML::Value << m.method;
     out << YAML::Key << "features" << YAML::Value << YAML::Flow << m.features;

@@ -24,12 +24,17 @@ void LocalizationConfig::validate() const {
     require(positive(max_odom_jump_rad), "max_odom_jump_rad", "must be > 0");
     require(beams >= 1, "beams", "must be >= 1");
     require(positive(sigma_hit_m), "sigma_hit_m", "must be > 0");
+    require(non_negative(spread_sigma_gain), "spread_sigma_gain", "must be >= 0");
+    require(non_negative(spread_sigma_max_m), "spread_sigma_max_m", "must be >= 0");
     require(z_hit > 0.0 && z_hit <= 1.0, "z_hit", "must be in (0, 1]");
     require(z_rand > 0.0 && z_rand <= 1.0, "z_rand", "must be in (0, 1]");
     require(positive(max_distance_m), "max_distance_m", "must be > 0");
+    require(non_negative(free_ray_max_m), "free_ray_max_m", "must be >= 0");
     require(positive(log_likelihood_scale), "log_likelihood_scale", "must be > 0");
+    require(min_neff_ratio >= 0.0 && min_neff_ratio < 1.0, "min_neff_ratio", "must be in [0, 1)");
     require(resample_neff_fraction >= 0.0 && resample_neff_fraction <= 1.0,
             "resample_neff_fraction", "must be in [0, 1]");
+    require(global_oversampling >= 1, "global_oversampling", "must be >= 1");
     require(non_negative(init_sigma_xy_m), "init_sigma_xy_m", "must be >= 0");
     require(non_negative(init_sigma_theta_rad), "init_sigma_theta_rad", "must be >= 0");
     require(positive(cluster_bin_m), "cluster_bin_m", "must be > 0");

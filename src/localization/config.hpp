@@ -20,17 +20,45 @@ struct LocalizationConfig {
     double max_odom_jump_rad = 1.5;
 
     // Likelihood field (Probabilistic Robotics 6.4).
-    int beams = 60;               ///< beams used per scan, spread evenly over the valid ones
-    double sigma_hit_m = 0.05;    ///< end point noise, added in quadrature to each beam's sigma
-    double z_hit = 0.95;          ///< weight of the Gaussian around the nearest obstacle
-    double z_rand = 0.05;         ///< weight of the uniform part (outliers, unmapped objects)
-    double max_distance_m = 2.0;  ///< the distance field saturates here, metres
+    int beams = 60;             ///< beams used per scan, spread evenly over the valid ones
+    double sigma_hit_m = 0.05;  ///< end point noise, added in quadrature to each beam's sigma
+    /// While the particles are spread out (global localization), each particle stands for a
+    /// region of poses, so its end points are off by more than sigma_hit: the sensor model's
+    /// variance grows by (spread_sigma_gain * spread)^2, spread = the particles' weighted
+    /// position standard deviation, at most spread_sigma_max_m. A converged cloud (spread of
+    /// a few cm) keeps sigma_hit. 0 disables it.
+    double spread_sigma_gain = 0.05;
+    double spread_sigma_max_m = 0.3;  ///< cap of the added sigma, metres
+    double z_hit = 0.95;              ///< weight of the Gaussian around the nearest obstacle
+    double z_rand = 0.05;             ///< weight of the uniform part (outliers, unmapped objects)
+    double max_distance_m = 2.0;      ///< the distance field saturates here, metres
+    /// Beams with no return within range_max (+inf) say the ray is free: they are used when
+    /// > 0, each ray checked up to min(range_max, this) metres by sphere tracing the distance
+    /// field, with p = z_hit (1 - exp(-d_min^2 / 2 sigma_hit^2)) + z_rand for the ray's closest
+    /// approach d_min to a surface (a ray through a wall is as unlikely as a missed end point).
+    /// A camera scan cut to a few metres is mostly such beams; 0 ignores them (PR 6.4).
+    double free_ray_max_m = 8.0;
     /// Beams are not independent: each scan's log-likelihood is multiplied by this (< 1
     /// flattens the weights and keeps the particle set diverse).
     double log_likelihood_scale = 0.3;
+    /// Adaptive tempering (annealed importance weights): when the scaled likelihood would cut
+    /// the effective sample size below this fraction of its value before the update, the
+    /// exponent is lowered until it does not. A likelihood far narrower than the spacing of
+    /// the particles (global localization: 5000 particles over a building) would otherwise
+    /// pick a handful of lucky particles in the wrong place; tempered, the evidence of several
+    /// scans decides. It acts in tracking too, at a cost there (intel, seed 1: 3.6 cm and
+    /// 0.68 deg mean error with it, 2.9 cm and 0.41 deg without); applying it only while the
+    /// cloud is spread out is a candidate not yet measured on every seed. 0 disables it.
+    double min_neff_ratio = 0.1;
 
     /// Resample (low variance) when the effective sample size falls below this fraction of N.
     double resample_neff_fraction = 0.5;
+
+    /// Global localization draws this many times `particles` uniform poses, and the first
+    /// scan with beams resamples them down to `particles` (importance sampling of the start:
+    /// 5000 particles over a 600 m^2 building leave well under one particle within 0.5 m and
+    /// 10 degrees of the truth, a basin the likelihood field can pull in). 1 = plain uniform.
+    int global_oversampling = 10;
 
     // Initial spread for tracking (initialize_pose).
     double init_sigma_xy_m = 0.1;

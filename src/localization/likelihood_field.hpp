@@ -33,6 +33,13 @@ class LikelihoodField {
                           static_cast<std::size_t>(static_cast<int>(fx))];
     }
 
+    /// About the smallest distance() along the segment from (x0, y0) to (x1, y1): how close a
+    /// ray comes to a surface, 0 when it crosses one or enters an occupied cell. Sphere
+    /// tracing: each step advances by the distance read minus the cell quantisation (at least
+    /// half a cell), so it is cheap in open space and does not step over a wall; within a cell
+    /// of the true minimum near surfaces, possibly above it far from them (never below).
+    float min_distance_along(double x0_m, double y0_m, double x1_m, double y1_m) const;
+
     /// Row-major offsets of the free cells.
     const std::vector<std::size_t>& free_cells() const { return free_cells_; }
     std::size_t occupied_count() const { return occupied_count_; }
@@ -41,7 +48,7 @@ class LikelihoodField {
   private:
     mapping::GridGeometry geometry_;
     std::vector<float> distances_;
-    std::vector<std::uint8_t> free_;
+    std::vector<std::uint8_t> free_, occupied_;
     std::vector<std::size_t> free_cells_;
     std::size_t occupied_count_ = 0;
     double max_distance_m_ = 0.0;

@@ -19,11 +19,13 @@ MonteCarloLocalizer::MonteCarloLocalizer(const LocalizationConfig& config,
     config_.validate();
     // Precomputed log p(u), u = d^2 / sigma^2, so a beam costs a lookup instead of exp + log.
     log_p_table_.resize(kTableSize + 1);
+    log_p_free_table_.resize(kTableSize + 1);
     table_step_inv_ = kTableSize / kTableMaxU;
     for (int i = 0; i <= kTableSize; ++i) {
-        const double u = i / table_step_inv_;
-        log_p_table_[i] =
-            static_cast<float>(std::log(config_.z_hit * std::exp(-0.5 * u) + config_.z_rand));
+        const double g = std::exp(-0.5 * i / table_step_inv_);
+        log_p_table_[i] = static_cast<float>(std::log(config_.z_hit * g + config_.z_rand));
+        log_p_free_table_[i] =
+            static_cast<float>(std::log(config_.z_hit * (1.0 - g) + config_.z_rand));
     }
     beams_.reserve(static_cast<std::size_t>(config_.beams));
 }
@@ -47,7 +49,7 @@ void MonteCarloLocalizer::initialize_global() {
     const mapping::GridGeometry& g = field_.geometry();
     std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const int n = config_.particles;
+    const int n = config_.particles * config_.global_oversampling;
     particles_.assign(n, {});
     for (Particle& p : particles_) {
         const std::size_t k = free[pick(rng_)];
@@ -61,27 +63,54 @@ void MonteCarloLocalizer::initialize_global() {
     last_odom_.reset();
 }
 
-void MonteCarloLocalizer::select_beams(const RangeScan& scan, const Pose2& T_robot_sensor) {
+void MonteCarloLocalizer::initialize_particles(std::vector<Particle> particles) {
+    if (particles.empty())
+        throw std::invalid_argument("MonteCarloLocalizer: no particles to start from");
+    double total = 0.0;
+    for (const Particle& p : particles) {
+        if (!(p.weight >= 0.0) || !std::isfinite(p.weight))
+            throw std::invalid_argument("MonteCarloLocalizer: particle weights must be >= 0");
+        total += p.weight;
+    }
+    for (Particle& p : particles)
+        p.weight = total > 0.0 ? p.weight / total : 1.0 / double(particles.size());
+    particles_ = std::move(particles);
+    last_odom_.reset();
+}
+
+void MonteCarloLocalizer::select_beams(const RangeScan& scan, const Pose2& T_robot_sensor,
+                                       double spread_m) {
     beams_.clear();
+    const bool use_free = config_.free_ray_max_m > 0.0;
+    auto usable = [&](std::size_t i) { return scan.is_hit(i) || (use_free && scan.is_free(i)); };
     std::size_t valid = 0;
-    for (std::size_t i = 0; i < scan.size(); ++i) valid += scan.is_hit(i);
+    for (std::size_t i = 0; i < scan.size(); ++i) valid += usable(i);
     if (valid == 0) return;
     const std::size_t wanted = std::min<std::size_t>(valid, config_.beams);
-    const double var_hit = config_.sigma_hit_m * config_.sigma_hit_m;
+    // The particles' spread widens the model while they are spread out (config).
+    const double extra = std::min(config_.spread_sigma_gain * spread_m, config_.spread_sigma_max_m);
+    const double var_hit = config_.sigma_hit_m * config_.sigma_hit_m + extra * extra;
+    // A free ray is checked short of range_max: a wall just beyond the limit is no evidence
+    // against the pose.
+    const double free_length = std::min(scan.range_max, config_.free_ray_max_m) -
+                               3.0 * config_.sigma_hit_m - field_.geometry().resolution();
+    const Eigen::Vector2d sensor = T_robot_sensor * Eigen::Vector2d::Zero();
     // The k-th chosen beam is the floor(k * valid / wanted)-th valid one: evenly spread.
     std::size_t seen = 0, next = 0, chosen = 0;
     for (std::size_t i = 0; i < scan.size() && chosen < wanted; ++i) {
-        if (!scan.is_hit(i)) continue;
+        if (!usable(i)) continue;
         if (seen++ != next) continue;
         ++chosen;
         next = chosen * valid / wanted;
-        const double r = scan.ranges[i], a = scan.angle(i);
+        const bool free_ray = !scan.is_hit(i);
+        if (free_ray && free_length <= 0.0) continue;
+        const double r = free_ray ? free_length : double(scan.ranges[i]), a = scan.angle(i);
         const Eigen::Vector2d p =
             T_robot_sensor * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
         double var = var_hit;
-        if (i < scan.sigmas.size() && std::isfinite(scan.sigmas[i]))
+        if (!free_ray && i < scan.sigmas.size() && std::isfinite(scan.sigmas[i]))
             var += double(scan.sigmas[i]) * scan.sigmas[i];
-        beams_.push_back({p.x(), p.y(), 1.0 / var});
+        beams_.push_back({p.x(), p.y(), 1.0 / var, free_ray, sensor.x(), sensor.y()});
     }
 }
 
@@ -89,11 +118,18 @@ double MonteCarloLocalizer::log_likelihood(const Pose2& pose) const {
     const double c = std::cos(pose.theta), s = std::sin(pose.theta);
     double sum = 0.0;
     for (const Beam& b : beams_) {
-        const double d = field_.distance(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y);
+        const double ex = pose.x + c * b.x - s * b.y, ey = pose.y + s * b.x + c * b.y;
+        // Likelihood field model (PR 6.4): p = z_hit exp(-d^2 / 2 sigma^2) + z_rand
+        // (unnormalised) for the end point's distance d to the nearest surface; a free ray's
+        // p = z_hit (1 - exp(-d^2 / 2 sigma^2)) + z_rand for its closest approach d.
+        const double d = b.free_ray
+                             ? field_.min_distance_along(pose.x + c * b.sx - s * b.sy,
+                                                         pose.y + s * b.sx + c * b.sy, ex, ey)
+                             : field_.distance(ex, ey);
         const double u = d * d * b.inv_var;
-        // Likelihood field model: p = z_hit exp(-d^2 / 2 sigma^2) + z_rand (unnormalised).
         const double fi = std::min(u * table_step_inv_, double(kTableSize));
-        sum += log_p_table_[static_cast<std::size_t>(fi + 0.5)];
+        const std::size_t k = static_cast<std::size_t>(fi + 0.5);
+        sum += b.free_ray ? log_p_free_table_[k] : log_p_table_[k];
     }
     return sum;
 }
@@ -118,31 +154,27 @@ UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& sca
     last_odom_ = odom;
 
     // Correction: likelihood field.
-    select_beams(scan, T_robot_sensor);
+    const double spread_before = spread();
+    select_beams(scan, T_robot_sensor, spread_before);
     result.beams_used = static_cast<int>(beams_.size());
     if (beams_.empty()) {
         if (result.status == UpdateStatus::kOk) result.status = UpdateStatus::kNoBeams;
     } else {
         const std::size_t n = particles_.size();
-        log_weights_.resize(n);
-        double best = -INFINITY;
+        prior_log_weights_.resize(n);
+        log_likelihoods_.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
-            log_weights_[i] = std::log(particles_[i].weight) +
-                              config_.log_likelihood_scale * log_likelihood(particles_[i].pose);
-            best = std::max(best, log_weights_[i]);
+            prior_log_weights_[i] = std::log(particles_[i].weight);
+            log_likelihoods_[i] = log_likelihood(particles_[i].pose);
         }
-        double total = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            particles_[i].weight = std::exp(log_weights_[i] - best);
-            total += particles_[i].weight;
-        }
-        double sum_sq = 0.0;
-        for (Particle& p : particles_) {
-            p.weight /= total;
-            sum_sq += p.weight * p.weight;
-        }
-        result.neff = 1.0 / sum_sq;
-        if (result.neff < config_.resample_neff_fraction * double(n)) {
+        result.likelihood_exponent = tempered_exponent();
+        result.neff = weigh(result.likelihood_exponent);
+        const auto wanted = static_cast<std::size_t>(config_.particles);
+        if (n > wanted) {  // the oversampled global start: keep the likeliest share
+            low_variance_resample(particles_, scratch_, rng_, wanted);
+            particles_.swap(scratch_);
+            result.resampled = true;
+        } else if (result.neff < config_.resample_neff_fraction * double(n)) {
             low_variance_resample(particles_, scratch_, rng_);
             particles_.swap(scratch_);
             result.resampled = true;
@@ -159,16 +191,48 @@ UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& sca
     return result;
 }
 
+double MonteCarloLocalizer::weigh(double exponent) {
+    const std::size_t n = particles_.size();
+    double best = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i)
+        best = std::max(best, prior_log_weights_[i] + exponent * log_likelihoods_[i]);
+    double total = 0.0, total_sq = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double w = std::exp(prior_log_weights_[i] + exponent * log_likelihoods_[i] - best);
+        particles_[i].weight = w;
+        total += w;
+        total_sq += w * w;
+    }
+    for (Particle& p : particles_) p.weight /= total;
+    return total * total / total_sq;  // N_eff of the normalised weights
+}
+
+double MonteCarloLocalizer::tempered_exponent() {
+    const double full = config_.log_likelihood_scale;
+    if (config_.min_neff_ratio <= 0.0) return full;
+    const double wanted = config_.min_neff_ratio * weigh(0.0);
+    if (weigh(full) >= wanted) return full;
+    // N_eff falls monotonically with the exponent: bisect for the largest one that keeps it.
+    double lo = 0.0, hi = full;
+    for (int iteration = 0; iteration < 12; ++iteration) {
+        const double mid = 0.5 * (lo + hi);
+        (weigh(mid) >= wanted ? lo : hi) = mid;
+    }
+    return lo;
+}
+
 void MonteCarloLocalizer::low_variance_resample(const std::vector<Particle>& particles,
-                                                std::vector<Particle>& out, std::mt19937_64& rng) {
+                                                std::vector<Particle>& out, std::mt19937_64& rng,
+                                                std::size_t count) {
     const std::size_t n = particles.size();
-    out.resize(n);
+    const std::size_t m_count = count == 0 ? n : count;
+    out.resize(n == 0 ? 0 : m_count);
     if (n == 0) return;
-    const double step = 1.0 / double(n);
+    const double step = 1.0 / double(m_count);
     const double r = std::uniform_real_distribution<double>(0.0, step)(rng);
     double c = particles[0].weight;
     std::size_t i = 0;
-    for (std::size_t m = 0; m < n; ++m) {
+    for (std::size_t m = 0; m < m_count; ++m) {
         const double u = r + double(m) * step;
         while (u > c && i + 1 < n) c += particles[++i].weight;
         out[m] = {particles[i].pose, step};

@@ -357,6 +357,29 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     };
     std::stable_sort(study.singles.begin(), study.singles.end(), best_first);
     std::stable_sort(study.pairs.begin(), study.pairs.end(), best_first);
+    // Forward selection from the best pair (ties keep the lower feature index: deterministic).
+    const auto index_of = [&](features::Feature f) {
+        return static_cast<int>(std::find(all.features.begin(), all.features.end(), f) -
+                                all.features.begin());
+    };
+    std::vector<int> chosen = {index_of(study.pairs.front().features[0]),
+                               index_of(study.pairs.front().features[1])};
+    double best = study.pairs.front().accuracy;
+    while (static_cast<int>(chosen.size()) < std::min(d, FeatureStudy::kMaxForwardFeatures)) {
+        int add = -1;
+        for (int i = 0; i < d; ++i) {
+            if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
+            std::vector<int> trial = chosen;
+            trial.push_back(i);
+            const double a = accuracy(trial);
+            if (a > best) best = a, add = i;
+        }
+        if (add < 0) break;
+        chosen.push_back(add);
+        FeatureScore step{{}, best};
+        for (const int i : chosen) step.features.push_back(all.features[i]);
+        study.forward.push_back(std::move(step));
+    }
     return study;
 }
 

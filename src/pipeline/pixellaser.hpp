@@ -113,15 +113,21 @@ class PixelLaserScanner {
 
 /// PixelLaser 2.2's study: patch classification accuracy of each feature alone and of each
 /// pair, training on patches sampled (2.1) from `train` and testing on patches sampled from
-/// `test`, with the kNN ratio classifier of `knn`.
+/// `test`, with the kNN ratio classifier of `knn`. Beyond the paper, a greedy forward selection
+/// grows the best pair one feature at a time (the one that helps most), since the best single
+/// features are often redundant with each other (e.g. red and green means).
 struct FeatureScore {
-    std::vector<features::Feature> features;  ///< one or two
+    std::vector<features::Feature> features;  ///< the set scored
     double accuracy = 0.0;                    ///< fraction of test patches classified right
 };
 struct FeatureStudy {
     std::vector<FeatureScore> singles;  ///< every feature, best first
     std::vector<FeatureScore> pairs;    ///< every pair, best first
+    /// Forward selection from the best pair: entry k has k + 2 features, up to
+    /// kMaxForwardFeatures; it stops early when no feature raises the accuracy.
+    std::vector<FeatureScore> forward;
     std::size_t train_patches = 0, test_patches = 0;
+    static constexpr int kMaxForwardFeatures = 8;
 };
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,

@@ -24,18 +24,84 @@ const char* to_string(PlanStatus s) {
     return "?";
 }
 
+namespace {
+constexpr int kTieBits = 24;
+constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
+constexpr std::int64_t kStraight = GridPlanner::kUnitsPerCell;
+const std::int64_t kDiagonal = std::llround(std::numbers::sqrt2 * double(kStraight));
+}  // namespace
+
 GridPlanner::GridPlanner(const Costmap& costmap, double inflation_cost)
     : costmap_(costmap), inflation_cost_(inflation_cost) {
-    const std::size_t n = costmap.geometry.cell_count();
-    g_.resize(n);
-    parent_.resize(n);
-    seen_.assign(n, 0);
-    closed_.assign(n, 0);
-    heap_.reserve(n);
+    const int w = costmap.geometry.width(), h = costmap.geometry.height();
+    padded_width_ = w + 2;
+    const std::size_t n = static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2);
+    shares_.assign(n, {-1, -1});
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float p = costmap.penalty[static_cast<std::size_t>(y) * w + x];
+            if (p == Costmap::kBlocked) continue;
+            // Half of the penalty term of a step's cost, in units, rounded once per cell.
+            const double share = 0.5 * inflation_cost * double(p);
+            shares_[static_cast<std::size_t>(y + 1) * padded_width_ + (x + 1)] = {
+                static_cast<std::int32_t>(std::lround(share * double(kStraight))),
+                static_cast<std::int32_t>(std::lround(share * double(kDiagonal)))};
+        }
+    nodes_.assign(n, {0, -1, 0});
+    heap_.reserve(n / 4);
+}
+
+// A 4-ary min-heap on the key: half the depth of a binary heap, and a node's four children
+// (16 bytes each) share a cache line; sifting moves a hole instead of swapping.
+void GridPlanner::heap_push(HeapEntry e) {
+    std::size_t hole = heap_.size();
+    heap_.push_back(e);
+    while (hole > 0) {
+        const std::size_t up = (hole - 1) / 4;
+        if (heap_[up].key <= e.key) break;
+        heap_[hole] = heap_[up];
+        hole = up;
+    }
+    heap_[hole] = e;
+}
+
+GridPlanner::HeapEntry GridPlanner::heap_pop() {
+    const HeapEntry top = heap_.front();
+    const HeapEntry last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n == 0) return top;
+    std::size_t hole = 0;
+    for (;;) {
+        const std::size_t first = 4 * hole + 1;
+        if (first >= n) break;
+        std::size_t best = first;
+        const std::size_t end = std::min(first + 4, n);
+        for (std::size_t c = first + 1; c < end; ++c)
+            if (heap_[c].key < heap_[best].key) best = c;
+        if (last.key <= heap_[best].key) break;
+        heap_[hole] = heap_[best];
+        hole = best;
+    }
+    heap_[hole] = last;
+    return top;
 }
 
 PlanResult GridPlanner::plan_world(const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m) {
     return plan(costmap_.geometry.cell_of(start_m), costmap_.geometry.cell_of(goal_m));
+}
+
+double GridPlanner::path_cost(const std::vector<mapping::CellIndex>& cells) const {
+    const mapping::GridGeometry& geo = costmap_.geometry;
+    double cost = 0.0;
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+        const bool diagonal = cells[i].x != cells[i - 1].x && cells[i].y != cells[i - 1].y;
+        const double length = (diagonal ? std::numbers::sqrt2 : 1.0) * geo.resolution();
+        const double pa = costmap_.penalty[geo.offset(cells[i - 1])];
+        const double pb = costmap_.penalty[geo.offset(cells[i])];
+        cost += length * (1.0 + inflation_cost_ * 0.5 * (pa + pb));
+    }
+    return cost;
 }
 
 PlanResult GridPlanner::plan(mapping::CellIndex start, mapping::CellIndex goal) {
@@ -53,76 +119,79 @@ PlanResult GridPlanner::plan(mapping::CellIndex start, mapping::CellIndex goal) 
         result.status = PlanStatus::kNoPath;
     if (result.status != PlanStatus::kNoPath) return result;
 
-    if (++generation_ == 0) {  // wrapped: reset the stamps once every 4 billion plans
-        std::fill(seen_.begin(), seen_.end(), 0u);
-        std::fill(closed_.begin(), closed_.end(), 0u);
+    if (++generation_ >= (1u << 31)) {  // wrapped: reset the stamps once every 2 billion plans
+        for (Node& node : nodes_) node.stamp = 0;
         generation_ = 1;
     }
-    const std::uint32_t gen = generation_;
-    const int w = geo.width(), h = geo.height();
-    const double res = geo.resolution();
-    const float* penalty = costmap_.penalty.data();
-    const double diag = std::numbers::sqrt2;
-    auto heuristic = [&](int x, int y) {  // octile distance, metres
-        const double dx = std::abs(x - goal.x), dy = std::abs(y - goal.y);
-        return res * ((dx + dy) + (diag - 2.0) * std::min(dx, dy));
+    const std::uint32_t open = 2 * generation_, closed = open + 1;
+    const int pw = padded_width_;
+    const Share* shares = shares_.data();
+    Node* nodes = nodes_.data();
+    const int gx = goal.x + 1, gy = goal.y + 1;
+    auto heuristic = [&](int x, int y) {  // octile distance in units: exact integers
+        const std::int64_t dx = std::abs(x - gx), dy = std::abs(y - gy);
+        return kStraight * std::max(dx, dy) + (kDiagonal - kStraight) * std::min(dx, dy);
     };
-    auto heap_less = [](const HeapEntry& a, const HeapEntry& b) {
-        return a.f > b.f || (a.f == b.f && a.g < b.g);
+    auto key = [](std::int64_t f, std::int64_t h) {
+        return (static_cast<std::uint64_t>(f) << kTieBits) |
+               std::min(static_cast<std::uint64_t>(h), kTieMask);
     };
-    const std::int32_t start_k = static_cast<std::int32_t>(geo.offset(start));
-    const std::int32_t goal_k = static_cast<std::int32_t>(geo.offset(goal));
+    const std::int32_t start_k = (start.y + 1) * pw + (start.x + 1);
+    const std::int32_t goal_k = gy * pw + gx;
     heap_.clear();
-    g_[start_k] = 0.0;
-    parent_[start_k] = -1;
-    seen_[start_k] = gen;
-    heap_.push_back({heuristic(start.x, start.y), 0.0, start_k});
-
-    static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-    static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+    nodes[start_k] = {0, -1, open};
+    {
+        const std::int64_t h = heuristic(start.x + 1, start.y + 1);
+        heap_push({key(h, h), start_k});
+    }
+    // Straight moves first (0..3), then diagonals (4..7) with their two side cells.
+    const std::int32_t offset[8] = {1, -1, pw, -pw, pw + 1, -pw + 1, pw - 1, -pw - 1};
+    const int dx_of[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+    const int dy_of[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     bool found = false;
     while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), heap_less);
-        const std::int32_t k = heap_.back().cell;
-        heap_.pop_back();
-        if (closed_[k] == gen) continue;  // a stale duplicate entry
-        closed_[k] = gen;
+        const std::int32_t k = heap_pop().cell;
+        Node& node = nodes[k];
+        if (node.stamp == closed) continue;  // a stale duplicate entry
+        node.stamp = closed;
         ++result.expanded;
         if (k == goal_k) {
             found = true;
             break;
         }
-        const int x = k % w, y = k / w;
-        const double g = g_[k];
+        const int x = k % pw, y = k / pw;
+        const std::int64_t gk = node.g;
+        const Share own = shares[k];
         for (int dir = 0; dir < 8; ++dir) {
-            const int nx = x + kDx[dir], ny = y + kDy[dir];
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            const std::int32_t nk = ny * w + nx;
-            if (penalty[nk] == Costmap::kBlocked || closed_[nk] == gen) continue;
-            if (dir >= 4 && (penalty[y * w + nx] == Costmap::kBlocked ||
-                             penalty[ny * w + x] == Costmap::kBlocked))
+            const std::int32_t nk = k + offset[dir];
+            const bool diag = dir >= 4;
+            const Share s = shares[nk];
+            if (s.straight < 0) continue;  // blocked, or the border
+            Node& next = nodes[nk];
+            if (next.stamp == closed) continue;
+            if (diag &&
+                (shares[k + dx_of[dir]].straight < 0 || shares[k + dy_of[dir] * pw].straight < 0))
                 continue;  // no corner cutting
-            const double length = dir >= 4 ? diag * res : res;
-            const double step = length * (1.0 + inflation_cost_ * 0.5 * (penalty[k] + penalty[nk]));
-            const double ng = g + step;
-            if (seen_[nk] == gen && g_[nk] <= ng) continue;
-            seen_[nk] = gen;
-            g_[nk] = ng;
-            parent_[nk] = k;
-            heap_.push_back({ng + heuristic(nx, ny), ng, nk});
-            std::push_heap(heap_.begin(), heap_.end(), heap_less);
+            const std::int64_t ng = gk + (diag ? kDiagonal + own.diagonal + s.diagonal
+                                               : kStraight + own.straight + s.straight);
+            if (next.stamp == open && next.g <= ng) continue;
+            next = {ng, k, open};
+            const std::int64_t h = heuristic(x + dx_of[dir], y + dy_of[dir]);
+            heap_push({key(ng + h, h), nk});
         }
     }
     if (!found) return result;
     result.status = PlanStatus::kFound;
-    result.cost = g_[goal_k];
-    for (std::int32_t k = goal_k; k != -1; k = parent_[k]) result.cells.push_back({k % w, k / w});
+    for (std::int32_t k = goal_k; k != -1; k = nodes[k].parent)
+        result.cells.push_back({k % pw - 1, k / pw - 1});
     std::reverse(result.cells.begin(), result.cells.end());
+    const double res = geo.resolution();
     for (std::size_t i = 1; i < result.cells.size(); ++i) {
-        const bool diagonal = result.cells[i].x != result.cells[i - 1].x &&
-                              result.cells[i].y != result.cells[i - 1].y;
-        result.length_m += diagonal ? diag * res : res;
+        const bool diagonal_step = result.cells[i].x != result.cells[i - 1].x &&
+                                   result.cells[i].y != result.cells[i - 1].y;
+        result.length_m += diagonal_step ? std::numbers::sqrt2 * res : res;
     }
+    result.cost = path_cost(result.cells);
     return result;
 }
 

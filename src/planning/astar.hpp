@@ -1,10 +1,13 @@
 #pragma once
 // A* on a costmap: 8-connected moves (diagonals only when both side cells are traversable, so
 // paths never cut a blocked corner), octile-distance heuristic (admissible and consistent
-// because every step costs at least its length), binary heap. Moving between neighbouring
-// cells a and b costs length_m * (1 + inflation_cost * (penalty_a + penalty_b) / 2). All
-// search state is allocated once per costmap; plan() reuses it (generation stamps, so no
-// clearing). Not thread-safe; one planner per thread.
+// because every step costs at least its length), 4-ary heap. Moving between neighbouring
+// cells a and b costs length_m * (1 + inflation_cost * (penalty_a + penalty_b) / 2). The search
+// runs on integer step costs (kUnitsPerCell per straight cell step, each cell's share rounded
+// once), so the path it returns is optimal to within half a unit per step (relative 1.3e-4);
+// PlanResult::cost is that path's exact cost. All search state is allocated once per costmap
+// (on a grid padded with a blocked border, so neighbours need no bounds checks); plan() reuses
+// it (generation stamps, so no clearing). Not thread-safe; one planner per thread.
 
 #include <cstdint>
 #include <vector>
@@ -44,18 +47,37 @@ class GridPlanner {
     /// World coordinates (metres), through the costmap's geometry.
     PlanResult plan_world(const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m);
 
+    /// Integer cost of one straight step between two zero-penalty cells.
+    static constexpr std::int64_t kUnitsPerCell = 4096;
+
   private:
     struct HeapEntry {
-        double f;  ///< g + h
-        double g;  ///< ties on f go to the larger g (deeper node): far fewer expansions
-        std::int32_t cell;
+        /// (f << kTieBits) | min(h, 2^kTieBits - 1): ties on f go to the smaller h (the
+        /// deeper node), which saves most expansions in open space; one compare per step.
+        std::uint64_t key;
+        std::int32_t cell;  ///< offset in the padded grid
     };
+    void heap_push(HeapEntry e);
+    HeapEntry heap_pop();
+    /// The exact cost (metres) of a path of unpadded cells.
+    double path_cost(const std::vector<mapping::CellIndex>& cells) const;
+
     const Costmap& costmap_;
     double inflation_cost_;
-    std::vector<double> g_;
-    std::vector<std::int32_t> parent_;
-    std::vector<std::uint32_t> seen_;    ///< generation in which g_/parent_ were set
-    std::vector<std::uint32_t> closed_;  ///< generation in which the cell was expanded
+    int padded_width_ = 0;
+    /// Per padded cell: its share of a straight / diagonal step's cost in units (the step
+    /// costs base + share_a + share_b), -1 when blocked (and on the border).
+    struct Share {
+        std::int32_t straight, diagonal;
+    };
+    /// Per padded cell search state, together so a neighbour costs one cache line.
+    struct Node {
+        std::int64_t g;       ///< cost from the start, units
+        std::int32_t parent;  ///< padded offset, -1 at the start
+        std::uint32_t stamp;  ///< 2 * generation: g/parent set in this plan; + 1: expanded
+    };
+    std::vector<Share> shares_;
+    std::vector<Node> nodes_;
     std::vector<HeapEntry> heap_;
     std::uint32_t generation_ = 0;
 };

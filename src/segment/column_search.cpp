@@ -39,6 +39,7 @@ void ColumnSearchConfig::validate() const {
     require(coarse_grid_px >= 1, "coarse_grid_px", "must be >= 1");
     require(fine_margin_px >= 0, "fine_margin_px", "must be >= 0");
     require(top_row >= 0, "top_row", "must be >= 0");
+    require(confirm_patches >= 1, "confirm_patches", "must be >= 1");
 }
 
 std::vector<int> evenly_spaced_columns(int width, int count) {
@@ -59,22 +60,34 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     // Edge between rows r and r + 1 uses rows r - 1 .. r + 2.
     const int r_lo = std::max(1, center - radius_px);
     const int r_hi = std::min(h - 3, center + radius_px);
-    double best = -1.0;
-    int best_r = center;
-    for (int r = r_lo; r <= r_hi; ++r) {
+    // Edge strength between rows r and r + 1 (rows r - 1 .. r + 2, columns c0 .. c1).
+    const auto gradient = [&](int r) {
         double upper = 0.0, lower = 0.0;
         for (int c = c0; c <= c1; ++c) {
             upper += grey_at(image, r - 1, c) + grey_at(image, r, c);
             lower += grey_at(image, r + 1, c) + grey_at(image, r + 2, c);
         }
-        const double g = std::abs(upper - lower) / (2.0 * (c1 - c0 + 1));
+        return std::abs(upper - lower) / (2.0 * (c1 - c0 + 1));
+    };
+    double best = -1.0;
+    int best_r = center;
+    for (int r = r_lo; r <= r_hi; ++r) {
+        const double g = gradient(r);
         // Ties go to the row nearer the classifier's estimate.
         if (g > best || (g == best && std::abs(r - double(row)) < std::abs(best_r - double(row)))) {
             best = g;
             best_r = r;
         }
     }
-    return best >= min_gradient ? static_cast<float>(best_r) : row;
+    if (best < min_gradient) return row;
+    // Sub-pixel: the vertex of the parabola through the peak and its neighbours (the edge of
+    // an anti-aliased or blurred boundary lies inside a pixel; at 5 m one row is ~6 cm).
+    if (best_r - 1 < 1 || best_r + 1 > h - 3) return static_cast<float>(best_r);
+    const double gm = gradient(best_r - 1), gp = gradient(best_r + 1);
+    const double curvature = gm - 2.0 * best + gp;
+    const double offset =
+        curvature < 0.0 ? std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5) : 0.0;
+    return static_cast<float>(best_r + offset);
 }
 
 ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
@@ -86,6 +99,15 @@ bool ColumnSearcher::traversable_at(int x, int y) {
     extractor_->compute(left, y, s, feature_.data());
     ++classified_;
     return classifier_->traversable(feature_.data());
+}
+
+bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {
+    for (int k = 1; k < config_.confirm_patches; ++k) {
+        const int above = y - k * coarse;
+        if (above < top_) return true;
+        if (traversable_at(x, above)) return false;
+    }
+    return true;
 }
 
 float ColumnSearcher::search_from(int x, int y0, int coarse) {
@@ -101,7 +123,7 @@ float ColumnSearcher::search_from(int x, int y0, int coarse) {
         for (;;) {
             if (y == top_) return kNone;  // floor up to the top of the search region
             y = std::max(top_, y - coarse);
-            if (!traversable_at(x, y)) break;
+            if (!traversable_at(x, y) && obstacle_confirmed(x, y, coarse)) break;
             y_trav = y;
         }
         y_untrav = y;

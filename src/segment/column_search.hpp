@@ -33,6 +33,10 @@ struct ColumnSearchConfig {
     int coarse_grid_px = 16;          ///< coarse-to-fine: spacing of the fully searched columns
     int fine_margin_px = 5;           ///< coarse-to-fine: start this far below the interpolated row
     int top_row = 0;                  ///< search region: rows >= top_row (e.g. below the horizon)
+    /// Consecutive untraversable patches (one coarse step apart) that stop the upward search.
+    /// 1 is the paper's rule (stop at the first); 2 ignores a lone floor patch called obstacle
+    /// (a shadow, a fleck) at the price of missing obstacles shorter than two coarse steps.
+    int confirm_patches = 1;
     /// Added to the classifier's boundary row before snapping. A patch that straddles the
     /// boundary is often called floor (its mixed colours give it a high, floor-like variance),
     /// so the raw row sits above the true one by a texture-dependent amount;
@@ -75,6 +79,9 @@ class ColumnSearcher {
   private:
     // Classifies the patch centred on column x with top row y (extends the extractor upward).
     bool traversable_at(int x, int y);
+    // True when the confirm_patches - 1 patches above row y (coarse steps apart) are all
+    // untraversable too, or reach the top of the search region.
+    bool obstacle_confirmed(int x, int y, int coarse);
     // Brackets and refines the transition in column x starting from patch row y0; returns the
     // raw boundary row or NaN when the floor reaches the top of the search region.
     float search_from(int x, int y0, int step);

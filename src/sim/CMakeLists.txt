@@ -21,6 +21,6 @@ const BuiltinWorld kBuiltinWorlds[] = {
 " @ONLY)
 
 monoscan_add_module(sim
-  SOURCES world.cpp scene.cpp texture.cpp renderer.cpp sensors.cpp trajectory.cpp
+  SOURCES world.cpp scene.cpp texture.cpp lighting.cpp renderer.cpp sensors.cpp trajectory.cpp
           contact_sheet.cpp builtin_worlds.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds_data.cpp
   PUBLIC_DEPS monoscan::core monoscan::camera TBB::tbb)

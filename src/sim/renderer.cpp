@@ -7,11 +7,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/geometry_util.hpp"
 #include "sim/random.hpp"
 #include "sim/texture.hpp"
 
@@ -23,18 +22,6 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 
 float luminance(const Rgb& c) { return 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]; }
-
-/// Runs fn(begin, end) over [0, n) in blocks, on several cores when `parallel`. Work items are
-/// independent, so the result does not depend on the split.
-template <typename Fn>
-void for_blocks(int n, bool parallel, const Fn& fn) {
-    if (!parallel) {
-        fn(0, n);
-        return;
-    }
-    tbb::parallel_for(tbb::blocked_range<int>(0, n, 8),
-                      [&](const tbb::blocked_range<int>& r) { fn(r.begin(), r.end()); });
-}
 
 /// 8-bit output for a linear value in [0, 1]: a gamma 2.2 curve with a gentle toe, as webcams
 /// deliver.
@@ -60,18 +47,15 @@ const ToneCurve& tone_curve() {
     return curve;
 }
 
-/// Points on a light's disc: a Vogel spiral, the first four spread over the quadrants so they
-/// make a good early test for "fully lit" / "fully shadowed".
-std::array<Eigen::Vector2d, 12> light_samples() {
-    std::array<Eigen::Vector2d, 12> s;
-    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-    const int order[12] = {11, 5, 8, 2, 0, 1, 3, 4, 6, 7, 9, 10};
-    for (int k = 0; k < 12; ++k) {
-        const int i = order[k];
-        const double r = std::sqrt((i + 0.5) / 12.0), a = i * golden;
-        s[static_cast<std::size_t>(k)] = {r * std::cos(a), r * std::sin(a)};
-    }
-    return s;
+/// The light maps' settings from the render config, validated first so that a bad config is
+/// reported before any baking.
+LightingConfig lighting_config(const RenderConfig& config) {
+    config.validate();
+    LightingConfig c;
+    c.shadows = config.shadows;
+    c.cell_m = config.light_map_cell_m;
+    c.parallel = config.parallel;
+    return c;
 }
 
 }  // namespace
@@ -84,9 +68,11 @@ struct Renderer::Trace {
 };
 
 Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& config)
-    : scene_(std::move(world)), camera_(camera), config_(config) {
+    : scene_(std::move(world)),
+      camera_(camera),
+      config_(config),
+      lights_(scene_, lighting_config(config)) {
     camera_.validate();
-    config_.validate();
     const Eigen::Isometry3d T_robot_camera = camera_.T_robot_camera();
     camera_robot_ = T_robot_camera.translation();
     const auto n = static_cast<std::size_t>(camera_.width) * camera_.height;
@@ -94,7 +80,7 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
     vignette_.resize(n);
     const double corner = std::hypot(std::max(camera_.cx, camera_.width - camera_.cx),
                                      std::max(camera_.cy, camera_.height - camera_.cy));
-    for_blocks(camera_.height, config_.parallel, [&](int r0, int r1) {
+    for_blocks(camera_.height, 8, config_.parallel, [&](int r0, int r1) {
         for (int v = r0; v < r1; ++v)
             for (int u = 0; u < camera_.width; ++u) {
                 const auto i = static_cast<std::size_t>(v) * camera_.width + u;
@@ -106,81 +92,6 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
                 vignette_[i] = static_cast<float>(1.0 - config_.vignetting * rn * rn);
             }
     });
-    bake_light_map();
-}
-
-Eigen::Vector3f Renderer::direct_light(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const {
-    Eigen::Vector3f e = Eigen::Vector3f::Zero();
-    for (const PointLight& l : scene_.world().lights) {
-        const Eigen::Vector3d to = l.position - p;
-        const double d2 = to.squaredNorm();
-        const double cosine = n.dot(to) / std::sqrt(d2);
-        if (cosine <= 0.0) continue;
-        const auto w = static_cast<float>(l.intensity * cosine / d2);
-        e += w * Eigen::Vector3f(l.color[0], l.color[1], l.color[2]);
-    }
-    return e;
-}
-
-void Renderer::bake_light_map() {
-    const World& w = scene_.world();
-    lm_min_ = scene_.bounds_min() - Eigen::Vector2d::Constant(0.5);
-    const Eigen::Vector2d extent = scene_.bounds_max() + Eigen::Vector2d::Constant(0.5) - lm_min_;
-    lm_cell_ = std::max(config_.light_map_cell_m, std::sqrt(extent.x() * extent.y() / 1.5e6));
-    lm_nx_ = static_cast<int>(std::ceil(extent.x() / lm_cell_)) + 1;
-    lm_ny_ = static_cast<int>(std::ceil(extent.y() / lm_cell_)) + 1;
-    light_map_.assign(static_cast<std::size_t>(lm_nx_) * lm_ny_, Eigen::Vector3f::Zero());
-    const auto samples = light_samples();
-    for_blocks(lm_ny_, config_.parallel, [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y)
-            for (int x = 0; x < lm_nx_; ++x) {
-                const Eigen::Vector3d p(lm_min_.x() + x * lm_cell_, lm_min_.y() + y * lm_cell_,
-                                        1e-4);
-                if (scene_.prism_at(p.head<2>()) >= 0) continue;  // inside a wall: never seen
-                // Bounced light is weaker close to the foot of an obstacle (contact shadow).
-                const double near = scene_.distance_to_obstacle(p.head<2>(), 0.05);
-                const double ao = 1.0 - 0.45 * std::exp(-std::max(near, 0.0) / 0.12);
-                Eigen::Vector3f e = Eigen::Vector3f::Constant(static_cast<float>(w.ambient * ao));
-                for (const PointLight& l : w.lights) {
-                    const Eigen::Vector3d to = l.position - p;
-                    const double d2 = to.squaredNorm();
-                    const double direct = l.intensity * to.z() / (std::sqrt(d2) * d2);
-                    if (direct < 1e-3) continue;
-                    double visible = 1.0;
-                    if (config_.shadows) {
-                        auto lit = [&](int k) {
-                            const Eigen::Vector3d q =
-                                l.position + Eigen::Vector3d(l.radius_m * samples[k].x(),
-                                                             l.radius_m * samples[k].y(), 0.0);
-                            return scene_.occluded(p, q) ? 0 : 1;
-                        };
-                        int count = 0;
-                        for (int k = 0; k < 4; ++k) count += lit(k);
-                        if (count == 0 || count == 4) {
-                            visible = count / 4.0;
-                        } else {  // penumbra: all samples
-                            for (int k = 4; k < 12; ++k) count += lit(k);
-                            visible = count / 12.0;
-                        }
-                    }
-                    e += static_cast<float>(direct * visible) *
-                         Eigen::Vector3f(l.color[0], l.color[1], l.color[2]);
-                }
-                light_map_[static_cast<std::size_t>(y) * lm_nx_ + x] = e;
-            }
-    });
-}
-
-Eigen::Vector3f Renderer::floor_irradiance(double x, double y) const {
-    const double gx = std::clamp((x - lm_min_.x()) / lm_cell_, 0.0, lm_nx_ - 1.001);
-    const double gy = std::clamp((y - lm_min_.y()) / lm_cell_, 0.0, lm_ny_ - 1.001);
-    const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
-    const auto fx = static_cast<float>(gx - ix), fy = static_cast<float>(gy - iy);
-    const auto i = static_cast<std::size_t>(iy) * lm_nx_ + ix;
-    const Eigen::Vector3f a = light_map_[i] + fx * (light_map_[i + 1] - light_map_[i]);
-    const Eigen::Vector3f b =
-        light_map_[i + lm_nx_] + fx * (light_map_[i + lm_nx_ + 1] - light_map_[i + lm_nx_]);
-    return a + fy * (b - a);
 }
 
 void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
@@ -215,7 +126,7 @@ void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end
             switch (hit.surface) {
                 case Surface::kFloor:
                     albedo = texture_albedo(floor_material, p.x(), p.y(), footprint, 0u);
-                    e = floor_irradiance(p.x(), p.y());
+                    e = lights_.floor(p.x(), p.y());
                     label = Mask::kTraversable;
                     break;
                 case Surface::kSide:
@@ -236,7 +147,7 @@ void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end
                             hit.surface == Surface::kTop ? world.ambient : 0.5 * world.ambient;
                         e = Eigen::Vector3f::Constant(static_cast<float>(ambient));
                     }
-                    e += direct_light(p, hit.normal);
+                    e += lights_.surface(hit.prism, hit.surface, p, hit.normal);
                     label = Mask::kObstacle;
                     break;
                 }
@@ -286,7 +197,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     trace.footprint = Mask(w, h);
     trace.depth.create(h, w, CV_16UC1);
     trace.row_luma.assign(static_cast<std::size_t>(h), 0.0);
-    for_blocks(h, config_.parallel,
+    for_blocks(h, 8, config_.parallel,
                [&](int r0, int r1) { trace_rows(T_world_robot, r0, r1, trace, true, seed); });
 
     // Motion blur: average the radiance over poses from shutter-open to now.
@@ -301,7 +212,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
             const double f = static_cast<double>(k) / (blur_n - 1);
             const Pose2 pose(a.x + f * (T_world_robot.x - a.x), a.y + f * (T_world_robot.y - a.y),
                              a.theta + f * normalize_angle(T_world_robot.theta - a.theta));
-            for_blocks(h, config_.parallel,
+            for_blocks(h, 8, config_.parallel,
                        [&](int r0, int r1) { trace_rows(pose, r0, r1, sub, false, seed); });
             sum += sub.radiance;
         }
@@ -327,7 +238,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     const auto read2 = static_cast<float>(config_.noise_read * config_.noise_read);
     const auto shot = static_cast<float>(config_.noise_shot);
     const bool noisy = read2 > 0.0f || shot > 0.0f;
-    for_blocks(h, config_.parallel, [&](int r0, int r1) {
+    for_blocks(h, 8, config_.parallel, [&](int r0, int r1) {
         for (int v = r0; v < r1; ++v) {
             const auto* rad = trace.radiance.ptr<cv::Vec3f>(v);
             auto* out = frame.image.ptr<cv::Vec3b>(v);

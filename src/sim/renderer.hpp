@@ -3,8 +3,9 @@
 //
 // Each pixel's ray comes from CameraModel::ray() (distortion removed), so the image, the mask
 // and the ranges use exactly the geometry the rest of the pipeline assumes. Lighting: ambient
-// with contact darkening plus point lights; on the floor the lights cast soft shadows, baked
-// once per Renderer into a floor light map (the world is static). Then the camera: optical
+// with contact darkening plus point lights whose soft shadows fall on the floor, walls, boxes
+// and cylinders, baked once per Renderer into light maps (sim/lighting.hpp; the world is
+// static). Then the camera: optical
 // softness, auto-exposure with slow hunting over time, vignetting, shot + read noise, a gamma
 // curve, optional motion blur and JPEG round trip.
 //
@@ -29,6 +30,7 @@
 #include "core/camera_model.hpp"
 #include "core/mask.hpp"
 #include "core/pose2.hpp"
+#include "sim/lighting.hpp"
 #include "sim/scene.hpp"
 
 namespace monoscan::sim {
@@ -46,9 +48,12 @@ struct RenderedFrame {
 
 class Renderer {
   public:
-    /// Builds the scene and bakes the floor light map (about 0.1-0.5 s for a room).
+    /// Builds the scene and bakes the light maps (about 0.1-1 s for a room on one core).
     /// Throws std::invalid_argument for a bad world, camera or config.
     Renderer(World world, const CameraModel& camera, const RenderConfig& config);
+    // The light maps refer to the scene member: not copyable or movable.
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
 
     /// The frame seen from pose T_world_robot at time `time_s` (drives exposure hunting);
     /// `seed` draws the sensor noise. With motion blur on, `T_world_robot_shutter_open` is the
@@ -62,14 +67,14 @@ class Renderer {
     const RenderConfig& config() const { return config_; }
 
     /// Floor irradiance (light map, bilinear) at world point (x, y).
-    Eigen::Vector3f floor_irradiance(double x, double y) const;
+    Eigen::Vector3f floor_irradiance(double x, double y) const { return lights_.floor(x, y); }
+    /// The baked light maps (floor and obstacle faces).
+    const LightMaps& lights() const { return lights_; }
 
   private:
     struct Trace;
     void trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
                     bool with_truth, std::uint64_t seed) const;
-    void bake_light_map();
-    Eigen::Vector3f direct_light(const Eigen::Vector3d& p, const Eigen::Vector3d& n) const;
 
     Scene scene_;
     CameraModel camera_;
@@ -77,11 +82,7 @@ class Renderer {
     std::vector<Eigen::Vector3f> rays_robot_;  ///< per pixel, camera ray in the robot frame
     std::vector<float> vignette_;              ///< per pixel brightness factor
     Eigen::Vector3d camera_robot_{0, 0, 0};    ///< camera centre in the robot frame
-    // Floor light map over the scene bounds.
-    double lm_cell_ = 0.04;
-    int lm_nx_ = 1, lm_ny_ = 1;
-    Eigen::Vector2d lm_min_{0, 0};
-    std::vector<Eigen::Vector3f> light_map_;
+    LightMaps lights_;                         ///< after scene_: it refers to it
 };
 
 }  // namespace monoscan::sim

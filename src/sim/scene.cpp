@@ -1,17 +1,18 @@
 #include "sim/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
+
+#include "sim/geometry_util.hpp"
 
 namespace monoscan::sim {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Eigen::Vector2d perp(const Eigen::Vector2d& a) { return {-a.y(), a.x()}; }
 
 /// Plan half extents of the prism's axis-aligned bounding box.
 Eigen::Vector2d aabb_half(const Prism& p) {
@@ -290,11 +291,12 @@ Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
     const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
     const double delta_x = std::abs(d.x()) > 1e-15 ? cell_ / std::abs(d.x()) : kInf;
     const double delta_y = std::abs(d.y()) > 1e-15 ? cell_ / std::abs(d.y()) : kInf;
-    double next_x = kInf, next_y = kInf;
-    if (std::abs(d.x()) > 1e-15)
-        next_x = (min_.x() + (ix + (step_x > 0 ? 1 : 0)) * cell_ - o.x()) / d.x();
-    if (std::abs(d.y()) > 1e-15)
-        next_y = (min_.y() + (iy + (step_y > 0 ? 1 : 0)) * cell_ - o.y()) / d.y();
+    const bool moves_x = std::abs(d.x()) > 1e-15, moves_y = std::abs(d.y()) > 1e-15;
+    // Ray parameter where the ray crosses the grid line at cell index `i` (x or y).
+    auto cross_x = [&](int i) { return moves_x ? (min_.x() + i * cell_ - o.x()) / d.x() : kInf; };
+    auto cross_y = [&](int i) { return moves_y ? (min_.y() + i * cell_ - o.y()) / d.y() : kInf; };
+    double next_x = cross_x(ix + (step_x > 0 ? 1 : 0));
+    double next_y = cross_y(iy + (step_y > 0 ? 1 : 0));
     for (;;) {
         const int c = iy * nx_ + ix;
         for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
@@ -329,10 +331,32 @@ bool Scene::occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) con
 }
 
 double Scene::distance_to_obstacle(const Eigen::Vector2d& point, double below_height_m) const {
+    const int i = nearest_obstacle(point, below_height_m);
+    return i < 0 ? kInf : prism_distance(prisms_[static_cast<std::size_t>(i)], point);
+}
+
+int Scene::nearest_obstacle(const Eigen::Vector2d& point, double below_height_m) const {
     double best = kInf;
-    for (const Prism& p : prisms_)
-        if (p.z_min < below_height_m) best = std::min(best, prism_distance(p, point));
-    return best;
+    int index = -1;
+    for (std::size_t i = 0; i < prisms_.size(); ++i) {
+        if (!(prisms_[i].z_min < below_height_m)) continue;
+        const double d = prism_distance(prisms_[i], point);
+        if (d < best) {
+            best = d;
+            index = static_cast<int>(i);
+        }
+    }
+    return index;
+}
+
+std::string Scene::item_name(int prism) const {
+    // Prisms are the walls, then the boxes, then the cylinders (constructor).
+    auto i = static_cast<std::size_t>(prism);
+    if (i < world_.walls.size()) return "walls[" + std::to_string(i) + "]";
+    i -= world_.walls.size();
+    if (i < world_.boxes.size()) return "boxes[" + std::to_string(i) + "]";
+    i -= world_.boxes.size();
+    return "cylinders[" + std::to_string(i) + "]";
 }
 
 int Scene::prism_at(const Eigen::Vector2d& point) const {

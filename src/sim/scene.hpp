@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,6 +71,13 @@ class Scene {
     /// Index of a prism whose footprint contains `point` (lowest index first), or -1. Fast:
     /// looks only at the grid cell of the point.
     int prism_at(const Eigen::Vector2d& point) const;
+
+    /// Index of the obstacle reaching below `below_height_m` nearest to `point` in plan, or -1.
+    int nearest_obstacle(const Eigen::Vector2d& point,
+                         double below_height_m = std::numeric_limits<double>::infinity()) const;
+    /// The world item a prism was made from, as find_world_problem() names items: "walls[2]",
+    /// "boxes[0]", "cylinders[5]".
+    std::string item_name(int prism) const;
 
   private:
     template <bool kAnyHit>

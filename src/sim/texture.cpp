@@ -1,6 +1,7 @@
 #include "sim/texture.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -11,21 +12,44 @@ namespace {
 float to_unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
 
 /// Sum of octaves of value noise from `frequency` (cycles per metre) upward; octaves whose
-/// wavelength is shorter than twice the footprint fade out (their average is zero).
-float fbm(double u, double v, double frequency, int octaves, double footprint, std::uint32_t seed) {
-    float sum = 0.0f, norm = 0.0f, amplitude = 1.0f;
+/// wavelength is shorter than twice the footprint fade out (their average is zero) and octaves
+/// at or below the footprint are not evaluated at all (band-limited by distance).
+/// `inv_footprint` is 1 / footprint in 1/metres (computed once per pixel by the caller).
+float fbm(double u, double v, double frequency, int octaves, double inv_footprint,
+          std::uint32_t seed) {
+    // Normalisation: the sum of the octaves' amplitudes (0.55^k), the same whether or not the
+    // fine octaves are faded out, so that the mean brightness does not change with distance.
+    static constexpr std::array<float, 6> kInvNorm = [] {
+        std::array<float, 6> t{};
+        float norm = 0.0f, amplitude = 1.0f;
+        for (std::size_t k = 0; k < t.size(); ++k) {
+            norm += amplitude;
+            amplitude *= 0.55f;
+            t[k] = 1.0f / norm;
+        }
+        return t;
+    }();
+    // Lattice coordinates wrap every 8192 cells (like fmod, keeping the sign) so that floats
+    // keep their precision far from the origin; an integer cast is much cheaper than fmod.
+    auto wrap = [](double x) {
+        return static_cast<float>(
+            x - 8192.0 * static_cast<double>(static_cast<std::int64_t>(x * (1.0 / 8192.0))));
+    };
+    float sum = 0.0f, amplitude = 1.0f;
+    // weight = 1 / (frequency * footprint) - 1, clamped to [0, 1]; `reach` = wavelength /
+    // footprint halves with every octave.
+    double reach = inv_footprint / frequency;
     for (int k = 0; k < octaves; ++k) {
-        const double weight = std::clamp(1.0 / (frequency * footprint + 1e-12) - 1.0, 0.0, 1.0);
-        norm += amplitude;
-        if (weight > 0.0)
-            sum += amplitude * static_cast<float>(weight) *
-                   value_noise(static_cast<float>(std::fmod(u * frequency, 8192.0)),
-                               static_cast<float>(std::fmod(v * frequency, 8192.0)),
-                               seed + static_cast<std::uint32_t>(k) * 101u);
+        const double weight = std::min(reach - 1.0, 1.0);
+        if (weight <= 0.0) break;  // every finer octave is below the footprint too
+        sum += amplitude * static_cast<float>(weight) *
+               value_noise(wrap(u * frequency), wrap(v * frequency),
+                           seed + static_cast<std::uint32_t>(k) * 101u);
         frequency *= 2.0;
+        reach *= 0.5;
         amplitude *= 0.55f;
     }
-    return sum / norm;
+    return sum * kInvNorm[static_cast<std::size_t>(std::clamp(octaves, 1, 6) - 1)];
 }
 
 /// Fraction of the footprint [x - fp/2, x + fp/2] covered by lines of width `w` repeating with
@@ -66,7 +90,7 @@ float spots(double u, double v, double cell, double r, double density, double fo
     const double cu = (iu + 0.2 + 0.6 * to_unit(hash2(iu, iv, seed ^ 0x51u))) * cell;
     const double cv = (iv + 0.2 + 0.6 * to_unit(hash2(iu, iv, seed ^ 0xa3u))) * cell;
     const double radius = r * (0.6 + 0.8 * to_unit(hash2(iu, iv, seed ^ 0x77u)));
-    const double dist = std::hypot(u - cu, v - cv);
+    const double dist = std::sqrt((u - cu) * (u - cu) + (v - cv) * (v - cv));
     // A spot smaller than the footprint shows as its area fraction over a wider disc.
     const double reach = std::max(radius, 0.5 * footprint);
     if (dist > reach) return 0.0f;
@@ -88,9 +112,13 @@ std::uint32_t hash2(std::int32_t x, std::int32_t y, std::uint32_t seed) {
 }
 
 float value_noise(float x, float y, std::uint32_t seed) {
-    const float xf = std::floor(x), yf = std::floor(y);
-    const auto xi = static_cast<std::int32_t>(xf), yi = static_cast<std::int32_t>(yf);
-    const float fx = x - xf, fy = y - yf;
+    // floor() by integer casts: much cheaper than the library call on baseline x86-64.
+    auto ifloor = [](float a) {
+        const auto i = static_cast<std::int32_t>(a);
+        return static_cast<float>(i) > a ? i - 1 : i;
+    };
+    const std::int32_t xi = ifloor(x), yi = ifloor(y);
+    const float fx = x - static_cast<float>(xi), fy = y - static_cast<float>(yi);
     const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
     const float a = to_unit(hash2(xi, yi, seed)), b = to_unit(hash2(xi + 1, yi, seed));
     const float c = to_unit(hash2(xi, yi + 1, seed)), d = to_unit(hash2(xi + 1, yi + 1, seed));
@@ -99,14 +127,15 @@ float value_noise(float x, float y, std::uint32_t seed) {
 }
 
 Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32_t salt) {
+    const double inv_fp = 1.0 / std::max(fp, 1e-12);
     const float c = static_cast<float>(m.contrast);
     const double s = m.scale_m;
     const std::uint32_t seed = salt * 0x27d4eb2du + static_cast<std::uint32_t>(m.kind) * 977u;
     switch (m.kind) {
         case MaterialKind::kCarpet: {
-            const float fibres = fbm(u, v, 1.0 / 0.002, 2, fp, seed);
-            const float blotch = fbm(u, v, 1.0 / s, 3, fp, seed + 7u);
-            const float hue = fbm(u, v, 0.5 / s, 2, fp, seed + 13u);
+            const float fibres = fbm(u, v, 1.0 / 0.002, 2, inv_fp, seed);
+            const float blotch = fbm(u, v, 1.0 / s, 3, inv_fp, seed + 7u);
+            const float hue = fbm(u, v, 0.5 / s, 2, inv_fp, seed + 13u);
             Rgb a = scale(m.color, 1.0f + c * (0.55f * fibres + 0.45f * blotch));
             a[0] *= 1.0f + 0.08f * c * hue;
             a[2] *= 1.0f - 0.08f * c * hue;
@@ -117,13 +146,13 @@ Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32
             const double plank = std::floor(v / s);
             const auto p = static_cast<std::int32_t>(plank);
             const float tint = to_unit(hash2(p, 0, seed)) - 0.5f;
-            const double warp = 0.004 * fbm(u, v, 3.0, 2, fp, seed + 3u);
+            const double warp = 0.004 * fbm(u, v, 3.0, 2, inv_fp, seed + 3u);
             const double ring_period = 0.006 + 0.004 * to_unit(hash2(p, 1, seed));
             const float grain = fade(ring_period, fp) *
                                 static_cast<float>(0.5 + 0.5 * std::sin(2.0 * std::numbers::pi *
                                                                         (v + warp) / ring_period));
             Rgb a = mix(scale(m.color, 1.0f + 0.5f * c * tint), m.color2, 0.6f * c * grain);
-            a = scale(a, 1.0f + 0.25f * c * fbm(u, v, 1.0 / 0.003, 1, fp, seed + 5u));
+            a = scale(a, 1.0f + 0.25f * c * fbm(u, v, 1.0 / 0.003, 1, inv_fp, seed + 5u));
             // Seams between planks and staggered end joints every 1.2 m.
             const double joint_offset = 1.2 * to_unit(hash2(p, 2, seed));
             const float seam = static_cast<float>(std::max(
@@ -135,8 +164,8 @@ Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32
             const auto tu = static_cast<std::int32_t>(std::floor(u / s));
             const auto tv = static_cast<std::int32_t>(std::floor(v / s));
             const float tint = to_unit(hash2(tu, tv, seed)) - 0.5f;
-            const float speckle = fbm(u, v, 1.0 / 0.003, 2, fp, seed + 1u);
-            const float cloud = fbm(u, v, 4.0 / s, 2, fp, seed + 2u);
+            const float speckle = fbm(u, v, 1.0 / 0.003, 2, inv_fp, seed + 1u);
+            const float cloud = fbm(u, v, 4.0 / s, 2, inv_fp, seed + 2u);
             const Rgb a = scale(m.color, 1.0f + c * (0.35f * tint + 0.3f * speckle + 0.3f * cloud));
             const double grout = 0.004;
             const float g = static_cast<float>(
@@ -144,15 +173,15 @@ Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32
             return clamp01(mix(a, m.color2, g));
         }
         case MaterialKind::kConcrete: {
-            const float blotch = fbm(u, v, 1.0 / s, 4, fp, seed);
-            const float grit = fbm(u, v, 1.0 / 0.002, 2, fp, seed + 1u);
+            const float blotch = fbm(u, v, 1.0 / s, 4, inv_fp, seed);
+            const float grit = fbm(u, v, 1.0 / 0.002, 2, inv_fp, seed + 1u);
             const Rgb a = scale(m.color, 1.0f + c * (0.6f * blotch + 0.35f * grit));
             const float pore = spots(u, v, 0.015, 0.0012, 0.25, fp, seed + 2u);
             return clamp01(mix(a, m.color2, pore));
         }
         case MaterialKind::kPaint: {
-            const float roller = fbm(u, v * 0.3, 1.0 / s, 2, fp, seed);
-            const float grain = fbm(u, v, 1.0 / 0.003, 1, fp, seed + 1u);
+            const float roller = fbm(u, v * 0.3, 1.0 / s, 2, inv_fp, seed);
+            const float grain = fbm(u, v, 1.0 / 0.003, 1, inv_fp, seed + 1u);
             return clamp01(scale(m.color, 1.0f + c * (0.25f * roller + 0.12f * grain)));
         }
         case MaterialKind::kWallpaper: {
@@ -163,18 +192,18 @@ Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32
             const double mv = std::fmod(std::abs(v), 1.5 * s) / (1.5 * s) - 0.5;
             const float diamond =
                 fade(0.3 * s, fp) * (std::abs(mu) + std::abs(mv) < 0.18 ? 1.0f : 0.0f);
-            const float paper = fbm(u, v, 1.0 / 0.002, 2, fp, seed);
+            const float paper = fbm(u, v, 1.0 / 0.002, 2, inv_fp, seed);
             const Rgb a = mix(m.color, m.color2, c * (0.5f * stripe + 0.8f * diamond));
             return clamp01(scale(a, 1.0f + 0.1f * paper));
         }
         case MaterialKind::kGrass: {
-            const float blades = fbm(u * 4.0, v, 1.0 / 0.01, 3, fp * 2.0, seed);
-            const float patch = fbm(u, v, 1.0 / s, 3, fp, seed + 1u);
+            const float blades = fbm(u * 4.0, v, 1.0 / 0.01, 3, 0.5 * inv_fp, seed);
+            const float patch = fbm(u, v, 1.0 / s, 3, inv_fp, seed + 1u);
             const float t = std::clamp(0.5f + c * (0.8f * blades + 0.5f * patch), 0.0f, 1.0f);
             return clamp01(mix(m.color, m.color2, t));
         }
         case MaterialKind::kMetal: {
-            const float brush = fbm(u * 0.05, v, 1.0 / 0.004, 2, fp, seed);
+            const float brush = fbm(u * 0.05, v, 1.0 / 0.004, 2, inv_fp, seed);
             return clamp01(scale(m.color, 1.0f + 0.2f * c * brush));
         }
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -76,8 +77,16 @@ std::vector<Pose2> wander_trajectory(const Scene& scene, const Pose2& start,
             worst = std::min(worst, clearance(p + dir * (config.lookahead_m * k / 4.0)));
         return worst;
     };
-    if (clearance(Eigen::Vector2d(start.x, start.y)) < config.robot_radius_m)
-        throw std::invalid_argument("trajectory: the start pose is inside an obstacle");
+    const Eigen::Vector2d start_xy(start.x, start.y);
+    if (clearance(start_xy) < config.robot_radius_m) {
+        // Say which obstacle and by how much, so a world file can be fixed.
+        const int near = scene.nearest_obstacle(start_xy, config.robot_height_m);
+        std::ostringstream why;
+        why << "trajectory: the start pose (" << start.x << ", " << start.y << ") is "
+            << clearance(start_xy) << " m from " << scene.item_name(near)
+            << ", closer than the robot radius " << config.robot_radius_m << " m";
+        throw std::invalid_argument(why.str());
+    }
     Rng rng(seed);
     const double dt = 1.0 / config.rate_hz;
     Eigen::Vector2d pos(start.x, start.y);

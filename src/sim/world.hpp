@@ -75,7 +75,7 @@ struct PointLight {
 
 /// Rendering effects; every one can be switched in the world file or on the command line.
 struct RenderConfig {
-    bool shadows = true;             ///< soft shadows on the floor from point lights
+    bool shadows = true;             ///< soft shadows from point lights (floor and obstacles)
     double vignetting = 0.35;        ///< brightness loss at the image corners, 0..1
     bool auto_exposure = true;       ///< scale exposure so the frame mean hits the target
     double exposure_target = 0.22;   ///< linear mean luminance auto-exposure aims for
@@ -90,7 +90,7 @@ struct RenderConfig {
     double depth_min_m = 0.5;        ///< Kinect-like depth range
     double depth_max_m = 4.5;
     double range_max_m = 5.0;        ///< floor ranges beyond are +inf (ground truth)
-    double light_map_cell_m = 0.04;  ///< floor light map resolution (shadow detail)
+    double light_map_cell_m = 0.04;  ///< light map node spacing, floor and faces (shadow detail)
     bool parallel = true;            ///< render rows on several cores (output identical)
 
     /// Throws std::invalid_argument naming the field.

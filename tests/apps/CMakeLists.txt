@@ -10,3 +10,20 @@ target_compile_definitions(test_apps PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monosca
 add_dependencies(test_apps monoscan)
 monoscan_set_warnings(test_apps)
 gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)
+
+# The spatial commands (map, localize, plan) end to end, on a tiny hand-made CARMEN log.
+add_executable(test_apps_spatial spatial_cli_test.cpp)
+target_link_libraries(test_apps_spatial PRIVATE ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
+target_include_directories(test_apps_spatial PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(test_apps_spatial PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_spatial monoscan)
+monoscan_set_warnings(test_apps_spatial)
+gtest_discover_tests(test_apps_spatial DISCOVERY_TIMEOUT 60)
+
+# `monoscan sim` end to end: byte-identical output for equal arguments, seeds, bad input.
+add_executable(test_apps_sim sim_cli_test.cpp)
+target_link_libraries(test_apps_sim PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_sim PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_sim monoscan)
+monoscan_set_warnings(test_apps_sim)
+gtest_discover_tests(test_apps_sim DISCOVERY_TIMEOUT 60)

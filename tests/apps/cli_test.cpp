@@ -10,67 +10,29 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_harness.hpp"
+
 namespace {
 namespace fs = std::filesystem;
-
-struct CmdResult {
-    int code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-fs::path work_dir() {
-    static const fs::path dir = [] {
-        // One folder per process: ctest runs the tests of this file in parallel processes.
-        const fs::path d =
-            fs::temp_directory_path() / ("monoscan_cli_test_" + std::to_string(getpid()));
-        fs::remove_all(d);
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
-
-CmdResult monoscan(const std::string& args) {
-    const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-    const std::string cmd = std::string("'") + MONOSCAN_BIN + "' -q " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    CmdResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
-
-int lines(const std::string& s) {
-    int n = 0;
-    for (const char c : s) n += c == '\n';
-    return n;
-}
+using namespace monoscan::cli_test;  // CmdResult, run(), work_dir(), slurp(), lines()
 
 // One tiny lab dataset (6 frames, 320x240) and a model trained on its first 3 frames, shared
 // by the tests below.
 class Cli : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        const CmdResult sim = monoscan("sim --world lab --out '" + data().string() +
-                                       "' --frames 6 --size 320x240 --rate 1 --no-sweep "
-                                       "--sheet-frames 0");
+        const CmdResult sim = run("sim --world lab --out '" + data().string() +
+                                  "' --frames 6 --size 320x240 --rate 1 --no-sweep "
+                                  "--sheet-frames 0");
         ASSERT_EQ(sim.code, 0) << sim.err;
-        const CmdResult train = monoscan("train --dataset '" + data().string() +
-                                         "' --frames 0:3 --out '" + model().string() + "'");
+        const CmdResult train = run("train --dataset '" + data().string() +
+                                    "' --frames 0:3 --out '" + model().string() + "'");
         ASSERT_EQ(train.code, 0) << train.err;
     }
     static fs::path data() { return work_dir() / "lab"; }
@@ -81,8 +43,8 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     ASSERT_TRUE(fs::exists(model()));
     const fs::path scans = work_dir() / "scans";
     const CmdResult scan =
-        monoscan("scan --model '" + model().string() + "' --dataset '" + data().string() +
-                 "' --frames 3:6 --columns 16 --out '" + scans.string() + "'");
+        run("scan --model '" + model().string() + "' --dataset '" + data().string() +
+            "' --frames 3:6 --columns 16 --out '" + scans.string() + "'");
     ASSERT_EQ(scan.code, 0) << scan.err;
     for (const char* f : {"scans.jsonl", "scans.carmen", "patches.jsonl"})
         EXPECT_TRUE(fs::exists(scans / f)) << f;
@@ -99,8 +61,8 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     EXPECT_NE(slurp(scans / "scans.carmen").find("FLASER 16 "), std::string::npos);
 
     const fs::path json = work_dir() / "eval" / "metrics.json";
-    const CmdResult eval = monoscan("eval --dataset '" + data().string() + "' --scans '" +
-                                    scans.string() + "' --json '" + json.string() + "'");
+    const CmdResult eval = run("eval --dataset '" + data().string() + "' --scans '" +
+                               scans.string() + "' --json '" + json.string() + "'");
     ASSERT_EQ(eval.code, 0) << eval.err;
     EXPECT_NE(eval.out.find("boundary error"), std::string::npos);
     const auto m = nlohmann::json::parse(slurp(json));
@@ -117,7 +79,7 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
 
 TEST_F(Cli, FeatureStudyPrintsATable) {
     const CmdResult r =
-        monoscan("features --dataset '" + data().string() + "' --frames 0:2 --test-frames 2:4");
+        run("features --dataset '" + data().string() + "' --frames 0:2 --test-frames 2:4");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("red_mean"), std::string::npos);
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
@@ -126,7 +88,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
 TEST(CliHelp, EveryPixelLaserCommandHasHelp) {
     for (const char* cmd : {"sim", "train", "scan", "eval", "features", "fit-range", "import",
                             "import rgbd", "import kitti", "import images", "demo"}) {
-        const CmdResult r = monoscan(std::string(cmd) + " --help");
+        const CmdResult r = run(std::string(cmd) + " --help");
         EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
         EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;
     }
@@ -139,32 +101,32 @@ TEST(CliFitRange, FitsExactHyperbola) {
     for (int row = 260; row <= 460; row += 20)
         out << row << "," << 300.0 / (row - 240) + 0.1 << "\n";
     out.close();
-    const CmdResult r = monoscan("fit-range --pairs '" + pairs.string() + "'");
+    const CmdResult r = run("fit-range --pairs '" + pairs.string() + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("horizon = 240.0"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, MissingFilesAreOneLineErrorsNamingTheFile) {
-    const CmdResult r = monoscan("scan --model /nonexistent/model.yaml --dataset '" +
-                                 data().string() + "' --out '" + (work_dir() / "x").string() + "'");
+    const CmdResult r = run("scan --model /nonexistent/model.yaml --dataset '" + data().string() +
+                            "' --out '" + (work_dir() / "x").string() + "'");
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("/nonexistent/model.yaml"), std::string::npos) << r.err;
-    const CmdResult d = monoscan("train --dataset /nonexistent/data --out '" +
-                                 (work_dir() / "m.yaml").string() + "'");
+    const CmdResult d =
+        run("train --dataset /nonexistent/data --out '" + (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(d.code, 1);
     EXPECT_EQ(lines(d.err), 1) << d.err;
     EXPECT_NE(d.err.find("/nonexistent/data"), std::string::npos) << d.err;
 }
 
 TEST_F(Cli, BadFramesAndColumns) {
-    const CmdResult r = monoscan("train --dataset '" + data().string() + "' --frames x:y --out '" +
-                                 (work_dir() / "m.yaml").string() + "'");
+    const CmdResult r = run("train --dataset '" + data().string() + "' --frames x:y --out '" +
+                            (work_dir() / "m.yaml").string() + "'");
     EXPECT_TRUE(r.code == 1 || r.code == 2) << r.code;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     const CmdResult c =
-        monoscan("scan --model '" + model().string() + "' --dataset '" + data().string() +
-                 "' --columns many --out '" + (work_dir() / "x").string() + "'");
+        run("scan --model '" + model().string() + "' --dataset '" + data().string() +
+            "' --columns many --out '" + (work_dir() / "x").string() + "'");
     EXPECT_EQ(c.code, 2) << c.err;
 }
 
@@ -175,8 +137,8 @@ TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
     text.erase(at, 10);
     const fs::path bad = work_dir() / "bad_model.yaml";
     std::ofstream(bad) << text;
-    const CmdResult r = monoscan("scan --model '" + bad.string() + "' --dataset '" +
-                                 data().string() + "' --out '" + (work_dir() / "x").string() + "'");
+    const CmdResult r = run("scan --model '" + bad.string() + "' --dataset '" + data().string() +
+                            "' --out '" + (work_dir() / "x").string() + "'");
     EXPECT_EQ(r.code, 1);
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("bad_model.yaml"), std::string::npos) << r.err;
@@ -215,16 +177,16 @@ fs::path copy_with_masks(const fs::path& from, const std::string& name, const cv
 
 TEST_F(Cli, TrainingDataWithOneClassEmpty) {
     const fs::path d = copy_with_masks(data(), "all_floor", cv::Mat(240, 320, CV_8UC1, 255));
-    const CmdResult r = monoscan("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
-                                 (work_dir() / "m.yaml").string() + "'");
+    const CmdResult r = run("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
+                            (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
 TEST_F(Cli, MaskOfTheWrongSize) {
     const fs::path d = copy_with_masks(data(), "small_masks", cv::Mat(24, 32, CV_8UC1, 255));
-    const CmdResult r = monoscan("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
-                                 (work_dir() / "m.yaml").string() + "'");
+    const CmdResult r = run("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
+                            (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("alt_masks/0.png"), std::string::npos) << r.err;

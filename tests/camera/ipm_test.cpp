@@ -9,13 +9,12 @@
 
 #include "camera/floor_projection.hpp"
 #include "camera/range_model.hpp"
+#include "core/units.hpp"
 
 namespace monoscan::camera {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-CameraModel sim_camera() {
+CameraModel distorted_tilted_camera() {
     CameraModel cam;
     cam.fx = 530, cam.fy = 528, cam.cx = 322, cam.cy = 241;
     cam.distortion = {-0.2, 0.05, 0.001, -0.0005, 0.01};
@@ -26,7 +25,7 @@ CameraModel sim_camera() {
 }
 
 TEST(Ipm, FloorPointsRoundTripWithinATenthOfAPixel) {
-    const CameraModel cam = sim_camera();
+    const CameraModel cam = distorted_tilted_camera();
     int n = 0;
     for (int v = 0; v < cam.height; v += 7)
         for (int u = 0; u < cam.width; u += 7) {
@@ -41,7 +40,7 @@ TEST(Ipm, FloorPointsRoundTripWithinATenthOfAPixel) {
 }
 
 TEST(Ipm, HorizonSeparatesFloorFromSky) {
-    const CameraModel cam = sim_camera();
+    const CameraModel cam = distorted_tilted_camera();
     for (double u : {0.0, 160.0, 322.0, 639.0}) {
         const auto h = horizon_row(cam, u);
         ASSERT_TRUE(h) << u;
@@ -53,7 +52,7 @@ TEST(Ipm, HorizonSeparatesFloorFromSky) {
 }
 
 TEST(Ipm, HomographyMatchesProjectionWithoutDistortion) {
-    CameraModel cam = sim_camera();
+    CameraModel cam = distorted_tilted_camera();
     cam.distortion = {};
     const cv::Matx33d H = floor_homography(cam);
     for (double x : {0.6, 1.5, 4.0})
@@ -67,7 +66,7 @@ TEST(Ipm, HomographyMatchesProjectionWithoutDistortion) {
 }
 
 TEST(Ipm, BirdsEyeViewPutsFloorMarksWhereTheyAre) {
-    const CameraModel cam = sim_camera();
+    const CameraModel cam = distorted_tilted_camera();
     // A bright dot painted on the floor at (1.5, 0.3) in the camera image.
     cv::Mat image(cam.height, cam.width, CV_8UC1, cv::Scalar(0));
     const auto px = floor_to_pixel(cam, {1.5, 0.3});
@@ -121,7 +120,7 @@ TEST(Ipm, CameraLookingAboveTheHorizonSeesNoFloor) {
 }
 
 TEST(Ipm, FloorCoordinatesMatchPixelToFloor) {
-    CameraModel cam = sim_camera();
+    CameraModel cam = distorted_tilted_camera();
     cam.width = 64, cam.height = 48, cam.fx = cam.fy = 53, cam.cx = 31.5, cam.cy = 23.5;
     const cv::Mat coords = floor_coordinates(cam);
     for (int v = 0; v < cam.height; v += 5)

@@ -7,14 +7,13 @@
 #include <random>
 
 #include "camera/floor_projection.hpp"
+#include "core/units.hpp"
 #include "synthetic.hpp"
 
 namespace monoscan::camera {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-CameraModel sim_camera() {
+CameraModel webcam_on_robot() {
     CameraModel cam;
     cam.width = 640, cam.height = 480;
     cam.fx = 530, cam.fy = 528, cam.cx = 322, cam.cy = 241;
@@ -26,7 +25,7 @@ CameraModel sim_camera() {
 }
 
 TEST(MountFromBoard, RecoversHeightPitchRollFromARenderedBoard) {
-    const CameraModel truth = sim_camera();
+    const CameraModel truth = webcam_on_robot();
     const cv::Mat image = test::render_floor_board(truth, 9, 6, 0.05, 0.75, -0.22, 0.1);
     CameraModel guess = truth;
     guess.mounting = {};
@@ -39,14 +38,14 @@ TEST(MountFromBoard, RecoversHeightPitchRollFromARenderedBoard) {
 }
 
 TEST(MountFromBoard, BadInput) {
-    const CameraModel cam = sim_camera();
+    const CameraModel cam = webcam_on_robot();
     EXPECT_FALSE(
         mount_from_board_image(cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)), {9, 6, 0.06}, cam).ok);
     EXPECT_FALSE(mount_from_board_corners({{1, 2}, {3, 4}}, {9, 6, 0.06}, cam).ok);
 }
 
 TEST(MountFromPairs, FivePairsGiveRangeWithinOnePercentToFiveMetres) {
-    const CameraModel truth = sim_camera();
+    const CameraModel truth = webcam_on_robot();
     std::mt19937 rng(11);
     std::normal_distribution<double> row_noise(0.0, 0.25);
     std::vector<std::pair<double, double>> pairs;
@@ -73,7 +72,7 @@ TEST(MountFromPairs, FivePairsGiveRangeWithinOnePercentToFiveMetres) {
 }
 
 TEST(MountFromPairs, DegeneratePairsFail) {
-    const CameraModel cam = sim_camera();
+    const CameraModel cam = webcam_on_robot();
     EXPECT_FALSE(mount_from_row_distances({{300, 1}, {320, 0.9}, {340, 0.8}}, cam, cam.cx).ok);
     const PairsMounting one_row =
         mount_from_row_distances({{300, 1}, {300, 2}, {300, 3}, {300, 4}, {300, 5}}, cam, cam.cx);

@@ -9,11 +9,10 @@
 
 #include "camera/floor_projection.hpp"
 #include "camera/ipm.hpp"
+#include "core/units.hpp"
 
 namespace monoscan::camera {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 CameraModel rolled_camera() {
     CameraModel cam;

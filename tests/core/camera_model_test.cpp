@@ -1,4 +1,5 @@
 #include "core/camera_model.hpp"
+#include "core/units.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +9,6 @@
 
 namespace monoscan {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(CameraModel, LevelCameraLooksAlongRobotX) {
     CameraModel cam;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io_test_util.hpp"
 
 namespace monoscan::io {
 namespace {
@@ -18,19 +19,12 @@ fs::path fresh_dir(const std::string& name) {
     return dir;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 TEST(AtomicFile, WritesAndReplaces) {
     const fs::path dir = fresh_dir("atomic");
     write_file_atomic(dir / "sub" / "a.txt", "one");
-    EXPECT_EQ(slurp(dir / "sub" / "a.txt"), "one");
+    EXPECT_EQ(testing::read_text(dir / "sub" / "a.txt"), "one");
     write_file_atomic(dir / "sub" / "a.txt", "two");
-    EXPECT_EQ(slurp(dir / "sub" / "a.txt"), "two");
+    EXPECT_EQ(testing::read_text(dir / "sub" / "a.txt"), "two");
     EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 1);
 }
 
@@ -43,7 +37,7 @@ TEST(AtomicFile, FailedWriteLeavesOldFileAndNoTemporary) {
                                        throw Error("simulated failure");
                                    }),
                  Error);
-    EXPECT_EQ(slurp(dir / "a.txt"), "old");
+    EXPECT_EQ(testing::read_text(dir / "a.txt"), "old");
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/units.hpp"
 #include "io_test_util.hpp"
 
 namespace monoscan::io {
@@ -15,7 +16,6 @@ using testing::read_text;
 using testing::scratch_dir;
 using testing::write_text;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 const fs::path kTiny = fs::path(MONOSCAN_TEST_DATA) / "io" / "tiny.carmen.log";
 
 TEST(Carmen, TinyLogAllMessageKinds) {

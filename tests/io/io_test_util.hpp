@@ -41,6 +41,14 @@ inline std::string read_text(const std::filesystem::path& path) {
     return ss.str();
 }
 
+/// `text` with the first `from` replaced by `to`; a test failure when `from` is missing.
+inline std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
 /// Runs `f`, expects monoscan::Error; checks the message is one line, names the file's name and
 /// (when line > 0) the line, and contains `fragment`.
 template <typename F>

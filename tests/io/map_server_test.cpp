@@ -16,10 +16,10 @@ using testing::read_text;
 using testing::scratch_dir;
 using testing::write_text;
 
-const fs::path kTiny = fs::path(MONOSCAN_TEST_DATA) / "io" / "tiny_map.yaml";
+const fs::path kTinyMap = fs::path(MONOSCAN_TEST_DATA) / "io" / "tiny_map.yaml";
 
 TEST(MapServer, TinyGoldenMapTrinary) {
-    const MapServerMap m = read_map(kTiny);
+    const MapServerMap m = read_map(kTinyMap);
     EXPECT_EQ(m.width, 4);
     EXPECT_EQ(m.height, 3);
     EXPECT_DOUBLE_EQ(m.resolution, 0.5);
@@ -207,8 +207,8 @@ namespace monoscan::io {
 namespace {
 TEST(MapServer, DamagedFilesNeverCrash) {
     const fs::path dir = testing::scratch_dir();
-    fs::copy_file(kTiny.parent_path() / "tiny_map.pgm", dir / "tiny_map.pgm");
-    const std::string yaml = testing::read_text(kTiny);
+    fs::copy_file(kTinyMap.parent_path() / "tiny_map.pgm", dir / "tiny_map.pgm");
+    const std::string yaml = testing::read_text(kTinyMap);
     int rejected =
         testing::expect_no_crash(dir / "m.yaml", yaml, 40, [&] { read_map(dir / "m.yaml"); });
     EXPECT_GT(rejected, 10);

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "io_test_util.hpp"
 
 namespace monoscan::io {
 namespace {
@@ -41,21 +42,7 @@ ModelFile twenty_frame_model() {
     return m;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 void spit(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
-}
 
 TEST(Base64Floats, RoundTripsEveryLength) {
     for (std::size_t n = 0; n < 7; ++n) {
@@ -108,7 +95,7 @@ class BadModelFile : public ::testing::Test {
         m.traversable.resize(4 * 6);
         m.obstacle.resize(3 * 6);
         write_model_file(dir_ / "good.yaml", m);
-        good_ = slurp(dir_ / "good.yaml");
+        good_ = testing::read_text(dir_ / "good.yaml");
     }
     std::string error_for(const std::string& text) {
         spit(dir_ / "bad.yaml", text);
@@ -131,13 +118,13 @@ TEST_F(BadModelFile, GoodOneLoads) { EXPECT_NO_THROW(read_model_file(dir_ / "goo
 TEST_F(BadModelFile, MissingFile) { EXPECT_THROW(read_model_file(dir_ / "absent.yaml"), Error); }
 
 TEST_F(BadModelFile, WrongVersion) {
-    const auto msg = error_for(replace(good_, "version: 1", "version: 2"));
+    const auto msg = error_for(testing::replace_once(good_, "version: 1", "version: 2"));
     EXPECT_NE(msg.find("version 2"), std::string::npos) << msg;
     EXPECT_NE(msg.find("bad.yaml:2:"), std::string::npos) << msg;
 }
 
 TEST_F(BadModelFile, WrongFormat) {
-    EXPECT_NE(error_for(replace(good_, "monoscan-model", "other")).find("format"),
+    EXPECT_NE(error_for(testing::replace_once(good_, "monoscan-model", "other")).find("format"),
               std::string::npos);
 }
 
@@ -148,12 +135,12 @@ TEST_F(BadModelFile, UnknownKey) {
 
 TEST_F(BadModelFile, FeatureSetDoesNotMatchData) {
     // One feature name fewer: standardisation and samples no longer match.
-    const auto msg = error_for(replace(good_, "red_mean, ", ""));
+    const auto msg = error_for(testing::replace_once(good_, "red_mean, ", ""));
     EXPECT_NE(msg.find("features"), std::string::npos) << msg;
 }
 
 TEST_F(BadModelFile, SampleCountDoesNotMatchBlob) {
-    const auto msg = error_for(replace(good_, "count: 4", "count: 5"));
+    const auto msg = error_for(testing::replace_once(good_, "count: 4", "count: 5"));
     EXPECT_NE(msg.find("expected 5 x 6"), std::string::npos) << msg;
 }
 

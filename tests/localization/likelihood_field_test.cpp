@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "synthetic_world.hpp"
 
@@ -38,6 +39,39 @@ TEST(LikelihoodField, DistancesMatchBruteForceAndSaturate) {
     EXPECT_FALSE(field.is_free(4.3, 1.0));    // inside the box
     EXPECT_FALSE(field.is_free(-0.45, 2.0));  // unknown
     EXPECT_THROW(LikelihoodField(room, mapping::MappingConfig{}, 0.0), std::invalid_argument);
+}
+
+// Sphere tracing against the slow obvious reference: the minimum over dense samples.
+TEST(LikelihoodField, MinDistanceAlongMatchesDenseSampling) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    const double res = room.geometry().resolution();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(-0.3, 6.3), uy(-0.3, 4.3);
+    int crossings = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const double x0 = ux(rng), y0 = uy(rng), x1 = ux(rng), y1 = uy(rng);
+        const int samples = 4000;
+        float dense = INFINITY;
+        for (int k = 0; k <= samples; ++k) {
+            const double t = double(k) / samples;
+            dense = std::min(dense, field.distance(x0 + t * (x1 - x0), y0 + t * (y1 - y0)));
+        }
+        const float traced = field.min_distance_along(x0, y0, x1, y1);
+        EXPECT_GE(traced, dense - 1e-6f) << trial;
+        // Near surfaces (where the sensor model looks) half-cell steps: at most a cell's worth
+        // above the true minimum, and a ray that crosses a surface cell is never reported clear
+        // of it. Far from them the long steps may pass the closest point.
+        if (dense < 0.3f) {
+            EXPECT_LE(traced, dense + res + 1e-6) << trial;
+        }
+        if (dense == 0.0f) {
+            EXPECT_LE(traced, res + 1e-6) << trial;
+        }
+        crossings += dense == 0.0f;
+    }
+    EXPECT_GT(crossings, 100);
+    EXPECT_FLOAT_EQ(field.min_distance_along(3.0, 2.0, 3.0, 2.0), field.distance(3.0, 2.0));
 }
 
 }  // namespace

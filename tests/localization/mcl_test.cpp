@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -113,6 +114,93 @@ TEST(MonteCarloLocalizer, ReportsNoBeamsJumpsAndMisuse) {
     RangeScan bad = scan;
     bad.sigmas = {1.0f};
     EXPECT_THROW(mcl.update(Pose2(), bad), std::invalid_argument);
+}
+
+// Adaptive tempering: a likelihood far narrower than the particle spacing (global start) would
+// leave a handful of particles; tempered, the update keeps min_neff_ratio of the sample size.
+TEST(MonteCarloLocalizer, TemperingKeepsTheEffectiveSampleSize) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    const RangeScan scan =
+        testing::cast_scan(room, Pose2(2.0, 1.5, 0.3), 91, std::numbers::pi, 6.0);
+    for (const double ratio : {0.0, 0.1, 0.3}) {
+        LocalizationConfig c;
+        c.particles = 1000;
+        c.min_neff_ratio = ratio;
+        c.resample_neff_fraction = 0.0;  // look at the weights, not a resampled set
+        c.global_oversampling = 1;
+        MonteCarloLocalizer mcl(c, field);
+        mcl.initialize_global();
+        const UpdateResult r = mcl.update(Pose2(), scan);
+        if (ratio == 0.0) {
+            EXPECT_DOUBLE_EQ(r.likelihood_exponent, c.log_likelihood_scale);
+            EXPECT_LT(r.neff, 0.1 * c.particles);  // untempered, the set collapses
+        } else {
+            EXPECT_LT(r.likelihood_exponent, c.log_likelihood_scale);
+            EXPECT_GT(r.likelihood_exponent, 0.0);
+            EXPECT_GE(r.neff, ratio * c.particles * (1.0 - 1e-9));
+            EXPECT_LT(r.neff, 1.2 * ratio * c.particles);  // the largest exponent that keeps it
+        }
+        double total = 0.0;
+        for (const Particle& p : mcl.particles()) total += p.weight;
+        EXPECT_NEAR(total, 1.0, 1e-9);
+    }
+}
+
+// The oversampled global start: 4 N uniform poses until the first scan picks N of them.
+TEST(MonteCarloLocalizer, OversampledGlobalStartResamplesToTheParticleCount) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    LocalizationConfig c;
+    c.particles = 300;
+    c.global_oversampling = 4;
+    MonteCarloLocalizer mcl(c, field);
+    mcl.initialize_global();
+    EXPECT_EQ(mcl.particles().size(), 1200u);
+    RangeScan nothing = testing::cast_scan(room, Pose2(2.0, 1.5, 0.3), 31, 1.0, 6.0);
+    nothing.ranges.assign(nothing.ranges.size(), std::numeric_limits<float>::quiet_NaN());
+    EXPECT_EQ(mcl.update(Pose2(), nothing).status, UpdateStatus::kNoBeams);
+    EXPECT_EQ(mcl.particles().size(), 1200u);  // no evidence yet: keep them all
+    const UpdateResult r = mcl.update(
+        Pose2(), testing::cast_scan(room, Pose2(2.0, 1.5, 0.3), 91, std::numbers::pi, 6.0));
+    EXPECT_TRUE(r.resampled);
+    ASSERT_EQ(mcl.particles().size(), 300u);
+    for (const Particle& p : mcl.particles()) EXPECT_DOUBLE_EQ(p.weight, 1.0 / 300);
+}
+
+// Beams with no return: a pose whose free rays run through a wall is less likely than one whose
+// rays are free, and with free_ray_max_m = 0 such a scan carries no information.
+TEST(MonteCarloLocalizer, FreeRaysPenalisePosesWhoseRaysCrossWalls) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    RangeScan scan;
+    scan.angle_min = -0.5;
+    scan.angle_increment = 0.05;
+    scan.range_min = 0.05;
+    scan.range_max = 2.0;
+    scan.ranges.assign(21, std::numeric_limits<float>::infinity());
+    const Pose2 clear(2.0, 1.5, 0.0), through_wall(5.0, 2.0, 0.0);  // the wall at x = 6
+    for (const double free_ray_max : {8.0, 0.0}) {
+        LocalizationConfig c;
+        c.free_ray_max_m = free_ray_max;
+        c.resample_neff_fraction = 0.0;
+        MonteCarloLocalizer mcl(c, field);
+        mcl.initialize_particles({{clear, 1.0}, {through_wall, 1.0}});
+        const UpdateResult r = mcl.update(Pose2(), scan);
+        const auto& p = mcl.particles();
+        if (free_ray_max > 0.0) {
+            EXPECT_EQ(r.status, UpdateStatus::kOk);
+            EXPECT_EQ(r.beams_used, 21);
+            EXPECT_GT(p[0].weight, 100.0 * p[1].weight);
+        } else {
+            EXPECT_EQ(r.status, UpdateStatus::kNoBeams);
+            EXPECT_DOUBLE_EQ(p[0].weight, p[1].weight);
+        }
+    }
+    LocalizationConfig c;
+    MonteCarloLocalizer mcl(c, field);
+    EXPECT_THROW(mcl.initialize_particles({}), std::invalid_argument);
+    EXPECT_THROW(mcl.initialize_particles({{clear, -1.0}}), std::invalid_argument);
 }
 
 // Low-variance resampling: particle i is copied floor(N w_i) or ceil(N w_i) times.

@@ -5,29 +5,15 @@
 #include <cmath>
 #include <limits>
 
+#include "mapping_test_util.hpp"
+
 namespace monoscan::mapping {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-MappingConfig unit_config() {
-    MappingConfig c;
-    c.resolution_m = 1.0;
-    c.growth_margin_cells = 1;
-    return c;
-}
-
-RangeScan one_beam(float range, float range_max = 10.0f, float sigma = -1.0f) {
-    RangeScan s;
-    s.angle_min = 0.0;
-    s.angle_increment = 0.1;
-    s.range_min = 0.1;
-    s.range_max = range_max;
-    s.ranges = {range};
-    if (sigma >= 0.0f) s.sigmas = {sigma};
-    return s;
-}
+using testing::one_beam;
+using testing::unit_config;
 
 float at(const OccupancyGrid& g, double x, double y) {
     return g.value_or_fill(g.geometry().cell_of({x, y}));
@@ -46,7 +32,7 @@ TEST(LogOdds, ProbabilityConversionsAndStates) {
 TEST(LogOddsInserter, SharpBeamTable) {
     LogOddsInserter inserter(unit_config());
     OccupancyGrid grid = make_occupancy_grid(unit_config());
-    inserter.insert(one_beam(3.0f), Pose2(0.5, 0.5, 0.0), grid);
+    inserter.insert(one_beam(3.0f, 10.0f), Pose2(0.5, 0.5, 0.0), grid);
     const float miss = log_odds_from_probability(0.4), hit = log_odds_from_probability(0.7);
     const struct {
         double x, y;
@@ -67,8 +53,9 @@ TEST(LogOddsInserter, InfiniteBeamClearsToRangeMaxAndNaNIsSkipped) {
     EXPECT_EQ(at(grid, 3.5, 0.5), 0.0f);
 
     OccupancyGrid other = make_occupancy_grid(unit_config());
-    inserter.insert(one_beam(kNaN), Pose2(0.5, 0.5, 0.0), other);
-    inserter.insert(one_beam(50.0f), Pose2(0.5, 0.5, 0.0), other);  // beyond range_max: invalid
+    inserter.insert(one_beam(kNaN, 10.0f), Pose2(0.5, 0.5, 0.0), other);
+    inserter.insert(one_beam(50.0f, 10.0f), Pose2(0.5, 0.5, 0.0),
+                    other);  // beyond range_max: invalid
     for (float v : other.cells()) EXPECT_EQ(v, 0.0f);
 }
 
@@ -96,7 +83,7 @@ TEST(LogOddsInserter, HitsWinOverGrazingMissesAndValuesClamp) {
     LogOddsInserter inserter(unit_config());
     OccupancyGrid grid = make_occupancy_grid(unit_config());
     // Beam 0 ends in cell (3,0); beam 1 passes through (3,0) further on.
-    RangeScan s = one_beam(3.0f);
+    RangeScan s = one_beam(3.0f, 10.0f);
     s.angle_increment = 0.01;
     s.ranges = {3.0f, 6.0f};
     for (int i = 0; i < 20; ++i) inserter.insert(s, Pose2(0.5, 0.5, 0.0), grid);
@@ -107,8 +94,8 @@ TEST(LogOddsInserter, HitsWinOverGrazingMissesAndValuesClamp) {
 TEST(LogOddsInserter, GridGrowsToHoldFarScans) {
     LogOddsInserter inserter(unit_config());
     OccupancyGrid grid = make_occupancy_grid(unit_config());
-    inserter.insert(one_beam(2.0f), Pose2(0.5, 0.5, 0.0), grid);
-    inserter.insert(one_beam(2.0f), Pose2(-20.5, 30.5, 3.14159265), grid);
+    inserter.insert(one_beam(2.0f, 10.0f), Pose2(0.5, 0.5, 0.0), grid);
+    inserter.insert(one_beam(2.0f, 10.0f), Pose2(-20.5, 30.5, 3.14159265), grid);
     EXPECT_NEAR(at(grid, 2.5, 0.5), log_odds_from_probability(0.7), 1e-6);
     EXPECT_NEAR(at(grid, -22.5, 30.5), log_odds_from_probability(0.7), 1e-6);
     EXPECT_TRUE(grid.geometry().contains(Eigen::Vector2d(-22.5, 30.5)));
@@ -117,12 +104,12 @@ TEST(LogOddsInserter, GridGrowsToHoldFarScans) {
 TEST(LogOddsInserter, BadInput) {
     LogOddsInserter inserter(unit_config());
     OccupancyGrid grid = make_occupancy_grid(unit_config());
-    RangeScan s = one_beam(1.0f);
+    RangeScan s = one_beam(1.0f, 10.0f);
     s.sigmas = {0.1f, 0.2f};
     EXPECT_THROW(inserter.insert(s, Pose2(), grid), std::invalid_argument);
     OccupancyGrid wrong = make_occupancy_grid(MappingConfig{});
-    EXPECT_THROW(inserter.insert(one_beam(1.0f), Pose2(), wrong), std::invalid_argument);
-    RangeScan empty = one_beam(1.0f);
+    EXPECT_THROW(inserter.insert(one_beam(1.0f, 10.0f), Pose2(), wrong), std::invalid_argument);
+    RangeScan empty = one_beam(1.0f, 10.0f);
     empty.ranges.clear();
     EXPECT_NO_THROW(inserter.insert(empty, Pose2(), grid));
     MappingConfig bad;

@@ -6,25 +6,13 @@
 
 #include <limits>
 
+#include "mapping_test_util.hpp"
+
 namespace monoscan::mapping {
 namespace {
 
-MappingConfig unit_config(double resolution = 1.0) {
-    MappingConfig c;
-    c.resolution_m = resolution;
-    c.growth_margin_cells = 1;
-    return c;
-}
-
-RangeScan one_beam(float range, float sigma = -1.0f, float range_max = 20.0f) {
-    RangeScan s;
-    s.angle_increment = 0.1;
-    s.range_min = 0.1;
-    s.range_max = range_max;
-    s.ranges = {range};
-    if (sigma >= 0.0f) s.sigmas = {sigma};
-    return s;
-}
+using testing::one_beam;
+using testing::unit_config;
 
 ReflectionCounts at(const ReflectionMap& m, double x, double y) {
     return m.value_or_fill(m.geometry().cell_of({x, y}));
@@ -34,8 +22,8 @@ ReflectionCounts at(const ReflectionMap& m, double x, double y) {
 TEST(ReflectionMap, SharpBeamIsPlainCounting) {
     const MappingConfig c = unit_config();
     ReflectionMap map = make_reflection_map(c);
-    insert_reflection_scan(one_beam(3.0f), Pose2(0.5, 0.5, 0.0), c, map);
-    insert_reflection_scan(one_beam(1.0f), Pose2(0.5, 0.5, 0.0), c, map);
+    insert_reflection_scan(one_beam(3.0f, 20.0f), Pose2(0.5, 0.5, 0.0), c, map);
+    insert_reflection_scan(one_beam(1.0f, 20.0f), Pose2(0.5, 0.5, 0.0), c, map);
     const struct {
         double x;
         float hits, misses;
@@ -54,7 +42,7 @@ TEST(ReflectionMap, GaussianBeamIntegratesItsPredictiveDistribution) {
     const MappingConfig c = unit_config(0.1);
     ReflectionMap map = make_reflection_map(c);
     const double r = 2.0, sigma = 0.3;
-    insert_reflection_scan(one_beam(float(r), float(sigma)), Pose2(0.05, 0.05, 0.0), c, map);
+    insert_reflection_scan(one_beam(float(r), 20.0f, float(sigma)), Pose2(0.05, 0.05, 0.0), c, map);
     double total_hits = 0.0;
     for (const auto& counts : map.cells()) total_hits += counts.hits;
     EXPECT_NEAR(total_hits, 1.0, 0.01);  // all but the mass beyond 3 sigma
@@ -68,7 +56,7 @@ TEST(ReflectionMap, GaussianBeamIntegratesItsPredictiveDistribution) {
 TEST(ReflectionMap, InfiniteBeamsMissUpToRangeMax) {
     const MappingConfig c = unit_config();
     ReflectionMap map = make_reflection_map(c);
-    insert_reflection_scan(one_beam(std::numeric_limits<float>::infinity(), -1.0f, 3.0f),
+    insert_reflection_scan(one_beam(std::numeric_limits<float>::infinity(), 3.0f),
                            Pose2(0.5, 0.5, 0.0), c, map);
     EXPECT_FLOAT_EQ(at(map, 3.5, 0.5).misses, 1.0f);
     EXPECT_FLOAT_EQ(at(map, 4.5, 0.5).misses, 0.0f);
@@ -78,7 +66,8 @@ TEST(ReflectionMap, InfiniteBeamsMissUpToRangeMax) {
 TEST(ReflectionMap, BadInput) {
     const MappingConfig c = unit_config();
     ReflectionMap map = make_reflection_map(unit_config(0.5));
-    EXPECT_THROW(insert_reflection_scan(one_beam(1.0f), Pose2(), c, map), std::invalid_argument);
+    EXPECT_THROW(insert_reflection_scan(one_beam(1.0f, 20.0f), Pose2(), c, map),
+                 std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include "../segment/synthetic_scene.hpp"
@@ -104,6 +105,16 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     EXPECT_GT(study.singles.front().accuracy, 0.9);  // the two textures differ in colour
     EXPECT_GE(study.singles.front().accuracy, study.singles.back().accuracy);
     EXPECT_GE(study.pairs.front().accuracy, study.pairs.back().accuracy);
+    // Forward selection: each step adds one new feature and strictly raises the accuracy.
+    double previous = study.pairs.front().accuracy;
+    for (std::size_t k = 0; k < study.forward.size(); ++k) {
+        const auto& set = study.forward[k].features;
+        EXPECT_EQ(set.size(), k + 3);
+        EXPECT_EQ(std::set<features::Feature>(set.begin(), set.end()).size(), set.size());
+        EXPECT_GT(study.forward[k].accuracy, previous);
+        previous = study.forward[k].accuracy;
+    }
+    EXPECT_LE(study.forward.size(), FeatureStudy::kMaxForwardFeatures - 2u);
 }
 
 TEST(PixelLaser, BadInputIsRejected) {

@@ -33,7 +33,8 @@ double dijkstra(const Costmap& m, double inflation_cost, mapping::CellIndex s,
                 if (dx && dy && (blocked(nx, y) || blocked(x, ny))) continue;
                 const double len = (dx && dy) ? std::sqrt(2.0) * res : res;
                 const double step =
-                    len * (1.0 + inflation_cost * 0.5 * (m.penalty[k] + m.penalty[ny * w + nx]));
+                    len * (1.0 + inflation_cost * 0.5 *
+                                     (double(m.penalty[k]) + double(m.penalty[ny * w + nx])));
                 if (d + step < dist[ny * w + nx]) {
                     dist[ny * w + nx] = d + step;
                     q.push({d + step, ny * w + nx});
@@ -74,7 +75,10 @@ TEST(GridPlanner, CostEqualsDijkstraOnRandomGrids) {
             }
             ASSERT_TRUE(r.found());
             ++found;
-            EXPECT_NEAR(r.cost, ref, 1e-9 * (1.0 + ref));
+            // Optimal up to the integer step costs' rounding (half a unit of 1/4096 cell per
+            // cell share), and never cheaper than the optimum.
+            EXPECT_GE(r.cost, ref - 1e-9 * (1.0 + ref));
+            EXPECT_LE(r.cost, ref * (1.0 + 3e-4));
             EXPECT_EQ(r.cells.front(), s);
             EXPECT_EQ(r.cells.back(), t);
             for (std::size_t i = 1; i < r.cells.size(); ++i) {

@@ -108,6 +108,18 @@ TEST(ColumnSearch, SnapToEdge) {
     EXPECT_FLOAT_EQ(snap_to_edge(bgr, 0, 18.0f, 6, 10.0), 15.0f);
 }
 
+TEST(ColumnSearch, SnapToEdgeIsSubPixel) {
+    // The obstacle also covers the top 30 % of row 16 (an anti-aliased edge): the edge sits at
+    // 15.8 in pixel-centre coordinates, i.e. 0.3 rows below the 15|16 pixel border.
+    cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
+    grey.rowRange(0, 16).setTo(200);
+    grey.row(16).setTo(50 + 0.3 * 150);
+    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 15.3f, 0.15f);
+    grey.row(16).setTo(50);
+    grey.row(15).setTo(50 + 0.7 * 150);  // now the edge is 0.3 rows above the border
+    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 14.7f, 0.15f);
+}
+
 TEST(ColumnSearch, BadInputIsRejected) {
     EXPECT_THROW(ColumnSearcher({.row_step_px = 0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.patch_size = 20, .coarse_step_px = 30}), std::invalid_argument);

@@ -42,6 +42,7 @@ TEST(BuiltinWorlds, EachLoadsRendersAndHasAFloorLikeObstacle) {
         RenderConfig rc = w.render;
         rc.parallel = false;
         rc.light_map_cell_m = 0.25;  // fast: shadows are not under test here
+        rc.shadows = false;
         const Renderer r(w, cam, rc);
         EXPECT_FALSE(r.scene().in_collision({w.start.x, w.start.y}, 0.2, 0.5)) << name;
         for (const auto& p : w.waypoints)

@@ -1,26 +1,37 @@
 #include "sim/scene.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
+#include "io/world_yaml.hpp"
 #include "sim/random.hpp"
 #include "test_world.hpp"
 
 namespace monoscan::sim {
 namespace {
 
-/// Slow reference: march along the ray in 1 mm steps and report the first point inside a
-/// prism or below the floor.
+/// Slow reference: march along the ray in 4 mm steps (thinner than every shape of the test
+/// room: the 24 mm leg, the 30 mm table top) to the first point inside a prism or below the
+/// floor, then again in 0.25 mm steps over the last coarse step.
 double dense_first_hit(const Scene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                        double t_max) {
-    const double step = 0.001 / d.norm();
-    for (double t = step; t < t_max; t += step) {
+    auto solid = [&](double t) {
         const Eigen::Vector3d p = o + t * d;
-        if (p.z() <= 0.0) return t;
-        if (scene.world().ceiling_height_m && p.z() >= *scene.world().ceiling_height_m) return t;
+        if (p.z() <= 0.0) return true;
+        if (scene.world().ceiling_height_m && p.z() >= *scene.world().ceiling_height_m) return true;
         for (const Prism& prism : scene.prisms())
             if (p.z() >= prism.z_min && p.z() <= prism.z_max &&
                 prism_distance(prism, p.head<2>()) <= 0.0)
-                return t;
+                return true;
+        return false;
+    };
+    const double coarse = 0.004 / d.norm(), fine = 0.00025 / d.norm();
+    for (double t = coarse; t < t_max; t += coarse) {
+        if (!solid(t)) continue;
+        for (double u = std::max(t - coarse, fine); u <= t; u += fine)
+            if (solid(u)) return u;
+        return t;
     }
     return std::numeric_limits<double>::infinity();
 }
@@ -42,6 +53,47 @@ TEST(Scene, CastAgreesWithDenseSampling) {
         ++compared;
     }
     EXPECT_GT(compared, 100);
+}
+
+/// Every prism tested against the ray, no grid: what the grid walk (with its jumps over empty
+/// blocks of cells) must reproduce exactly.
+Hit brute_force_cast(const Scene& scene, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                     double t_max) {
+    Hit best;
+    best.t = t_max;
+    if (d.z() < 0.0 && -o.z() / d.z() < best.t) {
+        best.t = -o.z() / d.z();
+        best.surface = Surface::kFloor;
+    }
+    const auto& ceiling = scene.world().ceiling_height_m;
+    if (ceiling && d.z() > 0.0 && (*ceiling - o.z()) / d.z() < best.t) {
+        best.t = (*ceiling - o.z()) / d.z();
+        best.surface = Surface::kCeiling;
+    }
+    for (std::size_t i = 0; i < scene.prisms().size(); ++i)
+        if (intersect_prism(scene.prisms()[i], o, d, 1e-7, best)) best.prism = static_cast<int>(i);
+    return best;
+}
+
+TEST(Scene, GridWalkFindsTheSameHitAsTestingEveryPrism) {
+    const Scene scene(io::load_world("lab"));
+    Rng rng(11);
+    for (int i = 0; i < 3000; ++i) {
+        const Eigen::Vector3d o(rng.uniform(-1.0, 11.0), rng.uniform(-1.0, 9.0),
+                                rng.uniform(0.05, 2.0));
+        const double a = rng.uniform(-M_PI, M_PI), e = rng.uniform(-0.5, 0.3);
+        // Some rays exactly along the grid axes and exactly horizontal.
+        const double az = i % 10 == 0 ? std::round(a / (0.5 * M_PI)) * 0.5 * M_PI : a;
+        const double el = i % 7 == 0 ? 0.0 : e;
+        const Eigen::Vector3d d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el),
+                                std::sin(el));
+        const Hit hit = scene.cast(o, d, 30.0);
+        const Hit ref = brute_force_cast(scene, o, d, 30.0);
+        ASSERT_EQ(hit.surface, ref.surface) << "ray " << i;
+        // (Coplanar faces of two walls at a corner may tie: compare hit or not, not which.)
+        ASSERT_EQ(hit.prism >= 0, ref.prism >= 0) << "ray " << i;
+        ASSERT_DOUBLE_EQ(hit.t, ref.t) << "ray " << i;
+    }
 }
 
 TEST(Scene, HitsAThinLegAndTheTableTop) {

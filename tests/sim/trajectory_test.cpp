@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/world_yaml.hpp"
+#include "sim/builtin_worlds.hpp"
 #include "test_world.hpp"
 
 namespace monoscan::sim {
@@ -45,6 +47,42 @@ TEST(Wander, NeverCollidesAndCoversGround) {
     const auto again = wander_trajectory(scene, Pose2(1.0, 1.0, 0.3), c, 1500, 9);
     EXPECT_EQ(again.back().x, poses.back().x);
     EXPECT_THROW(wander_trajectory(scene, Pose2(3.0, 2.5, 0.0), c, 10, 1), std::invalid_argument);
+}
+
+TEST(Wander, RefusesAStartTooCloseToAnObstacleAndNamesIt) {
+    const Scene scene(testing::small_room());
+    try {
+        // 0.1 m from the box boxes[0] (centre (3, 2.5), 0.6 x 0.4): closer than the 0.2 m radius.
+        wander_trajectory(scene, Pose2(3.4, 2.5, 0.0), TrajectoryConfig{}, 10, 1);
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("boxes[0]"), std::string::npos) << e.what();
+    }
+    // A table top is above the robot: standing under its edge is allowed.
+    EXPECT_NO_THROW(wander_trajectory(scene, Pose2(2.0, 3.6, 0.0), TrajectoryConfig{}, 10, 1));
+}
+
+TEST(Wander, RunsInEveryBuiltinWorldFromItsStartKeepingClearance) {
+    // The ground truth (Scene) says how far every pose is from the nearest obstacle the robot
+    // could hit: never closer than its radius, and the robot gets somewhere.
+    const TrajectoryConfig c;
+    for (const auto& name : builtin_world_names()) {
+        const Scene scene(io::load_world(name));
+        const Pose2 start = scene.world().start;
+        const auto poses = wander_trajectory(scene, start, c, 300, 1);
+        ASSERT_EQ(poses.size(), 300u) << name;
+        double length = 0.0, farthest = 0.0;
+        for (std::size_t i = 0; i < poses.size(); ++i) {
+            const Eigen::Vector2d p(poses[i].x, poses[i].y);
+            ASSERT_GE(scene.distance_to_obstacle(p, c.robot_height_m), c.robot_radius_m)
+                << name << " pose " << i;
+            if (i > 0)
+                length += std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+            farthest = std::max(farthest, std::hypot(p.x() - start.x, p.y() - start.y));
+        }
+        EXPECT_GT(length, 3.0) << name;
+        EXPECT_GT(farthest, 1.0) << name;
+    }
 }
 
 }  // namespace
