@@ -620,9 +620,11 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     table("Pairs, best first", study.pairs);
     table("Forward selection from the best pair (each row adds the feature that helps most)",
           study.forward);
-    if (!study.forward.empty()) {
+    // The largest set that still helped; the best pair when no third feature helps.
+    if (!study.forward.empty() || !study.pairs.empty()) {
         out << "To train on the last set: monoscan train --features ";
-        const auto& last = study.forward.back().features;
+        const auto& last =
+            study.forward.empty() ? study.pairs.front().features : study.forward.back().features;
         for (std::size_t i = 0; i < last.size(); ++i)
             out << (i ? "," : "") << features::feature_name(last[i]);
         out << " ...\n";
