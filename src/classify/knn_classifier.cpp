@@ -12,7 +12,9 @@
 
 namespace monoscan::classify {
 
-namespace {
+// A named namespace, not an anonymous one: KnnRatioClassifier::Impl holds these types, and a
+// class with external linkage must not have members of internal-linkage types.
+namespace knn_detail {
 
 constexpr int kMaxNeighbors = 128;
 constexpr int kMaxDims = 64;
@@ -105,7 +107,9 @@ void check_samples(const std::vector<float>& a, const std::vector<float>& b, int
     }
 }
 
-}  // namespace
+}  // namespace knn_detail
+
+using namespace knn_detail;
 
 // The standardisation is fitted on the pooled training samples (the paper is silent on
 // scaling; see the header).
