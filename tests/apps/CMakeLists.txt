@@ -6,7 +6,8 @@ target_link_libraries(test_apps PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LI
 target_include_directories(test_apps PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(test_apps PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
     MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
-    MONOSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    MONOSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MONOSCAN_CLI_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_fixture")
 add_dependencies(test_apps monoscan)
 monoscan_set_warnings(test_apps)
 gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)

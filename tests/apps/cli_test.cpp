@@ -1,6 +1,8 @@
 // The monoscan binary end to end: sim -> train -> scan -> eval on a tiny simulated dataset,
 // --help on the PixelLaser commands, and bad input (one-line errors, exit codes 1 / 2).
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,10 +25,32 @@ namespace fs = std::filesystem;
 using namespace monoscan::cli_test;  // CmdResult, run(), work_dir(), slurp(), lines()
 
 // One tiny lab dataset (6 frames, 320x240) and a model trained on its first 3 frames, shared
-// by the tests below.
+// by the tests below. ctest runs every test in its own process, so the fixture lives in the
+// build folder and is made once per monoscan binary (stamped with the binary's modification
+// time; a file lock makes the parallel processes wait for the first one). Tests only read it.
 class Cli : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
+        fs::create_directories(root());
+        const int lock = ::open((root() / "lock").c_str(), O_CREAT | O_RDWR, 0644);
+        ASSERT_GE(lock, 0) << "cannot open " << (root() / "lock");
+        ::flock(lock, LOCK_EX);
+        const std::string stamp =
+            std::to_string(fs::last_write_time(MONOSCAN_BIN).time_since_epoch().count());
+        if (slurp(root() / "stamp") != stamp) make_fixture(stamp);
+        ::flock(lock, LOCK_UN);
+        ::close(lock);
+        ASSERT_EQ(slurp(root() / "stamp"), stamp) << "the shared fixture could not be made";
+    }
+    static fs::path root() { return MONOSCAN_CLI_FIXTURE_DIR; }
+    static fs::path data() { return root() / "lab"; }
+    static fs::path model() { return root() / "model.yaml"; }
+
+  private:
+    static void make_fixture(const std::string& stamp) {
+        fs::remove(root() / "stamp");
+        fs::remove_all(data());
+        fs::remove(model());
         const CmdResult sim = run("sim --world lab --out '" + data().string() +
                                   "' --frames 6 --size 320x240 --rate 1 --no-sweep "
                                   "--sheet-frames 0");
@@ -34,9 +58,8 @@ class Cli : public ::testing::Test {
         const CmdResult train = run("train --dataset '" + data().string() +
                                     "' --frames 0:3 --out '" + model().string() + "'");
         ASSERT_EQ(train.code, 0) << train.err;
+        std::ofstream(root() / "stamp", std::ios::binary) << stamp;
     }
-    static fs::path data() { return work_dir() / "lab"; }
-    static fs::path model() { return work_dir() / "model.yaml"; }
 };
 
 TEST_F(Cli, ScanAndEvalEndToEnd) {
