@@ -12,15 +12,8 @@ namespace monoscan::io {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("monoscan_test_" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 TEST(AtomicFile, WritesAndReplaces) {
-    const fs::path dir = fresh_dir("atomic");
+    const fs::path dir = testing::scratch_dir();
     write_file_atomic(dir / "sub" / "a.txt", "one");
     EXPECT_EQ(testing::read_text(dir / "sub" / "a.txt"), "one");
     write_file_atomic(dir / "sub" / "a.txt", "two");
@@ -29,7 +22,7 @@ TEST(AtomicFile, WritesAndReplaces) {
 }
 
 TEST(AtomicFile, FailedWriteLeavesOldFileAndNoTemporary) {
-    const fs::path dir = fresh_dir("atomic_fail");
+    const fs::path dir = testing::scratch_dir();
     write_file_atomic(dir / "a.txt", "old");
     EXPECT_THROW(write_atomic_with(dir / "a.txt",
                                    [](const fs::path& tmp) {

@@ -15,13 +15,6 @@ namespace monoscan::io {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("monoscan_model_file_test_" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
 // A 20-frame model: 2 x 1280 samples of 6 features (PixelLaser 2.3).
 ModelFile twenty_frame_model() {
     ModelFile m;
@@ -57,7 +50,7 @@ TEST(Base64Floats, RoundTripsEveryLength) {
 }
 
 TEST(ModelFile, RoundTripIsExactSmallAndFast) {
-    const fs::path dir = temp_dir("roundtrip");
+    const fs::path dir = testing::scratch_dir();
     const ModelFile m = twenty_frame_model();
     write_model_file(dir / "model.yaml", m);
     EXPECT_LE(fs::file_size(dir / "model.yaml"), 2u * 1024 * 1024);
@@ -90,7 +83,7 @@ TEST(ModelFile, RoundTripIsExactSmallAndFast) {
 class BadModelFile : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = temp_dir("bad");
+        dir_ = testing::scratch_dir();
         ModelFile m = twenty_frame_model();
         m.traversable.resize(4 * 6);
         m.obstacle.resize(3 * 6);
@@ -153,10 +146,10 @@ TEST_F(BadModelFile, BrokenYamlAndGarbage) {
 TEST(ModelFileWrite, RejectsInconsistentModel) {
     ModelFile m = twenty_frame_model();
     m.standardization_scale.pop_back();
-    EXPECT_THROW(write_model_file(temp_dir("w") / "m.yaml", m), std::invalid_argument);
+    EXPECT_THROW(write_model_file(testing::scratch_dir() / "m.yaml", m), std::invalid_argument);
     m = twenty_frame_model();
     m.obstacle.pop_back();
-    EXPECT_THROW(write_model_file(temp_dir("w") / "m.yaml", m), std::invalid_argument);
+    EXPECT_THROW(write_model_file(testing::scratch_dir() / "m.yaml", m), std::invalid_argument);
 }
 
 }  // namespace
