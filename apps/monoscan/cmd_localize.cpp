@@ -235,6 +235,13 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
                     "adaptive tempering: keep this fraction of the effective sample size per "
                     "update (0 = off)")
         ->capture_default_str();
+    cmd->add_option("--global-oversampling", o->filter.global_oversampling,
+                    "global start: draw this many times --particles poses, keep the likeliest "
+                    "--particles after the first scan")
+        ->capture_default_str();
+    cmd->add_option("--non-free-weight", o->filter.non_free_pose_weight,
+                    "weight factor per scan of a particle outside the map's free cells (1 = off)")
+        ->capture_default_str();
     cmd->add_option("--spread-sigma-gain", o->filter.spread_sigma_gain,
                     "sensor sigma grows by this times the particle spread (0 = off)")
         ->capture_default_str();

@@ -34,6 +34,8 @@ void LocalizationConfig::validate() const {
     require(min_neff_ratio >= 0.0 && min_neff_ratio < 1.0, "min_neff_ratio", "must be in [0, 1)");
     require(resample_neff_fraction >= 0.0 && resample_neff_fraction <= 1.0,
             "resample_neff_fraction", "must be in [0, 1]");
+    require(non_free_pose_weight > 0.0 && non_free_pose_weight <= 1.0, "non_free_pose_weight",
+            "must be in (0, 1]");
     require(global_oversampling >= 1, "global_oversampling", "must be >= 1");
     require(non_negative(init_sigma_xy_m), "init_sigma_xy_m", "must be >= 0");
     require(non_negative(init_sigma_theta_rad), "init_sigma_theta_rad", "must be >= 0");

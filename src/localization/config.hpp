@@ -51,6 +51,14 @@ struct LocalizationConfig {
     /// cloud is spread out is a candidate not yet measured on every seed. 0 disables it.
     double min_neff_ratio = 0.1;
 
+    /// A robot stands in free space: a particle whose position is not in a free cell of the
+    /// map (an obstacle, or unknown space the map never saw) has its weight multiplied by this
+    /// at each update with beams. Without it nothing stops a cloud from drifting into the
+    /// unknown cells around a small map, where end points can match the map's outer walls as
+    /// well as inside it (the likelihood field scores end points only). Not tempered: it is a
+    /// prior on the pose, not scan evidence. 1 disables it.
+    double non_free_pose_weight = 0.05;
+
     /// Resample (low variance) when the effective sample size falls below this fraction of N.
     double resample_neff_fraction = 0.5;
 

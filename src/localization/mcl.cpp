@@ -163,9 +163,14 @@ UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& sca
         const std::size_t n = particles_.size();
         prior_log_weights_.resize(n);
         log_likelihoods_.resize(n);
+        const double log_non_free = std::log(config_.non_free_pose_weight);
         for (std::size_t i = 0; i < n; ++i) {
-            prior_log_weights_[i] = std::log(particles_[i].weight);
-            log_likelihoods_[i] = log_likelihood(particles_[i].pose);
+            const Pose2& pose = particles_[i].pose;
+            // The free-space prior (config.non_free_pose_weight) joins the prior weight, so
+            // tempering does not weaken it.
+            prior_log_weights_[i] = std::log(particles_[i].weight) +
+                                    (field_.is_free(pose.x, pose.y) ? 0.0 : log_non_free);
+            log_likelihoods_[i] = log_likelihood(pose);
         }
         result.likelihood_exponent = tempered_exponent();
         result.neff = weigh(result.likelihood_exponent);

@@ -168,6 +168,40 @@ TEST(MonteCarloLocalizer, OversampledGlobalStartResamplesToTheParticleCount) {
     for (const Particle& p : mcl.particles()) EXPECT_DOUBLE_EQ(p.weight, 1.0 / 300);
 }
 
+// The free-space prior: two poses the scan cannot tell apart, one in free space and one in
+// unknown space, and the one outside weighs non_free_pose_weight
+// times the one inside; tempering does not soften it; 1 turns it off.
+TEST(MonteCarloLocalizer, PosesOutsideFreeSpaceWeighLess) {
+    // 2 m x 1 m, no surface at all: free on the left half, unknown on the right.
+    mapping::OccupancyGrid grid(mapping::GridGeometry(0.05, Eigen::Vector2d(0, 0), 40, 20), 0.0f);
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 20; ++x) grid.at({x, y}) = -3.0f;
+    const LikelihoodField field(grid, mapping::MappingConfig{}, 2.0);
+    const Pose2 inside(0.5, 0.5, 0.0), outside(1.5, 0.5, 0.0);
+    ASSERT_TRUE(field.is_free(inside.x, inside.y));
+    ASSERT_FALSE(field.is_free(outside.x, outside.y));
+    RangeScan scan;  // one free ray too short to reach anything from either pose
+    scan.angle_min = 0.0;
+    scan.angle_increment = 0.0;
+    scan.range_min = 0.05;
+    scan.range_max = 0.3;
+    scan.ranges = {std::numeric_limits<float>::infinity()};
+    for (const double weight : {0.05, 0.2, 1.0}) {
+        LocalizationConfig c;
+        c.non_free_pose_weight = weight;
+        c.resample_neff_fraction = 0.0;
+        c.min_neff_ratio = 0.9;  // tempering flattens the scan's evidence, not the prior
+        MonteCarloLocalizer mcl(c, field);
+        mcl.initialize_particles({{inside, 1.0}, {outside, 1.0}});
+        EXPECT_EQ(mcl.update(Pose2(), scan).status, UpdateStatus::kOk);
+        const auto& p = mcl.particles();
+        EXPECT_NEAR(p[1].weight / p[0].weight, weight, 1e-6 * weight) << weight;
+    }
+    LocalizationConfig bad;
+    bad.non_free_pose_weight = 0.0;
+    EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
 // Beams with no return: a pose whose free rays run through a wall is less likely than one whose
 // rays are free, and with free_ray_max_m = 0 such a scan carries no information.
 TEST(MonteCarloLocalizer, FreeRaysPenalisePosesWhoseRaysCrossWalls) {
