@@ -61,12 +61,20 @@ void LogOddsInserter::insert(const RangeScan& scan, const Pose2& T_world_sensor,
         throw std::invalid_argument("LogOddsInserter: grid resolution differs from config");
     const Eigen::Vector2d origin(T_world_sensor.x, T_world_sensor.y);
 
-    // Grow once per scan to hold every end point.
+    // End points once per scan (the same arithmetic as beam_end), and the box that holds them,
+    // so the grid grows at most once per scan.
+    const double cos_t = std::cos(T_world_sensor.theta), sin_t = std::sin(T_world_sensor.theta);
+    beams_.clear();
     Eigen::Vector2d lo = origin, hi = origin;
     for (std::size_t i = 0; i < scan.size(); ++i) {
-        if (!scan.is_hit(i) && !scan.is_free(i)) continue;
-        const double r = scan.is_hit(i) ? scan.ranges[i] : scan.range_max;
-        const Eigen::Vector2d end = beam_end(scan, i, T_world_sensor, r);
+        const bool hit = scan.is_hit(i);
+        if (!hit && !scan.is_free(i)) continue;  // NaN or out of limits: no information
+        const double r = hit ? scan.ranges[i] : scan.range_max;
+        const double a = scan.angle(i);
+        const double bx = r * std::cos(a), by = r * std::sin(a);
+        const Eigen::Vector2d end(T_world_sensor.x + cos_t * bx - sin_t * by,
+                                  T_world_sensor.y + sin_t * bx + cos_t * by);
+        beams_.push_back({end, r, hit ? beam_sigma(scan, i, config_.default_sigma_m) : 0.0, hit});
         lo = lo.cwiseMin(end);
         hi = hi.cwiseMax(end);
     }
@@ -83,6 +91,7 @@ void LogOddsInserter::insert(const RangeScan& scan, const Pose2& T_world_sensor,
     float* cells = grid.cells().data();
     std::uint32_t* marks = marks_.cells().data();
     const GridGeometry& geometry = grid.geometry();
+    const int width = geometry.width();
     const float lo_clamp = static_cast<float>(config_.log_odds_min);
     const float hi_clamp = static_cast<float>(config_.log_odds_max);
     auto add = [&](std::size_t k, float delta) {
@@ -93,32 +102,27 @@ void LogOddsInserter::insert(const RangeScan& scan, const Pose2& T_world_sensor,
     const double half_cell = 0.5 * geometry.resolution();
 
     // Hits first, so a beam grazing a wall does not erase the wall another beam just marked.
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-        if (!scan.is_hit(i)) continue;
-        const std::size_t k =
-            geometry.offset(geometry.cell_of(beam_end(scan, i, T_world_sensor, scan.ranges[i])));
+    for (const Beam& b : beams_) {
+        if (!b.hit) continue;
+        const std::size_t k = geometry.offset(geometry.cell_of(b.end));
         if (marks[k] == mark) continue;
-        const double sigma = beam_sigma(scan, i, config_.default_sigma_m);
         // P(|z - r| < res/2) for z ~ N(r, sigma): the end point's mass inside its cell.
         const double w_hit =
-            sigma > 0.0 ? std::erf(half_cell / (std::numbers::sqrt2 * sigma)) : 1.0;
+            b.sigma_m > 0.0 ? std::erf(half_cell / (std::numbers::sqrt2 * b.sigma_m)) : 1.0;
         add(k, static_cast<float>(w_hit) * hit_);
     }
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-        const bool hit = scan.is_hit(i);
-        if (!hit && !scan.is_free(i)) continue;  // NaN or out of limits: no information
-        const double r = hit ? scan.ranges[i] : scan.range_max;
-        const double sigma = hit ? beam_sigma(scan, i, config_.default_sigma_m) : 0.0;
+    // Then every beam's passed cells. A hit's end cell needs no test: the hit pass marked it.
+    // Most visits (over 90 % for a dense camera scan) find the cell already marked by an
+    // earlier beam, so that test comes first and is all the work they cost.
+    for (const Beam& b : beams_) {
+        const double r = b.range_m, sigma = b.sigma_m;
         const double sure_free_m = r - config_.sigma_cutoff * sigma;
-        const Eigen::Vector2d end = beam_end(scan, i, T_world_sensor, r);
-        const CellIndex end_cell = geometry.cell_of(end);
-        traverse_segment(geometry, origin, end, [&](CellIndex c, double, double exit_m) {
-            const std::size_t k = geometry.offset(c);
-            if (marks[k] == mark) return;
-            if (hit && c == end_cell) return;  // the end cell: handled by the hit pass
+        // The first visit of a cell in this scan: out of the traversal loop, so that loop stays
+        // small enough to be inlined.
+        auto first_visit = [&](std::size_t k, double exit_m) __attribute__((noinline)) {
             double w_free = 1.0;
             // P(z > exit) for z ~ N(r, sigma): evidence that the beam really passed the cell.
-            if (sigma > 0.0 && exit_m > sure_free_m) {
+            if (exit_m > sure_free_m && sigma > 0.0) {
                 // 1 - Phi((exit - r) / sigma), interpolated from the table (exit <= r here).
                 const double t = std::clamp((r - exit_m) / sigma, 0.0, config_.sigma_cutoff) *
                                  survival_step_inv_;
@@ -127,6 +131,11 @@ void LogOddsInserter::insert(const RangeScan& scan, const Pose2& T_world_sensor,
                 w_free = (1.0 - f) * survival_[i0] + f * survival_[i0 + 1];
             }
             add(k, static_cast<float>(w_free) * miss_);
+        };
+        traverse_segment(geometry, origin, b.end, [&](CellIndex c, double, double exit_m) {
+            const std::size_t k = static_cast<std::size_t>(c.y) * static_cast<std::size_t>(width) +
+                                  static_cast<std::size_t>(c.x);
+            if (marks[k] != mark) first_visit(k, exit_m);
         });
     }
 }

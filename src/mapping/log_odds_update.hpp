@@ -54,6 +54,15 @@ class LogOddsInserter {
     double survival_step_inv_ = 1.0;
     Grid<std::uint32_t> marks_;  ///< scan number that last changed each cell
     std::uint32_t scan_number_ = 0;
+    /// Per usable beam of the current scan (kept between scans, so inserting allocates
+    /// nothing once the grid has stopped growing).
+    struct Beam {
+        Eigen::Vector2d end;  ///< world metres
+        double range_m;       ///< the range, or range_max for a +inf beam
+        double sigma_m;       ///< 0 for a +inf beam
+        bool hit;
+    };
+    std::vector<Beam> beams_;
 };
 
 /// The standard normal CDF.

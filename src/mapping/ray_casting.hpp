@@ -39,18 +39,22 @@ int traverse_segment(const GridGeometry& geometry, const Eigen::Vector2d& from_m
     double next_y = d.y() > 0   ? (cell.y + 1 - p.y()) * delta_y
                     : d.y() < 0 ? (p.y() - cell.y) * delta_y
                                 : kInf;
+    // After `steps` steps the cell is |steps| cells (L1) from the start, so it is the end cell
+    // exactly when steps == max_steps; the count also bounds the loop if rounding makes the
+    // end cell unreachable.
+    const int max_steps = std::abs(last.x - cell.x) + std::abs(last.y - cell.y);
     double t = 0.0;
     int visited = 0;
-    // The step count bounds the loop even if rounding makes the end cell unreachable.
-    const int max_steps = std::abs(last.x - cell.x) + std::abs(last.y - cell.y);
     for (int steps = 0;; ++steps) {
-        const bool at_end = (cell == last) || steps >= max_steps;
-        const double t_exit = at_end ? 1.0 : std::min(std::min(next_x, next_y), 1.0);
-        if (t_exit > t || visited == 0 || at_end) {
+        if (steps == max_steps) {
+            visit(cell, t * length_m, length_m);
+            return visited + 1;
+        }
+        const double t_exit = std::min(std::min(next_x, next_y), 1.0);
+        if (t_exit > t || steps == 0) {  // skip cells only touched at a corner
             visit(cell, t * length_m, t_exit * length_m);
             ++visited;
         }
-        if (at_end) break;
         t = t_exit;
         if (next_x < next_y) {
             cell.x += step_x;
@@ -60,7 +64,6 @@ int traverse_segment(const GridGeometry& geometry, const Eigen::Vector2d& from_m
             next_y += delta_y;
         }
     }
-    return visited;
 }
 
 }  // namespace monoscan::mapping

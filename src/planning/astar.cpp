@@ -1,6 +1,8 @@
 #include "planning/astar.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -25,8 +27,6 @@ const char* to_string(PlanStatus s) {
 }
 
 namespace {
-constexpr int kTieBits = 24;
-constexpr std::uint64_t kTieMask = (std::uint64_t{1} << kTieBits) - 1;
 constexpr std::int64_t kStraight = GridPlanner::kUnitsPerCell;
 const std::int64_t kDiagonal = std::llround(std::numbers::sqrt2 * double(kStraight));
 }  // namespace
@@ -48,42 +48,36 @@ GridPlanner::GridPlanner(const Costmap& costmap, double inflation_cost)
                 static_cast<std::int32_t>(std::lround(share * double(kDiagonal)))};
         }
     nodes_.assign(n, {0, -1, 0});
-    heap_.reserve(n / 4);
 }
 
-// A 4-ary min-heap on the key: half the depth of a binary heap, and a node's four children
-// (16 bytes each) share a cache line; sifting moves a hole instead of swapping.
-void GridPlanner::heap_push(HeapEntry e) {
-    std::size_t hole = heap_.size();
-    heap_.push_back(e);
-    while (hole > 0) {
-        const std::size_t up = (hole - 1) / 4;
-        if (heap_[up].key <= e.key) break;
-        heap_[hole] = heap_[up];
-        hole = up;
-    }
-    heap_[hole] = e;
+void GridPlanner::RadixHeap::clear() {
+    for (auto& bucket : buckets_) bucket.clear();
+    last_ = 0;
+    size_ = 0;
 }
 
-GridPlanner::HeapEntry GridPlanner::heap_pop() {
-    const HeapEntry top = heap_.front();
-    const HeapEntry last = heap_.back();
-    heap_.pop_back();
-    const std::size_t n = heap_.size();
-    if (n == 0) return top;
-    std::size_t hole = 0;
-    for (;;) {
-        const std::size_t first = 4 * hole + 1;
-        if (first >= n) break;
-        std::size_t best = first;
-        const std::size_t end = std::min(first + 4, n);
-        for (std::size_t c = first + 1; c < end; ++c)
-            if (heap_[c].key < heap_[best].key) best = c;
-        if (last.key <= heap_[best].key) break;
-        heap_[hole] = heap_[best];
-        hole = best;
+void GridPlanner::RadixHeap::push(HeapEntry e) {
+    assert(e.key >= last_);  // a monotone queue: see the class comment
+    buckets_[std::bit_width(e.key ^ last_)].push_back(e);
+    ++size_;
+}
+
+GridPlanner::HeapEntry GridPlanner::RadixHeap::pop() {
+    if (buckets_[0].empty()) {
+        std::size_t b = 1;
+        while (buckets_[b].empty()) ++b;
+        std::vector<HeapEntry>& from = buckets_[b];
+        std::uint64_t min = from.front().key;
+        for (const HeapEntry& e : from) min = std::min(min, e.key);
+        last_ = min;
+        // Every entry shares the bits above b - 1 with the new minimum, so each lands in a
+        // lower bucket; the order within each bucket (pushed order) is kept.
+        for (const HeapEntry& e : from) buckets_[std::bit_width(e.key ^ last_)].push_back(e);
+        from.clear();
     }
-    heap_[hole] = last;
+    const HeapEntry top = buckets_[0].back();
+    buckets_[0].pop_back();
+    --size_;
     return top;
 }
 
@@ -132,25 +126,19 @@ PlanResult GridPlanner::plan(mapping::CellIndex start, mapping::CellIndex goal) 
         const std::int64_t dx = std::abs(x - gx), dy = std::abs(y - gy);
         return kStraight * std::max(dx, dy) + (kDiagonal - kStraight) * std::min(dx, dy);
     };
-    auto key = [](std::int64_t f, std::int64_t h) {
-        return (static_cast<std::uint64_t>(f) << kTieBits) |
-               std::min(static_cast<std::uint64_t>(h), kTieMask);
-    };
+    auto key = [](std::int64_t f) { return static_cast<std::uint64_t>(f); };
     const std::int32_t start_k = (start.y + 1) * pw + (start.x + 1);
     const std::int32_t goal_k = gy * pw + gx;
     heap_.clear();
     nodes[start_k] = {0, -1, open};
-    {
-        const std::int64_t h = heuristic(start.x + 1, start.y + 1);
-        heap_push({key(h, h), start_k});
-    }
+    heap_.push({key(heuristic(start.x + 1, start.y + 1)), start_k});
     // Straight moves first (0..3), then diagonals (4..7) with their two side cells.
     const std::int32_t offset[8] = {1, -1, pw, -pw, pw + 1, -pw + 1, pw - 1, -pw - 1};
     const int dx_of[8] = {1, -1, 0, 0, 1, 1, -1, -1};
     const int dy_of[8] = {0, 0, 1, -1, 1, -1, 1, -1};
     bool found = false;
     while (!heap_.empty()) {
-        const std::int32_t k = heap_pop().cell;
+        const std::int32_t k = heap_.pop().cell;
         Node& node = nodes[k];
         if (node.stamp == closed) continue;  // a stale duplicate entry
         node.stamp = closed;
@@ -176,8 +164,7 @@ PlanResult GridPlanner::plan(mapping::CellIndex start, mapping::CellIndex goal) 
                                                : kStraight + own.straight + s.straight);
             if (next.stamp == open && next.g <= ng) continue;
             next = {ng, k, open};
-            const std::int64_t h = heuristic(x + dx_of[dir], y + dy_of[dir]);
-            heap_push({key(ng + h, h), nk});
+            heap_.push({key(ng + heuristic(x + dx_of[dir], y + dy_of[dir])), nk});
         }
     }
     if (!found) return result;

@@ -1,13 +1,14 @@
 #pragma once
 // A* on a costmap: 8-connected moves (diagonals only when both side cells are traversable, so
 // paths never cut a blocked corner), octile-distance heuristic (admissible and consistent
-// because every step costs at least its length), 4-ary heap. Moving between neighbouring
-// cells a and b costs length_m * (1 + inflation_cost * (penalty_a + penalty_b) / 2). The search
-// runs on integer step costs (kUnitsPerCell per straight cell step, each cell's share rounded
-// once), so the path it returns is optimal to within half a unit per step (relative 1.3e-4);
-// PlanResult::cost is that path's exact cost. All search state is allocated once per costmap
-// (on a grid padded with a blocked border, so neighbours need no bounds checks); plan() reuses
-// it (generation stamps, so no clearing). Not thread-safe; one planner per thread.
+// because every step costs at least its length), radix heap on the integer f. Moving between
+// neighbouring cells a and b costs length_m * (1 + inflation_cost * (penalty_a + penalty_b) / 2).
+// The search runs on integer step costs (kUnitsPerCell per straight cell step, each cell's share
+// rounded once), so the path it returns is optimal to within half a unit per step
+// (relative 1.3e-4); PlanResult::cost is that path's exact cost. Ties on f go to the entry pushed
+// last (a child of the node just expanded: the deeper one). All search state is allocated once per
+// costmap (on a grid padded with a blocked border, so neighbours need no bounds checks); plan()
+// reuses it (generation stamps, so no clearing). Not thread-safe; one planner per thread.
 
 #include <cstdint>
 #include <vector>
@@ -52,13 +53,27 @@ class GridPlanner {
 
   private:
     struct HeapEntry {
-        /// (f << kTieBits) | min(h, 2^kTieBits - 1): ties on f go to the smaller h (the
-        /// deeper node), which saves most expansions in open space; one compare per step.
-        std::uint64_t key;
+        std::uint64_t key;  ///< f = g + h, units
         std::int32_t cell;  ///< offset in the padded grid
     };
-    void heap_push(HeapEntry e);
-    HeapEntry heap_pop();
+    /// A radix heap (Ahuja et al. 1990): keys never fall below the last popped one, which
+    /// holds because the integer octile heuristic is consistent with the integer step costs.
+    /// Bucket b > 0 holds keys whose highest bit differing from the last popped key is b - 1;
+    /// bucket 0 holds keys equal to it (popped last-in first-out). Push is O(1), an entry
+    /// moves down at most 64 times in all, and buckets keep their capacity between plans.
+    class RadixHeap {
+      public:
+        void clear();
+        bool empty() const { return size_ == 0; }
+        /// Precondition: e.key >= the last popped key.
+        void push(HeapEntry e);
+        HeapEntry pop();  ///< precondition: !empty()
+
+      private:
+        std::vector<HeapEntry> buckets_[65];
+        std::uint64_t last_ = 0;
+        std::size_t size_ = 0;
+    };
     /// The exact cost (metres) of a path of unpadded cells.
     double path_cost(const std::vector<mapping::CellIndex>& cells) const;
 
@@ -78,7 +93,7 @@ class GridPlanner {
     };
     std::vector<Share> shares_;
     std::vector<Node> nodes_;
-    std::vector<HeapEntry> heap_;
+    RadixHeap heap_;
     std::uint32_t generation_ = 0;
 };
 

@@ -92,6 +92,46 @@ TEST(GridPlanner, CostEqualsDijkstraOnRandomGrids) {
     EXPECT_GT(unreachable, 0);
 }
 
+// Walls of random segments with a wide safety band and strong inflation (so f spreads over many
+// radix-heap buckets and the heap holds many stale entries), many plans on one planner (the
+// heap and the stamps are reused): the cost still equals Dijkstra's.
+TEST(GridPlanner, CostEqualsDijkstraWithStrongInflationAndReuse) {
+    std::mt19937 rng(23);
+    mapping::OccupancyGrid g(mapping::GridGeometry(0.05, Eigen::Vector2d::Zero(), 70, 60), -2.0f);
+    std::uniform_int_distribution<int> ux(0, 69), uy(0, 59), ulen(3, 25);
+    for (int k = 0; k < 25; ++k) {
+        const int x = ux(rng), y = uy(rng), len = ulen(rng);
+        for (int i = 0; i < len; ++i) {
+            const int cx = k % 2 ? x + i : x, cy = k % 2 ? y : y + i;
+            if (cx < 70 && cy < 60) g.at({cx, cy}) = 2.0f;
+        }
+    }
+    for (const double inflation : {5.0, 60.0}) {
+        PlanningConfig c;
+        c.robot_radius_m = 0.05;
+        c.safety_margin_m = 0.4;
+        c.inflation_cost = inflation;
+        const Costmap m = make_costmap(g, mapping::MappingConfig{}, c);
+        GridPlanner planner(m, c.inflation_cost);
+        int found = 0;
+        for (int q = 0; q < 30; ++q) {
+            const mapping::CellIndex s{ux(rng), uy(rng)}, t{ux(rng), uy(rng)};
+            if (!m.traversable(s) || !m.traversable(t)) continue;
+            const PlanResult r = planner.plan(s, t);
+            const double ref = dijkstra(m, c.inflation_cost, s, t);
+            if (std::isinf(ref)) {
+                EXPECT_EQ(r.status, PlanStatus::kNoPath);
+                continue;
+            }
+            ASSERT_TRUE(r.found());
+            ++found;
+            EXPECT_GE(r.cost, ref - 1e-9 * (1.0 + ref));
+            EXPECT_LE(r.cost, ref * (1.0 + 3e-4));
+        }
+        EXPECT_GT(found, 10) << inflation;
+    }
+}
+
 TEST(GridPlanner, ReportsBlockedOutsideAndDisconnected) {
     mapping::OccupancyGrid g(mapping::GridGeometry(0.1, Eigen::Vector2d::Zero(), 20, 10), -2.0f);
     for (int y = 0; y < 10; ++y) g.at({10, y}) = 2.0f;  // a wall splits the map
