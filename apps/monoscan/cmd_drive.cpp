@@ -42,7 +42,9 @@ struct DriveOptions {
     fs::path model;
     std::uint64_t seed = 1;
     double rate_hz = 4.0;
-    std::string columns = "48";
+    /// 96 over a 320-pixel frame: one beam every 3.3 pixels, so a 2 cm chair leg is seen a
+    /// metre away (with 48, lab's thin legs slipped between beams: docs/spatial.md).
+    std::string columns = "96";
     std::string goals;  ///< "x,y;x,y;..."
     std::string scans = "camera";
     double memory_s = drive::DriveConfig{}.memory_s;
