@@ -2,7 +2,7 @@
 // column search + boundary -> scan, one thread) at 32 columns and at every column, against the
 // floor measured in the same run: one 3x3 cv::filter2D pass over the same colour frame
 // (DESIGN.md "Benchmarks": performance claims are ratios measured in one run). Also the model
-// file's size and load time.
+// file's size and load time (read + k-d trees built).
 //
 // Usage: bench_e2e <dataset dir> <model.yaml> [max frames]
 
@@ -48,14 +48,16 @@ int main(int argc, char** argv) {
         const std::filesystem::path model_path = argv[2];
         const int max_frames = argc > 3 ? std::stoi(argv[3]) : 30;
 
+        const CameraModel& cam = dataset.info.camera;
+        // Load = read the file + build the classifier's two k-d trees (a ready scanner).
         std::vector<double> load_ms;
         pipeline::PixelLaserModel model;
         for (int i = 0; i < 5; ++i) {
             const auto t0 = Clock::now();
             model = cli::load_model(model_path);
+            const pipeline::PixelLaserScanner ready(model, cam);
             load_ms.push_back(ms_since(t0));
         }
-        const CameraModel& cam = dataset.info.camera;
         std::vector<cv::Mat> frames;
         for (const auto& f : dataset.frames) {
             if (static_cast<int>(frames.size()) >= max_frames) break;

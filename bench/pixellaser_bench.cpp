@@ -4,16 +4,25 @@
 // same frame size) is registered here as well, so ratios come from one run (DESIGN.md).
 //
 // The frames are synthetic two-texture scenes (noisy carpet below a wavy boundary around the
-// middle of the image, a smooth wall above), the same generator the tests use.
+// middle of the image, a smooth wall above), the same generator the tests use. Also the load
+// of a 20-frame model file (read + both k-d trees built), with the file's size as a counter.
+// The program ends with every median as a ratio to the floor (bench/ratio_reporter.hpp).
 
 #include <benchmark/benchmark.h>
 
 #include "floor.hpp"
+#include "ratio_reporter.hpp"
+
+#include <filesystem>
+#include <random>
+#include <string>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "../apps/monoscan/model_convert.hpp"
 #include "../tests/segment/synthetic_scene.hpp"
+#include "io/model_file.hpp"
 #include "pipeline/pixellaser.hpp"
 
 namespace {
@@ -106,6 +115,27 @@ BENCHMARK(BM_PixelLaser_Scan32Columns_640x480)->Unit(benchmark::kMillisecond);
 void BM_PixelLaser_ScanAllColumns_640x480(benchmark::State& state) { scan_benchmark(state, 0); }
 BENCHMARK(BM_PixelLaser_ScanAllColumns_640x480)->Unit(benchmark::kMillisecond);
 
+// A model trained on 20 frames: read the file and build the classifier's two k-d trees.
+void BM_PixelLaser_LoadModel20Frames(benchmark::State& state) {
+    const Fixture f(32);
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() /
+        ("monoscan_bench_model_" + std::to_string(std::random_device{}()) + ".yaml");
+    io::write_model_file(path, cli::to_model_file(f.model, "synthetic", "0:20", 20));
+    for (auto _ : state) {
+        const pipeline::PixelLaserModel m = cli::load_model(path);
+        const classify::KnnRatioClassifier clf(m.traversable, m.untraversable, m.dims, m.config.knn,
+                                               *m.standardization);
+        benchmark::DoNotOptimize(clf.dims());
+    }
+    state.counters["file_kB"] = static_cast<double>(std::filesystem::file_size(path)) / 1024.0;
+    state.counters["samples"] =
+        static_cast<double>((f.model.traversable.size() + f.model.untraversable.size()) /
+                            static_cast<std::size_t>(f.model.dims));
+    std::filesystem::remove(path);
+}
+BENCHMARK(BM_PixelLaser_LoadModel20Frames)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return monoscan::bench::run_with_ratios(argc, argv); }

@@ -22,7 +22,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
             const bool single = run.run_type == Run::RT_Iteration;
             if (!median && !single) continue;
             const std::string base = name.substr(0, name.find("_median"));
-            if (median || !medians_.count(base)) medians_[base] = run.GetAdjustedRealTime();
+            // In milliseconds whatever unit the benchmark reports in (us for Classify).
+            const double ms =
+                run.GetAdjustedRealTime() * 1e3 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+            if (median || !medians_.count(base)) medians_[base] = ms;
         }
     }
     void Finalize() override {

@@ -74,7 +74,8 @@ void BM_Spatial_InsertScan640(benchmark::State& state) {
 BENCHMARK(BM_Spatial_InsertScan640)->Unit(benchmark::kMillisecond);
 
 // state.range(0) = 1: beams without a return (about half of this scan) are free rays
-// (sphere-traced, the default); 0: only the hits count (the first session's model).
+// (sphere-traced, the default); 0: only the hits count (the first session's model); 2: free
+// rays capped at 20 per scan (LocalizationConfig::max_free_rays).
 void BM_Spatial_MclUpdate1000x60(benchmark::State& state) {
     const mapping::OccupancyGrid world = room();
     const localization::LikelihoodField field(world, mapping::MappingConfig{}, 2.0);
@@ -82,6 +83,7 @@ void BM_Spatial_MclUpdate1000x60(benchmark::State& state) {
     config.particles = 1000;
     config.beams = 60;
     if (state.range(0) == 0) config.free_ray_max_m = 0.0;
+    if (state.range(0) == 2) config.max_free_rays = 20;  // the optional cap (docs/spatial.md)
     localization::MonteCarloLocalizer mcl(config, field);
     const Pose2 truth(2.0, 4.0, 0.3);
     mcl.initialize_pose(truth);
@@ -97,6 +99,7 @@ BENCHMARK(BM_Spatial_MclUpdate1000x60)
     ->ArgName("free_rays")
     ->Arg(1)
     ->Arg(0)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond);
 
 void BM_Spatial_AStar400x400(benchmark::State& state) {

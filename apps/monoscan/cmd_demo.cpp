@@ -1,6 +1,6 @@
-// `monoscan demo`: the end-to-end PixelLaser job on the built-in lab world: sim -> train ->
-// scan -> eval, with the metrics and pictures written to one folder. It runs the same code as
-// the commands (in this process).
+// `monoscan demo`: the end-to-end PixelLaser job on the built-in lab world: sim -> features ->
+// train -> scan -> eval, with the metrics and pictures written to one folder. It runs the same
+// code as the commands (in this process).
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +21,9 @@ struct DemoOptions {
     int train_frames = 20;  ///< PixelLaser 2.1: "typically 20" training images
     int test_frames = 60;
     std::string columns = "32";
+    /// "chosen": the set the feature study (PixelLaser 2.2) suggests on the training frames;
+    /// "paper": the paper's six; or a list for `train --features`.
+    std::string features = "chosen";
 };
 
 // Runs `monoscan sim ...` in this process through the sim command's own registration.
@@ -45,21 +48,28 @@ void run_demo(const DemoOptions& o, bool quiet) {
         std::cout << "[" << static_cast<int>(s) << " s] " << what << std::endl;
     };
     const fs::path train = o.out / "lab-train", test = o.out / "lab-test";
-    // Training frames along the world's waypoints one second apart; test frames along the same
-    // loop at another speed and rate, so they see the room from other poses (the lab's start
-    // pose is too close to an obstacle for the simulator's random wander).
+    // Training frames along the world's waypoints one second apart; test frames from a random
+    // wander (another trajectory), as in docs/results.md.
     step("sim: " + std::to_string(o.train_frames) + " training frames (lab, waypoints)");
     run_sim_command({"--world", "lab", "--out", train.string(), "--frames",
                      std::to_string(o.train_frames), "--seed", "1", "--trajectory", "waypoints",
                      "--rate", "1", "--no-sweep", "--sheet-frames", "0"},
                     quiet);
-    step("sim: " + std::to_string(o.test_frames) + " test frames (lab, waypoints, other poses)");
+    step("sim: " + std::to_string(o.test_frames) + " test frames (lab, random wander)");
     run_sim_command({"--world", "lab", "--out", test.string(), "--frames",
-                     std::to_string(o.test_frames), "--seed", "2", "--trajectory", "waypoints",
-                     "--rate", "2", "--speed", "0.25", "--no-sweep", "--sheet-frames", "0"},
+                     std::to_string(o.test_frames), "--seed", "2", "--trajectory", "wander",
+                     "--rate", "2", "--no-sweep", "--sheet-frames", "0"},
                     quiet);
-    step("train");
     TrainOptions to;
+    to.features = o.features;
+    if (o.features == "chosen") {
+        step("features: the study on the training frames (PixelLaser 2.2)");
+        FeatureStudyOptions fo;
+        fo.dataset = train;
+        to.features = suggested_features(run_feature_study(fo, quiet));
+        if (to.features.empty()) to.features = "paper";
+    }
+    step("train on " + to.features);
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);
@@ -94,6 +104,9 @@ void register_demo(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--train-frames", o->train_frames, "training frames")->capture_default_str();
     cmd->add_option("--test-frames", o->test_frames, "test frames")->capture_default_str();
     cmd->add_option("--columns", o->columns, "beams per scan: N or all")->capture_default_str();
+    cmd->add_option("--features", o->features,
+                    "chosen (what the feature study suggests), paper, or a list for train")
+        ->capture_default_str();
     cmd->callback([o, &global] { run_demo(*o, global.quiet); });
 }
 

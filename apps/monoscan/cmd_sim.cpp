@@ -184,7 +184,8 @@ void run_sim(const SimOptions& o, bool quiet) {
         const cv::Mat mask(frame.mask.height, frame.mask.width, CV_8UC1, frame.mask.data.data());
         io::write_image_atomic(o.out / rec.mask, mask);
         io::write_image_atomic(o.out / rec.depth, frame.depth_mm);
-        io::write_column_truth(o.out / rec.truth, {frame.boundary_row, frame.floor_range_m});
+        io::write_column_truth(o.out / rec.truth,
+                               {frame.boundary_row, frame.floor_range_m, frame.thin_leg});
         if (!o.no_sweep) {
             sim::Rng sweep_rng(frame_seed ^ 3u);
             io::write_file_atomic(

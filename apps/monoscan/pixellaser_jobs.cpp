@@ -192,6 +192,7 @@ FrameTruth load_frame_truth(const io::Dataset& dataset, const io::FrameRecord& f
         const io::ColumnTruth ct = io::read_column_truth(dataset.resolve(frame.truth), cam.width);
         t.columns.boundary_row = ct.boundary_row;
         t.columns.floor_range_m = ct.floor_range_m;
+        t.columns.thin = ct.thin;
         t.known = true;
     } else if (t.mask) {
         t.columns = pipeline::reference_from_mask(*t.mask, cam, dataset.info.range_max_m);
@@ -498,13 +499,9 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         std::vector<float> raw;
         if (fp && fp->raw_boundary.size() == s.columns.size()) raw = fp->raw_boundary;
         try {
-            evaluator.add_frame({s.columns,
-                                 s.boundary,
-                                 raw,
-                                 s.scan.ranges,
-                                 truth.columns.boundary_row,
-                                 truth.columns.floor_range_m,
-                                 {}});
+            evaluator.add_frame({s.columns, s.boundary, raw, s.scan.ranges,
+                                 truth.columns.boundary_row, truth.columns.floor_range_m,
+                                 truth.columns.thin});
         } catch (const std::invalid_argument& e) {
             throw Error(scans_path.string(), 0,
                         "frame " + std::to_string(s.frame) + ": " + e.what());
@@ -620,15 +617,20 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     table("Pairs, best first", study.pairs);
     table("Forward selection from the best pair (each row adds the feature that helps most)",
           study.forward);
+    const std::string suggestion = suggested_features(study);
+    if (!suggestion.empty())
+        out << "To train on the last set: monoscan train --features " << suggestion << " ...\n";
+}
+
+std::string suggested_features(const pipeline::FeatureStudy& study) {
     // The largest set that still helped; the best pair when no third feature helps.
-    if (!study.forward.empty() || !study.pairs.empty()) {
-        out << "To train on the last set: monoscan train --features ";
-        const auto& last =
-            study.forward.empty() ? study.pairs.front().features : study.forward.back().features;
-        for (std::size_t i = 0; i < last.size(); ++i)
-            out << (i ? "," : "") << features::feature_name(last[i]);
-        out << " ...\n";
-    }
+    if (study.forward.empty() && study.pairs.empty()) return "";
+    const auto& last =
+        study.forward.empty() ? study.pairs.front().features : study.forward.back().features;
+    std::string text;
+    for (std::size_t i = 0; i < last.size(); ++i)
+        text += (i ? "," : "") + std::string(features::feature_name(last[i]));
+    return text;
 }
 
 }  // namespace monoscan::cli

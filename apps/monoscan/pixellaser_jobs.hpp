@@ -99,6 +99,9 @@ struct FeatureStudyOptions {
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);
 void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study);
+/// The set the study suggests, as `train --features` text: the last forward-selection set (the
+/// largest that still helped), else the best pair; "" when the study is empty.
+std::string suggested_features(const pipeline::FeatureStudy& study);
 
 /// "N" or "all" (-> 0 = every column). Throws UsageError otherwise.
 int parse_columns(const std::string& text);

@@ -83,7 +83,10 @@ PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(se
         }
         feature_plane_.push_back(plane_of_source[src]);
         feature_moment_.push_back(info.moment);
-        if (info.is_laws) need_grey_ = true;
+        if (info.is_laws) {
+            need_grey_ = true;
+            need_vertical_[static_cast<int>(info.laws) / 3] = true;
+        }
         if (!info.is_laws && src >= 3) need_hsv_ = true;
     }
     for (const int p : powers_of_plane_) {
@@ -93,24 +96,67 @@ PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(se
 }
 
 void PatchFeatureExtractor::allocate(int width, int height) {
-    if (width == width_ && height == height_ && !integral_.empty()) return;
+    if (width == width_ && height == height_ && !row_values_.empty()) return;
     width_ = width;
     height_ = height;
-    integral_.assign(static_cast<std::size_t>(height + 1) * (width + 1) * slots_, 0);
+    integral_.clear();  // (re)allocated by the 2-D mode on first use
     row_values_.assign(static_cast<std::size_t>(width) * channel_of_plane_.size(), 0);
     vertical_.assign(3 * static_cast<std::size_t>(width), 0);
     if (need_hsv_) hsv_.create(height, width, CV_8UC3);
     if (need_grey_) grey_.create(height, width, CV_8UC1);
 }
 
-void PatchFeatureExtractor::prepare(const cv::Mat& bgr) { prepare_rows(bgr, 0); }
-
-void PatchFeatureExtractor::prepare_rows(const cv::Mat& bgr, int top_row) {
+void PatchFeatureExtractor::begin_frame(const cv::Mat& bgr) {
     check_image(bgr);
     allocate(bgr.cols, bgr.rows);
     bgr_ = bgr;
     top_ = height_;
     grey_top_ = height_;
+}
+
+void PatchFeatureExtractor::prepare(const cv::Mat& bgr) { prepare_rows(bgr, 0); }
+
+void PatchFeatureExtractor::prepare_rows(const cv::Mat& bgr, int top_row) {
+    begin_frame(bgr);
+    strip_size_ = 0;
+    const std::size_t size = static_cast<std::size_t>(height_ + 1) * (width_ + 1) * slots_;
+    if (integral_.size() != size) integral_.assign(size, 0);
+    extend_up(top_row);
+}
+
+void PatchFeatureExtractor::prepare_strips(const cv::Mat& bgr, int top_row, int size,
+                                           const std::vector<int>& lefts) {
+    begin_frame(bgr);
+    strip_size_ = 0;  // 2-D mode (nothing prepared) until the layout is valid
+    if (size < 1 || size > width_ || size > height_) {
+        throw std::invalid_argument("patch features: strip patch size does not fit the image");
+    }
+    // Same layout as the last call (the usual case: one search per frame): keep the buffers.
+    const bool same =
+        size == strip_layout_size_ && lefts == strip_request_ &&
+        strip_of_left_.size() == static_cast<std::size_t>(width_) &&
+        strips_.size() == static_cast<std::size_t>(height_ + 1) * strip_lefts_.size() * slots_;
+    if (!same) {
+        strip_lefts_.clear();
+        strip_of_left_.assign(static_cast<std::size_t>(width_), -1);
+        for (const int x : lefts) {
+            if (x < 0 || x > width_ - size) {
+                throw std::invalid_argument("patch features: strip left edge outside the image");
+            }
+            if (strip_of_left_[x] < 0) {
+                strip_of_left_[x] = static_cast<int>(strip_lefts_.size());
+                strip_lefts_.push_back(x);
+            }
+        }
+        // Sparse when the strips together are at most about as wide as the image.
+        strip_sparse_ = strip_lefts_.size() * static_cast<std::size_t>(size) <=
+                        static_cast<std::size_t>(width_) + static_cast<std::size_t>(size);
+        strip_request_ = lefts;
+        strip_layout_size_ = size;
+        strips_.assign(static_cast<std::size_t>(height_ + 1) * strip_lefts_.size() * slots_, 0);
+        row_prefix_.assign(static_cast<std::size_t>(width_ + 1) * slots_, 0);
+    }
+    strip_size_ = size;
     extend_up(top_row);
 }
 
@@ -121,8 +167,178 @@ void PatchFeatureExtractor::extend_up(int top_row) {
     top_ = top_row;
 }
 
-void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
+void PatchFeatureExtractor::fill_row_values(int r) {
     const int w = width_;
+    const std::size_t planes = channel_of_plane_.size();
+    const std::uint8_t* bgr_row = bgr_.ptr<std::uint8_t>(r);
+    const std::uint8_t* hsv_row = need_hsv_ ? hsv_.ptr<std::uint8_t>(r) : nullptr;
+    int* vertical = vertical_.data();
+    bool vertical_done = false;
+    for (std::size_t p = 0; p < planes; ++p) {
+        std::int32_t* out = row_values_.data() + p * w;
+        const int src = channel_of_plane_[p];
+        if (src < kLawsBase) {
+            // BGR storage: R is byte 2, G 1, B 0; HSV bytes 0, 1, 2.
+            const std::uint8_t* base = src < 3 ? bgr_row + (2 - src) : hsv_row + (src - 3);
+            for (int c = 0; c < w; ++c) out[c] = base[3 * c];
+            continue;
+        }
+        if (!vertical_done) {
+            // Vertical L3, E3, S3 combinations of grey rows r-1, r, r+1 (reflect-101).
+            const std::uint8_t* up = grey_.ptr<std::uint8_t>(reflect101(r - 1, height_));
+            const std::uint8_t* mid = grey_.ptr<std::uint8_t>(r);
+            const std::uint8_t* down = grey_.ptr<std::uint8_t>(reflect101(r + 1, height_));
+            // Only the vertical factors the feature set uses (L3, E3, S3).
+            if (need_vertical_[0]) {
+                for (int c = 0; c < w; ++c) vertical[c] = up[c] + 2 * mid[c] + down[c];
+            }
+            if (need_vertical_[1]) {
+                for (int c = 0; c < w; ++c) vertical[w + c] = down[c] - up[c];
+            }
+            if (need_vertical_[2]) {
+                for (int c = 0; c < w; ++c) vertical[2 * w + c] = 2 * mid[c] - up[c] - down[c];
+            }
+            vertical_done = true;
+        }
+        const int filter = src - kLawsBase;
+        const int* v = vertical + static_cast<std::size_t>(filter / 3) * w;
+        const int* h = kLaws1d[filter % 3];
+        // Interior without the reflection, then the two border pixels.
+        for (int c = 1; c + 1 < w; ++c) out[c] = h[0] * v[c - 1] + h[1] * v[c] + h[2] * v[c + 1];
+        for (const int c : {0, w - 1}) {
+            const int cl = reflect101(c - 1, w), cr = reflect101(c + 1, w);
+            out[c] = h[0] * v[cl] + h[1] * v[c] + h[2] * v[cr];
+        }
+    }
+}
+
+void PatchFeatureExtractor::accumulate_integral_row(int r) {
+    const int w = width_;
+    const std::size_t planes = channel_of_plane_.size();
+    const std::size_t row_stride = static_cast<std::size_t>(w + 1) * slots_;
+    // Integral row r = integral row r + 1 + running row sums of the powers.
+    std::uint64_t* dst = integral_.data() + static_cast<std::size_t>(r) * row_stride;
+    const std::uint64_t* below = dst + row_stride;
+    std::uint64_t acc[64] = {};
+    assert(slots_ <= 64);
+    for (int k = 0; k < slots_; ++k) dst[k] = 0;
+    for (int c = 0; c < w; ++c) {
+        std::uint64_t* o = dst + static_cast<std::size_t>(c + 1) * slots_;
+        const std::uint64_t* b = below + static_cast<std::size_t>(c + 1) * slots_;
+        int k = 0;
+        for (std::size_t p = 0; p < planes; ++p) {
+            const auto v =
+                static_cast<std::uint64_t>(static_cast<std::int64_t>(row_values_[p * w + c]));
+            std::uint64_t pw = v;
+            for (int e = 0; e < powers_of_plane_[p]; ++e, ++k) {
+                acc[k] += pw;
+                o[k] = b[k] + acc[k];
+                pw *= v;
+            }
+        }
+    }
+}
+
+void PatchFeatureExtractor::accumulate_strip_row(int r) {
+    if (strip_sparse_) {
+        accumulate_sparse_strip_row(r);
+        return;
+    }
+    const int w = width_;
+    const std::size_t slots = static_cast<std::size_t>(slots_);
+    // 1. Running sums along the row of every power, one plane at a time (the inner loops run
+    //    over contiguous pixels with a fixed power count).
+    std::uint64_t* prefix = row_prefix_.data();
+    for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
+        const std::int32_t* v = row_values_.data() + p * w;
+        std::uint64_t* out = prefix + offset_of_plane_[p];
+        if (powers_of_plane_[p] == 2) {
+            std::uint64_t s1 = 0, s2 = 0;
+            out[0] = out[1] = 0;
+            for (int c = 0; c < w; ++c) {
+                const auto x = static_cast<std::uint64_t>(static_cast<std::int64_t>(v[c]));
+                s1 += x;
+                s2 += x * x;
+                std::uint64_t* o = out + static_cast<std::size_t>(c + 1) * slots;
+                o[0] = s1;
+                o[1] = s2;
+            }
+        } else {
+            std::uint64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+            out[0] = out[1] = out[2] = out[3] = 0;
+            for (int c = 0; c < w; ++c) {
+                const auto x = static_cast<std::uint64_t>(static_cast<std::int64_t>(v[c]));
+                const std::uint64_t x2 = x * x;
+                s1 += x;
+                s2 += x2;
+                s3 += x2 * x;
+                s4 += x2 * x2;
+                std::uint64_t* o = out + static_cast<std::size_t>(c + 1) * slots;
+                o[0] = s1;
+                o[1] = s2;
+                o[2] = s3;
+                o[3] = s4;
+            }
+        }
+    }
+    // 2. Strip row r = strip row r + 1 + this row's patch-wide sums at every left edge.
+    const std::size_t n = strip_lefts_.size();
+    std::uint64_t* dst = strips_.data() + static_cast<std::size_t>(r) * n * slots;
+    const std::uint64_t* below = dst + n * slots;
+    const std::size_t width_slots = static_cast<std::size_t>(strip_size_) * slots;
+    for (std::size_t j = 0; j < n; ++j) {
+        const std::uint64_t* lo = prefix + static_cast<std::size_t>(strip_lefts_[j]) * slots;
+        const std::uint64_t* hi = lo + width_slots;
+        for (std::size_t k = 0; k < slots; ++k) {
+            dst[j * slots + k] = below[j * slots + k] + (hi[k] - lo[k]);
+        }
+    }
+}
+
+// Few left edges (their patches cover each pixel about once or less): sum each strip's row
+// directly instead of making running sums of the whole row first.
+void PatchFeatureExtractor::accumulate_sparse_strip_row(int r) {
+    const int w = width_;
+    const std::size_t slots = static_cast<std::size_t>(slots_);
+    const std::size_t n = strip_lefts_.size();
+    std::uint64_t* dst = strips_.data() + static_cast<std::size_t>(r) * n * slots;
+    const std::uint64_t* below = dst + n * slots;
+    const int size = strip_size_;
+    for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
+        const std::int32_t* values = row_values_.data() + p * w;
+        const std::size_t off = static_cast<std::size_t>(offset_of_plane_[p]);
+        const bool fourth = powers_of_plane_[p] == 4;
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::int32_t* v = values + strip_lefts_[j];
+            std::int64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+            if (fourth) {
+                for (int c = 0; c < size; ++c) {
+                    const std::int64_t x = v[c], x2 = x * x;
+                    s1 += x;
+                    s2 += x2;
+                    s3 += x2 * x;
+                    s4 += x2 * x2;
+                }
+            } else {
+                for (int c = 0; c < size; ++c) {
+                    const std::int64_t x = v[c];
+                    s1 += x;
+                    s2 += x * x;
+                }
+            }
+            // Row sums fit in int64; the running sums wrap like the 2-D integral's.
+            const std::size_t k = j * slots + off;
+            dst[k] = below[k] + static_cast<std::uint64_t>(s1);
+            dst[k + 1] = below[k + 1] + static_cast<std::uint64_t>(s2);
+            if (fourth) {
+                dst[k + 2] = below[k + 2] + static_cast<std::uint64_t>(s3);
+                dst[k + 3] = below[k + 3] + static_cast<std::uint64_t>(s4);
+            }
+        }
+    }
+}
+
+void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
     if (need_hsv_) {
         const cv::Range rows(row_begin, row_end);
         cv::Mat dst = hsv_.rowRange(rows);
@@ -137,80 +353,43 @@ void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
             grey_top_ = lo;
         }
     }
-    const std::size_t planes = channel_of_plane_.size();
-    const std::size_t row_stride = static_cast<std::size_t>(w + 1) * slots_;
-    int* vertical = vertical_.data();
     for (int r = row_end - 1; r >= row_begin; --r) {
-        // 1. Channel values of this row, one int32 row per plane.
-        const std::uint8_t* bgr_row = bgr_.ptr<std::uint8_t>(r);
-        const std::uint8_t* hsv_row = need_hsv_ ? hsv_.ptr<std::uint8_t>(r) : nullptr;
-        bool vertical_done = false;
-        for (std::size_t p = 0; p < planes; ++p) {
-            std::int32_t* out = row_values_.data() + p * w;
-            const int src = channel_of_plane_[p];
-            if (src < kLawsBase) {
-                // BGR storage: R is byte 2, G 1, B 0; HSV bytes 0, 1, 2.
-                const std::uint8_t* base = src < 3 ? bgr_row + (2 - src) : hsv_row + (src - 3);
-                for (int c = 0; c < w; ++c) out[c] = base[3 * c];
-                continue;
-            }
-            if (!vertical_done) {
-                // Vertical L3, E3, S3 combinations of grey rows r-1, r, r+1 (reflect-101).
-                const std::uint8_t* up = grey_.ptr<std::uint8_t>(reflect101(r - 1, height_));
-                const std::uint8_t* mid = grey_.ptr<std::uint8_t>(r);
-                const std::uint8_t* down = grey_.ptr<std::uint8_t>(reflect101(r + 1, height_));
-                for (int c = 0; c < w; ++c) {
-                    const int a = up[c], b = mid[c], d = down[c];
-                    vertical[c] = a + 2 * b + d;
-                    vertical[w + c] = d - a;
-                    vertical[2 * w + c] = 2 * b - a - d;
-                }
-                vertical_done = true;
-            }
-            const int filter = src - kLawsBase;
-            const int* v = vertical + static_cast<std::size_t>(filter / 3) * w;
-            const int* h = kLaws1d[filter % 3];
-            for (int c = 0; c < w; ++c) {
-                const int cl = reflect101(c - 1, w), cr = reflect101(c + 1, w);
-                out[c] = h[0] * v[cl] + h[1] * v[c] + h[2] * v[cr];
-            }
-        }
-        // 2. Integral row r = integral row r + 1 + running row sums of the powers.
-        std::uint64_t* dst = integral_.data() + static_cast<std::size_t>(r) * row_stride;
-        const std::uint64_t* below = dst + row_stride;
-        std::uint64_t acc[64] = {};
-        assert(slots_ <= 64);
-        for (int k = 0; k < slots_; ++k) dst[k] = 0;
-        for (int c = 0; c < w; ++c) {
-            std::uint64_t* o = dst + static_cast<std::size_t>(c + 1) * slots_;
-            const std::uint64_t* b = below + static_cast<std::size_t>(c + 1) * slots_;
-            int k = 0;
-            for (std::size_t p = 0; p < planes; ++p) {
-                const auto v =
-                    static_cast<std::uint64_t>(static_cast<std::int64_t>(row_values_[p * w + c]));
-                std::uint64_t pw = v;
-                for (int e = 0; e < powers_of_plane_[p]; ++e, ++k) {
-                    acc[k] += pw;
-                    o[k] = b[k] + acc[k];
-                    pw *= v;
-                }
-            }
-        }
+        fill_row_values(r);
+        if (strip_size_ > 0)
+            accumulate_strip_row(r);
+        else
+            accumulate_integral_row(r);
     }
 }
 
 bool PatchFeatureExtractor::patch_fits(int x, int y, int size) const {
-    return size > 0 && x >= 0 && y >= top_ && x + size <= width_ && y + size <= height_;
+    const bool inside =
+        size > 0 && x >= 0 && y >= top_ && x + size <= width_ && y + size <= height_;
+    if (!inside || strip_size_ == 0) return inside;
+    return size == strip_size_ && strip_of_left_[static_cast<std::size_t>(x)] >= 0;
 }
 
 void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
     assert(patch_fits(x, y, size));
-    const std::size_t row_stride = static_cast<std::size_t>(width_ + 1) * slots_;
-    // Rows [y, y + size) = integral row y minus row y + size; columns [x, x + size).
-    const std::uint64_t* a = integral_.data() + static_cast<std::size_t>(y) * row_stride;
-    const std::uint64_t* b = a + static_cast<std::size_t>(size) * row_stride;
-    const std::size_t left = static_cast<std::size_t>(x) * slots_;
-    const std::size_t right = static_cast<std::size_t>(x + size) * slots_;
+    const std::uint64_t* a = nullptr;  // sums of the rows from y down to the bottom
+    const std::uint64_t* b = nullptr;  // ... from y + size down (subtracted)
+    const std::uint64_t* a_right = nullptr;
+    const std::uint64_t* b_right = nullptr;
+    if (strip_size_ > 0) {
+        const std::size_t n = strip_lefts_.size() * static_cast<std::size_t>(slots_);
+        const std::size_t j = static_cast<std::size_t>(strip_of_left_[x]) * slots_;
+        a = strips_.data() + static_cast<std::size_t>(y) * n + j;
+        b = a + static_cast<std::size_t>(size) * n;
+    } else {
+        const std::size_t row_stride = static_cast<std::size_t>(width_ + 1) * slots_;
+        // Rows [y, y + size) = integral row y minus row y + size; columns [x, x + size).
+        const std::uint64_t* ra = integral_.data() + static_cast<std::size_t>(y) * row_stride;
+        const std::uint64_t* rb = ra + static_cast<std::size_t>(size) * row_stride;
+        a = ra + static_cast<std::size_t>(x) * slots_;
+        b = rb + static_cast<std::size_t>(x) * slots_;
+        a_right = ra + static_cast<std::size_t>(x + size) * slots_;
+        b_right = rb + static_cast<std::size_t>(x + size) * slots_;
+    }
     const int n = size * size;
     std::uint64_t sums[4];
     for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
@@ -219,7 +398,7 @@ void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
         const int powers = feature_moment_[i] == 4 ? 4 : 2;
         for (int e = 0; e < powers; ++e) {
             const int k = off + e;
-            sums[e] = a[right + k] - a[left + k] - b[right + k] + b[left + k];
+            sums[e] = a_right ? a_right[k] - a[k] - b_right[k] + b[k] : a[k] - b[k];
         }
         const Moments m = moments_from_sums(sums[0], sums[1], powers == 4 ? sums[2] : 0,
                                             powers == 4 ? sums[3] : 0, n, powers == 4);

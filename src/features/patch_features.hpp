@@ -10,6 +10,13 @@
 // The integrals run from the image's bottom row upward, so a caller searching bottom-up can
 // prepare only the rows it needs (prepare_rows) and extend them upward later (extend_up).
 //
+// Strip mode (prepare_strips) serves a search that only ever asks for patches of one size at a
+// few known left edges, e.g. the columns of a bottom-up search: instead of a 2-D integral image
+// it keeps, per left edge, the bottom-up running sums of the patch-wide row sums, so memory
+// traffic scales with the number of left edges rather than the image width (32 columns
+// touch 20 times less memory than the whole-width integral). The sums are the same exact
+// integers, so both modes give identical feature vectors.
+//
 // Not thread-safe while preparing; compute() is const and may run concurrently.
 
 #include <cstdint>
@@ -33,12 +40,18 @@ class PatchFeatureExtractor {
     /// Extends the prepared rows upward to [top_row, height) for the frame given to the last
     /// prepare call (which must still be alive and unchanged). No-op when already prepared.
     void extend_up(int top_row);
+    /// Strip mode: prepares rows [top_row, height) for size x size patches whose left edge is
+    /// one of `lefts` only (any order, duplicates allowed; each in [0, width - size]).
+    /// compute() then accepts exactly those patches. Throws std::invalid_argument on a bad
+    /// image, size or left edge.
+    void prepare_strips(const cv::Mat& bgr, int top_row, int size, const std::vector<int>& lefts);
     /// First prepared row (0 after prepare()).
     int prepared_top() const { return top_; }
 
     /// Feature vector (dims() floats, in FeatureSet order) of the size x size patch with
     /// top-left (x, y). The patch must lie inside the image and in the prepared rows (checked
-    /// by assert only: this is the hot path; use patch_fits() first).
+    /// by assert only: this is the hot path; use patch_fits() first). In strip mode the patch
+    /// must have the strips' size and one of their left edges.
     void compute(int x, int y, int size, float* out) const;
     bool patch_fits(int x, int y, int size) const;
 
@@ -47,15 +60,24 @@ class PatchFeatureExtractor {
     int height() const { return height_; }
     const FeatureSet& feature_set() const { return set_; }
 
+    /// True after prepare_strips() (until the next prepare / prepare_rows).
+    bool strip_mode() const { return strip_size_ > 0; }
+
   private:
     void allocate(int width, int height);
+    void begin_frame(const cv::Mat& bgr);
     void process_rows(int row_begin, int row_end);  // rows [row_begin, row_end), bottom-up
+    void fill_row_values(int r);                    // channel values of row r, per plane
+    void accumulate_integral_row(int r);            // 2-D integral row r from row r + 1
+    void accumulate_strip_row(int r);               // strip sums row r from row r + 1
+    void accumulate_sparse_strip_row(int r);        // same, summing each strip directly
 
     FeatureSet set_;
     int width_ = 0, height_ = 0;
     int top_ = 0;  // first prepared row; height_ when nothing is prepared
     cv::Mat bgr_;  // header of the current frame (shares its data)
     bool need_hsv_ = false, need_grey_ = false;
+    bool need_vertical_[3] = {false, false, false};  // vertical Laws factors L3, E3, S3 used
     cv::Mat hsv_, grey_;  // full-size buffers, filled for prepared rows (+1 row margin for grey)
     int grey_top_ = 0;
     std::vector<int> channel_of_plane_;    // source per plane: 0..5 = R G B H S V, 6..14 = Laws
@@ -67,6 +89,14 @@ class PatchFeatureExtractor {
     std::vector<int> feature_plane_, feature_moment_;
     std::vector<std::int32_t> row_values_;  // scratch: one row of channel values per plane
     std::vector<int> vertical_;             // scratch: vertical L3, E3, S3 sums of one row
+    // Strip mode: strip_size_ > 0; strip_of_left_[x] = strip index or -1; strips_ holds
+    // (height + 1) x lefts x slots_ bottom-up running sums; row_prefix_ is one row's running
+    // sums along x of every power ((width + 1) x slots_).
+    int strip_size_ = 0, strip_layout_size_ = 0;  // active strip size (0 = 2-D); layout's
+    std::vector<int> strip_request_;  // the lefts of the last prepare_strips call, as given
+    std::vector<int> strip_lefts_, strip_of_left_;  // distinct lefts; left -> index or -1
+    bool strip_sparse_ = false;  // few lefts: sum each strip directly (no whole-row sums)
+    std::vector<std::uint64_t> strips_, row_prefix_;
 };
 
 /// Slow, obvious reference for tests: converts the image, filters it by direct 3x3 loops

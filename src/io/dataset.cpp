@@ -22,6 +22,7 @@ constexpr const char* kFramesHeader =
     "index,stamp,image,mask,depth,truth,odom_x,odom_y,odom_theta,gt_x,gt_y,gt_theta";
 constexpr std::size_t kFrameColumns = 12;
 constexpr const char* kTruthHeader = "column,boundary_row,floor_range_m";
+constexpr const char* kTruthHeaderThin = "column,boundary_row,floor_range_m,thin";
 
 // ---- dataset.yaml -----------------------------------------------------------------------
 
@@ -330,8 +331,13 @@ ColumnTruth read_column_truth(const fs::path& csv, int expected_columns) {
     LineReader reader(csv);
     const std::string& file = reader.file();
     std::string line;
-    if (!reader.next(line) || trim(line) != kTruthHeader)
-        throw Error(file, 1, std::string("expected the header line '") + kTruthHeader + "'");
+    if (!reader.next(line) || (trim(line) != kTruthHeader && trim(line) != kTruthHeaderThin))
+        throw Error(file, 1,
+                    std::string("expected the header line '") + kTruthHeader + "' or '" +
+                        kTruthHeaderThin + "'");
+    // The 4th column `thin` is optional (files written before it have 3).
+    const bool with_thin = trim(line) == kTruthHeaderThin;
+    const std::size_t n_fields = with_thin ? 4 : 3;
     ColumnTruth truth;
     const auto unknown = [](std::string_view cell) {
         return cell.empty() || cell == "nan" || cell == "NaN";
@@ -340,10 +346,10 @@ ColumnTruth read_column_truth(const fs::path& csv, int expected_columns) {
         const int n = reader.line_number();
         if (trim(line).empty()) continue;
         std::vector<std::string_view> fields = split(line, ',');
-        if (fields.size() != 3)
-            throw Error(
-                file, n,
-                "expected 3 columns, got " + std::to_string(fields.size()) + " (truncated line?)");
+        if (fields.size() != n_fields)
+            throw Error(file, n,
+                        "expected " + std::to_string(n_fields) + " columns, got " +
+                            std::to_string(fields.size()) + " (truncated line?)");
         for (auto& f : fields) f = trim(f);
         const long long column = parse_integer(fields[0], file, n, "column");
         const auto expected = static_cast<long long>(truth.boundary_row.size());
@@ -368,6 +374,13 @@ ColumnTruth read_column_truth(const fs::path& csv, int expected_columns) {
         }
         truth.boundary_row.push_back(row);
         truth.floor_range_m.push_back(range);
+        if (with_thin) {
+            // Empty where the column has no boundary: not a thin leg.
+            if (fields[3] != "" && fields[3] != "0" && fields[3] != "1")
+                throw Error(file, n,
+                            "thin: expected 0, 1 or empty, got '" + std::string(fields[3]) + "'");
+            truth.thin.push_back(fields[3] == "1" ? 1 : 0);
+        }
     }
     if (static_cast<int>(truth.boundary_row.size()) != expected_columns)
         throw Error(file, reader.line_number(),
@@ -382,15 +395,25 @@ void write_column_truth(const fs::path& csv, const ColumnTruth& truth) {
         throw std::invalid_argument(
             "write_column_truth: boundary_row and floor_range_m differ in "
             "length");
+    const bool with_thin = !truth.thin.empty();
+    if (with_thin && truth.thin.size() != truth.boundary_row.size())
+        throw std::invalid_argument("write_column_truth: thin and boundary_row differ in length");
     std::ostringstream out;
-    out << kTruthHeader << '\n';
+    out << (with_thin ? kTruthHeaderThin : kTruthHeader) << '\n';
     for (std::size_t i = 0; i < truth.boundary_row.size(); ++i) {
         const float range = truth.floor_range_m[i];
         if (range < 0 || range == -INFINITY)
             throw std::invalid_argument("write_column_truth: negative floor_range_m at column " +
                                         std::to_string(i));
-        out << i << ',' << format_number(truth.boundary_row[i]) << ',' << format_number(range)
-            << '\n';
+        out << i << ',' << format_number(truth.boundary_row[i]) << ',' << format_number(range);
+        if (with_thin) {
+            if (truth.thin[i] > 1)
+                throw std::invalid_argument("write_column_truth: thin must be 0 or 1 at column " +
+                                            std::to_string(i));
+            out << ',';
+            if (!std::isnan(truth.boundary_row[i])) out << static_cast<int>(truth.thin[i]);
+        }
+        out << '\n';
     }
     write_file_atomic(csv, out.str());
 }

@@ -3,6 +3,7 @@
 // limits, units, sensors) plus the frame table `frames.csv`, with images, masks, depth images
 // and per-column ground truth in files beside them (paths relative to the folder).
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -33,6 +34,10 @@ struct ColumnTruth {
     /// Distance along the floor (metres) from the robot's origin to the obstacle's foot seen at
     /// the boundary; +inf when the floor reaches the horizon or beyond range_max; NaN unknown.
     std::vector<float> floor_range_m;
+    /// Optional (the CSV's 4th column `thin`): 1 where the obstacle at the boundary is a thin
+    /// leg (a cylinder of diameter <= 3 cm), else 0 (also where the column has no boundary).
+    /// Empty when the file has no such column; otherwise one entry per column.
+    std::vector<std::uint8_t> thin{};
 };
 
 struct DatasetInfo {
@@ -68,9 +73,12 @@ Dataset read_dataset(const std::filesystem::path& dir);
 /// an empty image path, a comma in a path, impossible camera or limits).
 void write_dataset(const Dataset& dataset);
 
-/// Reads a per-frame truth CSV with exactly `expected_columns` rows (column 0..W-1 in order).
+/// Reads a per-frame truth CSV with exactly `expected_columns` rows (column 0..W-1 in order),
+/// with or without the optional `thin` column (the header says which).
 ColumnTruth read_column_truth(const std::filesystem::path& csv, int expected_columns);
-/// Throws std::invalid_argument when the two vectors differ in length.
+/// Writes the `thin` column when truth.thin is not empty (empty cells where boundary_row is
+/// NaN). Throws std::invalid_argument when the vectors differ in length, a range is negative or
+/// a thin flag is not 0 or 1.
 void write_column_truth(const std::filesystem::path& csv, const ColumnTruth& truth);
 
 /// Parses a frame range "A:B", "A:", ":B" or "" (all) into [first, last) clamped to

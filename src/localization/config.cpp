@@ -30,6 +30,7 @@ void LocalizationConfig::validate() const {
     require(z_rand > 0.0 && z_rand <= 1.0, "z_rand", "must be in (0, 1]");
     require(positive(max_distance_m), "max_distance_m", "must be > 0");
     require(non_negative(free_ray_max_m), "free_ray_max_m", "must be >= 0");
+    require(max_free_rays >= 0, "max_free_rays", "must be >= 0");
     require(positive(log_likelihood_scale), "log_likelihood_scale", "must be > 0");
     require(min_neff_ratio >= 0.0 && min_neff_ratio < 1.0, "min_neff_ratio", "must be in [0, 1)");
     require(resample_neff_fraction >= 0.0 && resample_neff_fraction <= 1.0,

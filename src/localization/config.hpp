@@ -38,6 +38,11 @@ struct LocalizationConfig {
     /// approach d_min to a surface (a ray through a wall is as unlikely as a missed end point).
     /// A camera scan cut to a few metres is mostly such beams; 0 ignores them (PR 6.4).
     double free_ray_max_m = 8.0;
+    /// At most this many of a scan's chosen beams are free rays (evenly spread over them;
+    /// 0 = no cap). A free ray costs about ten distance lookups against one for a hit. Off by
+    /// default: on intel (60 deg, 4 m) a cap of 20 kept the accuracy, 15 lost the global
+    /// start, 12 lost tracking.
+    int max_free_rays = 0;
     /// Beams are not independent: each scan's log-likelihood is multiplied by this (< 1
     /// flattens the weights and keeps the particle set diverse).
     double log_likelihood_scale = 0.3;
@@ -66,7 +71,9 @@ struct LocalizationConfig {
     /// scan with beams resamples them down to `particles` (importance sampling of the start:
     /// 5000 particles over a 600 m^2 building leave well under one particle within 0.5 m and
     /// 10 degrees of the truth, a basin the likelihood field can pull in). 1 = plain uniform.
-    int global_oversampling = 10;
+    /// 100: on intel (5000 particles) 10 of 10 seeds converge by scan 7, 9 of 10 with 10; in
+    /// playpen (100 particles) 10 of 10 within 18 scans, 7 of 10 with 10 (docs/spatial.md).
+    int global_oversampling = 100;
 
     // Initial spread for tracking (initialize_pose).
     double init_sigma_xy_m = 0.1;

@@ -5,6 +5,8 @@
 // map read max_distance_m. Also keeps the list of free cells, from which global localization draws
 // its initial particles.
 
+#include <cstddef>
+#include <span>
 #include <vector>
 
 #include "mapping/config.hpp"
@@ -40,14 +42,32 @@ class LikelihoodField {
     /// of the true minimum near surfaces, possibly above it far from them (never below).
     float min_distance_along(double x0_m, double y0_m, double x1_m, double y1_m) const;
 
+    struct Segment {
+        double x0_m, y0_m, x1_m, y1_m;
+    };
+    /// min_distance_along of every segment into `out` (same size): the same values, bit for
+    /// bit, several times faster for many rays: kTraceLanes traces run interleaved (each is a
+    /// chain of dependent loads; interleaved, they overlap), and a lane whose ray is done takes
+    /// the next one. Throws std::invalid_argument when the sizes differ.
+    void min_distances_along(std::span<const Segment> segments, std::span<float> out) const;
+    static constexpr std::size_t kTraceLanes = 8;
+
     /// Row-major offsets of the free cells.
     const std::vector<std::size_t>& free_cells() const { return free_cells_; }
     std::size_t occupied_count() const { return occupied_count_; }
     bool is_free(double x_m, double y_m) const;
 
   private:
+    /// The sphere traces of `count` segments on N interleaved lanes (N = 1 serves
+    /// min_distance_along).
+    template <std::size_t N>
+    void trace(const Segment* segments, std::size_t count, float* out) const;
+
     mapping::GridGeometry geometry_;
     std::vector<float> distances_;
+    /// For tracing: distances_ in cells, -1 in occupied cells (one load per step), with a
+    /// border of one cell reading max_distance, so clipped rays need no bounds checks.
+    std::vector<float> trace_cells_;
     std::vector<std::uint8_t> free_, occupied_;
     std::vector<std::size_t> free_cells_;
     std::size_t occupied_count_ = 0;

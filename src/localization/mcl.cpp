@@ -112,26 +112,77 @@ void MonteCarloLocalizer::select_beams(const RangeScan& scan, const Pose2& T_rob
             var += double(scan.sigmas[i]) * scan.sigmas[i];
         beams_.push_back({p.x(), p.y(), 1.0 / var, free_ray, sensor.x(), sensor.y()});
     }
+    // Thin the free rays evenly down to the cap: the k-th kept is the floor(k * count / cap)-th.
+    std::size_t free_rays = 0;
+    for (const Beam& b : beams_) free_rays += b.free_ray;
+    const auto cap = static_cast<std::size_t>(config_.max_free_rays);
+    if (cap > 0 && free_rays > cap) {
+        std::size_t kept = 0, seen_free = 0, next_free = 0, out = 0;
+        for (const Beam& b : beams_) {
+            if (b.free_ray && seen_free++ != next_free) continue;
+            if (b.free_ray) next_free = ++kept * free_rays / cap;
+            beams_[out++] = b;
+        }
+        beams_.resize(out);
+    }
 }
 
-double MonteCarloLocalizer::log_likelihood(const Pose2& pose) const {
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-    double sum = 0.0;
-    for (const Beam& b : beams_) {
-        const double ex = pose.x + c * b.x - s * b.y, ey = pose.y + s * b.x + c * b.y;
-        // Likelihood field model (PR 6.4): p = z_hit exp(-d^2 / 2 sigma^2) + z_rand
-        // (unnormalised) for the end point's distance d to the nearest surface; a free ray's
-        // p = z_hit (1 - exp(-d^2 / 2 sigma^2)) + z_rand for its closest approach d.
-        const double d = b.free_ray
-                             ? field_.min_distance_along(pose.x + c * b.sx - s * b.sy,
-                                                         pose.y + s * b.sx + c * b.sy, ex, ey)
-                             : field_.distance(ex, ey);
-        const double u = d * d * b.inv_var;
-        const double fi = std::min(u * table_step_inv_, double(kTableSize));
-        const std::size_t k = static_cast<std::size_t>(fi + 0.5);
-        sum += b.free_ray ? log_p_free_table_[k] : log_p_table_[k];
+double MonteCarloLocalizer::log_p(const Beam& b, double d) const {
+    // Likelihood field model (PR 6.4): p = z_hit exp(-d^2 / 2 sigma^2) + z_rand
+    // (unnormalised) for the end point's distance d to the nearest surface; a free ray's
+    // p = z_hit (1 - exp(-d^2 / 2 sigma^2)) + z_rand for its closest approach d.
+    const double u = d * d * b.inv_var;
+    const double fi = std::min(u * table_step_inv_, double(kTableSize));
+    const std::size_t k = static_cast<std::size_t>(fi + 0.5);
+    return b.free_ray ? log_p_free_table_[k] : log_p_table_[k];
+}
+
+void MonteCarloLocalizer::compute_log_likelihoods() {
+    const std::size_t n = particles_.size();
+    log_likelihoods_.assign(n, 0.0);
+    std::size_t free_rays = 0;
+    for (const Beam& b : beams_) free_rays += b.free_ray;
+    // Hits: one distance lookup each.
+    rotations_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Pose2& pose = particles_[i].pose;
+        const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+        rotations_[i] = {c, s};
+        double sum = 0.0;
+        for (const Beam& b : beams_) {
+            if (b.free_ray) continue;
+            sum +=
+                log_p(b, field_.distance(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y));
+        }
+        log_likelihoods_[i] = sum;
     }
-    return sum;
+    if (free_rays == 0) return;
+    // Free rays, beam-major within a chunk of particles: neighbouring segments are the same
+    // beam from nearby poses, so the interleaved traces take about as many steps. The chunk
+    // bounds the buffer (global localization starts with tens of thousands of particles).
+    constexpr std::size_t kChunk = 256;
+    for (std::size_t begin = 0; begin < n; begin += kChunk) {
+        const std::size_t count = std::min(kChunk, n - begin);
+        segments_.resize(free_rays * count);
+        traced_.resize(free_rays * count);
+        std::size_t k = 0;
+        for (const Beam& b : beams_) {
+            if (!b.free_ray) continue;
+            for (std::size_t i = begin; i < begin + count; ++i) {
+                const Pose2& pose = particles_[i].pose;
+                const auto [c, s] = rotations_[i];
+                segments_[k++] = {pose.x + c * b.sx - s * b.sy, pose.y + s * b.sx + c * b.sy,
+                                  pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y};
+            }
+        }
+        field_.min_distances_along(segments_, traced_);
+        k = 0;
+        for (const Beam& b : beams_) {
+            if (!b.free_ray) continue;
+            for (std::size_t i = begin; i < begin + count; ++i)
+                log_likelihoods_[i] += log_p(b, traced_[k++]);
+        }
+    }
 }
 
 UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& scan,
@@ -170,8 +221,8 @@ UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& sca
             // tempering does not weaken it.
             prior_log_weights_[i] = std::log(particles_[i].weight) +
                                     (field_.is_free(pose.x, pose.y) ? 0.0 : log_non_free);
-            log_likelihoods_[i] = log_likelihood(pose);
         }
+        compute_log_likelihoods();
         result.likelihood_exponent = tempered_exponent();
         result.neff = weigh(result.likelihood_exponent);
         const auto wanted = static_cast<std::size_t>(config_.particles);

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/pose2.hpp"
@@ -91,7 +92,11 @@ class MonteCarloLocalizer {
     };
     /// `spread_m`: the cloud's spread before the update (widens the model, see config).
     void select_beams(const RangeScan& scan, const Pose2& T_robot_sensor, double spread_m);
-    double log_likelihood(const Pose2& pose) const;  ///< sum over beams of log p
+    /// log_likelihoods_[i] = sum over beams of log p for particle i. Free rays are traced
+    /// beam by beam over chunks of particles (LikelihoodField::min_distances_along).
+    void compute_log_likelihoods();
+    /// log p of a beam whose distance (hit) or closest approach (free ray) is d.
+    double log_p(const Beam& beam, double d) const;
     /// Sets the normalised weights prior * likelihood^exponent; returns their N_eff.
     double weigh(double exponent);
     /// The likelihood exponent of adaptive tempering (config.min_neff_ratio).
@@ -103,6 +108,9 @@ class MonteCarloLocalizer {
     std::vector<Particle> particles_, scratch_;
     std::vector<double> prior_log_weights_, log_likelihoods_;
     std::vector<Beam> beams_;
+    std::vector<LikelihoodField::Segment> segments_;    ///< free rays of a chunk of particles
+    std::vector<float> traced_;                         ///< their closest approaches, metres
+    std::vector<std::pair<double, double>> rotations_;  ///< cos, sin of each particle's heading
     std::vector<float> log_p_table_;       ///< log(z_hit exp(-u/2) + z_rand) on a grid of u
     std::vector<float> log_p_free_table_;  ///< log(z_hit (1 - exp(-u/2)) + z_rand), free rays
     double table_step_inv_ = 1.0;

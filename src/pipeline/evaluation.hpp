@@ -38,6 +38,7 @@ struct EvaluationConfig {
 struct ColumnReference {
     std::vector<float> boundary_row;   ///< first non-floor row from the bottom; NaN = none
     std::vector<float> floor_range_m;  ///< range to the boundary's foot; +inf / NaN as in io
+    std::vector<std::uint8_t> thin{};  ///< 1 = the foot is a thin leg's; empty when unknown
 };
 
 /// Derives the per-column truth from a traversability mask (used when a dataset has no truth

@@ -220,7 +220,9 @@ struct PixelLaserScanner::Impl {
     features::PatchFeatureExtractor extractor;
     segment::ColumnSearcher searcher;
     scan::BeamLayout layout;
+    std::vector<int> lefts;  // patch left edges of the layout's columns
     Result result;
+    cv::Mat frame;  // header of the last scanned frame (for patch_score)
     bool have_frame = false;
 
     static segment::ColumnSearchConfig search_config(const PixelLaserModel& m,
@@ -243,7 +245,8 @@ struct PixelLaserScanner::Impl {
           classifier(make_classifier(m)),
           extractor(m.config.features),
           searcher(search_config(m, cam, lay)),
-          layout(std::move(lay)) {}
+          layout(std::move(lay)),
+          lefts(segment::patch_lefts(layout.columns, cam.width, m.config.search.patch_size)) {}
 };
 
 namespace {
@@ -281,8 +284,11 @@ const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, dou
                                     std::to_string(m.camera.width) + "x" +
                                     std::to_string(m.camera.height));
     }
-    // Features are prepared lazily from the bottom: the search extends them upward as needed.
-    m.extractor.prepare_rows(bgr, m.camera.height - m.config.search.patch_size);
+    // Features only for the patches the search can visit (the strips of its columns), lazily
+    // from the bottom: the search extends them upward as needed.
+    const int s = m.config.search.patch_size;
+    m.extractor.prepare_strips(bgr, m.camera.height - s, s, m.lefts);
+    m.frame = bgr;
     m.have_frame = true;
     // PixelLaser 2.4: bottom-up column search with edge snapping.
     m.searcher.search(bgr, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
@@ -299,6 +305,11 @@ double PixelLaserScanner::patch_score(int x, int y) const {
     const int s = m.config.search.patch_size;
     if (x < 0 || y < 0 || x + s > m.camera.width || y + s > m.camera.height) {
         throw std::invalid_argument("patch_score: the patch does not fit in the image");
+    }
+    // Any patch: the strips of the search may not hold it, then prepare the whole frame.
+    if (m.extractor.strip_mode() &&
+        !m.extractor.patch_fits(x, std::max(y, m.extractor.prepared_top()), s)) {
+        m.extractor.prepare_rows(m.frame, y);
     }
     m.extractor.extend_up(y);
     std::vector<float> f(static_cast<std::size_t>(m.extractor.dims()));

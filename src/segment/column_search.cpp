@@ -90,11 +90,22 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     return static_cast<float>(best_r + offset);
 }
 
+int patch_left(int column, int width, int patch_size) {
+    return std::clamp(column - patch_size / 2, 0, width - patch_size);
+}
+
+std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size) {
+    std::vector<int> lefts;
+    lefts.reserve(columns.size());
+    for (const int c : columns) lefts.push_back(patch_left(c, width, patch_size));
+    return lefts;
+}
+
 ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
 
 bool ColumnSearcher::traversable_at(int x, int y) {
     const int s = config_.patch_size;
-    const int left = std::clamp(x - s / 2, 0, width_ - s);
+    const int left = patch_left(x, width_, s);
     if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
     extractor_->compute(left, y, s, feature_.data());
     ++classified_;

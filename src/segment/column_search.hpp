@@ -59,6 +59,11 @@ struct Boundary {
 /// equal slices of the width, so patches centred on them stay inside the image.
 std::vector<int> evenly_spaced_columns(int width, int count);
 
+/// Left edge of the patch_size-wide patch centred on `column`, clamped inside the image: the
+/// patches the search classifies in that column (for preparing features on those only).
+int patch_left(int column, int width, int patch_size);
+std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size);
+
 /// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).
 class ColumnSearcher {
   public:

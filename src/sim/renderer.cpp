@@ -21,6 +21,14 @@ namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
 
+/// std::lround (halves away from zero) for |x| < 2^52, without the library call: the
+/// fractional part x - trunc(x) is exact in double.
+long round_half_away(double x) {
+    const auto i = static_cast<long>(x);
+    const double fraction = x - static_cast<double>(i);
+    return fraction >= 0.5 ? i + 1 : (fraction <= -0.5 ? i - 1 : i);
+}
+
 float luminance(const Rgb& c) { return 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]; }
 
 /// 8-bit output for a linear value in [0, 1]: a gamma 2.2 curve with a gentle toe, as webcams
@@ -80,22 +88,75 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
     vignette_.resize(n);
     const double corner = std::hypot(std::max(camera_.cx, camera_.width - camera_.cx),
                                      std::max(camera_.cy, camera_.height - camera_.cy));
+    bearing_bin_.resize(n);
+    plan_length_.resize(n);
     for_blocks(camera_.height, 8, config_.parallel, [&](int r0, int r1) {
         for (int v = r0; v < r1; ++v)
             for (int u = 0; u < camera_.width; ++u) {
                 const auto i = static_cast<std::size_t>(v) * camera_.width + u;
                 const Eigen::Vector3d ray = camera_.ray(Eigen::Vector2d(u, v));
                 rays_robot_[i] = (T_robot_camera.linear() * ray).cast<float>();
+                const Eigen::Vector3f& r = rays_robot_[i];
+                const double bearing = std::atan2(static_cast<double>(r.y()), r.x());
+                bearing_bin_[i] = static_cast<std::uint16_t>(std::clamp(
+                    static_cast<int>(std::floor((bearing + std::numbers::pi) /
+                                                (2.0 * std::numbers::pi) * kBearingBins)),
+                    0, kBearingBins - 1));
+                plan_length_[i] = std::hypot(r.x(), r.y());
                 const double rn = std::hypot(u - camera_.cx, v - camera_.cy) / corner;
                 // Natural vignetting falls roughly with the fourth power of the field angle;
                 // a quadratic in the radius is its webcam-sized approximation.
                 vignette_[i] = static_cast<float>(1.0 - config_.vignetting * rn * rn);
             }
     });
+    // Discs of at most ~0.14 m radius covering every footprint (long walls in pieces), so that
+    // the bearings they block stay narrow.
+    for (const Prism& p : scene_.prisms()) {
+        if (p.shape == Prism::Shape::kCircle) {
+            footprint_discs_.push_back({p.center, p.half.x()});
+            continue;
+        }
+        const int nx = std::max(1, static_cast<int>(std::ceil(2.0 * p.half.x() / 0.2)));
+        const int ny = std::max(1, static_cast<int>(std::ceil(2.0 * p.half.y() / 0.2)));
+        const double lx = 2.0 * p.half.x() / nx, ly = 2.0 * p.half.y() / ny;
+        const double radius = 0.5 * std::hypot(lx, ly) * (1.0 + 1e-9) + 1e-9;
+        for (int i = 0; i < nx; ++i)
+            for (int j = 0; j < ny; ++j)
+                footprint_discs_.push_back({p.center + p.axis * (-p.half.x() + (i + 0.5) * lx) +
+                                                perp(p.axis) * (-p.half.y() + (j + 0.5) * ly),
+                                            radius});
+    }
 }
 
-void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
-                          bool with_truth, std::uint64_t seed) const {
+std::vector<float> Renderer::clear_bearings(const Pose2& T_world_robot) const {
+    std::vector<float> clear(kBearingBins, kInfF);
+    const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
+    const double bin_width = 2.0 * std::numbers::pi / kBearingBins;
+    for (const Disc& disc : footprint_discs_) {
+        const Eigen::Vector2d rel = disc.center - cam_xy;
+        const double dist = rel.norm();
+        const double nearest = dist - disc.radius;
+        if (nearest <= 0.0) return std::vector<float>(kBearingBins, 0.0f);  // camera inside
+        const double half = std::asin(disc.radius / dist);
+        const double bearing = std::atan2(rel.y(), rel.x()) - T_world_robot.theta;
+        // One bin of margin on each side against rounding of the pixels' bins.
+        const auto b0 =
+            static_cast<long>(std::floor((bearing - half + std::numbers::pi) / bin_width) - 1.0);
+        const auto b1 =
+            static_cast<long>(std::floor((bearing + half + std::numbers::pi) / bin_width) + 1.0);
+        const auto near_f = static_cast<float>(nearest);
+        for (long b = b0; b <= std::min(b1, b0 + kBearingBins); ++b) {
+            auto& c =
+                clear[static_cast<std::size_t>(((b % kBearingBins) + kBearingBins) % kBearingBins)];
+            c = std::min(c, near_f);
+        }
+    }
+    return clear;
+}
+
+void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& clear,
+                          int row_begin, int row_end, Trace& out, bool with_truth,
+                          std::uint64_t seed) const {
     const World& world = scene_.world();
     const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
     const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
@@ -112,7 +173,14 @@ void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end
             const auto idx = static_cast<std::size_t>(v) * camera_.width + u;
             const Eigen::Vector3f& r = rays_robot_[idx];
             const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
-            const Hit hit = scene_.cast(origin, d, 1e4);
+            // The floor point nearer than every obstacle in its bearing (clear_bearings, with
+            // 1 mm to spare): the floor is the hit, without a grid walk. Same result as cast.
+            constexpr double kMaxT = 1e4;
+            const double t_floor = d.z() < 0.0 ? -origin.z() / d.z() : kMaxT;
+            const bool floor_first =
+                t_floor < kMaxT && t_floor * plan_length_[idx] < clear[bearing_bin_[idx]] - 1e-3;
+            const Hit hit = floor_first ? scene_.cast_floor_ceiling(origin, d, kMaxT)
+                                        : scene_.cast(origin, d, kMaxT);
             const Eigen::Vector3d p = origin + hit.t * d;
             const double length = d.norm();
             const double cos_incidence = std::abs(hit.normal.dot(d)) / length;
@@ -166,7 +234,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end
             if (!with_truth) continue;
             out.mask.at(v, u) = label;
             std::uint8_t foot_label = label;
-            if (label == Mask::kTraversable) {
+            // A floor point nearer than every footprint in its bearing is under none of them.
+            if (label == Mask::kTraversable && !floor_first) {
                 const int over = scene_.prism_at(p.head<2>());
                 if (over >= 0) foot_label = Mask::kObstacle;
             }
@@ -180,7 +249,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, int row_begin, int row_end
             if (seen) {
                 const double sigma = 0.0012 + 0.0019 * (hit.t - 0.4) * (hit.t - 0.4);
                 const double z = hit.t + sigma * fast_normal(mix64(seed ^ (idx * 0x9e37u + 7u)));
-                mm = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000.0), 1L, 65535L));
+                mm =
+                    static_cast<std::uint16_t>(std::clamp(round_half_away(z * 1000.0), 1L, 65535L));
             }
             depth[u] = mm;
         }
@@ -197,8 +267,10 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     trace.footprint = Mask(w, h);
     trace.depth.create(h, w, CV_16UC1);
     trace.row_luma.assign(static_cast<std::size_t>(h), 0.0);
-    for_blocks(h, 8, config_.parallel,
-               [&](int r0, int r1) { trace_rows(T_world_robot, r0, r1, trace, true, seed); });
+    const std::vector<float> clear = clear_bearings(T_world_robot);
+    for_blocks(h, 8, config_.parallel, [&](int r0, int r1) {
+        trace_rows(T_world_robot, clear, r0, r1, trace, true, seed);
+    });
 
     // Motion blur: average the radiance over poses from shutter-open to now.
     const int blur_n = config_.motion_blur_samples;
@@ -212,8 +284,10 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
             const double f = static_cast<double>(k) / (blur_n - 1);
             const Pose2 pose(a.x + f * (T_world_robot.x - a.x), a.y + f * (T_world_robot.y - a.y),
                              a.theta + f * normalize_angle(T_world_robot.theta - a.theta));
-            for_blocks(h, 8, config_.parallel,
-                       [&](int r0, int r1) { trace_rows(pose, r0, r1, sub, false, seed); });
+            const std::vector<float> sub_clear = clear_bearings(pose);
+            for_blocks(h, 8, config_.parallel, [&](int r0, int r1) {
+                trace_rows(pose, sub_clear, r0, r1, sub, false, seed);
+            });
             sum += sub.radiance;
         }
         trace.radiance = sum / static_cast<double>(blur_n);
@@ -268,6 +342,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     frame.floor_range_m.assign(static_cast<std::size_t>(w), kNaN);
     frame.foot_robot.assign(static_cast<std::size_t>(w),
                             Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    frame.thin_leg.assign(static_cast<std::size_t>(w), 0);
     const Eigen::Matrix3d R_robot_camera = camera_.T_robot_camera().linear();
     const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
     const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
@@ -303,6 +378,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
         const Eigen::Vector3d cam_world(cam_xy.x(), cam_xy.y(), camera_robot_.z());
         const Hit seen = scene_.cast(cam_world, d_pixel, 1e4);
         Eigen::Vector2d foot_world;
+        int foot_prism = seen.prism;
         if (seen.surface == Surface::kSide &&
             scene_.prisms()[static_cast<std::size_t>(seen.prism)].z_min <= 0.0) {
             foot_world = (cam_world + seen.t * d_pixel).head<2>();
@@ -320,7 +396,10 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
                             Eigen::Vector3d(dir.x(), dir.y(), 0.0), config_.range_max_m + 50.0);
             if (foot.surface != Surface::kSide) continue;
             foot_world = cam_xy + foot.t * dir;
+            foot_prism = foot.prism;
         }
+        frame.thin_leg[cu] =
+            is_thin_leg(scene_.prisms()[static_cast<std::size_t>(foot_prism)]) ? 1 : 0;
         const Eigen::Vector2d foot_robot = T_robot_world * foot_world;
         frame.foot_robot[cu] = foot_robot;
         const double range = foot_robot.norm();

@@ -19,6 +19,8 @@
 //    floating obstacle: the plan footprint of the ray through (u, boundary_row + 0.5) cast
 //    along the floor to the first standing obstacle); its distance from the robot origin is
 //    the floor range (+inf beyond range_max or when the floor meets nothing);
+//  - thin_leg[u]: 1 when the obstacle whose foot gives floor_range_m[u] is a thin leg (a
+//    cylinder of diameter <= kThinLegMaxDiameterM: chair, easel and table legs), else 0;
 //  - depth_mm: camera z of the hit in millimetres, 0 outside the Kinect-like range, on dark or
 //    grazing surfaces.
 
@@ -35,6 +37,13 @@
 
 namespace monoscan::sim {
 
+/// Cylinders up to this diameter count as thin legs in RenderedFrame::thin_leg, metres.
+inline constexpr double kThinLegMaxDiameterM = 0.03;
+/// True when the prism is a thin leg (see kThinLegMaxDiameterM).
+inline bool is_thin_leg(const Prism& prism) {
+    return prism.shape == Prism::Shape::kCircle && 2.0 * prism.half.x() <= kThinLegMaxDiameterM;
+}
+
 struct RenderedFrame {
     cv::Mat image;        ///< CV_8UC3, BGR
     Mask mask;            ///< what each pixel's ray meets (see above)
@@ -43,6 +52,7 @@ struct RenderedFrame {
     std::vector<float> boundary_row;          ///< per column
     std::vector<float> floor_range_m;         ///< per column
     std::vector<Eigen::Vector2d> foot_robot;  ///< obstacle foot, robot frame; NaN when none
+    std::vector<std::uint8_t> thin_leg;       ///< per column, 1 = the foot is a thin leg's
     double exposure = 1.0;                    ///< the exposure factor applied to this frame
 };
 
@@ -73,8 +83,18 @@ class Renderer {
 
   private:
     struct Trace;
-    void trace_rows(const Pose2& T_world_robot, int row_begin, int row_end, Trace& out,
-                    bool with_truth, std::uint64_t seed) const;
+    void trace_rows(const Pose2& T_world_robot, const std::vector<float>& clear, int row_begin,
+                    int row_end, Trace& out, bool with_truth, std::uint64_t seed) const;
+    /// Per bearing bin (robot frame): a lower bound on the plan distance from the camera to
+    /// every obstacle footprint in that bin's directions. A pixel whose floor point is nearer
+    /// sees the floor without a grid walk.
+    std::vector<float> clear_bearings(const Pose2& T_world_robot) const;
+
+    static constexpr int kBearingBins = 4096;
+    struct Disc {
+        Eigen::Vector2d center;
+        double radius = 0.0;
+    };
 
     Scene scene_;
     CameraModel camera_;
@@ -83,6 +103,9 @@ class Renderer {
     std::vector<float> vignette_;              ///< per pixel brightness factor
     Eigen::Vector3d camera_robot_{0, 0, 0};    ///< camera centre in the robot frame
     LightMaps lights_;                         ///< after scene_: it refers to it
+    std::vector<Disc> footprint_discs_;        ///< small discs covering every obstacle in plan
+    std::vector<std::uint16_t> bearing_bin_;   ///< per pixel, bearing bin of its ray
+    std::vector<float> plan_length_;           ///< per pixel, plan length of its ray
 };
 
 }  // namespace monoscan::sim

@@ -105,14 +105,16 @@ bool intersect_prism(const Prism& p, const Eigen::Vector3d& o, const Eigen::Vect
     const Eigen::Vector2d rel(o.x() - p.center.x(), o.y() - p.center.y());
     const Eigen::Vector2d dir(d.x(), d.y());
     double t_enter = -kInf, t_exit = kInf;
-    Eigen::Vector2d enter_normal(0, 0);
-    double tangent_at_enter = 0.0;
+    // Rectangles: the ray in local coordinates and the face it enters through.
+    double pos[2] = {0, 0}, vel[2] = {0, 0};
+    int enter_axis = -1;
+    double enter_sign = 0.0;
     if (p.shape == Prism::Shape::kRect) {
         const Eigen::Vector2d ax = p.axis, ay = perp(p.axis);
-        const double pos[2] = {rel.dot(ax), rel.dot(ay)};
-        const double vel[2] = {dir.dot(ax), dir.dot(ay)};
-        int enter_axis = -1;
-        double enter_sign = 0.0;
+        pos[0] = rel.dot(ax);
+        pos[1] = rel.dot(ay);
+        vel[0] = dir.dot(ax);
+        vel[1] = dir.dot(ay);
         for (int i = 0; i < 2; ++i) {
             const double h = p.half[i];
             if (std::abs(vel[i]) < 1e-15) {
@@ -133,14 +135,6 @@ bool intersect_prism(const Prism& p, const Eigen::Vector3d& o, const Eigen::Vect
             t_exit = std::min(t_exit, t2);
             if (t_enter > t_exit) return false;
         }
-        if (enter_axis >= 0) {
-            enter_normal = enter_sign * (enter_axis == 0 ? ax : ay);
-            // Along the face: the other local coordinate, offset per face so that opposite
-            // faces do not show the same texture.
-            const int other = 1 - enter_axis;
-            tangent_at_enter = pos[other] + t_enter * vel[other] +
-                               (enter_axis * 2 + (enter_sign > 0 ? 1 : 0)) * 7.31;
-        }
     } else {
         const double r = p.half.x();
         const double a = dir.squaredNorm();
@@ -154,16 +148,31 @@ bool intersect_prism(const Prism& p, const Eigen::Vector3d& o, const Eigen::Vect
             const double s = std::sqrt(disc);
             t_enter = (-b - s) / a;
             t_exit = (-b + s) / a;
-            const Eigen::Vector2d at = rel + t_enter * dir;
-            enter_normal = at / r;
-            tangent_at_enter = std::atan2(at.y(), at.x()) * r;
         }
     }
     if (t_exit <= t_min) return false;
-    // Side face: the ray enters the footprint at a height inside the prism.
+    // Side face: the ray enters the footprint at a height inside the prism. The normal and
+    // texture coordinate are worked out only for an accepted hit (atan2 is dear).
     if (t_enter > t_min && t_enter < hit.t) {
         const double z = o.z() + t_enter * d.z();
         if (z >= p.z_min && z <= p.z_max) {
+            Eigen::Vector2d enter_normal(0, 0);
+            double tangent_at_enter = 0.0;
+            if (p.shape == Prism::Shape::kRect) {
+                if (enter_axis >= 0) {
+                    enter_normal = enter_sign * (enter_axis == 0 ? p.axis : perp(p.axis));
+                    // Along the face: the other local coordinate, offset per face so that
+                    // opposite faces do not show the same texture.
+                    const int other = 1 - enter_axis;
+                    tangent_at_enter = pos[other] + t_enter * vel[other] +
+                                       (enter_axis * 2 + (enter_sign > 0 ? 1 : 0)) * 7.31;
+                }
+            } else {
+                const double r = p.half.x();
+                const Eigen::Vector2d at = rel + t_enter * dir;
+                enter_normal = at / r;
+                tangent_at_enter = std::atan2(at.y(), at.x()) * r;
+            }
             hit.t = t_enter;
             hit.surface = Surface::kSide;
             hit.normal = {enter_normal.x(), enter_normal.y(), 0.0};
@@ -213,6 +222,7 @@ Scene::Scene(World world) : world_(std::move(world)) {
     max_ += Eigen::Vector2d::Constant(0.05);
     const Eigen::Vector2d extent = max_ - min_;
     cell_ = std::max(0.2, std::sqrt(extent.x() * extent.y() / 65536.0));
+    inv_cell_ = 1.0 / cell_;
     nx_ = std::max(1, static_cast<int>(std::ceil(extent.x() / cell_)));
     ny_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_)));
 
@@ -241,6 +251,33 @@ Scene::Scene(World world) : world_(std::move(world)) {
         cell_start_[c + 1] = cell_start_[c] + static_cast<int>(cells[c].size());
     cell_items_.reserve(static_cast<std::size_t>(cell_start_.back()));
     for (const auto& c : cells) cell_items_.insert(cell_items_.end(), c.begin(), c.end());
+
+    // Chessboard distance to the nearest occupied cell: two passes over the 8-neighbourhood
+    // are exact for max(|dx|, |dy|). Capped at 255, which only makes the skips shorter.
+    empty_reach_.assign(cells.size(), 255);
+    for (std::size_t c = 0; c < cells.size(); ++c)
+        if (!cells[c].empty()) empty_reach_[c] = 0;
+    auto relax = [&](int x, int y, int dx, int dy) {
+        const int qx = x + dx, qy = y + dy;
+        if (qx < 0 || qx >= nx_ || qy < 0 || qy >= ny_) return;
+        auto& here = empty_reach_[static_cast<std::size_t>(y) * nx_ + x];
+        const int via = empty_reach_[static_cast<std::size_t>(qy) * nx_ + qx] + 1;
+        if (via < here) here = static_cast<std::uint8_t>(via);
+    };
+    for (int y = 0; y < ny_; ++y)
+        for (int x = 0; x < nx_; ++x) {
+            relax(x, y, -1, 0);
+            relax(x, y, -1, -1);
+            relax(x, y, 0, -1);
+            relax(x, y, 1, -1);
+        }
+    for (int y = ny_ - 1; y >= 0; --y)
+        for (int x = nx_ - 1; x >= 0; --x) {
+            relax(x, y, 1, 0);
+            relax(x, y, 1, 1);
+            relax(x, y, 0, 1);
+            relax(x, y, -1, 1);
+        }
 }
 
 template <bool kAnyHit>
@@ -248,36 +285,27 @@ Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
                     bool include_floor) const {
     constexpr double kTMin = 1e-7;
     Hit best;
-    best.t = t_max;
     if (include_floor) {
-        if (d.z() < 0.0) {
-            const double t = -o.z() / d.z();
-            if (t > kTMin && t < best.t) {
-                best.t = t;
-                best.surface = Surface::kFloor;
-                best.normal = {0, 0, 1};
-            }
-        } else if (d.z() > 0.0 && world_.ceiling_height_m) {
-            const double t = (*world_.ceiling_height_m - o.z()) / d.z();
-            if (t > kTMin && t < best.t) {
-                best.t = t;
-                best.surface = Surface::kCeiling;
-                best.normal = {0, 0, -1};
-            }
-        }
+        best = cast_floor_ceiling(o, d, t_max);
+    } else {
+        best.t = t_max;
     }
     if (prisms_.empty()) return best;
 
-    // Clip the footprint to the grid.
+    // Clip the footprint to the grid. The walk only decides which cells to look at (the hits
+    // come from intersect_prism), so it multiplies by reciprocals instead of dividing.
+    const bool moves_x = std::abs(d.x()) > 1e-15, moves_y = std::abs(d.y()) > 1e-15;
+    const double inv_x = moves_x ? 1.0 / d.x() : 0.0, inv_y = moves_y ? 1.0 / d.y() : 0.0;
     double t0 = kTMin, t1 = best.t;
-    const double pos[2] = {o.x(), o.y()}, vel[2] = {d.x(), d.y()};
+    const double pos[2] = {o.x(), o.y()}, inv[2] = {inv_x, inv_y};
+    const bool moves[2] = {moves_x, moves_y};
     const double lo[2] = {min_.x(), min_.y()}, hi[2] = {max_.x(), max_.y()};
     for (int i = 0; i < 2; ++i) {
-        if (std::abs(vel[i]) < 1e-15) {
+        if (!moves[i]) {
             if (pos[i] < lo[i] || pos[i] > hi[i]) return best;
             continue;
         }
-        double a = (lo[i] - pos[i]) / vel[i], b = (hi[i] - pos[i]) / vel[i];
+        double a = (lo[i] - pos[i]) * inv[i], b = (hi[i] - pos[i]) * inv[i];
         if (a > b) std::swap(a, b);
         t0 = std::max(t0, a);
         t1 = std::min(t1, b);
@@ -286,28 +314,68 @@ Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
 
     // 2-D DDA over the cells the footprint crosses (Amanatides & Woo).
     const double sx = o.x() + t0 * d.x(), sy = o.y() + t0 * d.y();
-    int ix = std::clamp(static_cast<int>((sx - min_.x()) / cell_), 0, nx_ - 1);
-    int iy = std::clamp(static_cast<int>((sy - min_.y()) / cell_), 0, ny_ - 1);
+    int ix = std::clamp(static_cast<int>((sx - min_.x()) * inv_cell_), 0, nx_ - 1);
+    int iy = std::clamp(static_cast<int>((sy - min_.y()) * inv_cell_), 0, ny_ - 1);
     const int step_x = d.x() > 0 ? 1 : -1, step_y = d.y() > 0 ? 1 : -1;
-    const double delta_x = std::abs(d.x()) > 1e-15 ? cell_ / std::abs(d.x()) : kInf;
-    const double delta_y = std::abs(d.y()) > 1e-15 ? cell_ / std::abs(d.y()) : kInf;
-    const bool moves_x = std::abs(d.x()) > 1e-15, moves_y = std::abs(d.y()) > 1e-15;
+    const double delta_x = moves_x ? cell_ * std::abs(inv_x) : kInf;
+    const double delta_y = moves_y ? cell_ * std::abs(inv_y) : kInf;
     // Ray parameter where the ray crosses the grid line at cell index `i` (x or y).
-    auto cross_x = [&](int i) { return moves_x ? (min_.x() + i * cell_ - o.x()) / d.x() : kInf; };
-    auto cross_y = [&](int i) { return moves_y ? (min_.y() + i * cell_ - o.y()) / d.y() : kInf; };
+    auto cross_x = [&](int i) { return moves_x ? (min_.x() + i * cell_ - o.x()) * inv_x : kInf; };
+    auto cross_y = [&](int i) { return moves_y ? (min_.y() + i * cell_ - o.y()) * inv_y : kInf; };
     double next_x = cross_x(ix + (step_x > 0 ? 1 : 0));
     double next_y = cross_y(iy + (step_y > 0 ? 1 : 0));
+    // A prism is always tested in the cell where the ray meets it, so a cell may skip prisms
+    // whose height range the ray does not reach within the cell, and prisms it tested in an
+    // earlier cell (same result again): the hit stays exactly the same.
+    double t_in = t0;
+    std::array<int, 4> tested{-1, -1, -1, -1};
+    unsigned n_tested = 0;
     for (;;) {
         const int c = iy * nx_ + ix;
+        const int reach = empty_reach_[static_cast<std::size_t>(c)];
+        if (reach >= 3) {
+            // Empty-space skipping: the square of cells within reach - 1 of this one holds no
+            // prism, so the ray jumps to where it leaves the square. Nothing in it can be hit;
+            // the floor or ceiling is already in `best`.
+            const int r = reach - 1;
+            const double tx = cross_x(step_x > 0 ? ix + r + 1 : ix - r);
+            const double ty = cross_y(step_y > 0 ? iy + r + 1 : iy - r);
+            const double t_leave = std::min(tx, ty);
+            if (best.t <= t_leave || t_leave > t1) break;
+            if (tx <= ty) {
+                ix += step_x * (r + 1);
+                const double y = (o.y() + t_leave * d.y() - min_.y()) * inv_cell_;
+                iy =
+                    std::clamp(static_cast<int>(y), std::max(iy - r, 0), std::min(iy + r, ny_ - 1));
+                if (ix < 0 || ix >= nx_) break;
+            } else {
+                iy += step_y * (r + 1);
+                const double x = (o.x() + t_leave * d.x() - min_.x()) * inv_cell_;
+                ix =
+                    std::clamp(static_cast<int>(x), std::max(ix - r, 0), std::min(ix + r, nx_ - 1));
+                if (iy < 0 || iy >= ny_) break;
+            }
+            next_x = cross_x(ix + (step_x > 0 ? 1 : 0));
+            next_y = cross_y(iy + (step_y > 0 ? 1 : 0));
+            t_in = t_leave;
+            continue;
+        }
+        const double t_exit = std::min(next_x, next_y);
+        const double z_a = o.z() + t_in * d.z(), z_b = o.z() + std::min(t_exit, best.t) * d.z();
+        const double z_lo = std::min(z_a, z_b) - 1e-6, z_hi = std::max(z_a, z_b) + 1e-6;
         for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
             const int i = cell_items_[k];
-            if (intersect_prism(prisms_[i], o, d, kTMin, best)) {
+            const Prism& prism = prisms_[i];
+            if (prism.z_min > z_hi || prism.z_max < z_lo) continue;
+            if (i == tested[0] || i == tested[1] || i == tested[2] || i == tested[3]) continue;
+            tested[n_tested++ & 3u] = i;
+            if (intersect_prism(prism, o, d, kTMin, best)) {
                 best.prism = i;
                 if constexpr (kAnyHit) return best;
             }
         }
-        const double t_exit = std::min(next_x, next_y);
         if (best.t <= t_exit || t_exit > t1) break;
+        t_in = t_exit;
         if (next_x < next_y) {
             ix += step_x;
             next_x += delta_x;
@@ -316,6 +384,29 @@ Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
             iy += step_y;
             next_y += delta_y;
             if (iy < 0 || iy >= ny_) break;
+        }
+    }
+    return best;
+}
+
+Hit Scene::cast_floor_ceiling(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                              double t_max) const {
+    constexpr double kTMin = 1e-7;
+    Hit best;
+    best.t = t_max;
+    if (d.z() < 0.0) {
+        const double t = -o.z() / d.z();
+        if (t > kTMin && t < best.t) {
+            best.t = t;
+            best.surface = Surface::kFloor;
+            best.normal = {0, 0, 1};
+        }
+    } else if (d.z() > 0.0 && world_.ceiling_height_m) {
+        const double t = (*world_.ceiling_height_m - o.z()) / d.z();
+        if (t > kTMin && t < best.t) {
+            best.t = t;
+            best.surface = Surface::kCeiling;
+            best.normal = {0, 0, -1};
         }
     }
     return best;

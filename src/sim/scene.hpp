@@ -6,6 +6,7 @@
 //
 // A Scene is immutable after construction and safe to use from several threads at once.
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -56,6 +57,10 @@ class Scene {
     /// obstacle side/top/bottom. `direction` need not be unit length.
     Hit cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
              double t_max = std::numeric_limits<double>::infinity()) const;
+    /// The floor or ceiling hit of the ray, ignoring every obstacle: what cast() returns when
+    /// the caller knows that no obstacle is in the way.
+    Hit cast_floor_ceiling(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                           double t_max = std::numeric_limits<double>::infinity()) const;
     /// True when an obstacle blocks the open segment from `from` to `to` (floor excluded).
     bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
 
@@ -88,9 +93,14 @@ class Scene {
     std::vector<Prism> prisms_;
     Eigen::Vector2d min_{0, 0}, max_{0, 0};
     double cell_ = 0.25;  ///< grid cell size, metres
+    double inv_cell_ = 4.0;
     int nx_ = 1, ny_ = 1;
     std::vector<int> cell_start_;  ///< CSR: prisms of cell c are cell_items_[start[c]..start[c+1])
     std::vector<int> cell_items_;
+    /// Per cell: the chessboard distance (in cells, at most 255) to the nearest cell holding a
+    /// prism, 0 for such a cell; every cell closer than that is empty, so a ray may jump the
+    /// whole empty square around its cell in one step.
+    std::vector<std::uint8_t> empty_reach_;
 };
 
 /// Intersects the 3-D ray origin + t * direction with one prism; fills `hit` and returns true

@@ -111,6 +111,21 @@ std::uint32_t hash2(std::int32_t x, std::int32_t y, std::uint32_t seed) {
     return h;
 }
 
+namespace {
+
+/// The four corner values of the lattice cell one noise seed looked at last, per thread:
+/// neighbouring pixels mostly fall into the same cell of the coarse octaves, and the hashes
+/// are most of value_noise's cost. A cache hit returns exactly the values it would compute.
+struct LatticeCell {
+    std::int32_t x = 0, y = 0;
+    std::uint32_t seed = 0;
+    bool valid = false;
+    float a = 0, b = 0, c = 0, d = 0;
+};
+constinit thread_local std::array<LatticeCell, 64> lattice_cache{};
+
+}  // namespace
+
 float value_noise(float x, float y, std::uint32_t seed) {
     // floor() by integer casts: much cheaper than the library call on baseline x86-64.
     auto ifloor = [](float a) {
@@ -120,8 +135,18 @@ float value_noise(float x, float y, std::uint32_t seed) {
     const std::int32_t xi = ifloor(x), yi = ifloor(y);
     const float fx = x - static_cast<float>(xi), fy = y - static_cast<float>(yi);
     const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
-    const float a = to_unit(hash2(xi, yi, seed)), b = to_unit(hash2(xi + 1, yi, seed));
-    const float c = to_unit(hash2(xi, yi + 1, seed)), d = to_unit(hash2(xi + 1, yi + 1, seed));
+    LatticeCell& cell = lattice_cache[(seed * 0x9e3779b9u) >> 26];
+    if (!cell.valid || cell.x != xi || cell.y != yi || cell.seed != seed) {
+        cell.x = xi;
+        cell.y = yi;
+        cell.seed = seed;
+        cell.valid = true;
+        cell.a = to_unit(hash2(xi, yi, seed));
+        cell.b = to_unit(hash2(xi + 1, yi, seed));
+        cell.c = to_unit(hash2(xi, yi + 1, seed));
+        cell.d = to_unit(hash2(xi + 1, yi + 1, seed));
+    }
+    const float a = cell.a, b = cell.b, c = cell.c, d = cell.d;
     const float top = a + (b - a) * sx, bottom = c + (d - c) * sx;
     return 2.0f * (top + (bottom - top) * sy) - 1.0f;
 }

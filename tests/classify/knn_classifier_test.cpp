@@ -41,6 +41,37 @@ TEST(KnnRatioClassifier, MatchesBruteForce) {
     }
 }
 
+// traversable() may stop the floor query early; its decision must still be the exact one,
+// also for queries whose score lies right at the threshold and for several neighbour counts.
+TEST(KnnRatioClassifier, EarlyStoppingDecisionEqualsExactScore) {
+    const int dims = 6;
+    const auto trav = gaussian_samples(400, dims, 0.0, 4);
+    const auto untrav = gaussian_samples(400, dims, 0.7, 5);
+    const auto queries = gaussian_samples(200, dims, 0.35, 6);
+    for (const int k : {1, 10, 128}) {
+        for (const double threshold : {0.8, 1.25}) {
+            const KnnConfig config{.neighbors = k, .threshold = threshold};
+            const KnnRatioClassifier clf(trav, untrav, dims, config);
+            int floor = 0;
+            for (std::size_t i = 0; i < queries.size(); i += dims) {
+                const double score = clf.score(queries.data() + i);
+                const bool t = clf.traversable(queries.data() + i);
+                EXPECT_EQ(t, score >= threshold) << "k " << k << " query " << i / dims;
+                floor += t;
+            }
+            // Both answers occur, so both paths (stopped and exact) ran.
+            EXPECT_GT(floor, 0);
+            EXPECT_LT(floor, 200);
+        }
+    }
+    // A query exactly between the classes: score 1, traversable for threshold 1.
+    const std::vector<float> a = {0.0f, 2.0f}, b = {4.0f, 6.0f};
+    const KnnRatioClassifier clf(a, b, 1, {.neighbors = 2, .threshold = 1.0, .standardize = false});
+    const float q = 3.0f;
+    EXPECT_DOUBLE_EQ(clf.score(&q), 1.0);
+    EXPECT_TRUE(clf.traversable(&q));
+}
+
 TEST(KnnRatioClassifier, ScoreDirectionAndThreshold) {
     // One dimension: floor samples near 0, obstacle samples near 10.
     const std::vector<float> trav = {0.0f, 0.1f, -0.1f}, untrav = {10.0f, 10.1f, 9.9f};

@@ -93,6 +93,59 @@ TEST(PatchFeatures, LazyBottomUpPreparationEqualsFullPreparation) {
     }
 }
 
+// Strip mode keeps only the strips of given left edges; the sums are the same exact integers,
+// so the features must equal the 2-D integral's bit for bit, sparse (few strips, summed
+// directly) and dense (running sums of whole rows) alike, also when extended upward.
+TEST(PatchFeatures, StripModeEqualsTwoDimensionalIntegral) {
+    const cv::Mat img = random_image(80, 50, 11);
+    const FeatureSet set = FeatureSet::parse(
+        "red_mean,red_var,hue_mean,saturation_var,laws_e3s3_var,laws_e3s3_kurtosis,"
+        "laws_l3l3_kurtosis,laws_s3s3_var");
+    const int size = 12;
+    PatchFeatureExtractor full(set), strips(set);
+    full.prepare(img);
+    std::vector<int> dense;
+    for (int x = 0; x + size <= img.cols; ++x) dense.push_back(x);
+    std::vector<int> sparse = {0, 68, 30, 30, 13};  // any order, duplicates allowed
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const std::vector<int>* lefts : {&sparse, &dense}) {
+        strips.prepare_strips(img, 30, size, *lefts);
+        EXPECT_TRUE(strips.strip_mode());
+        EXPECT_EQ(strips.prepared_top(), 30);
+        strips.extend_up(7);
+        strips.extend_up(0);
+        for (const int x : *lefts) {
+            for (int y = 0; y + size <= img.rows; y += 3) {
+                ASSERT_TRUE(strips.patch_fits(x, y, size));
+                full.compute(x, y, size, a.data());
+                strips.compute(x, y, size, b.data());
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    EXPECT_EQ(a[i], b[i]) << "x " << x << " y " << y << " " << i;
+                }
+            }
+        }
+    }
+    // Only the strips' patches are available.
+    strips.prepare_strips(img, 0, size, sparse);
+    EXPECT_FALSE(strips.patch_fits(1, 0, size));
+    EXPECT_FALSE(strips.patch_fits(0, 0, size + 1));
+    EXPECT_TRUE(strips.patch_fits(13, 0, size));
+    // Back to the 2-D mode.
+    strips.prepare(img);
+    EXPECT_FALSE(strips.strip_mode());
+    EXPECT_TRUE(strips.patch_fits(1, 0, size + 1));
+}
+
+TEST(PatchFeatures, StripModeRejectsBadLayouts) {
+    const cv::Mat img = random_image(40, 30, 2);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    EXPECT_THROW(ex.prepare_strips(img, 0, 20, {21}), std::invalid_argument);
+    EXPECT_THROW(ex.prepare_strips(img, 0, 20, {-1}), std::invalid_argument);
+    EXPECT_THROW(ex.prepare_strips(img, 0, 31, {0}), std::invalid_argument);
+    EXPECT_THROW(ex.prepare_strips(img, 0, 0, {0}), std::invalid_argument);
+    EXPECT_FALSE(ex.patch_fits(0, 0, 20));  // nothing prepared after a failed call
+}
+
 TEST(PatchFeatures, ReusesBuffersAcrossFramesOfTheSameSize) {
     const FeatureSet set = FeatureSet::paper_default();
     PatchFeatureExtractor ex(set);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -359,6 +361,53 @@ TEST(ColumnTruth, EmptyCellsAreUnknown) {
     EXPECT_TRUE(std::isnan(r.boundary_row[0]));
     EXPECT_TRUE(std::isnan(r.floor_range_m[0]));
     EXPECT_EQ(r.boundary_row[1], 12.0f);
+}
+
+TEST(ColumnTruth, ThinColumnRoundTrip) {
+    const fs::path dir = scratch_dir();
+    ColumnTruth t;
+    t.boundary_row = {400.5f, NAN, 300.0f};
+    t.floor_range_m = {1.25f, INFINITY, 2.0f};
+    t.thin = {1, 0, 0};
+    write_column_truth(dir / "t.csv", t);
+    // No boundary: an empty cell, not 0.
+    EXPECT_EQ(read_text(dir / "t.csv"),
+              "column,boundary_row,floor_range_m,thin\n0,400.5,1.25,1\n1,nan,inf,\n2,300,2,0\n");
+    const ColumnTruth r = read_column_truth(dir / "t.csv", 3);
+    EXPECT_EQ(r.thin, (std::vector<std::uint8_t>{1, 0, 0}));
+    EXPECT_EQ(r.boundary_row[0], 400.5f);
+    EXPECT_EQ(r.floor_range_m[2], 2.0f);
+}
+
+TEST(ColumnTruth, ThreeColumnFilesStillRead) {
+    const fs::path dir = scratch_dir();
+    ColumnTruth t;
+    t.boundary_row = {10.0f, NAN};
+    t.floor_range_m = {1.0f, NAN};
+    write_column_truth(dir / "t.csv", t);  // no thin flags: the old 3-column layout
+    EXPECT_EQ(read_text(dir / "t.csv"), "column,boundary_row,floor_range_m\n0,10,1\n1,nan,nan\n");
+    const ColumnTruth r = read_column_truth(dir / "t.csv", 2);
+    EXPECT_TRUE(r.thin.empty());
+    EXPECT_EQ(r.boundary_row[0], 10.0f);
+}
+
+TEST(ColumnTruth, BadThinColumn) {
+    const fs::path dir = scratch_dir();
+    const fs::path f = dir / "t.csv";
+    const std::string h = "column,boundary_row,floor_range_m,thin\n";
+    write_text(f, h + "0,1,2,1\n1,1,2\n");
+    expect_error([&] { read_column_truth(f, 2); }, f, 3, "expected 4 columns");
+    write_text(f, h + "0,1,2,2\n");
+    expect_error([&] { read_column_truth(f, 1); }, f, 2, "thin: expected 0, 1 or empty");
+    write_text(f, "column,boundary_row,floor_range_m,thick\n0,1,2,1\n");
+    expect_error([&] { read_column_truth(f, 1); }, f, 1, "expected the header line");
+    ColumnTruth t;
+    t.boundary_row = {1.0f, 2.0f};
+    t.floor_range_m = {1.0f, 2.0f};
+    t.thin = {1};
+    EXPECT_THROW(write_column_truth(f, t), std::invalid_argument);
+    t.thin = {1, 3};
+    EXPECT_THROW(write_column_truth(f, t), std::invalid_argument);
 }
 
 TEST(ColumnTruth, BadInput) {

@@ -27,6 +27,9 @@ TEST(LocalizationConfig, DefaultsAreValidAndBadFieldsAreNamed) {
     c = {};
     c.resample_neff_fraction = 2;
     EXPECT_NE(message(c).find("resample_neff_fraction"), std::string::npos);
+    c = {};
+    c.max_free_rays = -1;
+    EXPECT_NE(message(c).find("max_free_rays"), std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 #include "synthetic_world.hpp"
 
@@ -72,6 +74,38 @@ TEST(LikelihoodField, MinDistanceAlongMatchesDenseSampling) {
     }
     EXPECT_GT(crossings, 100);
     EXPECT_FLOAT_EQ(field.min_distance_along(3.0, 2.0, 3.0, 2.0), field.distance(3.0, 2.0));
+}
+
+// The interleaved traces give the single trace's values bit for bit, whatever the mix of
+// lanes (blocked, zero-length, leaving the map) and a count that is not a multiple of the lanes.
+TEST(LikelihoodField, MinDistancesAlongMatchesOneByOne) {
+    const mapping::OccupancyGrid room = testing::make_room();
+    const LikelihoodField field(room, mapping::MappingConfig{}, 2.0);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> ux(-1.0, 7.0), uy(-1.0, 5.0);
+    std::vector<LikelihoodField::Segment> segments;
+    for (int k = 0; k < 3 * int(LikelihoodField::kTraceLanes) + 5; ++k)
+        segments.push_back({ux(rng), uy(rng), ux(rng), uy(rng)});
+    segments[3].x1_m = segments[3].x0_m;  // zero length
+    segments[3].y1_m = segments[3].y0_m;
+    segments[5] = {-3.0, -3.0, -1.0, 9.0};  // misses the map
+    segments[6] = {1.0, 1.0, INFINITY, 2.0};
+    segments[7] = {1.0, NAN, 2.0, 2.0};
+    std::vector<float> out(segments.size(), -2.0f);
+    field.min_distances_along(segments, out);
+    int blocked = 0;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const auto& s = segments[k];
+        EXPECT_EQ(out[k], field.min_distance_along(s.x0_m, s.y0_m, s.x1_m, s.y1_m)) << k;
+        blocked += out[k] == 0.0f;
+    }
+    EXPECT_EQ(out[5], 2.0f);
+    EXPECT_EQ(out[6], 2.0f);
+    EXPECT_EQ(out[7], 2.0f);
+    EXPECT_GT(blocked, 3);
+    EXPECT_LT(blocked, int(segments.size()) - 3);
+    std::vector<float> short_out(2);
+    EXPECT_THROW(field.min_distances_along(segments, short_out), std::invalid_argument);
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ TEST(MonteCarloLocalizer, GlobalLocalizationConverges) {
     LocalizationConfig c;
     c.particles = 2000;
     c.beams = 40;
+    c.global_oversampling = 10;  // 20000 draws cover this small room; keeps the test fast
     MonteCarloLocalizer mcl(c, field);
     mcl.initialize_global();
     const auto truth = drive_path();
@@ -226,6 +227,14 @@ TEST(MonteCarloLocalizer, FreeRaysPenalisePosesWhoseRaysCrossWalls) {
             EXPECT_EQ(r.status, UpdateStatus::kOk);
             EXPECT_EQ(r.beams_used, 21);
             EXPECT_GT(p[0].weight, 100.0 * p[1].weight);
+            // Capped at 5 free rays (the 0th, 4th, 8th, 12th and 16th): fewer, still decisive.
+            c.max_free_rays = 5;
+            MonteCarloLocalizer capped(c, field);
+            capped.initialize_particles({{clear, 1.0}, {through_wall, 1.0}});
+            EXPECT_EQ(capped.update(Pose2(), scan).beams_used, 5);
+            EXPECT_GT(capped.particles()[0].weight, 10.0 * capped.particles()[1].weight);
+            EXPECT_LT(capped.particles()[0].weight / capped.particles()[1].weight,
+                      p[0].weight / p[1].weight);
         } else {
             EXPECT_EQ(r.status, UpdateStatus::kNoBeams);
             EXPECT_DOUBLE_EQ(p[0].weight, p[1].weight);

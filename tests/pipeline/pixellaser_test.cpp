@@ -95,6 +95,24 @@ TEST(PixelLaser, EndToEndOnSyntheticFrames) {
     PixelLaserScanner coarse(train_pixellaser(frames(10, 3), PixelLaserConfig{}, 1), cam);
     const auto& r32 = coarse.scan(test.bgr, 5.0);
     EXPECT_EQ(r32.scan.size(), 32u);
+    const std::vector<float> rows32 = r32.boundary.rows;
+    // The scan prepares features on its columns' strips only; a patch elsewhere (left edge 3)
+    // falls back to the whole frame and scores as a freshly prepared extractor does.
+    const PixelLaserModel m32 = train_pixellaser(frames(10, 3), PixelLaserConfig{}, 1);
+    features::PatchFeatureExtractor ex(m32.config.features);
+    ex.prepare(test.bgr);
+    std::vector<float> f(static_cast<std::size_t>(m32.dims));
+    ex.compute(3, 50, 20, f.data());
+    const classify::KnnRatioClassifier clf(m32.traversable, m32.untraversable, m32.dims,
+                                           m32.config.knn, *m32.standardization);
+    EXPECT_DOUBLE_EQ(coarse.patch_score(3, 50), clf.score(f.data()));
+    // ... and the next scan is unchanged by that.
+    const auto& again = coarse.scan(test.bgr, 6.0);
+    for (std::size_t i = 0; i < rows32.size(); ++i) {
+        if (!std::isnan(rows32[i])) {
+            EXPECT_EQ(again.boundary.rows[i], rows32[i]);
+        }
+    }
 }
 
 TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {

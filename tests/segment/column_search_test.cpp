@@ -80,6 +80,42 @@ TEST(ColumnSearch, EveryColumnWithCoarseToFine) {
     EXPECT_LT(searcher.classified_patches(), 160u * 6u);
 }
 
+TEST(ColumnSearch, PatchLeftsAreCentredAndClamped) {
+    EXPECT_EQ(patch_left(50, 160, 20), 40);
+    EXPECT_EQ(patch_left(3, 160, 20), 0);
+    EXPECT_EQ(patch_left(159, 160, 20), 140);
+    EXPECT_EQ(patch_lefts({159, 50, 3}, 160, 20), (std::vector<int>{140, 40, 0}));
+}
+
+// Features prepared only on the strips of the searched columns give the same boundaries as
+// the whole-frame integral (the search asks for exactly those patches).
+TEST(ColumnSearch, StripPreparedFeaturesGiveTheSameBoundary) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 7);
+    const auto test = testing::make_scene(160, 120, 58.0, 14.0, 8);
+    const auto clf = train_on(scene, 20);
+    for (const int count : {16, 0}) {
+        const auto columns = evenly_spaced_columns(160, count);
+        PatchFeatureExtractor full(FeatureSet::paper_default()), strips(full.feature_set());
+        full.prepare(test.bgr);
+        strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
+        ColumnSearcher searcher(calibrated(scene, clf, {.columns = count}));
+        Boundary a, b;
+        searcher.search(test.bgr, full, clf, columns, a);
+        const std::size_t patches = searcher.classified_patches();
+        searcher.search(test.bgr, strips, clf, columns, b);
+        EXPECT_EQ(searcher.classified_patches(), patches);
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            EXPECT_EQ(std::isnan(a.raw_rows[i]), std::isnan(b.raw_rows[i]));
+            if (!std::isnan(a.raw_rows[i])) {
+                EXPECT_EQ(a.raw_rows[i], b.raw_rows[i]);
+            }
+            if (!std::isnan(a.rows[i])) {
+                EXPECT_EQ(a.rows[i], b.rows[i]);
+            }
+        }
+    }
+}
+
 TEST(ColumnSearch, AllFloorGivesNoBoundary) {
     const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 5);
     const auto clf = train_on(scene, 20);

@@ -85,6 +85,60 @@ TEST_F(RendererTest, InversePerspectiveOfTheBoundaryGivesTheTrueRange) {
     EXPECT_GE(within, 0.95 * n);
 }
 
+TEST_F(RendererTest, FlagsTheColumnsWhoseFootIsAThinLeg) {
+    // kPoses[0] looks straight at the test room's chair leg (2.4 cm, at 2.6, 1.5) with the big
+    // cylinder and the walls beside it: a column is flagged exactly when its foot is on the leg.
+    const RenderedFrame f = renderer_->render(kPoses[0], 0.0, 1);
+    ASSERT_EQ(f.thin_leg.size(), static_cast<std::size_t>(f.mask.width));
+    const Eigen::Vector2d leg(2.6, 1.5);
+    int on_leg = 0, elsewhere = 0;
+    for (int u = 0; u < f.mask.width; ++u) {
+        const auto cu = static_cast<std::size_t>(u);
+        const Eigen::Vector2d& foot = f.foot_robot[cu];
+        if (!foot.allFinite()) {
+            EXPECT_EQ(f.thin_leg[cu], 0) << "column " << u;
+            continue;
+        }
+        const bool at_leg = ((kPoses[0] * foot) - leg).norm() < 0.012 + 1e-6;
+        EXPECT_EQ(f.thin_leg[cu], at_leg ? 1 : 0) << "column " << u;
+        (at_leg ? on_leg : elsewhere) += 1;
+    }
+    EXPECT_GE(on_leg, 1);
+    EXPECT_GT(elsewhere, 50);
+    EXPECT_TRUE(is_thin_leg(to_prism(Cylinder{{0, 0}, 0.015, 0.5, 0.0, 0})));
+    EXPECT_FALSE(is_thin_leg(to_prism(Cylinder{{0, 0}, 0.016, 0.5, 0.0, 0})));
+    EXPECT_FALSE(is_thin_leg(to_prism(Box{{0, 0}, {0.02, 0.02}, 0.0, 0.5, 0.0, 0})));
+}
+
+TEST_F(RendererTest, MaskAgreesWithAFullCastOfEveryPixel) {
+    // The renderer takes the floor without a grid walk where nothing can stand in the way;
+    // every pixel must still see what Scene::cast sees along the same ray.
+    const CameraModel& cam = renderer_->camera();
+    const Eigen::Isometry3d T_robot_camera = cam.T_robot_camera();
+    for (const Pose2& pose : {kPoses[0], kPoses[2]}) {  // two views keep the test fast
+        const RenderedFrame f = renderer_->render(pose, 0.0, 1);
+        const Eigen::Vector2d cam_xy =
+            pose * Eigen::Vector2d(T_robot_camera.translation().head<2>());
+        const Eigen::Vector3d origin(cam_xy.x(), cam_xy.y(), T_robot_camera.translation().z());
+        const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+        int floor = 0;
+        for (int v = 0; v < cam.height; ++v)
+            for (int u = 0; u < cam.width; ++u) {
+                const Eigen::Vector3f r =
+                    (T_robot_camera.linear() * cam.ray(Eigen::Vector2d(u, v))).cast<float>();
+                const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
+                const Hit hit = renderer_->scene().cast(origin, d, 1e4);
+                const std::uint8_t expected =
+                    hit.surface == Surface::kFloor
+                        ? Mask::kTraversable
+                        : (hit.prism >= 0 ? Mask::kObstacle : Mask::kUnknown);
+                ASSERT_EQ(f.mask.at(v, u), expected) << "pixel " << u << ", " << v;
+                floor += expected == Mask::kTraversable ? 1 : 0;
+            }
+        EXPECT_GT(floor, cam.width * cam.height / 4);
+    }
+}
+
 TEST_F(RendererTest, BoundaryIsTheFirstNonFloorPixelFromTheBottom) {
     const RenderedFrame f = renderer_->render(kPoses[0], 0.0, 1);
     for (int u = 0; u < f.mask.width; ++u) {

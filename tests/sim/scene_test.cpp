@@ -96,6 +96,42 @@ TEST(Scene, GridWalkFindsTheSameHitAsTestingEveryPrism) {
     }
 }
 
+TEST(Scene, OccludedAgreesWithTestingEveryPrism) {
+    // Segments between random points of the lab, most of them long (the grid walk's jumps over
+    // empty cells, its height culling and its skipping of prisms already tested all apply).
+    const Scene scene(io::load_world("lab"));
+    Rng rng(5);
+    int blocked = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const Eigen::Vector3d a(rng.uniform(0.1, 9.9), rng.uniform(0.1, 7.9),
+                                rng.uniform(0.02, 2.7));
+        const Eigen::Vector3d b(rng.uniform(0.1, 9.9), rng.uniform(0.1, 7.9),
+                                rng.uniform(0.02, 2.7));
+        Hit ref;
+        ref.t = 1.0 - 1e-6;
+        bool any = false;
+        for (const Prism& p : scene.prisms()) any = intersect_prism(p, a, b - a, 1e-7, ref) || any;
+        ASSERT_EQ(scene.occluded(a, b), any) << "segment " << i;
+        blocked += any ? 1 : 0;
+    }
+    EXPECT_GT(blocked, 300);
+    EXPECT_LT(blocked, 2700);
+}
+
+TEST(Scene, FloorCeilingCastIgnoresObstacles) {
+    const Scene scene(testing::small_room());
+    // Down through the first box: cast stops on its top, the floor/ceiling cast on the floor.
+    Hit hit = scene.cast_floor_ceiling({3.0, 2.5, 1.5}, {0, 0, -1});
+    EXPECT_EQ(hit.surface, Surface::kFloor);
+    EXPECT_DOUBLE_EQ(hit.t, 1.5);
+    EXPECT_EQ(hit.prism, -1);
+    hit = scene.cast_floor_ceiling({2.0, 4.0, 0.3}, {0, 0, 2});
+    EXPECT_EQ(hit.surface, Surface::kCeiling);
+    EXPECT_DOUBLE_EQ(hit.t, 1.1);
+    EXPECT_FALSE(scene.cast_floor_ceiling({1.0, 1.0, 0.3}, {1, 0, 0}).hit());
+    EXPECT_FALSE(scene.cast_floor_ceiling({1.0, 1.0, 0.3}, {0, 0, -1}, 0.2).hit());  // t_max
+}
+
 TEST(Scene, HitsAThinLegAndTheTableTop) {
     const Scene scene(testing::small_room());
     // Horizontal ray at 0.2 m straight at the 12 mm leg at (2.6, 1.5).
