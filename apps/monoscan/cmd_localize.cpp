@@ -235,6 +235,10 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
                     "adaptive tempering: keep this fraction of the effective sample size per "
                     "update (0 = off)")
         ->capture_default_str();
+    cmd->add_option("--max-free-rays", o->filter.max_free_rays,
+                    "use at most this many no-return beams per scan, evenly spread (0 = all); "
+                    "faster, less robust")
+        ->capture_default_str();
     cmd->add_option("--global-oversampling", o->filter.global_oversampling,
                     "global start: draw this many times --particles poses, keep the likeliest "
                     "--particles after the first scan")
