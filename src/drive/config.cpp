@@ -4,14 +4,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/config_check.hpp"
+
 namespace monoscan::drive {
 
 namespace {
-void require(bool ok, const char* field, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string(field) + ": " + what);
+using config_check::non_negative;
+using config_check::positive;
+void require(bool ok, const char* field, const char* rule) {
+    config_check::require(ok, "", field, rule);
 }
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
-bool non_negative(double v) { return std::isfinite(v) && v >= 0.0; }
 }  // namespace
 
 void DriveConfig::validate() const {

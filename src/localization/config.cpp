@@ -1,17 +1,17 @@
 #include "localization/config.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/config_check.hpp"
 
 namespace monoscan::localization {
 
 namespace {
+using config_check::non_negative;
+using config_check::positive;
 void require(bool ok, const char* field, const char* rule) {
-    if (!ok) throw std::invalid_argument(std::string("LocalizationConfig.") + field + ": " + rule);
+    config_check::require(ok, "LocalizationConfig.", field, rule);
 }
-bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
-bool positive(double v) { return v > 0.0 && std::isfinite(v); }
 }  // namespace
 
 void LocalizationConfig::validate() const {

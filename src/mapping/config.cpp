@@ -1,14 +1,14 @@
 #include "mapping/config.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/config_check.hpp"
 
 namespace monoscan::mapping {
 
 namespace {
 void require(bool ok, const char* field, const char* rule) {
-    if (!ok) throw std::invalid_argument(std::string("MappingConfig.") + field + ": " + rule);
+    config_check::require(ok, "MappingConfig.", field, rule);
 }
 }  // namespace
 

@@ -1,16 +1,16 @@
 #include "planning/config.hpp"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/config_check.hpp"
 
 namespace monoscan::planning {
 
 namespace {
+using config_check::non_negative;
 void require(bool ok, const char* field, const char* rule) {
-    if (!ok) throw std::invalid_argument(std::string("PlanningConfig.") + field + ": " + rule);
+    config_check::require(ok, "PlanningConfig.", field, rule);
 }
-bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
 }  // namespace
 
 void PlanningConfig::validate() const {

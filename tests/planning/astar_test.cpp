@@ -52,6 +52,32 @@ mapping::OccupancyGrid random_world(std::mt19937& rng, int w, int h, double obst
     return g;
 }
 
+// Plans s -> t and checks it against Dijkstra: no path exactly when Dijkstra finds none;
+// otherwise optimal up to the integer step costs' rounding (half a unit of 1/4096 cell per cell
+// share), never cheaper than the optimum, from s to t in 8-connected steps through traversable
+// cells. Returns whether a path was found.
+bool expect_plan_matches_dijkstra(GridPlanner& planner, const Costmap& m, double inflation_cost,
+                                  mapping::CellIndex s, mapping::CellIndex t) {
+    const PlanResult r = planner.plan(s, t);
+    const double ref = dijkstra(m, inflation_cost, s, t);
+    if (std::isinf(ref)) {
+        EXPECT_EQ(r.status, PlanStatus::kNoPath);
+        return false;
+    }
+    EXPECT_TRUE(r.found());
+    if (!r.found()) return false;
+    EXPECT_GE(r.cost, ref - 1e-9 * (1.0 + ref));
+    EXPECT_LE(r.cost, ref * (1.0 + 3e-4));
+    EXPECT_EQ(r.cells.front(), s);
+    EXPECT_EQ(r.cells.back(), t);
+    for (std::size_t i = 1; i < r.cells.size(); ++i) {
+        EXPECT_LE(std::abs(r.cells[i].x - r.cells[i - 1].x), 1);
+        EXPECT_LE(std::abs(r.cells[i].y - r.cells[i - 1].y), 1);
+        EXPECT_TRUE(m.traversable(r.cells[i]));
+    }
+    return true;
+}
+
 TEST(GridPlanner, CostEqualsDijkstraOnRandomGrids) {
     std::mt19937 rng(17);
     PlanningConfig c;
@@ -66,26 +92,10 @@ TEST(GridPlanner, CostEqualsDijkstraOnRandomGrids) {
             std::uniform_int_distribution<int> ux(0, 29), uy(0, 24);
             const mapping::CellIndex s{ux(rng), uy(rng)}, t{ux(rng), uy(rng)};
             if (!m.traversable(s) || !m.traversable(t)) continue;
-            const PlanResult r = planner.plan(s, t);
-            const double ref = dijkstra(m, c.inflation_cost, s, t);
-            if (std::isinf(ref)) {
-                EXPECT_EQ(r.status, PlanStatus::kNoPath);
+            if (expect_plan_matches_dijkstra(planner, m, c.inflation_cost, s, t))
+                ++found;
+            else
                 ++unreachable;
-                continue;
-            }
-            ASSERT_TRUE(r.found());
-            ++found;
-            // Optimal up to the integer step costs' rounding (half a unit of 1/4096 cell per
-            // cell share), and never cheaper than the optimum.
-            EXPECT_GE(r.cost, ref - 1e-9 * (1.0 + ref));
-            EXPECT_LE(r.cost, ref * (1.0 + 3e-4));
-            EXPECT_EQ(r.cells.front(), s);
-            EXPECT_EQ(r.cells.back(), t);
-            for (std::size_t i = 1; i < r.cells.size(); ++i) {
-                EXPECT_LE(std::abs(r.cells[i].x - r.cells[i - 1].x), 1);
-                EXPECT_LE(std::abs(r.cells[i].y - r.cells[i - 1].y), 1);
-                EXPECT_TRUE(m.traversable(r.cells[i]));
-            }
         }
     }
     EXPECT_GT(found, 50);
@@ -117,16 +127,7 @@ TEST(GridPlanner, CostEqualsDijkstraWithStrongInflationAndReuse) {
         for (int q = 0; q < 30; ++q) {
             const mapping::CellIndex s{ux(rng), uy(rng)}, t{ux(rng), uy(rng)};
             if (!m.traversable(s) || !m.traversable(t)) continue;
-            const PlanResult r = planner.plan(s, t);
-            const double ref = dijkstra(m, c.inflation_cost, s, t);
-            if (std::isinf(ref)) {
-                EXPECT_EQ(r.status, PlanStatus::kNoPath);
-                continue;
-            }
-            ASSERT_TRUE(r.found());
-            ++found;
-            EXPECT_GE(r.cost, ref - 1e-9 * (1.0 + ref));
-            EXPECT_LE(r.cost, ref * (1.0 + 3e-4));
+            found += expect_plan_matches_dijkstra(planner, m, c.inflation_cost, s, t);
         }
         EXPECT_GT(found, 10) << inflation;
     }
