@@ -177,10 +177,15 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             // 1 mm to spare): the floor is the hit, without a grid walk. Same result as cast.
             constexpr double kMaxT = 1e4;
             const double t_floor = d.z() < 0.0 ? -origin.z() / d.z() : kMaxT;
-            const bool floor_first =
-                t_floor < kMaxT && t_floor * plan_length_[idx] < clear[bearing_bin_[idx]] - 1e-3;
+            // The same bound lets the grid walk of every other ray start where its bearing's
+            // nearest obstacle could begin.
+            const double clear_plan = clear[bearing_bin_[idx]] - 1e-3;
+            const bool floor_first = t_floor < kMaxT && t_floor * plan_length_[idx] < clear_plan;
             const Hit hit = floor_first ? scene_.cast_floor_ceiling(origin, d, kMaxT)
-                                        : scene_.cast(origin, d, kMaxT);
+                                        : scene_.cast(origin, d, kMaxT,
+                                                      plan_length_[idx] > 0.0f && clear_plan > 0.0
+                                                          ? clear_plan / plan_length_[idx]
+                                                          : 0.0);
             const Eigen::Vector3d p = origin + hit.t * d;
             const double length = d.norm();
             const double cos_incidence = std::abs(hit.normal.dot(d)) / length;

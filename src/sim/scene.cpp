@@ -282,7 +282,7 @@ Scene::Scene(World world) : world_(std::move(world)) {
 
 template <bool kAnyHit>
 Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max,
-                    bool include_floor) const {
+                    bool include_floor, double walk_from_t) const {
     constexpr double kTMin = 1e-7;
     Hit best;
     if (include_floor) {
@@ -296,7 +296,7 @@ Hit Scene::traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t
     // come from intersect_prism), so it multiplies by reciprocals instead of dividing.
     const bool moves_x = std::abs(d.x()) > 1e-15, moves_y = std::abs(d.y()) > 1e-15;
     const double inv_x = moves_x ? 1.0 / d.x() : 0.0, inv_y = moves_y ? 1.0 / d.y() : 0.0;
-    double t0 = kTMin, t1 = best.t;
+    double t0 = std::max(kTMin, walk_from_t), t1 = best.t;
     const double pos[2] = {o.x(), o.y()}, inv[2] = {inv_x, inv_y};
     const bool moves[2] = {moves_x, moves_y};
     const double lo[2] = {min_.x(), min_.y()}, hi[2] = {max_.x(), max_.y()};
@@ -412,9 +412,9 @@ Hit Scene::cast_floor_ceiling(const Eigen::Vector3d& o, const Eigen::Vector3d& d
     return best;
 }
 
-Hit Scene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                double t_max) const {
-    return traverse<false>(origin, direction, t_max, true);
+Hit Scene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+                double clear_until_t) const {
+    return traverse<false>(origin, direction, t_max, true, clear_until_t);
 }
 
 bool Scene::occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {

@@ -55,8 +55,12 @@ class Scene {
 
     /// First surface hit by origin + t * direction for t in (0, t_max]: floor, ceiling or an
     /// obstacle side/top/bottom. `direction` need not be unit length.
+    /// `clear_until_t`: the caller's promise that the ray's plan footprint meets no obstacle
+    /// before t = clear_until_t (e.g. from a bound on obstacle distances per bearing); the
+    /// grid walk then starts there. The hit is the same as without it.
     Hit cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-             double t_max = std::numeric_limits<double>::infinity()) const;
+             double t_max = std::numeric_limits<double>::infinity(),
+             double clear_until_t = 0.0) const;
     /// The floor or ceiling hit of the ray, ignoring every obstacle: what cast() returns when
     /// the caller knows that no obstacle is in the way.
     Hit cast_floor_ceiling(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
@@ -87,7 +91,7 @@ class Scene {
   private:
     template <bool kAnyHit>
     Hit traverse(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
-                 bool include_floor) const;
+                 bool include_floor, double walk_from_t = 0.0) const;
 
     World world_;
     std::vector<Prism> prisms_;

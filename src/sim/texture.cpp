@@ -7,9 +7,60 @@
 
 namespace monoscan::sim {
 
+std::uint32_t hash2(std::int32_t x, std::int32_t y, std::uint32_t seed) {
+    std::uint32_t h = seed * 0x9e3779b9u ^ static_cast<std::uint32_t>(x) * 0x8da6b343u ^
+                      static_cast<std::uint32_t>(y) * 0xd8163841u;
+    h ^= h >> 16;
+    h *= 0x7feb352du;
+    h ^= h >> 15;
+    h *= 0x846ca68bu;
+    h ^= h >> 16;
+    return h;
+}
+
 namespace {
 
 float to_unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
+
+/// floor() to an integer by casts, for |x| < 2^31: the same value as std::floor, without the
+/// library call that baseline x86-64 (no SSE4.1 round instruction) makes for it.
+template <typename Real>
+std::int32_t floor_to_int(Real x) {
+    const auto i = static_cast<std::int32_t>(x);
+    return static_cast<Real>(i) > x ? i - 1 : i;
+}
+
+/// The four corner values of the lattice cell one noise seed looked at last, per thread:
+/// neighbouring pixels mostly fall into the same cell of the coarse octaves, and the hashes
+/// are most of value_noise's cost. A cache hit returns exactly the values it would compute.
+struct LatticeCell {
+    std::int32_t x = 0, y = 0;
+    std::uint32_t seed = 0;
+    bool valid = false;
+    float a = 0, b = 0, c = 0, d = 0;
+};
+constinit thread_local std::array<LatticeCell, 64> lattice_cache{};
+
+/// value_noise(), inlined into fbm: the call costs as much as the cached lookup.
+[[gnu::always_inline]] inline float lattice_noise(float x, float y, std::uint32_t seed) {
+    const std::int32_t xi = floor_to_int(x), yi = floor_to_int(y);
+    const float fx = x - static_cast<float>(xi), fy = y - static_cast<float>(yi);
+    const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
+    LatticeCell& cell = lattice_cache[(seed * 0x9e3779b9u) >> 26];
+    if (!cell.valid || cell.x != xi || cell.y != yi || cell.seed != seed) {
+        cell.x = xi;
+        cell.y = yi;
+        cell.seed = seed;
+        cell.valid = true;
+        cell.a = to_unit(hash2(xi, yi, seed));
+        cell.b = to_unit(hash2(xi + 1, yi, seed));
+        cell.c = to_unit(hash2(xi, yi + 1, seed));
+        cell.d = to_unit(hash2(xi + 1, yi + 1, seed));
+    }
+    const float a = cell.a, b = cell.b, c = cell.c, d = cell.d;
+    const float top = a + (b - a) * sx, bottom = c + (d - c) * sx;
+    return 2.0f * (top + (bottom - top) * sy) - 1.0f;
+}
 
 /// Sum of octaves of value noise from `frequency` (cycles per metre) upward; octaves whose
 /// wavelength is shorter than twice the footprint fade out (their average is zero) and octaves
@@ -31,7 +82,9 @@ float fbm(double u, double v, double frequency, int octaves, double inv_footprin
     }();
     // Lattice coordinates wrap every 8192 cells (like fmod, keeping the sign) so that floats
     // keep their precision far from the origin; an integer cast is much cheaper than fmod.
+    // Most coordinates are within one period: there the wrap subtracts zero.
     auto wrap = [](double x) {
+        if (x > -8192.0 && x < 8192.0) return static_cast<float>(x);
         return static_cast<float>(
             x - 8192.0 * static_cast<double>(static_cast<std::int64_t>(x * (1.0 / 8192.0))));
     };
@@ -43,8 +96,8 @@ float fbm(double u, double v, double frequency, int octaves, double inv_footprin
         const double weight = std::min(reach - 1.0, 1.0);
         if (weight <= 0.0) break;  // every finer octave is below the footprint too
         sum += amplitude * static_cast<float>(weight) *
-               value_noise(wrap(u * frequency), wrap(v * frequency),
-                           seed + static_cast<std::uint32_t>(k) * 101u);
+               lattice_noise(wrap(u * frequency), wrap(v * frequency),
+                             seed + static_cast<std::uint32_t>(k) * 101u);
         frequency *= 2.0;
         reach *= 0.5;
         amplitude *= 0.55f;
@@ -73,18 +126,17 @@ Rgb mix(const Rgb& a, const Rgb& b, float t) {
 
 Rgb scale(const Rgb& a, float s) { return {a[0] * s, a[1] * s, a[2] * s}; }
 
-Rgb clamp01(const Rgb& a) {
-    return {std::clamp(a[0], 0.0f, 1.0f), std::clamp(a[1], 0.0f, 1.0f),
-            std::clamp(a[2], 0.0f, 1.0f)};
-}
+// std::min(std::max()) is std::clamp's result (NaN and -0 included), in two instructions.
+float clamp_unit(float x) { return std::min(std::max(x, 0.0f), 1.0f); }
+
+Rgb clamp01(const Rgb& a) { return {clamp_unit(a[0]), clamp_unit(a[1]), clamp_unit(a[2])}; }
 
 /// Sparse round spots of radius r (metres) on a jittered grid of cell size `cell`; returns the
 /// spot's coverage of the footprint (0..1).
 float spots(double u, double v, double cell, double r, double density, double footprint,
             std::uint32_t seed) {
     const double fu = u / cell, fv = v / cell;
-    const auto iu = static_cast<std::int32_t>(std::floor(fu));
-    const auto iv = static_cast<std::int32_t>(std::floor(fv));
+    const std::int32_t iu = floor_to_int(fu), iv = floor_to_int(fv);
     const std::uint32_t h = hash2(iu, iv, seed);
     if (to_unit(h) >= density) return 0.0f;
     const double cu = (iu + 0.2 + 0.6 * to_unit(hash2(iu, iv, seed ^ 0x51u))) * cell;
@@ -100,56 +152,7 @@ float spots(double u, double v, double cell, double r, double density, double fo
 
 }  // namespace
 
-std::uint32_t hash2(std::int32_t x, std::int32_t y, std::uint32_t seed) {
-    std::uint32_t h = seed * 0x9e3779b9u ^ static_cast<std::uint32_t>(x) * 0x8da6b343u ^
-                      static_cast<std::uint32_t>(y) * 0xd8163841u;
-    h ^= h >> 16;
-    h *= 0x7feb352du;
-    h ^= h >> 15;
-    h *= 0x846ca68bu;
-    h ^= h >> 16;
-    return h;
-}
-
-namespace {
-
-/// The four corner values of the lattice cell one noise seed looked at last, per thread:
-/// neighbouring pixels mostly fall into the same cell of the coarse octaves, and the hashes
-/// are most of value_noise's cost. A cache hit returns exactly the values it would compute.
-struct LatticeCell {
-    std::int32_t x = 0, y = 0;
-    std::uint32_t seed = 0;
-    bool valid = false;
-    float a = 0, b = 0, c = 0, d = 0;
-};
-constinit thread_local std::array<LatticeCell, 64> lattice_cache{};
-
-}  // namespace
-
-float value_noise(float x, float y, std::uint32_t seed) {
-    // floor() by integer casts: much cheaper than the library call on baseline x86-64.
-    auto ifloor = [](float a) {
-        const auto i = static_cast<std::int32_t>(a);
-        return static_cast<float>(i) > a ? i - 1 : i;
-    };
-    const std::int32_t xi = ifloor(x), yi = ifloor(y);
-    const float fx = x - static_cast<float>(xi), fy = y - static_cast<float>(yi);
-    const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
-    LatticeCell& cell = lattice_cache[(seed * 0x9e3779b9u) >> 26];
-    if (!cell.valid || cell.x != xi || cell.y != yi || cell.seed != seed) {
-        cell.x = xi;
-        cell.y = yi;
-        cell.seed = seed;
-        cell.valid = true;
-        cell.a = to_unit(hash2(xi, yi, seed));
-        cell.b = to_unit(hash2(xi + 1, yi, seed));
-        cell.c = to_unit(hash2(xi, yi + 1, seed));
-        cell.d = to_unit(hash2(xi + 1, yi + 1, seed));
-    }
-    const float a = cell.a, b = cell.b, c = cell.c, d = cell.d;
-    const float top = a + (b - a) * sx, bottom = c + (d - c) * sx;
-    return 2.0f * (top + (bottom - top) * sy) - 1.0f;
-}
+float value_noise(float x, float y, std::uint32_t seed) { return lattice_noise(x, y, seed); }
 
 Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32_t salt) {
     const double inv_fp = 1.0 / std::max(fp, 1e-12);
@@ -186,8 +189,7 @@ Rgb texture_albedo(const Material& m, double u, double v, double fp, std::uint32
             return clamp01(mix(a, scale(m.color2, 0.5f), seam));
         }
         case MaterialKind::kTiles: {
-            const auto tu = static_cast<std::int32_t>(std::floor(u / s));
-            const auto tv = static_cast<std::int32_t>(std::floor(v / s));
+            const std::int32_t tu = floor_to_int(u / s), tv = floor_to_int(v / s);
             const float tint = to_unit(hash2(tu, tv, seed)) - 0.5f;
             const float speckle = fbm(u, v, 1.0 / 0.003, 2, inv_fp, seed + 1u);
             const float cloud = fbm(u, v, 4.0 / s, 2, inv_fp, seed + 2u);

@@ -96,6 +96,35 @@ TEST(Scene, GridWalkFindsTheSameHitAsTestingEveryPrism) {
     }
 }
 
+TEST(Scene, WalkStartingWhereTheRayIsClearFindsTheSameHit) {
+    // The renderer starts each grid walk at a lower bound on the distance to the obstacles in
+    // the ray's bearing. Here the bound is the distance from the origin to the nearest
+    // obstacle: the hit must be bit for bit the one of the full walk, and a start beyond the
+    // true hit must be able to miss it (so the start is really used).
+    const Scene scene(io::load_world("lab"));
+    Rng rng(13);
+    int compared = 0, missed_when_started_late = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const Eigen::Vector3d o(rng.uniform(0.2, 9.8), rng.uniform(0.2, 7.8),
+                                rng.uniform(0.05, 1.5));
+        const double clearance = scene.distance_to_obstacle(o.head<2>());
+        if (!(clearance > 0.01)) continue;
+        const double a = rng.uniform(-M_PI, M_PI), e = rng.uniform(-0.4, 0.3);
+        const Eigen::Vector3d d(std::cos(a) * std::cos(e), std::sin(a) * std::cos(e), std::sin(e));
+        const double plan = std::hypot(d.x(), d.y());
+        const Hit full = scene.cast(o, d, 30.0);
+        const Hit clear = scene.cast(o, d, 30.0, (clearance - 1e-3) / plan);
+        ASSERT_EQ(clear.surface, full.surface) << "ray " << i;
+        ASSERT_EQ(clear.prism, full.prism) << "ray " << i;
+        ASSERT_EQ(clear.t, full.t) << "ray " << i;
+        ++compared;
+        if (full.prism >= 0 && scene.cast(o, d, 30.0, full.t + 1.0).prism != full.prism)
+            ++missed_when_started_late;
+    }
+    EXPECT_GT(compared, 1000);
+    EXPECT_GT(missed_when_started_late, 100);
+}
+
 TEST(Scene, OccludedAgreesWithTestingEveryPrism) {
     // Segments between random points of the lab, most of them long (the grid walk's jumps over
     // empty cells, its height culling and its skipping of prisms already tested all apply).
