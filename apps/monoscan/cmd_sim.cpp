@@ -45,6 +45,7 @@ struct SimOptions {
     std::string size;  // WxH
     std::optional<double> camera_height_m, pitch_deg;
     bool no_shadows = false, no_noise = false, no_vignetting = false, no_auto_exposure = false;
+    bool omni = false;
     int motion_blur = -1, jpeg = -1;
     double blur = -1.0;
     int laser_beams = 361;
@@ -109,6 +110,14 @@ void run_sim(const SimOptions& o, bool quiet) {
     if (o.motion_blur >= 0) rc.motion_blur_samples = o.motion_blur;
     if (o.jpeg >= 0) rc.jpeg_quality = o.jpeg;
     if (o.blur >= 0.0) rc.blur_sigma_px = o.blur;
+    if (o.omni && !rc.omni) {
+        // The default ring scaled to the image: the mirror rim just inside the shorter side.
+        sim::OmniProjection p;
+        const double scale = std::min(cam.width, cam.height) / 480.0;
+        p.inner_radius_px *= scale;
+        p.outer_radius_px *= scale;
+        rc.omni = p;
+    }
     if (auto problem = sim::find_world_problem(world))
         throw Error(source, 0, problem->item + ": " + problem->message);
 
@@ -152,6 +161,7 @@ void run_sim(const SimOptions& o, bool quiet) {
     dataset.info.range_max_m = rc.range_max_m;
     dataset.info.depth_scale_m = 0.001;
     dataset.info.laser_log = "laser.carmen";
+    dataset.info.omni = renderer.omni_ring();
     io::CarmenLog log;
     sim::Odometry odometry;
     sim::Rng odom_rng(sim::mix64(o.seed ^ 0x0d0du));
@@ -222,7 +232,8 @@ void run_sim(const SimOptions& o, bool quiet) {
     if (!sheet.empty()) {
         const auto path = o.contact_sheet.empty() ? o.out / "contact_sheet.png" : o.contact_sheet;
         // Maximum PNG compression: contact sheets go into docs, where size matters.
-        const cv::Mat image = sim::contact_sheet(sheet, 2, o.sheet_scale);
+        const cv::Mat image =
+            sim::contact_sheet(sheet, 2, o.sheet_scale, true, renderer.omni_ring());
         io::write_atomic_with(path, [&](const std::filesystem::path& tmp) {
             if (!cv::imwrite(tmp.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9}))
                 throw Error(path.string(), 0, "cannot write the contact sheet");
@@ -251,6 +262,8 @@ void register_sim(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--size", o->size, "image size WxH (same field of view), e.g. 320x240");
     cmd->add_option("--camera-height", o->camera_height_m, "camera height above the floor, m");
     cmd->add_option("--pitch", o->pitch_deg, "camera pitch, degrees (> 0 looks down)");
+    cmd->add_flag("--omni", o->omni,
+                  "omnidirectional camera (a mirror ring; truth per panorama column)");
     cmd->add_flag("--no-shadows", o->no_shadows, "no shadows");
     cmd->add_flag("--no-noise", o->no_noise, "no sensor noise");
     cmd->add_flag("--no-vignetting", o->no_vignetting, "no vignetting");

@@ -102,6 +102,37 @@ CameraModel parse_camera(const YAML::Node& node, const fs::path& root, const std
     return camera;
 }
 
+camera::OmniConfig parse_omni(const YAML::Node& node, const std::string& file) {
+    const int line = yaml_line(node);
+    if (!node.IsMap()) throw Error(file, line, "omni: expected a mapping");
+    camera::OmniConfig omni;
+    for (const auto& item : node) {
+        const std::string key = item.first.Scalar();
+        const int key_line = yaml_line(item.first);
+        if (key == "centre_u_px") {
+            omni.centre_u_px = yaml_number(item.second, file, key);
+        } else if (key == "centre_v_px") {
+            omni.centre_v_px = yaml_number(item.second, file, key);
+        } else if (key == "inner_radius_px") {
+            omni.inner_radius_px = yaml_number(item.second, file, key);
+        } else if (key == "outer_radius_px") {
+            omni.outer_radius_px = yaml_number(item.second, file, key);
+        } else if (key == "columns") {
+            omni.columns = static_cast<int>(yaml_number(item.second, file, key));
+        } else if (key == "rows") {
+            omni.rows = static_cast<int>(yaml_number(item.second, file, key));
+        } else {
+            throw Error(file, key_line, "omni: unknown key '" + key + "'");
+        }
+    }
+    try {
+        omni.validate();
+    } catch (const std::invalid_argument& e) {
+        throw Error(file, line, e.what());
+    }
+    return omni;
+}
+
 DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
     const std::string file = path.string();
     const YAML::Node doc = load_yaml_file(file);
@@ -147,6 +178,8 @@ DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
             info.laser_log = yaml_string(value, file, key);
             if (!info.laser_log.empty() && !fs::is_regular_file(root / info.laser_log))
                 throw Error(file, line, "laser_log: file not found: " + info.laser_log);
+        } else if (key == "omni") {
+            info.omni = parse_omni(value, file);
         } else {
             throw Error(file, line, "unknown key '" + key + "'");
         }
@@ -193,6 +226,16 @@ std::string dataset_yaml_text(const DatasetInfo& info) {
     emit_number(out, "range_max_m", info.range_max_m);
     emit_number(out, "depth_scale_m", info.depth_scale_m);
     out << YAML::Key << "laser_log" << YAML::Value << info.laser_log;
+    if (info.omni) {
+        out << YAML::Key << "omni" << YAML::Value << YAML::BeginMap;
+        emit_number(out, "centre_u_px", info.omni->centre_u_px);
+        emit_number(out, "centre_v_px", info.omni->centre_v_px);
+        emit_number(out, "inner_radius_px", info.omni->inner_radius_px);
+        emit_number(out, "outer_radius_px", info.omni->outer_radius_px);
+        out << YAML::Key << "columns" << YAML::Value << info.omni->columns;
+        out << YAML::Key << "rows" << YAML::Value << info.omni->rows;
+        out << YAML::EndMap;
+    }
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/omni.hpp"
 #include "core/camera_model.hpp"
 #include "core/pose2.hpp"
 
@@ -52,6 +53,9 @@ struct DatasetInfo {
     double range_max_m = 5.0;
     double depth_scale_m = 0.001;  ///< metres per depth-image unit
     std::string laser_log;         ///< CARMEN log beside the table, relative path, or ""
+    /// Set for an omnidirectional camera: the mirror ring and panorama of its images
+    /// (camera::OmniUnwarper); the ground truth's columns are the panorama's columns.
+    std::optional<camera::OmniConfig> omni;
 };
 
 struct Dataset {

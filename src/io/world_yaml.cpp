@@ -167,7 +167,7 @@ void read_render(WorldReader& r, const YAML::Node& v, sim::RenderConfig& c) {
                 {"shadows", "vignetting", "auto_exposure", "exposure_target", "exposure_drift",
                  "exposure_period_s", "noise_read", "noise_shot", "blur_sigma_px",
                  "motion_blur_samples", "shutter_s", "jpeg_quality", "depth_min_m", "depth_max_m",
-                 "range_max_m", "light_map_cell_m"});
+                 "range_max_m", "light_map_cell_m", "omni"});
     auto flag = [&](const char* key, bool& out) {
         if (!v[key]) return;
         try {
@@ -193,6 +193,20 @@ void read_render(WorldReader& r, const YAML::Node& v, sim::RenderConfig& c) {
     c.depth_max_m = r.number_or(v, item, "depth_max_m", c.depth_max_m);
     c.range_max_m = r.number_or(v, item, "range_max_m", c.range_max_m);
     c.light_map_cell_m = r.number_or(v, item, "light_map_cell_m", c.light_map_cell_m);
+    if (const YAML::Node o = v["omni"]) {  // an omnidirectional camera (docs/worlds.md)
+        const std::string omni_item = "render.omni";
+        r.only_keys(
+            o, omni_item,
+            {"inner_radius_px", "outer_radius_px", "elevation_inner_deg", "elevation_outer_deg"});
+        sim::OmniProjection p;
+        p.inner_radius_px = r.number_or(o, omni_item, "inner_radius_px", p.inner_radius_px);
+        p.outer_radius_px = r.number_or(o, omni_item, "outer_radius_px", p.outer_radius_px);
+        p.elevation_inner_deg =
+            r.number_or(o, omni_item, "elevation_inner_deg", p.elevation_inner_deg);
+        p.elevation_outer_deg =
+            r.number_or(o, omni_item, "elevation_outer_deg", p.elevation_outer_deg);
+        c.omni = p;
+    }
 }
 
 template <typename Fn>

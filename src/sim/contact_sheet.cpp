@@ -8,7 +8,7 @@
 
 namespace monoscan::sim {
 
-cv::Mat overlay_truth(const RenderedFrame& frame) {
+cv::Mat overlay_truth(const RenderedFrame& frame, const std::optional<camera::OmniConfig>& ring) {
     cv::Mat out = frame.image.clone();
     for (int v = 0; v < out.rows; ++v) {
         auto* px = out.ptr<cv::Vec3b>(v);
@@ -18,6 +18,20 @@ cv::Mat overlay_truth(const RenderedFrame& frame) {
                 px[u][1] = static_cast<std::uint8_t>(px[u][1] / 2);
                 px[u][0] = static_cast<std::uint8_t>(px[u][0] / 2);
             }
+    }
+    if (ring) {
+        const camera::OmniUnwarper panorama(*ring);
+        for (std::size_t u = 0; u < frame.boundary_row.size(); ++u) {
+            const float row = frame.boundary_row[u];
+            if (!std::isfinite(row)) continue;
+            const double theta = panorama.bearing_of_column(static_cast<double>(u));
+            const double radius = panorama.radius_of_row(row);
+            const cv::Point p(
+                static_cast<int>(std::lround(ring->centre_u_px + radius * std::cos(theta))),
+                static_cast<int>(std::lround(ring->centre_v_px - radius * std::sin(theta))));
+            cv::circle(out, p, 1, cv::Scalar(0, 255, 0), cv::FILLED);
+        }
+        return out;
     }
     for (int u = 0; u < out.cols; ++u) {
         const float row = frame.boundary_row[static_cast<std::size_t>(u)];
@@ -30,7 +44,7 @@ cv::Mat overlay_truth(const RenderedFrame& frame) {
 }
 
 cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, double scale,
-                      bool pairs) {
+                      bool pairs, const std::optional<camera::OmniConfig>& ring) {
     if (frames.empty() || columns < 1 || !(scale > 0.0))
         throw std::invalid_argument("contact_sheet: needs frames, columns >= 1 and scale > 0");
     const int w = static_cast<int>(std::lround(frames[0].image.cols * scale));
@@ -50,7 +64,7 @@ cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, dou
                        cv::INTER_AREA);
             small.copyTo(sheet(cv::Rect(x0, y0, w, h)));
         }
-        cv::resize(overlay_truth(frames[static_cast<std::size_t>(i)]), small, {w, h}, 0, 0,
+        cv::resize(overlay_truth(frames[static_cast<std::size_t>(i)], ring), small, {w, h}, 0, 0,
                    cv::INTER_AREA);
         small.copyTo(sheet(cv::Rect(x0 + (per - 1) * (w + gap), y0, w, h)));
     }

@@ -90,12 +90,29 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
                                      std::max(camera_.cy, camera_.height - camera_.cy));
     bearing_bin_.resize(n);
     plan_length_.resize(n);
+    const std::optional<camera::OmniConfig> ring = omni_ring();
+    pixel_angle_rad_ = 1.0 / camera_.fx;
+    if (ring)
+        pixel_angle_rad_ = (config_.omni->elevation_outer_deg - config_.omni->elevation_inner_deg) *
+                           (std::numbers::pi / 180.0) /
+                           (ring->outer_radius_px - ring->inner_radius_px);
     for_blocks(camera_.height, 8, config_.parallel, [&](int r0, int r1) {
         for (int v = r0; v < r1; ++v)
             for (int u = 0; u < camera_.width; ++u) {
                 const auto i = static_cast<std::size_t>(v) * camera_.width + u;
-                const Eigen::Vector3d ray = camera_.ray(Eigen::Vector2d(u, v));
-                rays_robot_[i] = (T_robot_camera.linear() * ray).cast<float>();
+                if (ring) {
+                    // Outside the ring (with a pixel to spare, so that every ring point's
+                    // nearest pixel is rendered) the ray stays zero: a black, unknown pixel.
+                    const double du = u - ring->centre_u_px, dv = v - ring->centre_v_px;
+                    const double radius = std::hypot(du, dv);
+                    rays_robot_[i] = Eigen::Vector3f::Zero();
+                    if (radius >= ring->inner_radius_px - 1.0 &&
+                        radius <= ring->outer_radius_px + 1.0)
+                        rays_robot_[i] = omni_ray(std::atan2(-dv, du), radius).cast<float>();
+                } else {
+                    const Eigen::Vector3d ray = camera_.ray(Eigen::Vector2d(u, v));
+                    rays_robot_[i] = (T_robot_camera.linear() * ray).cast<float>();
+                }
                 const Eigen::Vector3f& r = rays_robot_[i];
                 const double bearing = std::atan2(static_cast<double>(r.y()), r.x());
                 bearing_bin_[i] = static_cast<std::uint16_t>(std::clamp(
@@ -103,7 +120,9 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
                                                 (2.0 * std::numbers::pi) * kBearingBins)),
                     0, kBearingBins - 1));
                 plan_length_[i] = std::hypot(r.x(), r.y());
-                const double rn = std::hypot(u - camera_.cx, v - camera_.cy) / corner;
+                const double rn = ring ? std::hypot(u - ring->centre_u_px, v - ring->centre_v_px) /
+                                             ring->outer_radius_px
+                                       : std::hypot(u - camera_.cx, v - camera_.cy) / corner;
                 // Natural vignetting falls roughly with the fourth power of the field angle;
                 // a quadratic in the radius is its webcam-sized approximation.
                 vignette_[i] = static_cast<float>(1.0 - config_.vignetting * rn * rn);
@@ -126,6 +145,28 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
                                                 perp(p.axis) * (-p.half.y() + (j + 0.5) * ly),
                                             radius});
     }
+}
+
+std::optional<camera::OmniConfig> Renderer::omni_ring() const {
+    if (!config_.omni) return std::nullopt;
+    camera::OmniConfig ring;
+    ring.centre_u_px = 0.5 * (camera_.width - 1);
+    ring.centre_v_px = 0.5 * (camera_.height - 1);
+    ring.inner_radius_px = config_.omni->inner_radius_px;
+    ring.outer_radius_px = config_.omni->outer_radius_px;
+    ring.columns = camera_.width;
+    return ring;
+}
+
+Eigen::Vector3d Renderer::omni_ray(double bearing_rad, double radius_px) const {
+    const OmniProjection& o = *config_.omni;
+    const double f = (radius_px - o.inner_radius_px) / (o.outer_radius_px - o.inner_radius_px);
+    const double elevation =
+        (o.elevation_inner_deg + f * (o.elevation_outer_deg - o.elevation_inner_deg)) *
+        (std::numbers::pi / 180.0);
+    const double bearing = bearing_rad + camera_.mounting.yaw_rad;
+    return {std::cos(elevation) * std::cos(bearing), std::cos(elevation) * std::sin(bearing),
+            std::sin(elevation)};
 }
 
 std::vector<float> Renderer::clear_bearings(const Pose2& T_world_robot) const {
@@ -161,7 +202,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
     const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
     const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
     const Eigen::Vector3d origin(cam_xy.x(), cam_xy.y(), camera_robot_.z());
-    const double inv_f = 1.0 / camera_.fx;
+    const double pixel_angle = pixel_angle_rad_;
+    const bool omni = config_.omni.has_value();
     const Material& floor_material =
         world.materials[static_cast<std::size_t>(world.floor_material)];
     const RenderConfig& cfg = config_;
@@ -172,6 +214,13 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
         for (int u = 0; u < camera_.width; ++u) {
             const auto idx = static_cast<std::size_t>(v) * camera_.width + u;
             const Eigen::Vector3f& r = rays_robot_[idx];
+            if (omni && r.z() == 0.0f && r.x() == 0.0f && r.y() == 0.0f) {  // outside the ring
+                rad[u] = cv::Vec3f(0, 0, 0);
+                if (!with_truth) continue;
+                out.mask.at(v, u) = out.footprint.at(v, u) = Mask::kUnknown;
+                depth[u] = 0;
+                continue;
+            }
             const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
             // The floor point nearer than every obstacle in its bearing (clear_bearings, with
             // 1 mm to spare): the floor is the hit, without a grid walk. Same result as cast.
@@ -192,7 +241,7 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             // Pixel footprint on the surface: distance / focal length, stretched by the
             // incidence (geometric mean of the two directions).
             const double footprint =
-                hit.t * length * inv_f / std::sqrt(std::max(cos_incidence, 0.02));
+                hit.t * length * pixel_angle / std::sqrt(std::max(cos_incidence, 0.02));
             Rgb albedo{0, 0, 0};
             Eigen::Vector3f e = Eigen::Vector3f::Zero();
             std::uint8_t label = Mask::kUnknown;
@@ -248,7 +297,7 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             // Kinect-like depth: camera z (= t, rays have unit z), with holes on dark and
             // grazing surfaces and outside the working range; noise grows with z^2.
             std::uint16_t mm = 0;
-            const bool seen = hit.surface != Surface::kNone && hit.t >= cfg.depth_min_m &&
+            const bool seen = !omni && hit.surface != Surface::kNone && hit.t >= cfg.depth_min_m &&
                               hit.t <= cfg.depth_max_m && cos_incidence > 0.15 &&
                               luminance(albedo) > 0.04f;
             if (seen) {
@@ -342,30 +391,68 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
         frame.image = cv::imdecode(buffer, cv::IMREAD_COLOR);
     }
 
-    // Ground truth per column (definitions in the header).
-    frame.boundary_row.assign(static_cast<std::size_t>(w), kNaN);
-    frame.floor_range_m.assign(static_cast<std::size_t>(w), kNaN);
-    frame.foot_robot.assign(static_cast<std::size_t>(w),
-                            Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-    frame.thin_leg.assign(static_cast<std::size_t>(w), 0);
+    // Ground truth per column (definitions in the header). A truth column is an image column,
+    // or a panorama column of the omnidirectional ring: `rows` samples from the top (0) down.
+    const std::optional<camera::OmniConfig> ring = omni_ring();
+    std::optional<camera::OmniUnwarper> panorama;
+    if (ring) panorama.emplace(*ring);
+    const int rows = panorama ? panorama->size().height : h;
+    // The robot-frame ray at (column, row), row fractional.
     const Eigen::Matrix3d R_robot_camera = camera_.T_robot_camera().linear();
+    auto ray_at = [&](int col, double row) -> Eigen::Vector3d {
+        if (panorama)
+            return omni_ray(panorama->bearing_of_column(col), panorama->radius_of_row(row));
+        return R_robot_camera * camera_.ray(Eigen::Vector2d(col, row));
+    };
     const double c = std::cos(T_world_robot.theta), s = std::sin(T_world_robot.theta);
     const Eigen::Vector2d cam_xy = T_world_robot * Eigen::Vector2d(camera_robot_.head<2>());
+    const Eigen::Vector3d cam_world(cam_xy.x(), cam_xy.y(), camera_robot_.z());
+    // The mask label of a truth sample: the pixel's, or for a panorama sample what its own
+    // ray meets (a nearest pixel looks along a slightly different bearing and can miss a thin
+    // leg that the ray meets). Near floor samples need no cast (clear_bearings' bound).
+    auto label_of = [&](int col, int row) -> std::uint8_t {
+        if (!panorama) return trace.mask.at(row, col);
+        const Eigen::Vector3d r = ray_at(col, row);
+        const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
+        const double plan = std::hypot(r.x(), r.y());
+        const auto bin =
+            std::clamp(static_cast<int>(std::floor((std::atan2(r.y(), r.x()) + std::numbers::pi) /
+                                                   (2.0 * std::numbers::pi) * kBearingBins)),
+                       0, kBearingBins - 1);
+        const double clear_plan = clear[static_cast<std::size_t>(bin)] - 1e-3;
+        if (d.z() < 0.0 && -cam_world.z() / d.z() * plan < clear_plan) return Mask::kTraversable;
+        switch (scene_.cast(cam_world, d, 1e4).surface) {
+            case Surface::kFloor:
+                return Mask::kTraversable;
+            case Surface::kSide:
+            case Surface::kTop:
+            case Surface::kBottom:
+                return Mask::kObstacle;
+            default:
+                return Mask::kUnknown;
+        }
+    };
+    const int columns = w;
+    frame.boundary_row.assign(static_cast<std::size_t>(columns), kNaN);
+    frame.floor_range_m.assign(static_cast<std::size_t>(columns), kNaN);
+    frame.foot_robot.assign(static_cast<std::size_t>(columns),
+                            Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    frame.thin_leg.assign(static_cast<std::size_t>(columns), 0);
     const Pose2 T_robot_world = T_world_robot.inverse();
-    for (int u = 0; u < w; ++u) {
+    for (int u = 0; u < columns; ++u) {
         int row = -1;
-        for (int v = h - 1; v >= 0; --v)
-            if (trace.mask.at(v, u) != Mask::kTraversable) {
+        for (int v = rows - 1; v >= 0; --v)
+            if (label_of(u, v) != Mask::kTraversable) {
                 row = v;
                 break;
             }
         const auto cu = static_cast<std::size_t>(u);
-        if (row < 0 || trace.mask.at(row, u) == Mask::kUnknown) {
+        if (row < 0 || label_of(u, row) == Mask::kUnknown) {
             // The floor runs to the top of the image or meets the ceiling/nothing: no obstacle
             // within range when the last floor pixel is already beyond range_max.
             const int top = row < 0 ? 0 : row + 1;
-            if (top < h) {
-                const Eigen::Vector3d d = R_robot_camera * camera_.ray(Eigen::Vector2d(u, top));
+            if (top < rows) {
+                const Eigen::Vector3d d = ray_at(u, top);
                 if (d.z() < 0.0) {
                     const double t = -camera_robot_.z() / d.z();
                     const Eigen::Vector2d floor_point = camera_robot_.head<2>() + t * d.head<2>();
@@ -378,9 +465,10 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
         frame.boundary_row[cu] = static_cast<float>(row);
         // The boundary pixel's own ray: where it meets the side of an obstacle standing on the
         // floor, the foot is straight below the hit (this also holds on silhouette edges).
-        const Eigen::Vector3f& r = rays_robot_[static_cast<std::size_t>(row) * w + cu];
+        const Eigen::Vector3d r =
+            panorama ? ray_at(u, row)
+                     : rays_robot_[static_cast<std::size_t>(row) * w + cu].cast<double>();
         const Eigen::Vector3d d_pixel(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
-        const Eigen::Vector3d cam_world(cam_xy.x(), cam_xy.y(), camera_robot_.z());
         const Hit seen = scene_.cast(cam_world, d_pixel, 1e4);
         Eigen::Vector2d foot_world;
         int foot_prism = seen.prism;
@@ -390,8 +478,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
         } else {
             // Otherwise (a floating obstacle): along the floor under the ray through the
             // boundary pixel's lower edge to the first obstacle standing on the floor.
-            const Eigen::Vector3d d_robot =
-                R_robot_camera * camera_.ray(Eigen::Vector2d(u, row + 0.5));
+            const Eigen::Vector3d d_robot = ray_at(u, row + 0.5);
             Eigen::Vector2d dir(c * d_robot.x() - s * d_robot.y(),
                                 s * d_robot.x() + c * d_robot.y());
             if (dir.norm() < 1e-12) continue;

@@ -9,6 +9,13 @@
 // softness, auto-exposure with slow hunting over time, vignetting, shot + read noise, a gamma
 // curve, optional motion blur and JPEG round trip.
 //
+// With RenderConfig::omni set, the image is omnidirectional instead (sim::OmniProjection): each
+// pixel's ray comes from the mirror model, pixels outside the ring are black and unknown (128),
+// there is no depth (0), and the per-column ground truth below is per column of the panorama
+// that camera::OmniUnwarper(omni_ring()) makes of the image (one column per image column, row
+// 0 at the outer radius): "going up from the bottom" is going out from the inner radius, and
+// the pixel of panorama (column, row) is the image pixel nearest to its ring point.
+//
 // Ground truth definitions (docs/sim.md):
 //  - mask: 255 where the pixel's centre ray meets the floor, 0 where it meets an obstacle,
 //    128 where it meets the ceiling or nothing;
@@ -25,10 +32,12 @@
 //    grazing surfaces.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "camera/omni.hpp"
 #include "core/camera_model.hpp"
 #include "core/mask.hpp"
 #include "core/pose2.hpp"
@@ -75,6 +84,9 @@ class Renderer {
     const Scene& scene() const { return scene_; }
     const CameraModel& camera() const { return camera_; }
     const RenderConfig& config() const { return config_; }
+    /// The panorama geometry of an omnidirectional render (centre, ring, one column per image
+    /// column), for camera::OmniUnwarper; nullopt for a perspective one.
+    std::optional<camera::OmniConfig> omni_ring() const;
 
     /// Floor irradiance (light map, bilinear) at world point (x, y).
     Eigen::Vector3f floor_irradiance(double x, double y) const { return lights_.floor(x, y); }
@@ -106,6 +118,10 @@ class Renderer {
     std::vector<Disc> footprint_discs_;        ///< small discs covering every obstacle in plan
     std::vector<std::uint16_t> bearing_bin_;   ///< per pixel, bearing bin of its ray
     std::vector<float> plan_length_;           ///< per pixel, plan length of its ray
+    double pixel_angle_rad_ = 0.0;             ///< angle one pixel spans (footprints)
+    /// Robot-frame ray of the omnidirectional image point at `radius_px` from the centre and
+    /// at image angle `bearing_rad` (sim::OmniProjection); unit length.
+    Eigen::Vector3d omni_ray(double bearing_rad, double radius_px) const;
 };
 
 }  // namespace monoscan::sim

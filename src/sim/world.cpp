@@ -65,6 +65,15 @@ void RenderConfig::validate() const {
     require(range_max_m > 0.0, "range_max_m", "must be positive");
     require(light_map_cell_m >= 0.01 && light_map_cell_m <= 1.0, "light_map_cell_m",
             "must be in [0.01, 1] m");
+    if (omni) {
+        require(omni->inner_radius_px >= 0.0 && omni->outer_radius_px > omni->inner_radius_px + 1.0,
+                "omni.inner_radius_px/outer_radius_px", "must satisfy 0 <= inner < outer - 1");
+        require(omni->elevation_inner_deg > -90.0 &&
+                    omni->elevation_outer_deg > omni->elevation_inner_deg &&
+                    omni->elevation_outer_deg < 90.0,
+                "omni.elevation_inner_deg/elevation_outer_deg",
+                "must satisfy -90 < inner < outer < 90");
+    }
 }
 
 CameraModel World::default_camera() {

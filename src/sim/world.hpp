@@ -74,6 +74,21 @@ struct PointLight {
 };
 
 /// Rendering effects; every one can be switched in the world file or on the command line.
+/// An omnidirectional (catadioptric) camera in place of the perspective projection: the image
+/// holds a ring around its centre, as camera::OmniUnwarper reads it (Plagemann et al. IV).
+/// An image point at radius r from the centre and at angle theta on the image (counter-
+/// clockwise from the +u axis, OmniUnwarper's convention) sees along robot bearing theta (0 =
+/// forward) at an elevation that grows linearly with r (an equiangular mirror), from
+/// elevation_inner_deg at the inner radius to elevation_outer_deg at the outer one. The single
+/// viewpoint is the camera mounting's position; the camera's intrinsics and orientation are not
+/// used, only its image size.
+struct OmniProjection {
+    double inner_radius_px = 40.0;       ///< for a 640x480 image; the robot's reflection inside
+    double outer_radius_px = 220.0;      ///< the mirror's rim
+    double elevation_inner_deg = -60.0;  ///< ray elevation at the inner radius (< 0 looks down)
+    double elevation_outer_deg = 5.0;    ///< at the outer radius
+};
+
 struct RenderConfig {
     bool shadows = true;             ///< soft shadows from point lights (floor and obstacles)
     double vignetting = 0.35;        ///< brightness loss at the image corners, 0..1
@@ -92,6 +107,7 @@ struct RenderConfig {
     double range_max_m = 5.0;        ///< floor ranges beyond are +inf (ground truth)
     double light_map_cell_m = 0.04;  ///< light map node spacing, floor and faces (shadow detail)
     bool parallel = true;            ///< render rows on several cores (output identical)
+    std::optional<OmniProjection> omni;  ///< set: an omnidirectional image instead of perspective
 
     /// Throws std::invalid_argument naming the field.
     void validate() const;

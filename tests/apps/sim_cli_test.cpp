@@ -54,11 +54,25 @@ waypoints: [[0.4, 0.4], [1.0, 1.1], [0.4, 1.1]]
 )";
 
 /// 3 frames of the tiny world at 160x120.
-CmdResult sim(const fs::path& out, int seed) {
+CmdResult sim(const fs::path& out, int seed, const std::string& extra = "") {
     const fs::path world = work_dir() / "tiny.yaml";
     if (!fs::exists(world)) std::ofstream(world) << kTinyWorld;
     return run("sim --world '" + world.string() + "' --out '" + out.string() +
-               "' --frames 3 --size 160x120 --seed " + std::to_string(seed));
+               "' --frames 3 --size 160x120 --seed " + std::to_string(seed) + " " + extra);
+}
+
+TEST(SimCli, OmniWritesTheRingAndTruthPerPanoramaColumn) {
+    const fs::path out = work_dir() / "omni";
+    const CmdResult r = sim(out, 5, "--omni");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string yaml = slurp(out / "dataset.yaml");
+    EXPECT_NE(yaml.find("omni:"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("columns: 160"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("outer_radius_px: 55"), std::string::npos) << yaml;  // 220 * 120 / 480
+    const std::string truth = slurp(out / "truth/000001.csv");
+    EXPECT_EQ(lines(truth), 161);  // header + one row per panorama column
+    // In the closed pen every bearing meets a wall or the box within the 5 m range.
+    EXPECT_EQ(truth.find(",nan,"), std::string::npos) << truth;
 }
 
 TEST(SimCli, SameArgumentsGiveByteIdenticalOutput) {

@@ -133,6 +133,42 @@ TEST(Dataset, RoundTrip) {
     EXPECT_EQ(csv.substr(0, csv.find('\n') + 1), kHeader);
 }
 
+TEST(Dataset, OmnidirectionalRingRoundTrip) {
+    const fs::path root = scratch_dir();
+    Dataset written = small_dataset(root);
+    write_dataset(written);
+    EXPECT_EQ(read_text(root / "dataset.yaml").find("omni"), std::string::npos);  // perspective
+    camera::OmniConfig omni;
+    omni.centre_u_px = 319.5;
+    omni.inner_radius_px = 35.5;
+    omni.outer_radius_px = 210;
+    omni.columns = 640;
+    written.info.omni = omni;
+    write_dataset(written);
+    const Dataset read = read_dataset(root);
+    ASSERT_TRUE(read.info.omni);
+    EXPECT_EQ(read.info.omni->centre_u_px, 319.5);
+    EXPECT_EQ(read.info.omni->centre_v_px, omni.centre_v_px);
+    EXPECT_EQ(read.info.omni->inner_radius_px, 35.5);
+    EXPECT_EQ(read.info.omni->outer_radius_px, 210.0);
+    EXPECT_EQ(read.info.omni->columns, 640);
+    EXPECT_EQ(read.info.omni->rows, 0);
+    // A ring that is inside out names the file and the omni block's line.
+    std::string yaml = read_text(root / "dataset.yaml");
+    const std::string outer = "outer_radius_px: 210";
+    ASSERT_NE(yaml.find(outer), std::string::npos);
+    write_text(root / "dataset.yaml",
+               yaml.replace(yaml.find(outer), outer.size(), "outer_radius_px: 20"));
+    try {
+        read_dataset(root);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("dataset.yaml:"), std::string::npos) << what;
+        EXPECT_NE(what.find("outer_radius_px"), std::string::npos) << what;
+    }
+}
+
 TEST(Dataset, CameraFileReferenceWithMountingOverride) {
     const fs::path root = scratch_dir();
     Dataset d = small_dataset(root);

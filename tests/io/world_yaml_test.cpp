@@ -95,6 +95,25 @@ TEST(WorldYaml, ErrorsNameFileLineAndItem) {
               std::string::npos);
 }
 
+TEST(WorldYaml, ReadsAnOmnidirectionalCamera) {
+    EXPECT_FALSE(parse_world(kMinimal, "w.yaml").render.omni);
+    const sim::World w =
+        parse_world(replace(kMinimal, "jpeg_quality: 80}",
+                            "jpeg_quality: 80, omni: {inner_radius_px: 20, outer_radius_px: 110, "
+                            "elevation_inner_deg: -70}}"),
+                    "w.yaml");
+    ASSERT_TRUE(w.render.omni);
+    EXPECT_DOUBLE_EQ(w.render.omni->inner_radius_px, 20.0);
+    EXPECT_DOUBLE_EQ(w.render.omni->outer_radius_px, 110.0);
+    EXPECT_DOUBLE_EQ(w.render.omni->elevation_inner_deg, -70.0);
+    EXPECT_DOUBLE_EQ(w.render.omni->elevation_outer_deg, sim::OmniProjection{}.elevation_outer_deg);
+    EXPECT_EQ(error_of(replace(kMinimal, "jpeg_quality: 80}", "omni: {radius: 3}}")),
+              "w.yaml:18: render.omni: unknown key 'radius'");
+    EXPECT_THAT(error_of(replace(kMinimal, "jpeg_quality: 80}",
+                                 "omni: {inner_radius_px: 90, outer_radius_px: 50}}")),
+                ::testing::HasSubstr("omni.inner_radius_px/outer_radius_px"));
+}
+
 TEST(WorldYaml, LoadsBuiltinsByNameAndFilesByPath) {
     for (const auto& name : sim::builtin_world_names()) EXPECT_NO_THROW(load_world(name)) << name;
     const auto dir = testing::scratch_dir();

@@ -228,5 +228,107 @@ TEST_F(RendererTest, ShadowsDarkenTheFloorBehindObstacles) {
               flat.floor_irradiance(3.45, 2.85).x() - 0.15f);
 }
 
+/// The small room seen by a 160x120 omnidirectional camera (ring radii 8-56 px).
+RenderConfig omni_config() {
+    RenderConfig c = fast_config();
+    OmniProjection o;
+    o.inner_radius_px = 8.0;
+    o.outer_radius_px = 56.0;
+    c.omni = o;
+    return c;
+}
+
+/// The mirror model written out: elevation linear in the radius.
+double omni_elevation_rad(const OmniProjection& o, double radius_px) {
+    const double frac = (radius_px - o.inner_radius_px) / (o.outer_radius_px - o.inner_radius_px);
+    return (o.elevation_inner_deg + frac * (o.elevation_outer_deg - o.elevation_inner_deg)) * M_PI /
+           180.0;
+}
+
+TEST(OmniRenderer, RingPixelsSeeAlongTheirBearingAndElevation) {
+    const Renderer renderer(testing::small_room(), testing::small_camera(), omni_config());
+    const auto ring = renderer.omni_ring();
+    ASSERT_TRUE(ring);
+    EXPECT_EQ(ring->columns, 160);
+    const camera::OmniUnwarper panorama(*ring);
+    const Pose2 pose(1.0, 1.0, 0.3);
+    const RenderedFrame f = renderer.render(pose, 0.0, 1);
+    // Outside the ring: black and unknown, and no depth anywhere.
+    EXPECT_EQ(f.mask.at(0, 0), Mask::kUnknown);
+    EXPECT_EQ(f.mask.at(60, 80 - 2), Mask::kUnknown);               // inside the inner radius
+    EXPECT_LT(cv::mean(f.image(cv::Rect(0, 0, 20, 20)))[1], 25.0);  // sensor noise only
+    EXPECT_EQ(cv::countNonZero(f.depth_mm), 0);
+    // Each panorama column's truth: the obstacle foot lies along the column's bearing, and
+    // the floor seen at the boundary's lower edge (elevation linear in the radius) is where
+    // the foot is: ranges agree within the radial size of a pixel there.
+    const OmniProjection& o = *renderer.config().omni;
+    const double height = renderer.camera().mounting.height_m;
+    int checked = 0;
+    for (int u = 0; u < ring->columns; ++u) {
+        const auto cu = static_cast<std::size_t>(u);
+        const float range = f.floor_range_m[cu];
+        if (!std::isfinite(range) || range > 3.0f) continue;
+        const double bearing = panorama.bearing_of_column(u);
+        const Eigen::Vector2d& foot = f.foot_robot[cu];
+        EXPECT_NEAR(std::atan2(foot.y(), foot.x()), std::remainder(bearing, 2 * M_PI), 0.02)
+            << "column " << u;
+        auto floor_distance = [&](double row) {
+            return height / std::tan(-omni_elevation_rad(o, panorama.radius_of_row(row)));
+        };
+        const double row = f.boundary_row[cu];
+        const double near = floor_distance(row + 1.5), far = floor_distance(row - 0.5);
+        EXPECT_GE(range, near) << "column " << u;
+        EXPECT_LE(range, far) << "column " << u;
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+}
+
+TEST(OmniRenderer, TruthBoundaryIsTheFirstNonFloorRingPointFromTheInside) {
+    // Slow reference: cast every panorama sample's ray (no shortcut) from the inner radius out.
+    const Renderer renderer(testing::small_room(), testing::small_camera(), omni_config());
+    const auto ring = renderer.omni_ring();
+    const camera::OmniUnwarper panorama(*ring);
+    const OmniProjection& o = *renderer.config().omni;
+    const Pose2 pose(5.0, 4.0, -2.5);
+    const RenderedFrame f = renderer.render(pose, 0.0, 2);
+    const Eigen::Vector3d origin(pose.x, pose.y, renderer.camera().mounting.height_m);
+    int with_boundary = 0, agree_with_pixels = 0;
+    for (int u = 0; u < ring->columns; ++u) {
+        int first = -1;
+        Surface first_surface = Surface::kNone;
+        for (int r = panorama.size().height - 1; r >= 0 && first < 0; --r) {
+            const double el = omni_elevation_rad(o, panorama.radius_of_row(r));
+            const double az = panorama.bearing_of_column(u) + pose.theta;
+            const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                    std::sin(el));
+            first_surface = renderer.scene().cast(origin, d, 1e4).surface;
+            if (first_surface != Surface::kFloor) first = r;
+        }
+        const float row = f.boundary_row[static_cast<std::size_t>(u)];
+        const bool obstacle =
+            first >= 0 && first_surface != Surface::kCeiling && first_surface != Surface::kNone;
+        ASSERT_EQ(std::isfinite(row), obstacle) << "column " << u;
+        if (!obstacle) continue;
+        ASSERT_EQ(static_cast<int>(row), first) << "column " << u;
+        ++with_boundary;
+        // The rendered image's pixel nearest to the boundary sample shows an obstacle too,
+        // except where the nearest pixel looks past a thin leg.
+        const double theta = panorama.bearing_of_column(u), radius = panorama.radius_of_row(row);
+        const int pv = static_cast<int>(std::lround(ring->centre_v_px - radius * std::sin(theta)));
+        const int pu = static_cast<int>(std::lround(ring->centre_u_px + radius * std::cos(theta)));
+        agree_with_pixels += f.mask.at(pv, pu) != Mask::kTraversable;
+    }
+    EXPECT_GT(with_boundary, 150);
+    EXPECT_GT(agree_with_pixels, 0.8 * with_boundary);  // 87 % at this small ring
+}
+
+TEST(OmniRenderer, RejectsARingInsideOut) {
+    RenderConfig c = omni_config();
+    c.omni->outer_radius_px = c.omni->inner_radius_px;
+    EXPECT_THROW(Renderer(testing::small_room(), testing::small_camera(), c),
+                 std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace monoscan::sim
