@@ -238,6 +238,13 @@ RenderConfig omni_config() {
     return c;
 }
 
+/// One omnidirectional renderer of the small room for the tests below (the bake is the slow
+/// part under the sanitizers).
+const Renderer& omni_renderer() {
+    static const Renderer renderer(testing::small_room(), testing::small_camera(), omni_config());
+    return renderer;
+}
+
 /// The mirror model written out: elevation linear in the radius.
 double omni_elevation_rad(const OmniProjection& o, double radius_px) {
     const double frac = (radius_px - o.inner_radius_px) / (o.outer_radius_px - o.inner_radius_px);
@@ -246,7 +253,7 @@ double omni_elevation_rad(const OmniProjection& o, double radius_px) {
 }
 
 TEST(OmniRenderer, RingPixelsSeeAlongTheirBearingAndElevation) {
-    const Renderer renderer(testing::small_room(), testing::small_camera(), omni_config());
+    const Renderer& renderer = omni_renderer();
     const auto ring = renderer.omni_ring();
     ASSERT_TRUE(ring);
     EXPECT_EQ(ring->columns, 160);
@@ -286,7 +293,7 @@ TEST(OmniRenderer, RingPixelsSeeAlongTheirBearingAndElevation) {
 
 TEST(OmniRenderer, TruthBoundaryIsTheFirstNonFloorRingPointFromTheInside) {
     // Slow reference: cast every panorama sample's ray (no shortcut) from the inner radius out.
-    const Renderer renderer(testing::small_room(), testing::small_camera(), omni_config());
+    const Renderer& renderer = omni_renderer();
     const auto ring = renderer.omni_ring();
     const camera::OmniUnwarper panorama(*ring);
     const OmniProjection& o = *renderer.config().omni;
