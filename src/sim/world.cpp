@@ -184,7 +184,10 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
     try {
         w.render.validate();
     } catch (const std::invalid_argument& e) {
-        return WorldProblem{"render", e.what()};
+        // validate() prefixes its message with the item name already.
+        std::string message = e.what();
+        if (message.starts_with("render: ")) message.erase(0, 8);
+        return WorldProblem{"render", message};
     }
     for (std::size_t i = 0; i < w.waypoints.size(); ++i)
         if (!finite2(w.waypoints[i]))
