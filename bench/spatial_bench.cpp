@@ -90,7 +90,10 @@ void BM_Spatial_MclUpdate1000x60(benchmark::State& state) {
     const RangeScan scan = cast(world, truth, 640, std::numbers::pi / 3, 5.0);
     double t = 0.0;
     for (auto _ : state) {
-        t += 0.01;  // a small odometry step each update, so the motion model runs too
+        // A small odometry step each update, so the motion model runs too; back and forth, so
+        // the cloud stays on the scan's pose (one way, it drifted off by about 1 cm per update
+        // and the time per update depended on the number of iterations).
+        t = t == 0.0 ? 0.01 : 0.0;
         const auto r = mcl.update(Pose2(t, 0.0, 0.0), scan);
         benchmark::DoNotOptimize(r.estimate.x);
     }

@@ -46,11 +46,14 @@ class LikelihoodField {
         double x0_m, y0_m, x1_m, y1_m;
     };
     /// min_distance_along of every segment into `out` (same size): the same values, bit for
-    /// bit, several times faster for many rays: kTraceLanes traces run interleaved (each is a
-    /// chain of dependent loads; interleaved, they overlap), and a lane whose ray is done takes
-    /// the next one. Throws std::invalid_argument when the sizes differ.
+    /// bit, several times faster for many rays: kTraceLanes traces step in lock-step (each is
+    /// a chain of dependent loads; side by side, the loads overlap; with SSE2 two lanes share a
+    /// register), and a lane whose ray is done takes the next one. Throws
+    /// std::invalid_argument when the sizes differ.
     void min_distances_along(std::span<const Segment> segments, std::span<float> out) const;
-    static constexpr std::size_t kTraceLanes = 8;
+    /// 64: on the MCL benchmark 8 lanes took 1.8 times as long, 32 lanes 1.15 times, 128 lanes
+    /// no less (docs/spatial.md).
+    static constexpr std::size_t kTraceLanes = 64;
 
     /// Row-major offsets of the free cells.
     const std::vector<std::size_t>& free_cells() const { return free_cells_; }
@@ -58,8 +61,8 @@ class LikelihoodField {
     bool is_free(double x_m, double y_m) const;
 
   private:
-    /// The sphere traces of `count` segments on N interleaved lanes (N = 1 serves
-    /// min_distance_along).
+    /// The sphere traces of `count` segments on N lock-step lanes (N = 1 serves
+    /// min_distance_along), N <= 64.
     template <std::size_t N>
     void trace(const Segment* segments, std::size_t count, float* out) const;
 

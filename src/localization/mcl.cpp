@@ -5,6 +5,7 @@
 #include <map>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 namespace monoscan::localization {
 
@@ -127,47 +128,47 @@ void MonteCarloLocalizer::select_beams(const RangeScan& scan, const Pose2& T_rob
     }
 }
 
-double MonteCarloLocalizer::log_p(const Beam& b, double d) const {
-    // Likelihood field model (PR 6.4): p = z_hit exp(-d^2 / 2 sigma^2) + z_rand
-    // (unnormalised) for the end point's distance d to the nearest surface; a free ray's
-    // p = z_hit (1 - exp(-d^2 / 2 sigma^2)) + z_rand for its closest approach d.
-    const double u = d * d * b.inv_var;
-    const double fi = std::min(u * table_step_inv_, double(kTableSize));
-    const std::size_t k = static_cast<std::size_t>(fi + 0.5);
-    return b.free_ray ? log_p_free_table_[k] : log_p_table_[k];
-}
-
 void MonteCarloLocalizer::compute_log_likelihoods() {
     const std::size_t n = particles_.size();
     log_likelihoods_.assign(n, 0.0);
-    std::size_t free_rays = 0;
-    for (const Beam& b : beams_) free_rays += b.free_ray;
+    hit_beams_.clear();
+    free_beams_.clear();
+    for (const Beam& b : beams_) (b.free_ray ? free_beams_ : hit_beams_).push_back(b);
+    // Likelihood field model (PR 6.4): p = z_hit exp(-d^2 / 2 sigma^2) + z_rand
+    // (unnormalised) for the end point's distance d to the nearest surface; a free ray's
+    // p = z_hit (1 - exp(-d^2 / 2 sigma^2)) + z_rand for its closest approach d. Looked up in
+    // a table of u = d^2 / sigma^2 (exp and log cost far more than the lookup).
+    const double step_inv = table_step_inv_;
+    auto log_p = [step_inv](const float* table, double inv_var, double d) {
+        const double fi = std::min(d * d * inv_var * step_inv, double(kTableSize));
+        return double(table[static_cast<std::size_t>(fi + 0.5)]);
+    };
     // Hits: one distance lookup each.
     rotations_.resize(n);
+    const float* hit_table = log_p_table_.data();
     for (std::size_t i = 0; i < n; ++i) {
         const Pose2& pose = particles_[i].pose;
         const double c = std::cos(pose.theta), s = std::sin(pose.theta);
         rotations_[i] = {c, s};
         double sum = 0.0;
-        for (const Beam& b : beams_) {
-            if (b.free_ray) continue;
-            sum +=
-                log_p(b, field_.distance(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y));
-        }
+        for (const Beam& b : hit_beams_)
+            sum += log_p(hit_table, b.inv_var,
+                         field_.distance(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y));
         log_likelihoods_[i] = sum;
     }
-    if (free_rays == 0) return;
+    if (free_beams_.empty()) return;
     // Free rays, beam-major within a chunk of particles: neighbouring segments are the same
     // beam from nearby poses, so the interleaved traces take about as many steps. The chunk
-    // bounds the buffer (global localization starts with tens of thousands of particles).
-    constexpr std::size_t kChunk = 256;
+    // bounds the buffer (global localization starts with tens of thousands of particles);
+    // each min_distances_along call ends with its lanes running dry, so not too small.
+    constexpr std::size_t kChunk = 1024;
+    const float* free_table = log_p_free_table_.data();
     for (std::size_t begin = 0; begin < n; begin += kChunk) {
         const std::size_t count = std::min(kChunk, n - begin);
-        segments_.resize(free_rays * count);
-        traced_.resize(free_rays * count);
+        segments_.resize(free_beams_.size() * count);
+        traced_.resize(free_beams_.size() * count);
         std::size_t k = 0;
-        for (const Beam& b : beams_) {
-            if (!b.free_ray) continue;
+        for (const Beam& b : free_beams_) {
             for (std::size_t i = begin; i < begin + count; ++i) {
                 const Pose2& pose = particles_[i].pose;
                 const auto [c, s] = rotations_[i];
@@ -177,11 +178,9 @@ void MonteCarloLocalizer::compute_log_likelihoods() {
         }
         field_.min_distances_along(segments_, traced_);
         k = 0;
-        for (const Beam& b : beams_) {
-            if (!b.free_ray) continue;
+        for (const Beam& b : free_beams_)
             for (std::size_t i = begin; i < begin + count; ++i)
-                log_likelihoods_[i] += log_p(b, traced_[k++]);
-        }
+                log_likelihoods_[i] += log_p(free_table, b.inv_var, traced_[k++]);
     }
 }
 
@@ -223,8 +222,7 @@ UpdateResult MonteCarloLocalizer::update(const Pose2& odom, const RangeScan& sca
                                     (field_.is_free(pose.x, pose.y) ? 0.0 : log_non_free);
         }
         compute_log_likelihoods();
-        result.likelihood_exponent = tempered_exponent();
-        result.neff = weigh(result.likelihood_exponent);
+        std::tie(result.likelihood_exponent, result.neff) = tempered_exponent();
         const auto wanted = static_cast<std::size_t>(config_.particles);
         if (n > wanted) {  // the oversampled global start: keep the likeliest share
             low_variance_resample(particles_, scratch_, rng_, wanted);
@@ -263,18 +261,19 @@ double MonteCarloLocalizer::weigh(double exponent) {
     return total * total / total_sq;  // N_eff of the normalised weights
 }
 
-double MonteCarloLocalizer::tempered_exponent() {
+std::pair<double, double> MonteCarloLocalizer::tempered_exponent() {
     const double full = config_.log_likelihood_scale;
-    if (config_.min_neff_ratio <= 0.0) return full;
+    if (config_.min_neff_ratio <= 0.0) return {full, weigh(full)};
     const double wanted = config_.min_neff_ratio * weigh(0.0);
-    if (weigh(full) >= wanted) return full;
+    const double neff_full = weigh(full);
+    if (neff_full >= wanted) return {full, neff_full};  // the weights are set already
     // N_eff falls monotonically with the exponent: bisect for the largest one that keeps it.
     double lo = 0.0, hi = full;
     for (int iteration = 0; iteration < 12; ++iteration) {
         const double mid = 0.5 * (lo + hi);
         (weigh(mid) >= wanted ? lo : hi) = mid;
     }
-    return lo;
+    return {lo, weigh(lo)};
 }
 
 void MonteCarloLocalizer::low_variance_resample(const std::vector<Particle>& particles,

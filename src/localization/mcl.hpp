@@ -95,12 +95,11 @@ class MonteCarloLocalizer {
     /// log_likelihoods_[i] = sum over beams of log p for particle i. Free rays are traced
     /// beam by beam over chunks of particles (LikelihoodField::min_distances_along).
     void compute_log_likelihoods();
-    /// log p of a beam whose distance (hit) or closest approach (free ray) is d.
-    double log_p(const Beam& beam, double d) const;
     /// Sets the normalised weights prior * likelihood^exponent; returns their N_eff.
     double weigh(double exponent);
-    /// The likelihood exponent of adaptive tempering (config.min_neff_ratio).
-    double tempered_exponent();
+    /// The likelihood exponent of adaptive tempering (config.min_neff_ratio) and the N_eff of
+    /// the weights, which it leaves set with that exponent.
+    std::pair<double, double> tempered_exponent();
 
     LocalizationConfig config_;
     const LikelihoodField& field_;
@@ -108,6 +107,7 @@ class MonteCarloLocalizer {
     std::vector<Particle> particles_, scratch_;
     std::vector<double> prior_log_weights_, log_likelihoods_;
     std::vector<Beam> beams_;
+    std::vector<Beam> hit_beams_, free_beams_;          ///< beams_ split, each in beams_' order
     std::vector<LikelihoodField::Segment> segments_;    ///< free rays of a chunk of particles
     std::vector<float> traced_;                         ///< their closest approaches, metres
     std::vector<std::pair<double, double>> rotations_;  ///< cos, sin of each particle's heading
