@@ -99,8 +99,9 @@ void BM_PixelLaser_Classify(benchmark::State& state) {
 }
 BENCHMARK(BM_PixelLaser_Classify)->Unit(benchmark::kMicrosecond);
 
-void scan_benchmark(benchmark::State& state, int columns) {
-    const Fixture f(columns);
+void scan_benchmark(benchmark::State& state, int columns, double interpolate_within_px = 0.0) {
+    Fixture f(columns);
+    f.model.config.search.interpolate_within_px = interpolate_within_px;
     pipeline::PixelLaserScanner scanner(f.model, bench_camera());
     for (auto _ : state) {
         const auto& r = scanner.scan(f.test, 0.0);
@@ -114,6 +115,14 @@ BENCHMARK(BM_PixelLaser_Scan32Columns_640x480)->Unit(benchmark::kMillisecond);
 
 void BM_PixelLaser_ScanAllColumns_640x480(benchmark::State& state) { scan_benchmark(state, 0); }
 BENCHMARK(BM_PixelLaser_ScanAllColumns_640x480)->Unit(benchmark::kMillisecond);
+
+// The approximation of ColumnSearchConfig::interpolate_within_px (off by default; see
+// docs/pixellaser.md): in-between columns whose coarse neighbours agree within 8 px are not
+// searched.
+void BM_PixelLaser_ScanAllColumnsInterpolated_640x480(benchmark::State& state) {
+    scan_benchmark(state, 0, 8.0);
+}
+BENCHMARK(BM_PixelLaser_ScanAllColumnsInterpolated_640x480)->Unit(benchmark::kMillisecond);
 
 // A model trained on 20 frames: read the file and build the classifier's two k-d trees.
 void BM_PixelLaser_LoadModel20Frames(benchmark::State& state) {

@@ -18,6 +18,10 @@ namespace knn_detail {
 
 constexpr int kMaxNeighbors = 128;
 constexpr int kMaxDims = 64;
+// traversable(): the floor query's search radius as a multiple of the d_trav at which the
+// decision flips. Smaller prunes more but proves less; of 1.0-3.0 on simulated lab frames
+// (instruction counts of whole scans), 1.1-1.25 were the cheapest.
+constexpr double kCapFactor = 1.25;
 
 // Row-major float samples as a nanoflann dataset.
 struct Samples {
@@ -61,54 +65,76 @@ AnyTree make_tree(const Samples& s) {
 }
 
 // The N nearest squared distances, ascending, as nanoflann::KNNResultSet keeps them (equal
-// distances keep the earlier one, so the multiset of the N smallest is the same). With a
-// stop rule (set_stop), the search ends as soon as the candidates found so far already prove
-// that the patch is traversable: the mean over the current N candidates is an upper bound of
-// the final mean (each sorted candidate is >= the final distance of the same rank, and the
-// sums run over the same ascending order with monotone rounding), so if
-// numerator / upper bound >= threshold, the exact score numerator / d is too.
+// distances keep the earlier one, so the multiset of the N smallest is the same), with their
+// square roots cached so the mean costs N additions. Two optional exact shortcuts:
+// - a stop rule (set_stop): once the set holds N candidates, their mean is an upper bound of
+//   the final mean (each sorted candidate is >= the final distance of the same rank, and the
+//   sums run over the same ascending order with monotone rounding), so the search ends as soon
+//   as that upper bound already decides;
+// - a radius cap (set_cap): only points with squared distance < cap are searched (the k-d tree
+//   prunes everything beyond it, which is what makes a far query cheap). When fewer than N
+//   points lie inside, the missing ones are all >= sqrt(cap) away, so lower_bound() (the found
+//   distances followed by sqrt(cap) for each missing one, summed in the same order) is a lower
+//   bound of the final mean; when N lie inside, the set is the exact answer.
 class NearestSet {
   public:
     using DistanceType = float;
     explicit NearestSet(std::size_t n) : n_(n) {}
 
-    /// Stop once numerator / mean_distance() >= threshold is certain.
-    void set_stop(double numerator, double threshold) {
-        numerator_ = numerator;
-        threshold_ = threshold;
-        bounded_ = true;
+    /// Stop once upper_decides(mean of the N candidates) is true.
+    template <class Decides>
+    void set_stop(const Decides& upper_decides) {
+        stop_ = &call<Decides>;
+        stop_context_ = &upper_decides;
     }
+    void set_cap(float cap_d2) { cap_ = cap_d2; }
     bool stopped() const { return stopped_; }
 
     std::size_t size() const { return count_; }
     bool full() const { return count_ == n_; }
-    float worstDist() const { return count_ == n_ ? d2_[n_ - 1] : kFar; }
+    float worstDist() const { return count_ == n_ ? d2_[n_ - 1] : cap_; }
     // nanoflann calls this for points closer than worstDist() at the start of a leaf;
     // returning false ends the search.
     bool addPoint(float d2, std::uint32_t /*index*/) {
         if (count_ == n_ && !(d2 < d2_[n_ - 1])) return true;
         std::size_t i = count_ < n_ ? count_++ : n_ - 1;
-        for (; i > 0 && d2_[i - 1] > d2; --i) d2_[i] = d2_[i - 1];
-        d2_[i] = d2;
-        if (bounded_ && count_ == n_) {
-            const double upper = mean_distance();
-            stopped_ = upper > 0.0 && numerator_ / upper >= threshold_;
+        for (; i > 0 && d2_[i - 1] > d2; --i) {
+            d2_[i] = d2_[i - 1];
+            d_[i] = d_[i - 1];
         }
+        d2_[i] = d2;
+        d_[i] = std::sqrt(static_cast<double>(d2));
+        if (stop_ && count_ == n_) stopped_ = stop_(stop_context_, mean_distance());
         return !stopped_;
     }
     // PixelLaser 2.3: mean Euclidean distance to the N nearest samples.
     double mean_distance() const {
         double sum = 0.0;
-        for (std::size_t i = 0; i < count_; ++i) sum += std::sqrt(static_cast<double>(d2_[i]));
+        for (std::size_t i = 0; i < count_; ++i) sum += d_[i];
         return count_ ? sum / static_cast<double>(count_) : 0.0;
+    }
+    /// With a cap and fewer than N points inside it: a lower bound of the final mean (above).
+    double lower_bound() const {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < count_; ++i) sum += d_[i];
+        const double missing = std::sqrt(static_cast<double>(cap_));
+        for (std::size_t i = count_; i < n_; ++i) sum += missing;
+        return sum / static_cast<double>(n_);
     }
 
   private:
+    template <class Decides>
+    static bool call(const void* context, double mean) {
+        return (*static_cast<const Decides*>(context))(mean);
+    }
     static constexpr float kFar = std::numeric_limits<float>::max();
     std::size_t n_, count_ = 0;
-    bool bounded_ = false, stopped_ = false;
-    double numerator_ = 0.0, threshold_ = 0.0;
+    float cap_ = kFar;
+    bool stopped_ = false;
+    bool (*stop_)(const void*, double) = nullptr;
+    const void* stop_context_ = nullptr;
     std::array<float, kMaxNeighbors> d2_{};
+    std::array<double, kMaxNeighbors> d_{};
 };
 
 // Exact N-nearest search (eps = 0) into `result`.
@@ -120,8 +146,8 @@ void find_nearest(const AnyTree& tree, const float* query, NearestSet& result) {
         tree);
 }
 
-double mean_knn_distance(const AnyTree& tree, const float* query, int n) {
-    NearestSet result(static_cast<std::size_t>(n));
+double mean_knn_distance(const AnyTree& tree, const float* query, std::size_t n) {
+    NearestSet result(n);
     find_nearest(tree, query, result);
     return result.mean_distance();
 }
@@ -223,6 +249,8 @@ struct KnnRatioClassifier::Impl {
     int dims = 0;
     Samples trav, untrav;  // standardised
     AnyTree trav_tree, untrav_tree;
+    // N, or the class size when a class has fewer samples (the mean over what there is).
+    std::size_t trav_neighbors = 0, untrav_neighbors = 0;
 };
 
 KnnRatioClassifier::KnnRatioClassifier(const std::vector<float>& traversable,
@@ -258,6 +286,9 @@ KnnRatioClassifier::KnnRatioClassifier(const std::vector<float>& traversable,
     };
     standardize(traversable, impl_->trav);
     standardize(untraversable, impl_->untrav);
+    const auto n = static_cast<std::size_t>(config.neighbors);
+    impl_->trav_neighbors = std::min(n, impl_->trav.kdtree_get_point_count());
+    impl_->untrav_neighbors = std::min(n, impl_->untrav.kdtree_get_point_count());
     impl_->trav_tree = make_tree(impl_->trav);
     impl_->untrav_tree = make_tree(impl_->untrav);
 }
@@ -269,9 +300,9 @@ KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept
 KnnScore KnnRatioClassifier::score_details(const float* features) const {
     std::array<float, kMaxDims> q{};
     impl_->standardization.apply(features, q.data());
-    const int n = impl_->config.neighbors;
-    const double d_trav = mean_knn_distance(impl_->trav_tree, q.data(), n);
-    const double d_untrav = mean_knn_distance(impl_->untrav_tree, q.data(), n);
+    const double d_trav = mean_knn_distance(impl_->trav_tree, q.data(), impl_->trav_neighbors);
+    const double d_untrav =
+        mean_knn_distance(impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
     return make_score(d_trav, d_untrav);
 }
 
@@ -282,17 +313,30 @@ double KnnRatioClassifier::score(const float* features) const {
 bool KnnRatioClassifier::traversable(const float* features) const {
     std::array<float, kMaxDims> q{};
     impl_->standardization.apply(features, q.data());
-    const int n = impl_->config.neighbors;
     const double threshold = impl_->config.threshold;
-    const double d_untrav = mean_knn_distance(impl_->untrav_tree, q.data(), n);
-    // The floor query may stop early once the patch is certainly traversable (most patches of
-    // a bottom-up search are floor); otherwise it is the exact d_trav.
-    NearestSet trav(static_cast<std::size_t>(n));
-    trav.set_stop(d_untrav, threshold);
+    // PixelLaser 2.3: scores below the threshold are untraversable.
+    const auto floor_for = [threshold](double d_trav, double d_untrav) {
+        return make_score(d_trav, d_untrav).score >= threshold;
+    };
+    // The obstacle query in full, then the floor query only as far as the decision needs (see
+    // NearestSet). The score falls as d_trav grows: an upper bound of d_trav that passes proves
+    // floor (most patches of a bottom-up search), a lower bound that fails proves an obstacle.
+    // Measured: cheaper than the other order on simulated lab frames and on the benchmark's.
+    const double d_untrav =
+        mean_knn_distance(impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
+    const auto upper_decides = [&](double upper) { return floor_for(upper, d_untrav); };
+    NearestSet trav(impl_->trav_neighbors);
+    trav.set_stop(upper_decides);
+    // Search only within kCapFactor times the d_trav at which the decision flips.
+    const double cap = kCapFactor * d_untrav / threshold;
+    trav.set_cap(
+        static_cast<float>(std::min(cap * cap, double{std::numeric_limits<float>::max()})));
     find_nearest(impl_->trav_tree, q.data(), trav);
     if (trav.stopped()) return true;
-    // PixelLaser 2.3: scores below the threshold are untraversable.
-    return make_score(trav.mean_distance(), d_untrav).score >= threshold;
+    if (trav.full()) return floor_for(trav.mean_distance(), d_untrav);  // exact
+    if (!floor_for(trav.lower_bound(), d_untrav)) return false;
+    return floor_for(mean_knn_distance(impl_->trav_tree, q.data(), impl_->trav_neighbors),
+                     d_untrav);
 }
 
 int KnnRatioClassifier::dims() const { return impl_->dims; }

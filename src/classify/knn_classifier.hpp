@@ -72,7 +72,9 @@ class KnnRatioClassifier {
     /// PixelLaser 2.3 traversability score of a raw feature vector (dims() floats).
     double score(const float* features) const;
     KnnScore score_details(const float* features) const;
-    /// score >= threshold.
+    /// score >= threshold, decided exactly without the whole floor query in most cases: the
+    /// obstacle query runs in full, then the floor query only within a radius around the
+    /// distance at which the decision flips, stopping as soon as its partial result decides.
     bool traversable(const float* features) const;
 
     int dims() const;

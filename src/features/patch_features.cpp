@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -61,6 +62,14 @@ inline Moments moments_from_sums(std::uint64_t s1u, std::uint64_t s2u, std::uint
         m.kurt = std::max(0.0, m4) / (m.var * m.var);
     }
     return m;
+}
+
+// The float feature of one moment (1 mean, 2 variance, 4 kurtosis) from its power sums.
+inline float feature_from_sums(const std::uint64_t* sums, int n, int moment) {
+    const bool fourth = moment == 4;
+    const Moments m =
+        moments_from_sums(sums[0], sums[1], fourth ? sums[2] : 0, fourth ? sums[3] : 0, n, fourth);
+    return static_cast<float>(moment == 1 ? m.mean : moment == 2 ? m.var : m.kurt);
 }
 
 }  // namespace
@@ -132,10 +141,13 @@ void PatchFeatureExtractor::prepare_strips(const cv::Mat& bgr, int top_row, int 
         throw std::invalid_argument("patch features: strip patch size does not fit the image");
     }
     // Same layout as the last call (the usual case: one search per frame): keep the buffers.
-    const bool same =
-        size == strip_layout_size_ && lefts == strip_request_ &&
-        strip_of_left_.size() == static_cast<std::size_t>(width_) &&
-        strips_.size() == static_cast<std::size_t>(height_ + 1) * strip_lefts_.size() * slots_;
+    const std::size_t rows = static_cast<std::size_t>(height_ + 1);
+    const std::size_t column_rows = rows * static_cast<std::size_t>(width_);
+    const bool sized = strip_sparse_ ? strips_.size() == rows * strip_lefts_.size() * slots_
+                                     : columns32_.size() == column_rows * narrow_slots_ &&
+                                           columns64_.size() == column_rows * wide_slots_;
+    const bool same = size == strip_layout_size_ && lefts == strip_request_ &&
+                      strip_of_left_.size() == static_cast<std::size_t>(width_) && sized;
     if (!same) {
         strip_lefts_.clear();
         strip_of_left_.assign(static_cast<std::size_t>(width_), -1);
@@ -153,8 +165,17 @@ void PatchFeatureExtractor::prepare_strips(const cv::Mat& bgr, int top_row, int 
                         static_cast<std::size_t>(width_) + static_cast<std::size_t>(size);
         strip_request_ = lefts;
         strip_layout_size_ = size;
-        strips_.assign(static_cast<std::size_t>(height_ + 1) * strip_lefts_.size() * slots_, 0);
-        row_prefix_.assign(static_cast<std::size_t>(width_ + 1) * slots_, 0);
+        // The bottom row (height) stays zero: the sums below the image.
+        if (strip_sparse_) {
+            strips_.assign(rows * strip_lefts_.size() * slots_, 0);
+            columns32_.clear();
+            columns64_.clear();
+        } else {
+            strips_.clear();
+            choose_column_widths(size);
+            columns32_.assign(column_rows * narrow_slots_, 0);
+            columns64_.assign(column_rows * wide_slots_, 0);
+        }
     }
     strip_size_ = size;
     extend_up(top_row);
@@ -239,58 +260,87 @@ void PatchFeatureExtractor::accumulate_integral_row(int r) {
     }
 }
 
-void PatchFeatureExtractor::accumulate_strip_row(int r) {
-    if (strip_sparse_) {
-        accumulate_sparse_strip_row(r);
-        return;
+namespace {
+
+// Largest |value| of a plane's source: 8-bit channels, or the Laws response bounded by 255 x
+// the absolute sums of its two 1-D factors.
+int max_abs_value(int source) {
+    if (source < kLawsBase) return 255;
+    const auto abs_sum = [](const int* k) {
+        return std::abs(k[0]) + std::abs(k[1]) + std::abs(k[2]);
+    };
+    const int f = source - kLawsBase;
+    return 255 * abs_sum(kLaws1d[f / 3]) * abs_sum(kLaws1d[f % 3]);
+}
+
+// dst[c] = below[c] + v[c]^power over [begin, end), in the arithmetic of T (wrapping: unsigned).
+// One simple loop per power so the compiler vectorises it.
+template <class T>
+void add_power(T* __restrict dst, const T* __restrict below, const std::int32_t* __restrict v,
+               int begin, int end, int power) {
+    using S = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    const auto x = [&](int c) { return static_cast<T>(static_cast<S>(v[c])); };
+    switch (power) {
+        case 1:
+            for (int c = begin; c < end; ++c) dst[c] = below[c] + x(c);
+            break;
+        case 2:
+            for (int c = begin; c < end; ++c) dst[c] = below[c] + x(c) * x(c);
+            break;
+        case 3:
+            for (int c = begin; c < end; ++c) dst[c] = below[c] + x(c) * x(c) * x(c);
+            break;
+        default:
+            for (int c = begin; c < end; ++c) {
+                const T x2 = x(c) * x(c);
+                dst[c] = below[c] + x2 * x2;
+            }
+            break;
     }
-    const int w = width_;
-    const std::size_t slots = static_cast<std::size_t>(slots_);
-    // 1. Running sums along the row of every power, one plane at a time (the inner loops run
-    //    over contiguous pixels with a fixed power count).
-    std::uint64_t* prefix = row_prefix_.data();
+}
+
+}  // namespace
+
+void PatchFeatureExtractor::choose_column_widths(int size) {
+    slot_column_index_.assign(static_cast<std::size_t>(slots_), 0);
+    slot_wide_.assign(static_cast<std::size_t>(slots_), false);
+    narrow_slots_ = wide_slots_ = 0;
+    const double area = static_cast<double>(size) * size;
     for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
-        const std::int32_t* v = row_values_.data() + p * w;
-        std::uint64_t* out = prefix + offset_of_plane_[p];
-        if (powers_of_plane_[p] == 2) {
-            std::uint64_t s1 = 0, s2 = 0;
-            out[0] = out[1] = 0;
-            for (int c = 0; c < w; ++c) {
-                const auto x = static_cast<std::uint64_t>(static_cast<std::int64_t>(v[c]));
-                s1 += x;
-                s2 += x * x;
-                std::uint64_t* o = out + static_cast<std::size_t>(c + 1) * slots;
-                o[0] = s1;
-                o[1] = s2;
-            }
-        } else {
-            std::uint64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
-            out[0] = out[1] = out[2] = out[3] = 0;
-            for (int c = 0; c < w; ++c) {
-                const auto x = static_cast<std::uint64_t>(static_cast<std::int64_t>(v[c]));
-                const std::uint64_t x2 = x * x;
-                s1 += x;
-                s2 += x2;
-                s3 += x2 * x;
-                s4 += x2 * x2;
-                std::uint64_t* o = out + static_cast<std::size_t>(c + 1) * slots;
-                o[0] = s1;
-                o[1] = s2;
-                o[2] = s3;
-                o[3] = s4;
-            }
+        const double a = max_abs_value(channel_of_plane_[p]);
+        double bound = area;  // area x a^e: the largest |patch sum| of the e-th power
+        for (int e = 0; e < powers_of_plane_[p]; ++e) {
+            bound *= a;
+            const auto k = static_cast<std::size_t>(offset_of_plane_[p] + e);
+            slot_wide_[k] = bound >= 2147483648.0;  // 2^31: the sum must fit an int32
+            slot_column_index_[k] = slot_wide_[k] ? wide_slots_++ : narrow_slots_++;
         }
     }
-    // 2. Strip row r = strip row r + 1 + this row's patch-wide sums at every left edge.
-    const std::size_t n = strip_lefts_.size();
-    std::uint64_t* dst = strips_.data() + static_cast<std::size_t>(r) * n * slots;
-    const std::uint64_t* below = dst + n * slots;
-    const std::size_t width_slots = static_cast<std::size_t>(strip_size_) * slots;
-    for (std::size_t j = 0; j < n; ++j) {
-        const std::uint64_t* lo = prefix + static_cast<std::size_t>(strip_lefts_[j]) * slots;
-        const std::uint64_t* hi = lo + width_slots;
-        for (std::size_t k = 0; k < slots; ++k) {
-            dst[j * slots + k] = below[j * slots + k] + (hi[k] - lo[k]);
+}
+
+void PatchFeatureExtractor::accumulate_column_row(int r) {
+    const int w = width_;
+    const auto wz = static_cast<std::size_t>(w);
+    // Only the pixel columns some strip covers.
+    const int begin =
+        strip_lefts_.empty() ? 0 : *std::min_element(strip_lefts_.begin(), strip_lefts_.end());
+    const int end = strip_lefts_.empty()
+                        ? 0
+                        : *std::max_element(strip_lefts_.begin(), strip_lefts_.end()) + strip_size_;
+    for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
+        const std::int32_t* v = row_values_.data() + p * wz;
+        for (int e = 0; e < powers_of_plane_[p]; ++e) {
+            const auto k = static_cast<std::size_t>(offset_of_plane_[p] + e);
+            const auto j = static_cast<std::size_t>(slot_column_index_[k]);
+            if (slot_wide_[k]) {
+                const std::size_t row = static_cast<std::size_t>(wide_slots_) * wz;
+                std::uint64_t* dst = columns64_.data() + static_cast<std::size_t>(r) * row + j * wz;
+                add_power(dst, dst + row, v, begin, end, e + 1);
+            } else {
+                const std::size_t row = static_cast<std::size_t>(narrow_slots_) * wz;
+                std::uint32_t* dst = columns32_.data() + static_cast<std::size_t>(r) * row + j * wz;
+                add_power(dst, dst + row, v, begin, end, e + 1);
+            }
         }
     }
 }
@@ -355,10 +405,12 @@ void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
     }
     for (int r = row_end - 1; r >= row_begin; --r) {
         fill_row_values(r);
-        if (strip_size_ > 0)
-            accumulate_strip_row(r);
-        else
+        if (strip_size_ == 0)
             accumulate_integral_row(r);
+        else if (strip_sparse_)
+            accumulate_sparse_strip_row(r);
+        else
+            accumulate_column_row(r);
     }
 }
 
@@ -375,6 +427,10 @@ void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
     const std::uint64_t* b = nullptr;  // ... from y + size down (subtracted)
     const std::uint64_t* a_right = nullptr;
     const std::uint64_t* b_right = nullptr;
+    if (strip_size_ > 0 && !strip_sparse_) {
+        compute_from_columns(x, y, size, out);
+        return;
+    }
     if (strip_size_ > 0) {
         const std::size_t n = strip_lefts_.size() * static_cast<std::size_t>(slots_);
         const std::size_t j = static_cast<std::size_t>(strip_of_left_[x]) * slots_;
@@ -400,10 +456,40 @@ void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
             const int k = off + e;
             sums[e] = a_right ? a_right[k] - a[k] - b_right[k] + b[k] : a[k] - b[k];
         }
-        const Moments m = moments_from_sums(sums[0], sums[1], powers == 4 ? sums[2] : 0,
-                                            powers == 4 ? sums[3] : 0, n, powers == 4);
-        const int moment = feature_moment_[i];
-        out[i] = static_cast<float>(moment == 1 ? m.mean : moment == 2 ? m.var : m.kurt);
+        out[i] = feature_from_sums(sums, n, feature_moment_[i]);
+    }
+}
+
+void PatchFeatureExtractor::compute_from_columns(int x, int y, int size, float* out) const {
+    const auto wz = static_cast<std::size_t>(width_);
+    const std::size_t row32 = static_cast<std::size_t>(narrow_slots_) * wz;
+    const std::size_t row64 = static_cast<std::size_t>(wide_slots_) * wz;
+    const auto top = static_cast<std::size_t>(y), bottom = static_cast<std::size_t>(y + size);
+    const auto left = static_cast<std::size_t>(x);
+    std::uint64_t sums[4];
+    for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
+        const int p = feature_plane_[i];
+        const int powers = feature_moment_[i] == 4 ? 4 : 2;
+        for (int e = 0; e < powers; ++e) {
+            const auto k = static_cast<std::size_t>(offset_of_plane_[p] + e);
+            const std::size_t j = static_cast<std::size_t>(slot_column_index_[k]) * wz + left;
+            if (slot_wide_[k]) {
+                const std::uint64_t* a = columns64_.data() + top * row64 + j;
+                const std::uint64_t* b = columns64_.data() + bottom * row64 + j;
+                std::uint64_t sum = 0;
+                for (int c = 0; c < size; ++c) sum += a[c] - b[c];
+                sums[e] = sum;
+            } else {
+                // Exact modulo 2^32 and the true sum fits an int32 (choose_column_widths).
+                const std::uint32_t* a = columns32_.data() + top * row32 + j;
+                const std::uint32_t* b = columns32_.data() + bottom * row32 + j;
+                std::uint32_t sum = 0;
+                for (int c = 0; c < size; ++c) sum += a[c] - b[c];
+                sums[e] = static_cast<std::uint64_t>(
+                    static_cast<std::int64_t>(static_cast<std::int32_t>(sum)));
+            }
+        }
+        out[i] = feature_from_sums(sums, size * size, feature_moment_[i]);
     }
 }
 

@@ -14,8 +14,10 @@
 // few known left edges, e.g. the columns of a bottom-up search: instead of a 2-D integral image
 // it keeps, per left edge, the bottom-up running sums of the patch-wide row sums, so memory
 // traffic scales with the number of left edges rather than the image width (32 columns
-// touch 20 times less memory than the whole-width integral). The sums are the same exact
-// integers, so both modes give identical feature vectors.
+// touch 20 times less memory than the whole-width integral). With many overlapping left edges
+// (every column) it keeps the bottom-up running sums of each pixel column instead, in 32 bits
+// where that is exact, and compute() adds the patch's columns. The sums are the same exact
+// integers, so all modes give identical feature vectors.
 //
 // Not thread-safe while preparing; compute() is const and may run concurrently.
 
@@ -69,8 +71,10 @@ class PatchFeatureExtractor {
     void process_rows(int row_begin, int row_end);  // rows [row_begin, row_end), bottom-up
     void fill_row_values(int r);                    // channel values of row r, per plane
     void accumulate_integral_row(int r);            // 2-D integral row r from row r + 1
-    void accumulate_strip_row(int r);               // strip sums row r from row r + 1
-    void accumulate_sparse_strip_row(int r);        // same, summing each strip directly
+    void accumulate_column_row(int r);              // dense strips: column sums row r
+    void accumulate_sparse_strip_row(int r);        // few strips: strip sums row r, directly
+    void choose_column_widths(int size);            // 32- or 64-bit column sums per slot
+    void compute_from_columns(int x, int y, int size, float* out) const;  // dense strips
 
     FeatureSet set_;
     int width_ = 0, height_ = 0;
@@ -89,14 +93,25 @@ class PatchFeatureExtractor {
     std::vector<int> feature_plane_, feature_moment_;
     std::vector<std::int32_t> row_values_;  // scratch: one row of channel values per plane
     std::vector<int> vertical_;             // scratch: vertical L3, E3, S3 sums of one row
-    // Strip mode: strip_size_ > 0; strip_of_left_[x] = strip index or -1; strips_ holds
-    // (height + 1) x lefts x slots_ bottom-up running sums; row_prefix_ is one row's running
-    // sums along x of every power ((width + 1) x slots_).
+    // Strip mode: strip_size_ > 0; strip_of_left_[x] = strip index or -1; with few lefts
+    // (strip_sparse_) strips_ holds (height + 1) x lefts x slots_ bottom-up running sums of the
+    // patch-wide row sums, otherwise the column sums below hold the frame.
     int strip_size_ = 0, strip_layout_size_ = 0;  // active strip size (0 = 2-D); layout's
     std::vector<int> strip_request_;  // the lefts of the last prepare_strips call, as given
     std::vector<int> strip_lefts_, strip_of_left_;  // distinct lefts; left -> index or -1
     bool strip_sparse_ = false;  // few lefts: sum each strip directly (no whole-row sums)
-    std::vector<std::uint64_t> strips_, row_prefix_;
+    std::vector<std::uint64_t> strips_;
+    // Dense strips (many overlapping left edges): per power slot, the bottom-up running sums of
+    // each pixel column ((height + 1) x width per slot, row-major, slot-major within a row), so
+    // a row costs one vectorisable add per pixel and slot; compute() then adds the size
+    // columns of the patch. A slot whose every size x size patch sum fits in 31 bits is kept
+    // in 32 bits (the column sums wrap modulo 2^32, the patch sum is still exact), the others
+    // in 64.
+    std::vector<int> slot_column_index_;  // slot -> index among its width's slots
+    std::vector<bool> slot_wide_;         // slot -> kept in 64 bits
+    int narrow_slots_ = 0, wide_slots_ = 0;
+    std::vector<std::uint32_t> columns32_;
+    std::vector<std::uint64_t> columns64_;
 };
 
 /// Slow, obvious reference for tests: converts the image, filters it by direct 3x3 loops

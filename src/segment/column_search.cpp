@@ -40,6 +40,7 @@ void ColumnSearchConfig::validate() const {
     require(fine_margin_px >= 0, "fine_margin_px", "must be >= 0");
     require(top_row >= 0, "top_row", "must be >= 0");
     require(confirm_patches >= 1, "confirm_patches", "must be >= 1");
+    require(interpolate_within_px >= 0.0, "interpolate_within_px", "must be >= 0 (0 = off)");
 }
 
 std::vector<int> evenly_spaced_columns(int width, int count) {
@@ -106,10 +107,18 @@ ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { co
 bool ColumnSearcher::traversable_at(int x, int y) {
     const int s = config_.patch_size;
     const int left = patch_left(x, width_, s);
+    // Columns that share a patch left edge (the clamped ones near the image sides, repeated
+    // beam columns) share their patches: same rectangle, same answer.
+    const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                            static_cast<std::size_t>(left);
+    if (memo_stamp_[key] == generation_) return memo_value_[key] != 0;
     if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
     extractor_->compute(left, y, s, feature_.data());
     ++classified_;
-    return classifier_->traversable(feature_.data());
+    const bool traversable = classifier_->traversable(feature_.data());
+    memo_stamp_[key] = generation_;
+    memo_value_[key] = traversable ? 1 : 0;
+    return traversable;
 }
 
 bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {
@@ -187,6 +196,13 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     top_ = std::min(config_.top_row, height_ - config_.patch_size);
     feature_.resize(static_cast<std::size_t>(extractor.dims()));
     classified_ = 0;
+    // A new generation forgets the last frame's answers without clearing the table.
+    const std::size_t cells = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    if (memo_stamp_.size() != cells || ++generation_ == 0) {
+        memo_stamp_.assign(cells, 0);
+        memo_value_.assign(cells, 0);
+        generation_ = 1;
+    }
 
     const std::size_t n = columns.size();
     out.columns = columns;
@@ -220,7 +236,15 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     for (std::size_t k = 0; k + 1 < coarse.size(); ++k) {
         const std::size_t a = coarse[k], b = coarse[k + 1];
         const float ra = out.raw_rows[a], rb = out.raw_rows[b];
+        // Approximation (off by default): neighbours that agree give the row without a search.
+        const bool agree = config_.interpolate_within_px > 0.0 && std::isfinite(ra) &&
+                           std::isfinite(rb) && std::abs(ra - rb) <= config_.interpolate_within_px;
         for (std::size_t i = a + 1; i < b; ++i) {
+            if (agree) {
+                const double t = static_cast<double>(i - a) / static_cast<double>(b - a);
+                out.raw_rows[i] = static_cast<float>(ra + t * (rb - ra));
+                continue;
+            }
             // Start near the boundary interpolated from the two neighbours; across a jump
             // (a nearer obstacle on one side) start below the lower of the two, so the search
             // from below still meets the nearer obstacle first.

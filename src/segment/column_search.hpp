@@ -15,6 +15,7 @@
 // from the bottom, the others only around the boundary interpolated from their coarse
 // neighbours (DESIGN.md "Where the time goes").
 
+#include <cstdint>
 #include <vector>
 
 #include "classify/knn_classifier.hpp"
@@ -42,6 +43,13 @@ struct ColumnSearchConfig {
     /// so the raw row sits above the true one by a texture-dependent amount;
     /// train_pixellaser measures it on the training frames (median of true - raw).
     double raw_offset_px = 0.0;
+    /// Coarse-to-fine approximation, 0 = off (default, exact search of every column): an
+    /// in-between column whose two coarse neighbours' raw rows differ by at most this many
+    /// pixels takes the row interpolated between them without classifying (it is still
+    /// snapped to the nearest edge). Saves most in-between classifications on smooth
+    /// boundaries; misses an obstacle narrower than the coarse grid standing in front of
+    /// agreeing neighbours.
+    double interpolate_within_px = 0.0;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
@@ -93,6 +101,10 @@ class ColumnSearcher {
 
     ColumnSearchConfig config_;
     std::size_t classified_ = 0;
+    // Answers of this frame per (patch row, left edge): valid where stamp == generation_.
+    std::vector<std::uint32_t> memo_stamp_;
+    std::vector<std::uint8_t> memo_value_;
+    std::uint32_t generation_ = 0;
     std::vector<float> feature_;                            // scratch feature vector
     features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
     const classify::KnnRatioClassifier* classifier_ = nullptr;

@@ -41,6 +41,26 @@ TEST(KnnRatioClassifier, MatchesBruteForce) {
     }
 }
 
+// The bounded second query: for queries well inside one class, far from the other (where the
+// radius cap prunes most and the lower bound decides), near the decision boundary, and with a
+// class smaller than N, the decision is the exact score's.
+TEST(KnnRatioClassifier, BoundedSecondQueryDecidesExactly) {
+    const int dims = 6;
+    const auto trav = gaussian_samples(300, dims, 0.0, 7);
+    const auto untrav = gaussian_samples(300, dims, 3.0, 8);
+    const auto small = gaussian_samples(4, dims, 3.0, 9);
+    for (const double offset : {-1.0, 0.0, 1.5, 3.0, 4.0}) {
+        const auto queries = gaussian_samples(60, dims, offset, 10);
+        for (const auto* obstacles : {&untrav, &small}) {
+            const KnnRatioClassifier clf(trav, *obstacles, dims, {.neighbors = 10});
+            for (std::size_t i = 0; i < queries.size(); i += dims) {
+                const bool exact = clf.score(queries.data() + i) >= 0.8;
+                EXPECT_EQ(clf.traversable(queries.data() + i), exact) << offset;
+            }
+        }
+    }
+}
+
 // traversable() may stop the floor query early; its decision must still be the exact one,
 // also for queries whose score lies right at the threshold and for several neighbour counts.
 TEST(KnnRatioClassifier, EarlyStoppingDecisionEqualsExactScore) {

@@ -96,6 +96,38 @@ TEST(PatchFeatures, LazyBottomUpPreparationEqualsFullPreparation) {
 // Strip mode keeps only the strips of given left edges; the sums are the same exact integers,
 // so the features must equal the 2-D integral's bit for bit, sparse (few strips, summed
 // directly) and dense (running sums of whole rows) alike, also when extended upward.
+// Dense strips keep most power sums in 32 bits; extreme images (0/255 stripes and checks,
+// the largest Laws responses) and a patch large enough to need 64 bits for some of them must
+// still give the 2-D integral's features bit for bit.
+TEST(PatchFeatures, DenseStripsAreExactOnExtremeImages) {
+    cv::Mat img(60, 90, CV_8UC3);
+    for (int r = 0; r < img.rows; ++r) {
+        for (int c = 0; c < img.cols; ++c) {
+            const bool on = r < 30 ? (r + c) % 2 == 0 : (c / 2) % 2 == 0;
+            img.at<cv::Vec3b>(r, c) = on ? cv::Vec3b(255, 255, 255) : cv::Vec3b(0, 0, 0);
+        }
+    }
+    const FeatureSet set = FeatureSet::all();
+    PatchFeatureExtractor full(set), strips(set);
+    full.prepare(img);
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const int size : {12, 40}) {
+        std::vector<int> dense;
+        for (int x = 0; x + size <= img.cols; ++x) dense.push_back(x);
+        strips.prepare_strips(img, 0, size, dense);
+        for (const int x : dense) {
+            for (int y = 0; y + size <= img.rows; y += 7) {
+                full.compute(x, y, size, a.data());
+                strips.compute(x, y, size, b.data());
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
+                                          << feature_name(set.features[i]);
+                }
+            }
+        }
+    }
+}
+
 TEST(PatchFeatures, StripModeEqualsTwoDimensionalIntegral) {
     const cv::Mat img = random_image(80, 50, 11);
     const FeatureSet set = FeatureSet::parse(

@@ -48,6 +48,21 @@ double mean_error(const Boundary& b, const std::vector<float>& truth) {
     return sum / static_cast<double>(b.size());
 }
 
+/// A classifier trained on one synthetic scene and another scene (boundary around row 60 with
+/// the given amplitude) prepared for every column: the set-up of the every-column tests.
+struct TrainedAndTest {
+    explicit TrainedAndTest(double test_amplitude)
+        : scene(testing::make_scene(160, 120, 50.0, 10.0, 3)),
+          test(testing::make_scene(160, 120, 60.0, test_amplitude, 4)),
+          clf(train_on(scene, 20)),
+          ex(FeatureSet::paper_default()) {
+        ex.prepare(test.bgr);
+    }
+    testing::SyntheticScene scene, test;
+    classify::KnnRatioClassifier clf;
+    PatchFeatureExtractor ex;
+};
+
 TEST(ColumnSearch, FindsTheKnownBoundaryWithinOnePixel) {
     const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 1);
     const auto test = testing::make_scene(160, 120, 55.0, 12.0, 2);
@@ -66,11 +81,10 @@ TEST(ColumnSearch, FindsTheKnownBoundaryWithinOnePixel) {
 }
 
 TEST(ColumnSearch, EveryColumnWithCoarseToFine) {
-    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 3);
-    const auto test = testing::make_scene(160, 120, 60.0, 15.0, 4);
-    const auto clf = train_on(scene, 20);
-    PatchFeatureExtractor ex(FeatureSet::paper_default());
-    ex.prepare(test.bgr);
+    TrainedAndTest t(15.0);
+    const auto &scene = t.scene, &test = t.test;
+    const auto& clf = t.clf;
+    auto& ex = t.ex;
     ColumnSearcher searcher(calibrated(scene, clf, {.columns = 0}));
     Boundary b;
     searcher.search(test.bgr, ex, clf, evenly_spaced_columns(160, 0), b);
@@ -78,6 +92,50 @@ TEST(ColumnSearch, EveryColumnWithCoarseToFine) {
     EXPECT_LT(mean_error(b, test.boundary), 1.0);
     // Coarse-to-fine classifies far fewer patches than a bottom-up search of every column.
     EXPECT_LT(searcher.classified_patches(), 160u * 6u);
+}
+
+// Columns that share a patch left edge (clamped near the sides, or repeated) reuse the answers
+// of the same patches: the boundary is the one each column gets alone, with fewer
+// classifications.
+TEST(ColumnSearch, SharedPatchesAreClassifiedOnce) {
+    TrainedAndTest t(15.0);
+    const auto &scene = t.scene, &test = t.test;
+    const auto& clf = t.clf;
+    auto& ex = t.ex;
+    ColumnSearcher searcher(calibrated(scene, clf, {}));
+    Boundary alone, shared;
+    const std::vector<int> columns = {2, 3, 80, 80, 157, 158};  // lefts 0, 0, 70, 70, 140, 140
+    std::size_t patches_alone = 0;
+    for (const int c : columns) {
+        searcher.search(test.bgr, ex, clf, {c}, alone);
+        patches_alone += searcher.classified_patches();
+        shared.rows.push_back(alone.rows[0]);
+    }
+    Boundary b;
+    searcher.search(test.bgr, ex, clf, columns, b);
+    for (std::size_t i = 0; i < columns.size(); ++i) EXPECT_EQ(b.rows[i], shared.rows[i]) << i;
+    EXPECT_EQ(2 * searcher.classified_patches(), patches_alone);
+}
+
+// The interpolation approximation (off by default) skips the search of in-between columns whose
+// coarse neighbours agree; on a smooth boundary it stays close to the full search.
+TEST(ColumnSearch, InterpolationBetweenAgreeingNeighbours) {
+    TrainedAndTest t(4.0);
+    const auto &scene = t.scene, &test = t.test;
+    const auto& clf = t.clf;
+    auto& ex = t.ex;
+    ColumnSearchConfig config = calibrated(scene, clf, {.columns = 0});
+    ColumnSearcher exact(config);
+    config.interpolate_within_px = 8.0;
+    ColumnSearcher approx(config);
+    Boundary a, b;
+    const auto columns = evenly_spaced_columns(160, 0);
+    exact.search(test.bgr, ex, clf, columns, a);
+    approx.search(test.bgr, ex, clf, columns, b);
+    EXPECT_LT(2 * approx.classified_patches(), exact.classified_patches());
+    EXPECT_LT(mean_error(b, test.boundary), 1.5);
+    config.interpolate_within_px = -1.0;
+    EXPECT_THROW(ColumnSearcher{config}, std::invalid_argument);
 }
 
 TEST(ColumnSearch, PatchLeftsAreCentredAndClamped) {
