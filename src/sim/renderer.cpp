@@ -91,6 +91,7 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
     bearing_bin_.resize(n);
     plan_length_.resize(n);
     const std::optional<camera::OmniConfig> ring = omni_ring();
+    if (ring) panorama_.emplace(*ring);
     pixel_angle_rad_ = 1.0 / camera_.fx;
     if (ring)
         pixel_angle_rad_ = (config_.omni->elevation_outer_deg - config_.omni->elevation_inner_deg) *
@@ -238,8 +239,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             const Eigen::Vector3d p = origin + hit.t * d;
             const double length = d.norm();
             const double cos_incidence = std::abs(hit.normal.dot(d)) / length;
-            // Pixel footprint on the surface: distance / focal length, stretched by the
-            // incidence (geometric mean of the two directions).
+            // Pixel footprint on the surface: distance times the angle a pixel spans (1 / focal
+            // length), stretched by the incidence (geometric mean of the two directions).
             const double footprint =
                 hit.t * length * pixel_angle / std::sqrt(std::max(cos_incidence, 0.02));
             Rgb albedo{0, 0, 0};
@@ -393,9 +394,7 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
 
     // Ground truth per column (definitions in the header). A truth column is an image column,
     // or a panorama column of the omnidirectional ring: `rows` samples from the top (0) down.
-    const std::optional<camera::OmniConfig> ring = omni_ring();
-    std::optional<camera::OmniUnwarper> panorama;
-    if (ring) panorama.emplace(*ring);
+    const std::optional<camera::OmniUnwarper>& panorama = panorama_;
     const int rows = panorama ? panorama->size().height : h;
     // The robot-frame ray at (column, row), row fractional.
     const Eigen::Matrix3d R_robot_camera = camera_.T_robot_camera().linear();

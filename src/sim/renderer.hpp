@@ -111,14 +111,15 @@ class Renderer {
     Scene scene_;
     CameraModel camera_;
     RenderConfig config_;
-    std::vector<Eigen::Vector3f> rays_robot_;  ///< per pixel, camera ray in the robot frame
-    std::vector<float> vignette_;              ///< per pixel brightness factor
-    Eigen::Vector3d camera_robot_{0, 0, 0};    ///< camera centre in the robot frame
-    LightMaps lights_;                         ///< after scene_: it refers to it
-    std::vector<Disc> footprint_discs_;        ///< small discs covering every obstacle in plan
-    std::vector<std::uint16_t> bearing_bin_;   ///< per pixel, bearing bin of its ray
-    std::vector<float> plan_length_;           ///< per pixel, plan length of its ray
-    double pixel_angle_rad_ = 0.0;             ///< angle one pixel spans (footprints)
+    std::vector<Eigen::Vector3f> rays_robot_;       ///< per pixel, camera ray in the robot frame
+    std::vector<float> vignette_;                   ///< per pixel brightness factor
+    Eigen::Vector3d camera_robot_{0, 0, 0};         ///< camera centre in the robot frame
+    LightMaps lights_;                              ///< after scene_: it refers to it
+    std::vector<Disc> footprint_discs_;             ///< small discs covering every obstacle in plan
+    std::vector<std::uint16_t> bearing_bin_;        ///< per pixel, bearing bin of its ray
+    std::vector<float> plan_length_;                ///< per pixel, plan length of its ray
+    double pixel_angle_rad_ = 0.0;                  ///< angle one pixel spans (footprints)
+    std::optional<camera::OmniUnwarper> panorama_;  ///< omnidirectional: the truth's panorama
     /// Robot-frame ray of the omnidirectional image point at `radius_px` from the centre and
     /// at image angle `bearing_rad` (sim::OmniProjection); unit length.
     Eigen::Vector3d omni_ray(double bearing_rad, double radius_px) const;
