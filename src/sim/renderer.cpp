@@ -31,6 +31,20 @@ long round_half_away(double x) {
 
 float luminance(const Rgb& c) { return 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]; }
 
+/// The mask label of what a ray meets (renderer.hpp): floor, obstacle, or ceiling/nothing.
+std::uint8_t mask_label(Surface surface) {
+    switch (surface) {
+        case Surface::kFloor:
+            return Mask::kTraversable;
+        case Surface::kSide:
+        case Surface::kTop:
+        case Surface::kBottom:
+            return Mask::kObstacle;
+        default:
+            return Mask::kUnknown;
+    }
+}
+
 /// 8-bit output for a linear value in [0, 1]: a gamma 2.2 curve with a gentle toe, as webcams
 /// deliver.
 struct ToneCurve {
@@ -115,11 +129,8 @@ Renderer::Renderer(World world, const CameraModel& camera, const RenderConfig& c
                     rays_robot_[i] = (T_robot_camera.linear() * ray).cast<float>();
                 }
                 const Eigen::Vector3f& r = rays_robot_[i];
-                const double bearing = std::atan2(static_cast<double>(r.y()), r.x());
-                bearing_bin_[i] = static_cast<std::uint16_t>(std::clamp(
-                    static_cast<int>(std::floor((bearing + std::numbers::pi) /
-                                                (2.0 * std::numbers::pi) * kBearingBins)),
-                    0, kBearingBins - 1));
+                bearing_bin_[i] = static_cast<std::uint16_t>(
+                    bearing_bin(std::atan2(static_cast<double>(r.y()), r.x())));
                 plan_length_[i] = std::hypot(r.x(), r.y());
                 const double rn = ring ? std::hypot(u - ring->centre_u_px, v - ring->centre_v_px) /
                                              ring->outer_radius_px
@@ -168,6 +179,26 @@ Eigen::Vector3d Renderer::omni_ray(double bearing_rad, double radius_px) const {
     const double bearing = bearing_rad + camera_.mounting.yaw_rad;
     return {std::cos(elevation) * std::cos(bearing), std::cos(elevation) * std::sin(bearing),
             std::sin(elevation)};
+}
+
+int Renderer::bearing_bin(double bearing_rad) {
+    return std::clamp(static_cast<int>(std::floor((bearing_rad + std::numbers::pi) /
+                                                  (2.0 * std::numbers::pi) * kBearingBins)),
+                      0, kBearingBins - 1);
+}
+
+Hit Renderer::cast_bounded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
+                           double plan_length, float clear_m, bool& floor_first) const {
+    // The floor point nearer than every obstacle in its bearing (clear_bearings, with 1 mm to
+    // spare): the floor is the hit, without a grid walk. Otherwise the grid walk starts where
+    // the bearing's nearest obstacle could begin. Same result as a plain cast either way.
+    constexpr double kMaxT = 1e4;
+    const double t_floor = d.z() < 0.0 ? -origin.z() / d.z() : kMaxT;
+    const double clear_plan = clear_m - 1e-3;
+    floor_first = t_floor < kMaxT && t_floor * plan_length < clear_plan;
+    if (floor_first) return scene_.cast_floor_ceiling(origin, d, kMaxT);
+    return scene_.cast(origin, d, kMaxT,
+                       plan_length > 0.0 && clear_plan > 0.0 ? clear_plan / plan_length : 0.0);
 }
 
 std::vector<float> Renderer::clear_bearings(const Pose2& T_world_robot) const {
@@ -223,19 +254,9 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
                 continue;
             }
             const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
-            // The floor point nearer than every obstacle in its bearing (clear_bearings, with
-            // 1 mm to spare): the floor is the hit, without a grid walk. Same result as cast.
-            constexpr double kMaxT = 1e4;
-            const double t_floor = d.z() < 0.0 ? -origin.z() / d.z() : kMaxT;
-            // The same bound lets the grid walk of every other ray start where its bearing's
-            // nearest obstacle could begin.
-            const double clear_plan = clear[bearing_bin_[idx]] - 1e-3;
-            const bool floor_first = t_floor < kMaxT && t_floor * plan_length_[idx] < clear_plan;
-            const Hit hit = floor_first ? scene_.cast_floor_ceiling(origin, d, kMaxT)
-                                        : scene_.cast(origin, d, kMaxT,
-                                                      plan_length_[idx] > 0.0f && clear_plan > 0.0
-                                                          ? clear_plan / plan_length_[idx]
-                                                          : 0.0);
+            bool floor_first = false;
+            const Hit hit =
+                cast_bounded(origin, d, plan_length_[idx], clear[bearing_bin_[idx]], floor_first);
             const Eigen::Vector3d p = origin + hit.t * d;
             const double length = d.norm();
             const double cos_incidence = std::abs(hit.normal.dot(d)) / length;
@@ -245,12 +266,11 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
                 hit.t * length * pixel_angle / std::sqrt(std::max(cos_incidence, 0.02));
             Rgb albedo{0, 0, 0};
             Eigen::Vector3f e = Eigen::Vector3f::Zero();
-            std::uint8_t label = Mask::kUnknown;
+            const std::uint8_t label = mask_label(hit.surface);
             switch (hit.surface) {
                 case Surface::kFloor:
                     albedo = texture_albedo(floor_material, p.x(), p.y(), footprint, 0u);
                     e = lights_.floor(p.x(), p.y());
-                    label = Mask::kTraversable;
                     break;
                 case Surface::kSide:
                 case Surface::kTop:
@@ -271,7 +291,6 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
                         e = Eigen::Vector3f::Constant(static_cast<float>(ambient));
                     }
                     e += lights_.surface(hit.prism, hit.surface, p, hit.normal);
-                    label = Mask::kObstacle;
                     break;
                 }
                 case Surface::kCeiling:
@@ -408,28 +427,17 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     const Eigen::Vector3d cam_world(cam_xy.x(), cam_xy.y(), camera_robot_.z());
     // The mask label of a truth sample: the pixel's, or for a panorama sample what its own
     // ray meets (a nearest pixel looks along a slightly different bearing and can miss a thin
-    // leg that the ray meets). Near floor samples need no cast (clear_bearings' bound).
+    // leg that the ray meets).
     auto label_of = [&](int col, int row) -> std::uint8_t {
         if (!panorama) return trace.mask.at(row, col);
         const Eigen::Vector3d r = ray_at(col, row);
         const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
-        const double plan = std::hypot(r.x(), r.y());
-        const auto bin =
-            std::clamp(static_cast<int>(std::floor((std::atan2(r.y(), r.x()) + std::numbers::pi) /
-                                                   (2.0 * std::numbers::pi) * kBearingBins)),
-                       0, kBearingBins - 1);
-        const double clear_plan = clear[static_cast<std::size_t>(bin)] - 1e-3;
-        if (d.z() < 0.0 && -cam_world.z() / d.z() * plan < clear_plan) return Mask::kTraversable;
-        switch (scene_.cast(cam_world, d, 1e4).surface) {
-            case Surface::kFloor:
-                return Mask::kTraversable;
-            case Surface::kSide:
-            case Surface::kTop:
-            case Surface::kBottom:
-                return Mask::kObstacle;
-            default:
-                return Mask::kUnknown;
-        }
+        bool floor_first = false;
+        return mask_label(
+            cast_bounded(cam_world, d, std::hypot(r.x(), r.y()),
+                         clear[static_cast<std::size_t>(bearing_bin(std::atan2(r.y(), r.x())))],
+                         floor_first)
+                .surface);
     };
     const int columns = w;
     frame.boundary_row.assign(static_cast<std::size_t>(columns), kNaN);

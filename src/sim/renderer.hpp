@@ -101,6 +101,13 @@ class Renderer {
     /// every obstacle footprint in that bin's directions. A pixel whose floor point is nearer
     /// sees the floor without a grid walk.
     std::vector<float> clear_bearings(const Pose2& T_world_robot) const;
+    /// The bin of a robot-frame bearing (radians) in clear_bearings().
+    static int bearing_bin(double bearing_rad);
+    /// The first hit of the world-frame ray origin + t d (plan length of d: `plan_length`),
+    /// using the bound `clear_m` of clear_bearings() for its bearing; `floor_first` tells
+    /// whether the floor shortcut answered. The same hit as Scene::cast.
+    Hit cast_bounded(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, double plan_length,
+                     float clear_m, bool& floor_first) const;
 
     static constexpr int kBearingBins = 4096;
     struct Disc {
