@@ -1,7 +1,8 @@
-// PixelLaser hot paths on a 640x480 frame, single thread: feature preparation, one kNN ratio
-// classification, and whole scans (features + search + snapping + ranges) at 32 columns and at
-// every column. The floor benchmark of bench/floor_bench.cpp (one 3x3 filter2D pass over the
-// same frame size) is registered here as well, so ratios come from one run (DESIGN.md).
+// PixelLaser hot paths on a 640x480 frame, single thread: feature preparation (whole frame, and
+// the strips of a 32-column scan), one kNN ratio classification, and whole scans (features +
+// search + snapping + ranges) at 32 columns and at every column. The floor benchmark of
+// bench/floor_bench.cpp (one 3x3 filter2D pass over the same frame size) is registered here as
+// well, so ratios come from one run (DESIGN.md).
 //
 // The frames are synthetic two-texture scenes (noisy carpet below a wavy boundary around the
 // middle of the image, a smooth wall above), the same generator the tests use. Also the load
@@ -76,6 +77,23 @@ void BM_PixelLaser_PrepareAllFeatures_640x480(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PixelLaser_PrepareAllFeatures_640x480)->Unit(benchmark::kMillisecond);
+
+// The sparse strip mode of a 32-column scan alone: the 20-pixel strips of the 32 beam columns
+// prepared from the bottom to row 176 in chunks of 40 rows, as the scan's search extends them on
+// the scan benchmarks' frame.
+void BM_PixelLaser_PrepareStrips32_640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat frame = testing::make_scene(kWidth, kHeight, 250.0, 40.0, 7).bgr;
+    features::PatchFeatureExtractor ex(features::FeatureSet::paper_default());
+    std::vector<int> lefts;
+    for (int i = 0; i < 32; ++i) lefts.push_back(20 * i);
+    for (auto _ : state) {
+        ex.prepare_strips(frame, kHeight - 20, 20, lefts);
+        for (int top = kHeight - 64; top >= 176; top -= 40) ex.extend_up(top);
+        benchmark::ClobberMemory();
+    }
+}
+BENCHMARK(BM_PixelLaser_PrepareStrips32_640x480)->Unit(benchmark::kMillisecond);
 
 void BM_PixelLaser_Classify(benchmark::State& state) {
     const Fixture f(32);

@@ -6,9 +6,12 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <variant>
 
 #include <nanoflann.hpp>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace monoscan::classify {
 
@@ -22,8 +25,14 @@ constexpr int kMaxDims = 64;
 // decision flips. Smaller prunes more but proves less; of 1.0-3.0 on simulated lab frames
 // (instruction counts of whole scans), 1.1-1.25 were the cheapest.
 constexpr double kCapFactor = 1.25;
+// Points per k-d tree leaf.
+constexpr int kLeafSize = 16;
+// traversable()'s probe: leaves of the floor tree for the upper bound of d_trav, and the
+// obstacle search radius as a multiple of the d_untrav at which that bound passes.
+constexpr int kProbeLeaves = 1;
+constexpr double kProbeRadius = 1.05;
 
-// Row-major float samples as a nanoflann dataset.
+// Row-major float samples.
 struct Samples {
     std::vector<float> data;
     int dims = 0;
@@ -35,38 +44,201 @@ struct Samples {
     }
     template <class Box>
     bool kdtree_get_bbox(Box& /*box*/) const {
-        return false;
+        return false;  // nanoflann computes it
     }
 };
 
-// nanoflann allocates per query unless the dimension is a template constant, so the common
-// sizes (the paper's 6, the study's 1 and 2) get their own instantiation.
-template <int Dim>
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Samples>,
-                                                 Samples, Dim, std::uint32_t>;
-
-using AnyTree = std::variant<std::unique_ptr<Tree<1>>, std::unique_ptr<Tree<2>>,
-                             std::unique_ptr<Tree<6>>, std::unique_ptr<Tree<-1>>>;
-
-AnyTree make_tree(const Samples& s) {
-    // Leaf size 16: measured 10-15 % faster queries than 10 on 2 x 1280 six-dimensional
-    // samples (4, 8 and 32 were no better); the results do not depend on it (exact search).
-    const nanoflann::KDTreeSingleIndexAdaptorParams params(16);
-    switch (s.dims) {
-        case 1:
-            return std::make_unique<Tree<1>>(1, s, params);
-        case 2:
-            return std::make_unique<Tree<2>>(2, s, params);
-        case 6:
-            return std::make_unique<Tree<6>>(6, s, params);
-        default:
-            return std::make_unique<Tree<-1>>(s.dims, s, params);
+// An exact k-d tree over the standardised samples: nanoflann's tree (built by nanoflann), searched
+// by nanoflann's algorithm (nearer child first, the other only when its incrementally updated
+// box distance is <= the result's worst distance), but with leaves that keep their points
+// dimension-major (4 points per SIMD vector, padded with +inf, which is never nearer than
+// anything), so one leaf's squared distances cost a few vector operations. Each distance is
+// summed over the dimensions in order in float, as nanoflann's L2_Simple_Adaptor does, so the
+// same leaves are scanned, the same candidates offered in the same order and the distances are
+// the same floats. Why not nanoflann's own search: its leaf loop is scalar and a query cannot
+// stop after a leaf budget (the probe of traversable()); together they cut the instructions of a
+// 32-column scan 2.6x (docs/pixellaser.md).
+class KdTree {
+  public:
+    KdTree(const Samples& samples, int leaf_size) : dims_(samples.dims) {
+        // nanoflann builds the tree (its middle split); the search below walks a copy of it whose
+        // leaves hold their points dimension-major for the SIMD scan.
+        const Index index(dims_, samples,
+                          nanoflann::KDTreeSingleIndexAdaptorParams(
+                              static_cast<std::size_t>(std::max(1, leaf_size))));
+        for (int d = 0; d < dims_; ++d) {
+            low_.push_back(index.root_bbox[static_cast<std::size_t>(d)].low);
+            high_.push_back(index.root_bbox[static_cast<std::size_t>(d)].high);
+        }
+        copy(samples, index, index.root_node);
     }
-}
+
+    /// nanoflann's findNeighbors with eps = 0: every point nearer than result.worstDist() at
+    /// the time it is scanned is offered to result.addPoint (false stops the search). With
+    /// leaf_budget > 0 the search also stops once that many leaves are scanned and the result
+    /// is full (its mean is then an upper bound of the exact one).
+    template <class Result>
+    void search(const float* query, Result& result, int leaf_budget = 0) const {
+        std::array<float, kMaxDims> dists;  // only the first dims_ are used
+        std::fill(dists.begin(), dists.begin() + dims_, 0.0f);
+        float mindist = 0.0f;
+        for (int d = 0; d < dims_; ++d) {
+            if (query[d] < low_[d]) {
+                dists[d] = (query[d] - low_[d]) * (query[d] - low_[d]);
+                mindist += dists[d];
+            }
+            if (query[d] > high_[d]) {
+                dists[d] = (query[d] - high_[d]) * (query[d] - high_[d]);
+                mindist += dists[d];
+            }
+        }
+        Query q;
+        q.x = query;
+        q.leaves_left = leaf_budget > 0 ? leaf_budget : -1;
+#if defined(__SSE2__)
+        for (int d = 0; d < dims_; ++d) q.b[d] = _mm_set1_ps(query[d]);
+#endif
+        // The paper's 6 features get a compile-time dimension (unrolled distance loops).
+        if (dims_ == 6)
+            level<6>(q, 0, mindist, dists.data(), result);
+        else
+            level<0>(q, 0, mindist, dists.data(), result);
+    }
+
+  private:
+    struct Node {
+        int dim = -1;             // split dimension; -1 for a leaf
+        float low = 0, high = 0;  // largest value of the low child, smallest of the high one
+        int child1 = -1, child2 = -1;
+        std::size_t block = 0;  // leaf: first value in values_ (dims_ rows of `lanes`)
+        int lanes = 0;          // leaf: points rounded up to a multiple of 4
+    };
+
+    struct Query {
+        const float* x = nullptr;
+        mutable int leaves_left = -1;  // leaf budget; < 0: none
+#if defined(__SSE2__)
+        __m128 b[kMaxDims];  // x[d] in every lane
+#endif
+    };
+
+    using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Samples>,
+                                                      Samples, -1, std::uint32_t>;
+
+    // Appends nanoflann's node (and its subtree) to nodes_; returns its id.
+    int copy(const Samples& s, const Index& index, const Index::Node* from) {
+        const int id = static_cast<int>(nodes_.size());
+        nodes_.emplace_back();
+        if (from->child1 == nullptr && from->child2 == nullptr) {
+            const std::size_t begin = from->node_type.lr.left, end = from->node_type.lr.right;
+            const auto dims = static_cast<std::size_t>(dims_);
+            Node& leaf = nodes_[static_cast<std::size_t>(id)];
+            leaf.lanes = static_cast<int>((end - begin + 3) / 4 * 4);
+            leaf.block = values_.size();
+            const auto lanes = static_cast<std::size_t>(leaf.lanes);
+            values_.resize(values_.size() + lanes * dims, std::numeric_limits<float>::infinity());
+            for (std::size_t i = begin; i < end; ++i) {
+                for (std::size_t d = 0; d < dims; ++d) {
+                    values_[leaf.block + d * lanes + (i - begin)] =
+                        s.kdtree_get_pt(index.vAcc[i], d);
+                }
+            }
+            return id;
+        }
+        const int child1 = copy(s, index, from->child1);
+        const int child2 = copy(s, index, from->child2);
+        Node& node = nodes_[static_cast<std::size_t>(id)];
+        node.dim = from->node_type.sub.divfeat;
+        node.low = from->node_type.sub.divlow;
+        node.high = from->node_type.sub.divhigh;
+        node.child1 = child1;
+        node.child2 = child2;
+        return id;
+    }
+
+    template <int Dim, class Result>
+    bool level(const Query& query, int id, float mindist, float* dists, Result& result) const {
+        const Node& node = nodes_[static_cast<std::size_t>(id)];
+        if (node.dim < 0) {
+            if (!scan_leaf<Dim>(node, query, result)) return false;
+            if (query.leaves_left > 0) --query.leaves_left;
+            return query.leaves_left != 0 || !result.full();
+        }
+        const float val = query.x[node.dim];
+        const float diff1 = val - node.low, diff2 = val - node.high;
+        int best = node.child1, other = node.child2;
+        float cut = (val - node.high) * (val - node.high);
+        if (!(diff1 + diff2 < 0)) {
+            std::swap(best, other);
+            cut = (val - node.low) * (val - node.low);
+        }
+        if (!level<Dim>(query, best, mindist, dists, result)) return false;
+        const float dst = dists[node.dim];
+        mindist = mindist + cut - dst;
+        dists[node.dim] = cut;
+        if (mindist <= result.worstDist()) {
+            if (!level<Dim>(query, other, mindist, dists, result)) return false;
+        }
+        dists[node.dim] = dst;
+        return true;
+    }
+
+    // Dim > 0: the dimension as a constant (== dims_), 0: dims_ at run time.
+    template <int Dim, class Result>
+#if defined(__GNUC__)
+    __attribute__((noinline))  // inlined into the recursion, it makes the descent slower
+#endif
+    bool
+    scan_leaf(const Node& leaf, const Query& query, Result& result) const {
+        const int dims = Dim > 0 ? Dim : dims_;
+        const float* v = values_.data() + leaf.block;
+        const auto lanes = static_cast<std::size_t>(leaf.lanes);
+        alignas(16) float d2[4];
+        for (std::size_t i = 0; i < lanes; i += 4) {
+#if defined(__SSE2__)
+            __m128 diff = _mm_sub_ps(query.b[0], _mm_loadu_ps(v + i));
+            __m128 acc = _mm_mul_ps(diff, diff);
+            for (int d = 1; d < dims; ++d) {
+                diff = _mm_sub_ps(query.b[d],
+                                  _mm_loadu_ps(v + static_cast<std::size_t>(d) * lanes + i));
+                acc = _mm_add_ps(acc, _mm_mul_ps(diff, diff));
+            }
+            const int hits = _mm_movemask_ps(_mm_cmplt_ps(acc, _mm_set1_ps(result.worstDist())));
+            if (hits == 0) continue;
+            _mm_store_ps(d2, acc);
+#else
+            int hits = 0;
+            for (int l = 0; l < 4; ++l) {
+                float sum = 0.0f;
+                for (int d = 0; d < dims; ++d) {
+                    const float diff =
+                        query.x[d] -
+                        v[static_cast<std::size_t>(d) * lanes + i + static_cast<std::size_t>(l)];
+                    sum += diff * diff;
+                }
+                d2[l] = sum;
+                if (sum < result.worstDist()) hits |= 1 << l;
+            }
+            if (hits == 0) continue;
+#endif
+            for (int l = 0; l < 4; ++l) {
+                if ((hits >> l & 1) && d2[l] < result.worstDist() && !result.addPoint(d2[l]))
+                    return false;
+            }
+        }
+        return true;
+    }
+
+    int dims_;
+    std::vector<float> low_, high_;  // bounding box of all points
+    std::vector<Node> nodes_;        // root first
+    std::vector<float> values_;      // leaves, dimension-major
+};
 
 // The N nearest squared distances, ascending, as nanoflann::KNNResultSet keeps them (equal
-// distances keep the earlier one, so the multiset of the N smallest is the same), with their
-// square roots cached so the mean costs N additions. Two optional exact shortcuts:
+// distances keep the earlier one, so the multiset of the N smallest is the same); the mean
+// takes the square roots when it is asked for (rarely: insertions are the hot part). Two
+// optional exact shortcuts:
 // - a stop rule (set_stop): once the set holds N candidates, their mean is an upper bound of
 //   the final mean (each sorted candidate is >= the final distance of the same rank, and the
 //   sums run over the same ascending order with monotone rounding), so the search ends as soon
@@ -93,30 +265,25 @@ class NearestSet {
     std::size_t size() const { return count_; }
     bool full() const { return count_ == n_; }
     float worstDist() const { return count_ == n_ ? d2_[n_ - 1] : cap_; }
-    // nanoflann calls this for points closer than worstDist() at the start of a leaf;
-    // returning false ends the search.
-    bool addPoint(float d2, std::uint32_t /*index*/) {
+    // KdTree offers the points closer than worstDist(); returning false ends the search.
+    bool addPoint(float d2) {
         if (count_ == n_ && !(d2 < d2_[n_ - 1])) return true;
         std::size_t i = count_ < n_ ? count_++ : n_ - 1;
-        for (; i > 0 && d2_[i - 1] > d2; --i) {
-            d2_[i] = d2_[i - 1];
-            d_[i] = d_[i - 1];
-        }
+        for (; i > 0 && d2_[i - 1] > d2; --i) d2_[i] = d2_[i - 1];
         d2_[i] = d2;
-        d_[i] = std::sqrt(static_cast<double>(d2));
         if (stop_ && count_ == n_) stopped_ = stop_(stop_context_, mean_distance());
         return !stopped_;
     }
     // PixelLaser 2.3: mean Euclidean distance to the N nearest samples.
     double mean_distance() const {
         double sum = 0.0;
-        for (std::size_t i = 0; i < count_; ++i) sum += d_[i];
+        for (std::size_t i = 0; i < count_; ++i) sum += std::sqrt(static_cast<double>(d2_[i]));
         return count_ ? sum / static_cast<double>(count_) : 0.0;
     }
     /// With a cap and fewer than N points inside it: a lower bound of the final mean (above).
     double lower_bound() const {
         double sum = 0.0;
-        for (std::size_t i = 0; i < count_; ++i) sum += d_[i];
+        for (std::size_t i = 0; i < count_; ++i) sum += std::sqrt(static_cast<double>(d2_[i]));
         const double missing = std::sqrt(static_cast<double>(cap_));
         for (std::size_t i = count_; i < n_; ++i) sum += missing;
         return sum / static_cast<double>(n_);
@@ -133,20 +300,16 @@ class NearestSet {
     bool stopped_ = false;
     bool (*stop_)(const void*, double) = nullptr;
     const void* stop_context_ = nullptr;
-    std::array<float, kMaxNeighbors> d2_{};
-    std::array<double, kMaxNeighbors> d_{};
+    // Written before read (count_); not initialised, as a query builds one or two per patch.
+    std::array<float, kMaxNeighbors> d2_;
 };
 
-// Exact N-nearest search (eps = 0) into `result`.
-void find_nearest(const AnyTree& tree, const float* query, NearestSet& result) {
-    std::visit(
-        [&](const auto& t) {
-            t->findNeighbors(result, query, nanoflann::SearchParams(32, 0.0f, false));
-        },
-        tree);
+// Exact N-nearest search into `result`.
+void find_nearest(const KdTree& tree, const float* query, NearestSet& result, int leaf_budget = 0) {
+    tree.search(query, result, leaf_budget);
 }
 
-double mean_knn_distance(const AnyTree& tree, const float* query, std::size_t n) {
+double mean_knn_distance(const KdTree& tree, const float* query, std::size_t n) {
     NearestSet result(n);
     find_nearest(tree, query, result);
     return result.mean_distance();
@@ -248,7 +411,7 @@ struct KnnRatioClassifier::Impl {
     Standardization standardization;
     int dims = 0;
     Samples trav, untrav;  // standardised
-    AnyTree trav_tree, untrav_tree;
+    std::unique_ptr<KdTree> trav_tree, untrav_tree;
     // N, or the class size when a class has fewer samples (the mean over what there is).
     std::size_t trav_neighbors = 0, untrav_neighbors = 0;
 };
@@ -289,8 +452,8 @@ KnnRatioClassifier::KnnRatioClassifier(const std::vector<float>& traversable,
     const auto n = static_cast<std::size_t>(config.neighbors);
     impl_->trav_neighbors = std::min(n, impl_->trav.kdtree_get_point_count());
     impl_->untrav_neighbors = std::min(n, impl_->untrav.kdtree_get_point_count());
-    impl_->trav_tree = make_tree(impl_->trav);
-    impl_->untrav_tree = make_tree(impl_->untrav);
+    impl_->trav_tree = std::make_unique<KdTree>(impl_->trav, kLeafSize);
+    impl_->untrav_tree = std::make_unique<KdTree>(impl_->untrav, kLeafSize);
 }
 
 KnnRatioClassifier::~KnnRatioClassifier() = default;
@@ -298,11 +461,11 @@ KnnRatioClassifier::KnnRatioClassifier(KnnRatioClassifier&&) noexcept = default;
 KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept = default;
 
 KnnScore KnnRatioClassifier::score_details(const float* features) const {
-    std::array<float, kMaxDims> q{};
+    std::array<float, kMaxDims> q;  // the first dims() are set
     impl_->standardization.apply(features, q.data());
-    const double d_trav = mean_knn_distance(impl_->trav_tree, q.data(), impl_->trav_neighbors);
+    const double d_trav = mean_knn_distance(*impl_->trav_tree, q.data(), impl_->trav_neighbors);
     const double d_untrav =
-        mean_knn_distance(impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
+        mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
     return make_score(d_trav, d_untrav);
 }
 
@@ -311,19 +474,41 @@ double KnnRatioClassifier::score(const float* features) const {
 }
 
 bool KnnRatioClassifier::traversable(const float* features) const {
-    std::array<float, kMaxDims> q{};
+    std::array<float, kMaxDims> q;  // the first dims() are set
     impl_->standardization.apply(features, q.data());
     const double threshold = impl_->config.threshold;
     // PixelLaser 2.3: scores below the threshold are untraversable.
     const auto floor_for = [threshold](double d_trav, double d_untrav) {
         return make_score(d_trav, d_untrav).score >= threshold;
     };
-    // The obstacle query in full, then the floor query only as far as the decision needs (see
-    // NearestSet). The score falls as d_trav grows: an upper bound of d_trav that passes proves
-    // floor (most patches of a bottom-up search), a lower bound that fails proves an obstacle.
-    // Measured: cheaper than the other order on simulated lab frames and on the benchmark's.
-    const double d_untrav =
-        mean_knn_distance(impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
+    // Most patches of a bottom-up search are floor, far from every obstacle sample, where a full
+    // obstacle query is the expensive part. So first a probe: an upper bound of d_trav from the
+    // first leaves of the floor tree, then the obstacle samples only within a radius just
+    // beyond the d_untrav at which that bound passes; few or none lie inside, and the lower
+    // bound of d_untrav they give (see NearestSet) proves floor. (Exact: the score falls as
+    // d_trav grows and rises with d_untrav.) When it does not, all N inside make d_untrav exact.
+    double d_untrav = -1.0;  // < 0: not known yet
+    NearestSet probe(impl_->trav_neighbors);
+    find_nearest(*impl_->trav_tree, q.data(), probe, kProbeLeaves);
+    if (probe.full()) {
+        const double upper_trav = probe.mean_distance();
+        const double radius = kProbeRadius * threshold * upper_trav;
+        NearestSet near(impl_->untrav_neighbors);
+        near.set_cap(static_cast<float>(
+            std::min(radius * radius, double{std::numeric_limits<float>::max()})));
+        find_nearest(*impl_->untrav_tree, q.data(), near);
+        if (near.full()) {
+            d_untrav = near.mean_distance();
+        } else if (floor_for(upper_trav, near.lower_bound())) {
+            return true;
+        }
+    }
+    // Otherwise the obstacle query in full, then the floor query only as far as the decision
+    // needs (see NearestSet). An upper bound of d_trav that passes proves floor, a lower bound
+    // that fails proves an obstacle.
+    if (d_untrav < 0.0) {
+        d_untrav = mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
+    }
     const auto upper_decides = [&](double upper) { return floor_for(upper, d_untrav); };
     NearestSet trav(impl_->trav_neighbors);
     trav.set_stop(upper_decides);
@@ -331,11 +516,11 @@ bool KnnRatioClassifier::traversable(const float* features) const {
     const double cap = kCapFactor * d_untrav / threshold;
     trav.set_cap(
         static_cast<float>(std::min(cap * cap, double{std::numeric_limits<float>::max()})));
-    find_nearest(impl_->trav_tree, q.data(), trav);
+    find_nearest(*impl_->trav_tree, q.data(), trav);
     if (trav.stopped()) return true;
     if (trav.full()) return floor_for(trav.mean_distance(), d_untrav);  // exact
     if (!floor_for(trav.lower_bound(), d_untrav)) return false;
-    return floor_for(mean_knn_distance(impl_->trav_tree, q.data(), impl_->trav_neighbors),
+    return floor_for(mean_knn_distance(*impl_->trav_tree, q.data(), impl_->trav_neighbors),
                      d_untrav);
 }
 

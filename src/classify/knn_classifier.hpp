@@ -1,7 +1,8 @@
 #pragma once
-// The nearest-neighbour ratio classifier of PixelLaser 2.3. Two k-d trees (nanoflann), one per
-// class, hold the training patches' feature vectors. For a patch P, d_trav is the mean
-// Euclidean distance from P to its N nearest traversable samples and d_untrav the same for the
+// The nearest-neighbour ratio classifier of PixelLaser 2.3. Two exact k-d trees, one per
+// class, hold the training patches' feature vectors (nanoflann's tree and search, with leaves
+// scanned 4 points per SIMD step; the distances are the same floats). For a patch P, d_trav is the
+// mean Euclidean distance from P to its N nearest traversable samples and d_untrav the same for the
 // untraversable samples; the traversability score is d_untrav / d_trav.
 //
 // Direction of the ratio: the paper writes "the ratio of d_trav/d_untrav" and then "patches
@@ -72,9 +73,11 @@ class KnnRatioClassifier {
     /// PixelLaser 2.3 traversability score of a raw feature vector (dims() floats).
     double score(const float* features) const;
     KnnScore score_details(const float* features) const;
-    /// score >= threshold, decided exactly without the whole floor query in most cases: the
-    /// obstacle query runs in full, then the floor query only within a radius around the
-    /// distance at which the decision flips, stopping as soon as its partial result decides.
+    /// score >= threshold, decided exactly from bounds in most cases: an upper bound of d_trav
+    /// from the floor tree's first leaf and the obstacle samples within a radius around the
+    /// d_untrav at which the decision flips prove most floor patches; otherwise d_untrav
+    /// exactly, then the floor query only within a radius around the d_trav at which the
+    /// decision flips, stopping as soon as its partial result decides.
     bool traversable(const float* features) const;
 
     int dims() const;

@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "features/strip_sums.hpp"
+
 namespace monoscan::features {
 
 namespace {
@@ -97,6 +99,7 @@ PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(se
             need_vertical_[static_cast<int>(info.laws) / 3] = true;
         }
         if (!info.is_laws && src >= 3) need_hsv_ = true;
+        if (!info.is_laws && src < 3) need_rgb_ = true;
     }
     for (const int p : powers_of_plane_) {
         offset_of_plane_.push_back(slots_);
@@ -170,6 +173,14 @@ void PatchFeatureExtractor::prepare_strips(const cv::Mat& bgr, int top_row, int 
             strips_.assign(rows * strip_lefts_.size() * slots_, 0);
             columns32_.clear();
             columns64_.clear();
+            const auto [lo, hi] = std::minmax_element(strip_lefts_.begin(), strip_lefts_.end());
+            strip_begin_ = strip_lefts_.empty() ? 0 : *lo;
+            strip_end_ = strip_lefts_.empty() ? 0 : *hi + size;
+            for (int ch = 0; ch < 6; ++ch) {
+                if (ch < 3 ? need_rgb_ : need_hsv_) channel8_[ch].create(height_, width_, CV_8UC1);
+            }
+            laws_row_.assign(static_cast<std::size_t>(width_), 0);
+            laws_scratch_.assign(static_cast<std::size_t>(width_) + 2, 0);
         } else {
             strips_.clear();
             choose_column_widths(size);
@@ -346,45 +357,46 @@ void PatchFeatureExtractor::accumulate_column_row(int r) {
 }
 
 // Few left edges (their patches cover each pixel about once or less): sum each strip's row
-// directly instead of making running sums of the whole row first.
+// directly instead of making running sums of the whole row first (strip_sums: SIMD kernels
+// giving the same exact integers as one-pixel-at-a-time loops).
 void PatchFeatureExtractor::accumulate_sparse_strip_row(int r) {
-    const int w = width_;
     const std::size_t slots = static_cast<std::size_t>(slots_);
     const std::size_t n = strip_lefts_.size();
     std::uint64_t* dst = strips_.data() + static_cast<std::size_t>(r) * n * slots;
     const std::uint64_t* below = dst + n * slots;
-    const int size = strip_size_;
+    const int* lefts = strip_lefts_.data();
     for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
-        const std::int32_t* values = row_values_.data() + p * w;
         const std::size_t off = static_cast<std::size_t>(offset_of_plane_[p]);
-        const bool fourth = powers_of_plane_[p] == 4;
-        for (std::size_t j = 0; j < n; ++j) {
-            const std::int32_t* v = values + strip_lefts_[j];
-            std::int64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
-            if (fourth) {
-                for (int c = 0; c < size; ++c) {
-                    const std::int64_t x = v[c], x2 = x * x;
-                    s1 += x;
-                    s2 += x2;
-                    s3 += x2 * x;
-                    s4 += x2 * x2;
-                }
-            } else {
-                for (int c = 0; c < size; ++c) {
-                    const std::int64_t x = v[c];
-                    s1 += x;
-                    s2 += x * x;
-                }
-            }
-            // Row sums fit in int64; the running sums wrap like the 2-D integral's.
-            const std::size_t k = j * slots + off;
-            dst[k] = below[k] + static_cast<std::uint64_t>(s1);
-            dst[k + 1] = below[k + 1] + static_cast<std::uint64_t>(s2);
-            if (fourth) {
-                dst[k + 2] = below[k + 2] + static_cast<std::uint64_t>(s3);
-                dst[k + 3] = below[k + 3] + static_cast<std::uint64_t>(s4);
-            }
+        const int src = channel_of_plane_[p];
+        if (src < kLawsBase) {
+            assert(powers_of_plane_[p] == 2);  // colour features are means and variances
+            strip_sums::accumulate_u8(channel8_[src].ptr<std::uint8_t>(r), lefts, n, strip_size_,
+                                      dst + off, below + off, slots);
+            continue;
         }
+        const int filter = src - kLawsBase;
+        strip_sums::laws_row(grey_.ptr<std::uint8_t>(reflect101(r - 1, height_)),
+                             grey_.ptr<std::uint8_t>(r),
+                             grey_.ptr<std::uint8_t>(reflect101(r + 1, height_)), width_,
+                             kLaws1d[filter / 3], kLaws1d[filter % 3], strip_begin_, strip_end_,
+                             laws_scratch_.data(), laws_row_.data() + strip_begin_);
+        strip_sums::accumulate_i16(laws_row_.data(), lefts, n, strip_size_, powers_of_plane_[p],
+                                   dst + off, below + off, slots);
+    }
+}
+
+void PatchFeatureExtractor::split_channels(int row_begin, int row_end) {
+    const cv::Range rows(row_begin, row_end);
+    // cv::split writes into the row ranges of the planes (same size and type: no reallocation).
+    if (need_rgb_) {
+        cv::Mat bgr_planes[3] = {channel8_[2].rowRange(rows), channel8_[1].rowRange(rows),
+                                 channel8_[0].rowRange(rows)};
+        cv::split(bgr_.rowRange(rows), bgr_planes);
+    }
+    if (need_hsv_) {
+        cv::Mat hsv_planes[3] = {channel8_[3].rowRange(rows), channel8_[4].rowRange(rows),
+                                 channel8_[5].rowRange(rows)};
+        cv::split(hsv_.rowRange(rows), hsv_planes);
     }
 }
 
@@ -403,12 +415,15 @@ void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
             grey_top_ = lo;
         }
     }
+    if (strip_size_ > 0 && strip_sparse_) {
+        split_channels(row_begin, row_end);
+        for (int r = row_end - 1; r >= row_begin; --r) accumulate_sparse_strip_row(r);
+        return;
+    }
     for (int r = row_end - 1; r >= row_begin; --r) {
         fill_row_values(r);
         if (strip_size_ == 0)
             accumulate_integral_row(r);
-        else if (strip_sparse_)
-            accumulate_sparse_strip_row(r);
         else
             accumulate_column_row(r);
     }

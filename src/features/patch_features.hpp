@@ -68,12 +68,13 @@ class PatchFeatureExtractor {
   private:
     void allocate(int width, int height);
     void begin_frame(const cv::Mat& bgr);
-    void process_rows(int row_begin, int row_end);  // rows [row_begin, row_end), bottom-up
-    void fill_row_values(int r);                    // channel values of row r, per plane
-    void accumulate_integral_row(int r);            // 2-D integral row r from row r + 1
-    void accumulate_column_row(int r);              // dense strips: column sums row r
-    void accumulate_sparse_strip_row(int r);        // few strips: strip sums row r, directly
-    void choose_column_widths(int size);            // 32- or 64-bit column sums per slot
+    void process_rows(int row_begin, int row_end);    // rows [row_begin, row_end), bottom-up
+    void fill_row_values(int r);                      // channel values of row r, per plane
+    void accumulate_integral_row(int r);              // 2-D integral row r from row r + 1
+    void accumulate_column_row(int r);                // dense strips: column sums row r
+    void accumulate_sparse_strip_row(int r);          // few strips: strip sums row r, directly
+    void split_channels(int row_begin, int row_end);  // sparse strips: 8-bit channel planes
+    void choose_column_widths(int size);              // 32- or 64-bit column sums per slot
     void compute_from_columns(int x, int y, int size, float* out) const;  // dense strips
 
     FeatureSet set_;
@@ -101,6 +102,14 @@ class PatchFeatureExtractor {
     std::vector<int> strip_lefts_, strip_of_left_;  // distinct lefts; left -> index or -1
     bool strip_sparse_ = false;  // few lefts: sum each strip directly (no whole-row sums)
     std::vector<std::uint64_t> strips_;
+    // Sparse strips read the 8-bit channels as planes (R G B H S V by Channel; the RGB or HSV
+    // three only when the set uses one of them; filled for the prepared rows) and make each
+    // Laws response row only over the pixel columns the strips cover, [strip_begin_,
+    // strip_end_), for the SIMD kernels of strip_sums.hpp.
+    bool need_rgb_ = false;
+    cv::Mat channel8_[6];
+    int strip_begin_ = 0, strip_end_ = 0;
+    std::vector<std::int16_t> laws_row_, laws_scratch_;  // width, width + 2
     // Dense strips (many overlapping left edges): per power slot, the bottom-up running sums of
     // each pixel column ((height + 1) x width per slot, row-major, slot-major within a row), so
     // a row costs one vectorisable add per pixel and slot; compute() then adds the size

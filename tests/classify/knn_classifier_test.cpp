@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -90,6 +92,88 @@ TEST(KnnRatioClassifier, EarlyStoppingDecisionEqualsExactScore) {
     const float q = 3.0f;
     EXPECT_DOUBLE_EQ(clf.score(&q), 1.0);
     EXPECT_TRUE(clf.traversable(&q));
+}
+
+// The mean distance the scans depend on, bit for bit: the N smallest squared distances, each
+// summed over the dimensions in order in float (as nanoflann's L2_Simple_Adaptor), their
+// square roots in double summed in ascending order.
+double exact_float_mean(const std::vector<float>& samples, const Standardization& s, int dims,
+                        const float* raw_query, int neighbors) {
+    std::vector<float> q(static_cast<std::size_t>(dims)), p(q.size());
+    s.apply(raw_query, q.data());
+    std::vector<float> d2;
+    for (std::size_t i = 0; i < samples.size(); i += static_cast<std::size_t>(dims)) {
+        s.apply(samples.data() + i, p.data());
+        float sum = 0.0f;
+        for (int k = 0; k < dims; ++k) {
+            const float diff = q[k] - p[k];
+            sum += diff * diff;
+        }
+        d2.push_back(sum);
+    }
+    std::sort(d2.begin(), d2.end());
+    const std::size_t n = std::min<std::size_t>(d2.size(), static_cast<std::size_t>(neighbors));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += std::sqrt(static_cast<double>(d2[i]));
+    return sum / static_cast<double>(n);
+}
+
+// The k-d tree (SIMD leaves, nanoflann's splits) gives exactly the float-sorted mean distances,
+// also with many duplicate samples (zero-width splits), queries on a sample, few samples per
+// class, and every dimension the tree specialises or not.
+TEST(KnnRatioClassifier, MeanDistancesAreTheExactFloatOnes) {
+    for (const int dims : {1, 3, 6, 7}) {
+        auto trav = gaussian_samples(500, dims, 0.0, 21);
+        const auto untrav = gaussian_samples(37, dims, 1.0, 22);
+        // 200 copies of one sample and a block of values equal in one dimension.
+        for (int i = 0; i < 200; ++i) trav.insert(trav.end(), trav.begin(), trav.begin() + dims);
+        for (std::size_t i = 0; i + dims <= 100u * dims; i += dims) trav[i] = 5.0f;
+        auto queries = gaussian_samples(40, dims, 0.5, 23);
+        queries.insert(queries.end(), trav.begin(), trav.begin() + dims);  // a duplicated sample
+        for (const int k : {1, 10, 50}) {
+            const KnnConfig config{.neighbors = k};
+            const KnnRatioClassifier clf(trav, untrav, dims, config);
+            for (std::size_t i = 0; i < queries.size(); i += dims) {
+                const KnnScore s = clf.score_details(queries.data() + i);
+                EXPECT_EQ(s.d_trav, exact_float_mean(trav, clf.standardization(), dims,
+                                                     queries.data() + i, k))
+                    << "dims " << dims << " k " << k;
+                EXPECT_EQ(s.d_untrav, exact_float_mean(untrav, clf.standardization(), dims,
+                                                       queries.data() + i, k))
+                    << "dims " << dims << " k " << k;
+            }
+        }
+    }
+}
+
+// traversable() first tries to prove floor from an upper bound of d_trav (the floor tree's
+// first leaves) and a lower bound of d_untrav (obstacle samples within a radius). Across
+// queries deep in the floor class, deep in the obstacle class and in between, thresholds
+// around 1 and class sizes below N, its decision is the exact score's.
+TEST(KnnRatioClassifier, FloorProbeDecidesExactly) {
+    const int dims = 6;
+    const auto trav = gaussian_samples(600, dims, 0.0, 31);
+    const auto untrav = gaussian_samples(600, dims, 2.0, 32);
+    const auto few = gaussian_samples(3, dims, 2.0, 33);
+    int floor = 0, total = 0;
+    for (const double offset : {-2.0, 0.0, 0.8, 1.0, 1.2, 2.0, 4.0}) {
+        const auto queries = gaussian_samples(40, dims, offset, 34);
+        for (const auto* obstacles : {&untrav, &few}) {
+            for (const double threshold : {0.5, 0.8, 1.0, 1.5}) {
+                const KnnConfig config{.neighbors = 10, .threshold = threshold};
+                const KnnRatioClassifier clf(trav, *obstacles, dims, config);
+                for (std::size_t i = 0; i < queries.size(); i += dims) {
+                    const bool exact = clf.score(queries.data() + i) >= threshold;
+                    const bool fast = clf.traversable(queries.data() + i);
+                    EXPECT_EQ(fast, exact) << "offset " << offset << " threshold " << threshold;
+                    floor += fast;
+                    ++total;
+                }
+            }
+        }
+    }
+    EXPECT_GT(floor, total / 5);
+    EXPECT_LT(floor, total - total / 5);
 }
 
 TEST(KnnRatioClassifier, ScoreDirectionAndThreshold) {

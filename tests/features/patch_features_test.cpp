@@ -128,6 +128,40 @@ TEST(PatchFeatures, DenseStripsAreExactOnExtremeImages) {
     }
 }
 
+// Sparse strips (few left edges) run SIMD kernels with 32-bit lanes; on extreme images (the
+// largest Laws responses) and for patch sizes below, inside and above the kernels' exact range
+// they must still give the 2-D integral's features bit for bit.
+TEST(PatchFeatures, SparseStripsAreExactOnExtremeImages) {
+    cv::Mat img(150, 160, CV_8UC3);
+    for (int r = 0; r < img.rows; ++r) {
+        for (int c = 0; c < img.cols; ++c) {
+            const bool on = r < 60 ? (r + c) % 2 == 0 : (c / 2 + r / 3) % 2 == 0;
+            img.at<cv::Vec3b>(r, c) = on ? cv::Vec3b(255, 255, 255) : cv::Vec3b(0, 0, 0);
+        }
+    }
+    const FeatureSet set = FeatureSet::all();
+    PatchFeatureExtractor full(set), strips(set);
+    full.prepare(img);
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const int size : {5, 8, 13, 20, 130}) {
+        // Together at most about as wide as the image: the sparse layout.
+        std::vector<int> sparse = {0, img.cols - size};
+        if (3 * size <= img.cols) sparse.push_back((img.cols - size) / 2 + 1);
+        strips.prepare_strips(img, img.rows - size, size, sparse);
+        strips.extend_up(0);
+        for (const int x : sparse) {
+            for (int y = 0; y + size <= img.rows; y += 3) {
+                full.compute(x, y, size, a.data());
+                strips.compute(x, y, size, b.data());
+                for (std::size_t i = 0; i < a.size(); ++i) {
+                    ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
+                                          << feature_name(set.features[i]);
+                }
+            }
+        }
+    }
+}
+
 TEST(PatchFeatures, StripModeEqualsTwoDimensionalIntegral) {
     const cv::Mat img = random_image(80, 50, 11);
     const FeatureSet set = FeatureSet::parse(
