@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -66,10 +67,18 @@ void run_demo(const DemoOptions& o, bool quiet) {
         step("features: the study on the training frames (PixelLaser 2.2)");
         FeatureStudyOptions fo;
         fo.dataset = train;
-        to.features = suggested_features(run_feature_study(fo, quiet));
+        const pipeline::FeatureStudy study = run_feature_study(fo, quiet);
+        to.features = suggested_features(study);
         if (to.features.empty()) to.features = "paper";
+        if (!study.search.empty()) {
+            to.confirm_patches = study.search.front().confirm_patches;
+            to.threshold = study.search.front().threshold;
+        }
     }
-    step("train on " + to.features);
+    char threshold[32];
+    std::snprintf(threshold, sizeof threshold, "%.2f", to.threshold);
+    step("train on " + to.features + ", confirm " + std::to_string(to.confirm_patches) +
+         ", threshold " + threshold);
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

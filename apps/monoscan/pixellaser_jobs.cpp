@@ -618,18 +618,33 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     table("Forward selection from the best pair (each row adds the feature that helps most)",
           study.forward);
     const std::string suggestion = suggested_features(study);
-    if (!suggestion.empty())
-        out << "To train on the last set: monoscan train --features " << suggestion << " ...\n";
+    if (!study.search.empty()) {
+        out << "Where a column's search stops (train --confirm, --threshold), with " << suggestion
+            << ":\n  searches of the test frames and back (two-fold), best first; mean boundary "
+               "error\n  per ray, a missed boundary counted at the top row\n"
+               "  error px  missed  spurious  confirm  threshold\n";
+        for (const auto& r : study.search) {
+            out << "  " << std::setw(8) << fixed(r.mean_error_px, 2) << "  " << std::setw(6)
+                << r.missed << "  " << std::setw(8) << r.spurious << "  " << std::setw(7)
+                << r.confirm_patches << "  " << std::setw(9) << fixed(r.threshold, 2) << "\n";
+        }
+        out << "  (" << study.search.front().rays << " rays with a true boundary)\n\n";
+    }
+    if (!suggestion.empty()) {
+        out << "To train on the last set: monoscan train --features " << suggestion;
+        if (!study.search.empty()) {
+            out << " --confirm " << study.search.front().confirm_patches << " --threshold "
+                << fixed(study.search.front().threshold, 2);
+        }
+        out << " ...\n";
+    }
 }
 
 std::string suggested_features(const pipeline::FeatureStudy& study) {
-    // The largest set that still helped; the best pair when no third feature helps.
-    if (study.forward.empty() && study.pairs.empty()) return "";
-    const auto& last =
-        study.forward.empty() ? study.pairs.front().features : study.forward.back().features;
+    const auto set = study.suggested_features();
     std::string text;
-    for (std::size_t i = 0; i < last.size(); ++i)
-        text += (i ? "," : "") + std::string(features::feature_name(last[i]));
+    for (std::size_t i = 0; i < set.size(); ++i)
+        text += (i ? "," : "") + std::string(features::feature_name(set[i]));
     return text;
 }
 

@@ -99,8 +99,8 @@ struct FeatureStudyOptions {
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);
 void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study);
-/// The set the study suggests, as `train --features` text: the last forward-selection set (the
-/// largest that still helped), else the best pair; "" when the study is empty.
+/// The set the study suggests (FeatureStudy::suggested_features) as `train --features` text;
+/// "" when the study is empty. The suggested search settings are study.search.front().
 std::string suggested_features(const pipeline::FeatureStudy& study);
 
 /// "N" or "all" (-> 0 = every column). Throws UsageError otherwise.

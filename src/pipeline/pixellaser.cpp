@@ -91,16 +91,18 @@ classify::KnnRatioClassifier make_classifier(const PixelLaserModel& m) {
     return classify::KnnRatioClassifier(m.traversable, m.untraversable, m.dims, m.config.knn);
 }
 
+constexpr int kRawOffsetColumns = 64;  // columns per training frame that measure the offset
+
 // The search's systematic offset between its raw row and the true boundary, measured on the
 // training frames themselves (see ColumnSearchConfig::raw_offset_px).
 double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
-    constexpr int kColumns = 64;
     const classify::KnnRatioClassifier classifier = make_classifier(model);
     features::PatchFeatureExtractor extractor(model.config.features);
     std::vector<double> offsets;
     for (const LabelledFrame& f : frames) {
+        extractor.prepare(f.bgr);
         segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, classifier,
-                                     model.config.search, kColumns, offsets);
+                                     model.config.search, kRawOffsetColumns, offsets);
     }
     return segment::median_offset(std::move(offsets));
 }
@@ -391,7 +393,127 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
         for (const int i : chosen) step.features.push_back(all.features[i]);
         study.forward.push_back(std::move(step));
     }
+    PixelLaserConfig with_chosen = config;
+    with_chosen.features.features = study.suggested_features();
+    study.search = search_setting_study(train, test, with_chosen, seed);
     return study;
+}
+
+std::vector<features::Feature> FeatureStudy::suggested_features() const {
+    if (!forward.empty()) return forward.back().features;
+    if (!pairs.empty()) return pairs.front().features;
+    return {};
+}
+
+namespace {
+
+// One direction of search_setting_study: trains on `train`, searches `test`, and adds each
+// setting's counts and error sum (not yet divided) to `scores` (grid order).
+void add_search_scores(const std::vector<LabelledFrame>& train,
+                       const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
+                       std::uint64_t seed, std::vector<SearchSettingScore>& scores) {
+    if (scores.size() != FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size())
+        throw std::logic_error("add_search_scores: one score per setting of the grid");
+    const PixelLaserModel base = train_pixellaser(train, config, seed);
+    // One classifier per threshold (the k-d trees are the same; the threshold is a member).
+    std::vector<classify::KnnRatioClassifier> classifiers;
+    for (const double t : FeatureStudy::kThresholdGrid) {
+        PixelLaserModel m = base;
+        m.config.knn.threshold = t;
+        classifiers.push_back(make_classifier(m));
+    }
+    struct Setting {
+        std::size_t classifier = 0;
+        segment::ColumnSearchConfig search;
+        std::vector<double> offsets;
+    };
+    std::vector<Setting> settings;
+    for (const int confirm : FeatureStudy::kConfirmGrid) {
+        for (std::size_t t = 0; t < classifiers.size(); ++t) {
+            Setting s;
+            s.classifier = t;
+            s.search = base.config.search;
+            s.search.confirm_patches = confirm;
+            settings.push_back(std::move(s));
+        }
+    }
+    // Each frame's features are prepared once and serve every setting. First the raw offset of
+    // each setting, measured on the training frames as train_pixellaser does...
+    features::PatchFeatureExtractor extractor(config.features);
+    for (const LabelledFrame& f : train) {
+        extractor.prepare(f.bgr);
+        for (Setting& s : settings) {
+            segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor,
+                                         classifiers[s.classifier], s.search, kRawOffsetColumns,
+                                         s.offsets);
+        }
+    }
+    for (Setting& s : settings) s.search.raw_offset_px = segment::median_offset(s.offsets);
+    // ... then the search on the test frames, each ray scored against the truth.
+    segment::Boundary found;
+    for (const LabelledFrame& f : test) {
+        extractor.prepare(f.bgr);
+        const std::vector<int> columns =
+            segment::evenly_spaced_columns(f.bgr.cols, FeatureStudy::kSearchColumns);
+        const float top = static_cast<float>(
+            std::min(config.search.top_row, f.bgr.rows - config.search.patch_size));
+        for (std::size_t k = 0; k < settings.size(); ++k) {
+            segment::ColumnSearcher searcher(settings[k].search);
+            searcher.search(f.bgr, extractor, classifiers[settings[k].classifier], columns, found);
+            SearchSettingScore& r = scores[k];
+            for (std::size_t i = 0; i < found.size(); ++i) {
+                const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
+                const float row = found.rows[i];
+                if (!std::isfinite(truth)) {
+                    // Not scored, as eval leaves out beams without a true range (the truth may
+                    // also just not know: unlabelled pixels of real frames).
+                    if (std::isfinite(row)) ++r.spurious;
+                    continue;
+                }
+                ++r.rays;
+                if (!std::isfinite(row)) ++r.missed;
+                // A missing boundary claims "floor up to the top of the search region".
+                const float b = std::isfinite(row) ? row : top;
+                r.mean_error_px += std::abs(static_cast<double>(b) - truth);  // a sum until the end
+            }
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledFrame>& train,
+                                                     const std::vector<LabelledFrame>& test,
+                                                     const PixelLaserConfig& config,
+                                                     std::uint64_t seed) {
+    if (test.empty()) throw std::invalid_argument("search study: no test frames");
+    for (std::size_t i = 0; i < test.size(); ++i) check_frame(test[i], i);
+    std::vector<SearchSettingScore> out;
+    for (const int confirm : FeatureStudy::kConfirmGrid) {
+        for (const double t : FeatureStudy::kThresholdGrid) {
+            SearchSettingScore r;
+            r.confirm_patches = confirm;
+            r.threshold = t;
+            out.push_back(r);
+        }
+    }
+    // Both ways round (two-fold cross-validation): twice the rays for the same frames, and a
+    // setting must work on both halves.
+    add_search_scores(train, test, config, seed, out);
+    std::vector<SearchSettingScore> back = out;
+    try {
+        add_search_scores(test, train, config, seed, back);
+        out = std::move(back);
+    } catch (const std::invalid_argument&) {
+        // The test frames cannot train a model (e.g. no boundary in them): one way only.
+    }
+    for (SearchSettingScore& r : out)
+        r.mean_error_px /= static_cast<double>(std::max<std::size_t>(r.rays, 1));
+    // The grid starts with the paper's setting, so a stable sort lets it win ties.
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+        return a.mean_error_px < b.mean_error_px;
+    });
+    return out;
 }
 
 }  // namespace monoscan::pipeline

@@ -9,6 +9,7 @@
 //
 // No I/O: model files are written and read by io (model_file.hpp) from PixelLaserModel.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -120,17 +121,53 @@ struct FeatureScore {
     std::vector<features::Feature> features;  ///< the set scored
     double accuracy = 0.0;                    ///< fraction of test patches classified right
 };
+/// How well the column search does on the study's test frames with one pair of the settings
+/// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches and
+/// classify::KnnConfig::threshold).
+struct SearchSettingScore {
+    int confirm_patches = 1;
+    double threshold = 0.8;
+    /// Mean absolute boundary error per ray with a true boundary. Unlike `eval`'s mean, which
+    /// leaves missed rays out, a missed boundary counts as if it were at the top of the search
+    /// region: the robot would take the floor to reach the horizon, as `eval`'s range error
+    /// scores a +inf range as range_max. Rays without a true boundary are not scored (as `eval`
+    /// leaves out beams without a true range).
+    double mean_error_px = 0.0;
+    std::size_t rays = 0;      ///< rays with a true boundary
+    std::size_t missed = 0;    ///< of those, no boundary found
+    std::size_t spurious = 0;  ///< rays without a true boundary where one was found (unscored)
+};
 struct FeatureStudy {
     std::vector<FeatureScore> singles;  ///< every feature, best first
     std::vector<FeatureScore> pairs;    ///< every pair, best first
     /// Forward selection from the best pair: entry k has k + 2 features, up to
     /// kMaxForwardFeatures; it stops early when no feature raises the accuracy.
     std::vector<FeatureScore> forward;
+    /// The search settings of kConfirmGrid x kThresholdGrid with the suggested features, best
+    /// first (the paper's confirm 1, threshold 0.8 wins ties).
+    std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
     static constexpr int kMaxForwardFeatures = 8;
+    static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
+    static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
+    static constexpr int kSearchColumns = 64;  ///< columns searched per test frame
+    /// The set the study suggests: the last forward-selection set (the largest that still
+    /// helped), else the best pair; empty when there are no pairs.
+    std::vector<features::Feature> suggested_features() const;
 };
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed);
+
+/// Beyond the paper: the stopping rule's two settings chosen per environment, as the features
+/// are. A model with `config`'s features is trained on `train` (PixelLaser 2.1-2.3); for each
+/// setting of the grid, the raw offset is measured on `train` as train_pixellaser does, and
+/// kSearchColumns columns of each `test` frame are searched and scored (SearchSettingScore);
+/// then the same with `train` and `test` swapped (two-fold), and the scores are pooled. Best
+/// first. Throws std::invalid_argument as train_pixellaser does, or when `test` is empty.
+std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledFrame>& train,
+                                                     const std::vector<LabelledFrame>& test,
+                                                     const PixelLaserConfig& config,
+                                                     std::uint64_t seed);
 
 }  // namespace monoscan::pipeline

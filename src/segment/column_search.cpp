@@ -287,7 +287,6 @@ void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
     config.snap_to_edge = false;
     config.raw_offset_px = 0.0;
     ColumnSearcher searcher(config);
-    extractor.prepare(bgr);
     Boundary b;
     searcher.search(bgr, extractor, classifier, evenly_spaced_columns(bgr.cols, columns), b);
     for (std::size_t i = 0; i < b.size(); ++i) {

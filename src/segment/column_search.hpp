@@ -113,7 +113,8 @@ class ColumnSearcher {
 
 /// For calibrating ColumnSearchConfig::raw_offset_px on a labelled frame: searches `columns`
 /// evenly spaced columns without snapping and offset, and appends true - raw for every column
-/// where both are finite. `truth` has one row per image column.
+/// where both are finite. `truth` has one row per image column; the extractor must be prepared
+/// on `bgr` (so that one preparation serves several configs).
 void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
                          features::PatchFeatureExtractor& extractor,
                          const classify::KnnRatioClassifier& classifier, ColumnSearchConfig config,

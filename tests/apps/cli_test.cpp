@@ -106,6 +106,17 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("red_mean"), std::string::npos);
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
+    // The stopping-rule table, and a suggestion that `train` accepts as it is.
+    EXPECT_NE(r.out.find("Where a column's search stops"), std::string::npos);
+    const std::size_t at = r.out.find("To train on the last set: monoscan train ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::size_t from = at + std::string("To train on the last set: monoscan ").size();
+    const std::string args = r.out.substr(from, r.out.find(" ...", from) - from);
+    EXPECT_NE(args.find(" --confirm "), std::string::npos) << args;
+    EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
+    const CmdResult t = run(args + " --dataset '" + data().string() + "' --frames 0:2 --out '" +
+                            (work_dir() / "suggested.yaml").string() + "'");
+    EXPECT_EQ(t.code, 0) << args << ": " << t.err;
 }
 
 TEST(CliHelp, EveryPixelLaserCommandHasHelp) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -133,6 +134,100 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
         previous = study.forward[k].accuracy;
     }
     EXPECT_LE(study.forward.size(), FeatureStudy::kMaxForwardFeatures - 2u);
+    // The search settings are studied with the suggested set.
+    EXPECT_EQ(study.search.size(),
+              FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size());
+    const auto suggested = study.suggested_features();
+    EXPECT_EQ(suggested,
+              study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
+}
+
+// The study's score of one setting, the slow obvious way: train a model with that setting
+// (train_pixellaser measures its raw offset) and search each test frame with it, both ways.
+double reference_search_error(const std::vector<LabelledFrame>& a,
+                              const std::vector<LabelledFrame>& b, int confirm, double threshold) {
+    PixelLaserConfig config;
+    config.search.confirm_patches = confirm;
+    config.knn.threshold = threshold;
+    double sum = 0.0;
+    std::size_t rays = 0;
+    for (const auto* dir : {&a, &b}) {
+        const auto& train = *dir;
+        const auto& test = dir == &a ? b : a;
+        const PixelLaserModel m = train_pixellaser(train, config, 1);
+        const classify::KnnRatioClassifier clf(m.traversable, m.untraversable, m.dims, m.config.knn,
+                                               *m.standardization);
+        features::PatchFeatureExtractor ex(m.config.features);
+        segment::ColumnSearcher searcher(m.config.search);
+        for (const LabelledFrame& f : test) {
+            ex.prepare(f.bgr);
+            segment::Boundary found;
+            searcher.search(
+                f.bgr, ex, clf,
+                segment::evenly_spaced_columns(f.bgr.cols, FeatureStudy::kSearchColumns), found);
+            for (std::size_t i = 0; i < found.size(); ++i) {
+                const float t = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
+                const float r = found.rows[i];
+                if (!std::isfinite(t)) continue;  // no true boundary: not scored
+                ++rays;
+                // No boundary found = floor up to the top row (0).
+                sum += std::abs(static_cast<double>(std::isfinite(r) ? r : 0.0f) - t);
+            }
+        }
+    }
+    return sum / static_cast<double>(rays);
+}
+
+// Floor flecks that look like the wall: a 20 x 24 copy of the wall pasted onto the floor.
+std::vector<LabelledFrame> flecked(std::vector<LabelledFrame> frames) {
+    for (LabelledFrame& f : frames) {
+        f.bgr = f.bgr.clone();
+        for (const int x : {25, 95})
+            f.bgr(cv::Rect(0, 0, 20, 24)).copyTo(f.bgr(cv::Rect(x, 78, 20, 24)));
+    }
+    return frames;
+}
+
+TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
+    // Flecks on one half only (on the other they would be learnt as floor).
+    const auto a = frames(50, 2), b = flecked(frames(60, 2));
+    const auto study = search_setting_study(a, b, PixelLaserConfig{}, 1);
+    ASSERT_EQ(study.size(),
+              FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size());
+    std::set<std::pair<int, double>> seen;
+    for (std::size_t k = 0; k < study.size(); ++k) {
+        const auto& r = study[k];
+        seen.insert({r.confirm_patches, r.threshold});
+        if (k > 0) {
+            EXPECT_LE(study[k - 1].mean_error_px, r.mean_error_px);  // best first
+        }
+        EXPECT_EQ(r.rays, 4u * FeatureStudy::kSearchColumns);  // 2 + 2 frames, all with a boundary
+        EXPECT_LE(r.missed, r.rays);
+        EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r.confirm_patches, r.threshold),
+                    1e-9)
+            << "confirm " << r.confirm_patches << " threshold " << r.threshold;
+    }
+    EXPECT_EQ(seen.size(), study.size());  // every setting of the grid once
+    // Flecks stop the paper's rule (the first untraversable patch) short of the boundary; a
+    // rule that wants two in a row passes them, and the study finds that out.
+    EXPECT_GE(study.front().confirm_patches, 2);
+    const auto paper = std::find_if(study.begin(), study.end(), [](const auto& r) {
+        return r.confirm_patches == 1 && r.threshold == 0.8;
+    });
+    ASSERT_NE(paper, study.end());
+    EXPECT_LT(study.front().mean_error_px, paper->mean_error_px);
+    EXPECT_THROW(search_setting_study(a, {}, PixelLaserConfig{}, 1), std::invalid_argument);
+    // Test frames without a boundary cannot train the way back: scored one way only.
+    auto none = frames(70, 1);
+    std::fill(none[0].boundary_row.begin(), none[0].boundary_row.end(),
+              std::numeric_limits<float>::quiet_NaN());
+    const auto one_way = search_setting_study(a, none, PixelLaserConfig{}, 1);
+    ASSERT_EQ(one_way.size(), study.size());
+    for (const auto& r : one_way) {
+        EXPECT_EQ(r.rays, 0u);
+        EXPECT_EQ(r.mean_error_px, 0.0);  // nothing to score
+        EXPECT_LE(r.spurious, static_cast<std::size_t>(FeatureStudy::kSearchColumns));
+    }
 }
 
 TEST(PixelLaser, BadInputIsRejected) {

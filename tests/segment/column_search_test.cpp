@@ -35,6 +35,7 @@ classify::KnnRatioClassifier train_on(const testing::SyntheticScene& scene, int 
 ColumnSearchConfig calibrated(const testing::SyntheticScene& scene,
                               const classify::KnnRatioClassifier& clf, ColumnSearchConfig c) {
     PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(scene.bgr);
     std::vector<double> offsets;
     collect_raw_offsets(scene.bgr, scene.boundary, ex, clf, c, 32, offsets);
     EXPECT_GT(offsets.size(), 16u);
