@@ -87,7 +87,10 @@ void run(const CalibrateOptions& o, const GlobalOptions& global) {
             // Not a camera file we can read: it is replaced whole.
         }
     }
-    io::write_camera_yaml(o.out, cam);
+    io::CalibrationRecord record;
+    record.avg_reprojection_error_px = result.rms_px;
+    record.nr_of_frames = result.used_views();
+    io::write_camera_yaml(o.out, cam, record);
     std::printf(
         "used %d of %zu views\nfx %.3f  fy %.3f  cx %.3f  cy %.3f\n"
         "distortion k1 %.5f k2 %.5f p1 %.5f p2 %.5f k3 %.5f\n"

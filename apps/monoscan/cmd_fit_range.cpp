@@ -79,7 +79,7 @@ void run(const FitRangeOptions& o) {
         throw Error(o.pairs.string(), 0,
                     std::string("the fit gives an impossible mounting: ") + e.what());
     }
-    io::write_camera_yaml(o.out, cam);
+    io::write_camera_yaml(o.out, cam, io::read_calibration_record(o.camera));
     std::cout << "mounting: height " << cam.mounting.height_m << " m, pitch "
               << pitch * 180.0 / M_PI << " deg -> " << o.out.string() << "\n";
 }

@@ -144,7 +144,7 @@ void run(const MountOptions& o, const GlobalOptions& global) {
     }
     if (o.dry_run) return;
     const std::filesystem::path target = o.out.empty() ? o.camera : o.out;
-    io::write_camera_yaml(target, out);
+    io::write_camera_yaml(target, out, io::read_calibration_record(o.camera));
     std::printf("wrote %s\n", target.string().c_str());
 }
 

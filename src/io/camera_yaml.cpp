@@ -166,7 +166,9 @@ int find_yaml_key_line(const fs::path& path, const std::string& key) {
     return 0;
 }
 
-CameraModel read_camera_yaml(const fs::path& path) {
+namespace {
+
+cv::FileStorage open_storage(const fs::path& path) {
     require_file(path);
     const std::string file = path.string();
     cv::FileStorage storage;
@@ -176,6 +178,40 @@ CameraModel read_camera_yaml(const fs::path& path) {
         throw storage_error(file, e, "cannot parse as an OpenCV YAML/XML/JSON file: ");
     }
     if (!storage.isOpened()) throw Error(file, 0, "cannot open as an OpenCV file storage");
+    return storage;
+}
+
+}  // namespace
+
+CalibrationRecord read_calibration_record(const fs::path& path) {
+    cv::FileStorage storage = open_storage(path);
+    const std::string file = path.string();
+    CalibrationRecord record;
+    try {
+        const cv::FileNode error = storage["avg_reprojection_error"];
+        if (!error.empty()) {
+            const int line = find_yaml_key_line(path, "avg_reprojection_error");
+            const double v = node_number(error, file, line, "avg_reprojection_error");
+            if (v < 0.0) throw Error(file, line, "avg_reprojection_error: must be >= 0 pixels");
+            record.avg_reprojection_error_px = v;
+        }
+        const cv::FileNode frames = storage["nr_of_frames"];
+        if (!frames.empty()) {
+            const int line = find_yaml_key_line(path, "nr_of_frames");
+            const double v = node_number(frames, file, line, "nr_of_frames");
+            if (v != std::floor(v) || v < 0 || v > 1e9)
+                throw Error(file, line, "nr_of_frames: expected a whole number >= 0");
+            record.nr_of_frames = static_cast<int>(v);
+        }
+    } catch (const cv::Exception& e) {
+        throw storage_error(file, e, "cannot read: ");
+    }
+    return record;
+}
+
+CameraModel read_camera_yaml(const fs::path& path) {
+    cv::FileStorage storage = open_storage(path);
+    const std::string file = path.string();
 
     try {
         const cv::FileNode root = storage.root();
@@ -221,8 +257,11 @@ CameraModel read_camera_yaml(const fs::path& path) {
     }
 }
 
-void write_camera_yaml(const fs::path& path, const CameraModel& camera) {
+void write_camera_yaml(const fs::path& path, const CameraModel& camera,
+                       const CalibrationRecord& record) {
     camera.validate();
+    if (record.avg_reprojection_error_px && !(*record.avg_reprojection_error_px >= 0.0))
+        throw std::invalid_argument("avg_reprojection_error must be >= 0 pixels");
     write_atomic_with(path, [&](const fs::path& tmp) {
         try {
             cv::FileStorage storage(tmp.string(), cv::FileStorage::WRITE);
@@ -237,6 +276,10 @@ void write_camera_yaml(const fs::path& path, const CameraModel& camera) {
             storage << "distortion_coefficients" << D;
             for (const MountKey& m : kMountKeys)
                 storage << m.name << camera.mounting.*m.field / m.to_field;
+            // OpenCV's calibration sample's names for these keys.
+            if (record.nr_of_frames) storage << "nr_of_frames" << *record.nr_of_frames;
+            if (record.avg_reprojection_error_px)
+                storage << "avg_reprojection_error" << *record.avg_reprojection_error_px;
             storage.release();
         } catch (const cv::Exception& e) {
             throw Error(path.string(), 0, "cannot write: " + one_line(e.err));

@@ -12,6 +12,7 @@
 // models OpenCV's 5-term distortion. Missing mounting keys keep CameraMounting's defaults.
 
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,8 +24,21 @@ namespace monoscan::io {
 /// Throws monoscan::Error naming the file (and the key's line) on a missing file, a parse error,
 /// a missing or unknown key, a non-finite number or an impossible value (CameraModel::validate).
 CameraModel read_camera_yaml(const std::filesystem::path& path);
-/// Writes atomically; the extension picks cv::FileStorage's format (.yml/.yaml -> YAML).
-void write_camera_yaml(const std::filesystem::path& path, const CameraModel& camera);
+/// What a calibration says about itself, kept beside the intrinsics under the keys OpenCV's
+/// calibration sample uses (avg_reprojection_error, nr_of_frames): `calibrate` writes it, and
+/// the commands that rewrite a camera file (mount, fit-range) carry it over.
+struct CalibrationRecord {
+    std::optional<double> avg_reprojection_error_px;  ///< RMS over all corners, pixels
+    std::optional<int> nr_of_frames;                  ///< views the calibration used
+};
+/// The record's keys of a camera file; absent keys stay empty. Throws monoscan::Error naming
+/// the file and line as read_camera_yaml does (unreadable file, a key that is not a number >= 0).
+CalibrationRecord read_calibration_record(const std::filesystem::path& path);
+
+/// Writes atomically; the extension picks cv::FileStorage's format (.yml/.yaml -> YAML). The
+/// record's keys are written when set (std::invalid_argument for a negative error).
+void write_camera_yaml(const std::filesystem::path& path, const CameraModel& camera,
+                       const CalibrationRecord& record = {});
 
 /// One mounting key, shared by camera YAML files and dataset.yaml: the key, the field it sets
 /// and the factor from the file's unit (degrees or metres) to the field's (radians, metres).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include <opencv2/core.hpp>
@@ -77,6 +78,50 @@ TEST(CameraYaml, RoundTripAndOpenCvCanReadIt) {
     EXPECT_EQ(D.total(), 5u);
     EXPECT_DOUBLE_EQ(D.at<double>(4), c.distortion[4]);
     EXPECT_NEAR(static_cast<double>(fs["mount_pitch_deg"]), 20.0, 1e-12);
+}
+
+TEST(CameraYaml, CalibrationRecordRoundTrip) {
+    const fs::path dir = scratch_dir();
+    // Without a record, no record keys.
+    write_camera_yaml(dir / "plain.yml", sample());
+    const CalibrationRecord none = read_calibration_record(dir / "plain.yml");
+    EXPECT_FALSE(none.avg_reprojection_error_px.has_value());
+    EXPECT_FALSE(none.nr_of_frames.has_value());
+    // With one, OpenCV's keys, which read_camera_yaml accepts and read_calibration_record reads.
+    CalibrationRecord record;
+    record.avg_reprojection_error_px = 0.409;
+    record.nr_of_frames = 13;
+    write_camera_yaml(dir / "cam.yml", sample(), record);
+    EXPECT_DOUBLE_EQ(read_camera_yaml(dir / "cam.yml").fx, sample().fx);
+    const CalibrationRecord back = read_calibration_record(dir / "cam.yml");
+    ASSERT_TRUE(back.avg_reprojection_error_px.has_value());
+    EXPECT_DOUBLE_EQ(*back.avg_reprojection_error_px, 0.409);
+    ASSERT_TRUE(back.nr_of_frames.has_value());
+    EXPECT_EQ(*back.nr_of_frames, 13);
+    cv::FileStorage fs((dir / "cam.yml").string(), cv::FileStorage::READ);
+    EXPECT_DOUBLE_EQ(static_cast<double>(fs["avg_reprojection_error"]), 0.409);
+    // Bad values: one-line errors naming the file and the key's line.
+    const std::string text = read_text(dir / "cam.yml");
+    const auto with_line = [&](const std::string& key, const std::string& line) {
+        const std::size_t at = text.find(key + ":");
+        const std::size_t end = text.find('\n', at);
+        EXPECT_NE(at, std::string::npos) << key;
+        return text.substr(0, at) + line + text.substr(end);
+    };
+    const auto line_of = [&](const std::string& key) {
+        return 1 +
+               static_cast<int>(std::count(
+                   text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(key)), '\n'));
+    };
+    write_text(dir / "bad.yml", with_line("avg_reprojection_error", "avg_reprojection_error: -1."));
+    expect_error([&] { read_calibration_record(dir / "bad.yml"); }, dir / "bad.yml",
+                 line_of("avg_reprojection_error"), "avg_reprojection_error");
+    write_text(dir / "bad2.yml", with_line("nr_of_frames", "nr_of_frames: 1.5"));
+    expect_error([&] { read_calibration_record(dir / "bad2.yml"); }, dir / "bad2.yml",
+                 line_of("nr_of_frames"), "nr_of_frames");
+    record.avg_reprojection_error_px = -0.5;
+    EXPECT_THROW(write_camera_yaml(dir / "neg.yml", sample(), record), std::invalid_argument);
+    EXPECT_FALSE(fs::exists(dir / "neg.yml"));
 }
 
 TEST(CameraYaml, AcceptsFlatListsAndFourTerms) {

@@ -12,13 +12,29 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "core/error.hpp"
 
 namespace monoscan::io::testing {
 
-/// An empty folder unique to the running test (and process).
+/// Removes this process's scratch folders when it exits (ctest runs each test as its own
+/// process, so that is when its test ends).
+struct ScratchCleanup {
+    std::vector<std::filesystem::path> dirs;
+    ~ScratchCleanup() {
+        std::error_code ec;
+        for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+        if (!dirs.empty()) std::filesystem::remove(dirs.front().parent_path(), ec);  // if empty
+    }
+};
+inline ScratchCleanup& scratch_cleanup() {
+    static ScratchCleanup cleanup;
+    return cleanup;
+}
+
+/// An empty folder unique to the running test (and process), removed when the process ends.
 inline std::filesystem::path scratch_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     const std::string name =
@@ -26,6 +42,7 @@ inline std::filesystem::path scratch_dir() {
     const auto dir = std::filesystem::temp_directory_path() / "monoscan_io_tests" / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    scratch_cleanup().dirs.push_back(dir);
     return dir;
 }
 
