@@ -1,4 +1,5 @@
-// `monoscan features`: PixelLaser 2.2's feature study on a labelled dataset
+// `monoscan features`: PixelLaser 2.2's feature study on a labelled dataset, and the search
+// settings that go with the set it suggests
 
 #include <iostream>
 #include <memory>
@@ -11,7 +12,8 @@ namespace monoscan::cli {
 void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
         "features",
-        "patch accuracy of each feature alone and in pairs (PixelLaser 2.2), best first");
+        "patch accuracy of each feature alone and in pairs (PixelLaser 2.2); suggests a set and "
+        "a stopping rule for train");
     auto o = std::make_shared<FeatureStudyOptions>();
     cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
     cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");
