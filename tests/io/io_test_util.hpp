@@ -20,13 +20,13 @@
 namespace monoscan::io::testing {
 
 /// Removes this process's scratch folders when it exits (ctest runs each test as its own
-/// process, so that is when its test ends).
+/// process, so that is when its test ends). Not the shared parent folder: the tests run in
+/// parallel, and another process may be creating its folder inside it at that moment.
 struct ScratchCleanup {
     std::vector<std::filesystem::path> dirs;
     ~ScratchCleanup() {
         std::error_code ec;
         for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
-        if (!dirs.empty()) std::filesystem::remove(dirs.front().parent_path(), ec);  // if empty
     }
 };
 inline ScratchCleanup& scratch_cleanup() {
