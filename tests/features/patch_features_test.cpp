@@ -23,6 +23,25 @@ void expect_close(const std::vector<float>& a, const float* b, const FeatureSet&
     }
 }
 
+// Every patch of `size` at the strips' left edges, every y_step rows: it is available in the
+// strip extractor and its features equal the fully prepared one's bit for bit.
+void expect_strips_equal_full(const PatchFeatureExtractor& full,
+                              const PatchFeatureExtractor& strips, const FeatureSet& set, int size,
+                              const std::vector<int>& lefts, int y_step) {
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const int x : lefts) {
+        for (int y = 0; y + size <= full.height(); y += y_step) {
+            ASSERT_TRUE(strips.patch_fits(x, y, size)) << "size " << size << " x " << x;
+            full.compute(x, y, size, a.data());
+            strips.compute(x, y, size, b.data());
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
+                                      << feature_name(set.features[i]);
+            }
+        }
+    }
+}
+
 TEST(PatchFeatures, MatchesSlowReferenceOnRandomImages) {
     const FeatureSet set = FeatureSet::all();
     PatchFeatureExtractor ex(set);
@@ -110,21 +129,11 @@ TEST(PatchFeatures, DenseStripsAreExactOnExtremeImages) {
     const FeatureSet set = FeatureSet::all();
     PatchFeatureExtractor full(set), strips(set);
     full.prepare(img);
-    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
     for (const int size : {12, 40}) {
         std::vector<int> dense;
         for (int x = 0; x + size <= img.cols; ++x) dense.push_back(x);
         strips.prepare_strips(img, 0, size, dense);
-        for (const int x : dense) {
-            for (int y = 0; y + size <= img.rows; y += 7) {
-                full.compute(x, y, size, a.data());
-                strips.compute(x, y, size, b.data());
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
-                                          << feature_name(set.features[i]);
-                }
-            }
-        }
+        expect_strips_equal_full(full, strips, set, size, dense, 7);
     }
 }
 
@@ -142,23 +151,13 @@ TEST(PatchFeatures, SparseStripsAreExactOnExtremeImages) {
     const FeatureSet set = FeatureSet::all();
     PatchFeatureExtractor full(set), strips(set);
     full.prepare(img);
-    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
     for (const int size : {5, 8, 13, 20, 130}) {
         // Together at most about as wide as the image: the sparse layout.
         std::vector<int> sparse = {0, img.cols - size};
         if (3 * size <= img.cols) sparse.push_back((img.cols - size) / 2 + 1);
         strips.prepare_strips(img, img.rows - size, size, sparse);
         strips.extend_up(0);
-        for (const int x : sparse) {
-            for (int y = 0; y + size <= img.rows; y += 3) {
-                full.compute(x, y, size, a.data());
-                strips.compute(x, y, size, b.data());
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
-                                          << feature_name(set.features[i]);
-                }
-            }
-        }
+        expect_strips_equal_full(full, strips, set, size, sparse, 3);
     }
 }
 
@@ -173,23 +172,13 @@ TEST(PatchFeatures, StripModeEqualsTwoDimensionalIntegral) {
     std::vector<int> dense;
     for (int x = 0; x + size <= img.cols; ++x) dense.push_back(x);
     std::vector<int> sparse = {0, 68, 30, 30, 13};  // any order, duplicates allowed
-    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
     for (const std::vector<int>* lefts : {&sparse, &dense}) {
         strips.prepare_strips(img, 30, size, *lefts);
         EXPECT_TRUE(strips.strip_mode());
         EXPECT_EQ(strips.prepared_top(), 30);
         strips.extend_up(7);
         strips.extend_up(0);
-        for (const int x : *lefts) {
-            for (int y = 0; y + size <= img.rows; y += 3) {
-                ASSERT_TRUE(strips.patch_fits(x, y, size));
-                full.compute(x, y, size, a.data());
-                strips.compute(x, y, size, b.data());
-                for (std::size_t i = 0; i < a.size(); ++i) {
-                    EXPECT_EQ(a[i], b[i]) << "x " << x << " y " << y << " " << i;
-                }
-            }
-        }
+        expect_strips_equal_full(full, strips, set, size, *lefts, 3);
     }
     // Only the strips' patches are available.
     strips.prepare_strips(img, 0, size, sparse);
