@@ -94,17 +94,33 @@ classify::KnnRatioClassifier make_classifier(const PixelLaserModel& m) {
 constexpr int kRawOffsetColumns = 64;  // columns per training frame that measure the offset
 
 // The search's systematic offset between its raw row and the true boundary, measured on the
-// training frames themselves (see ColumnSearchConfig::raw_offset_px).
-double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
-    const classify::KnnRatioClassifier classifier = make_classifier(model);
-    features::PatchFeatureExtractor extractor(model.config.features);
-    std::vector<double> offsets;
+// training frames themselves (see ColumnSearchConfig::raw_offset_px), for each pair of
+// classifier and search settings: each frame's features are prepared once for all pairs.
+struct OffsetSetting {
+    const classify::KnnRatioClassifier* classifier = nullptr;
+    segment::ColumnSearchConfig search;
+};
+std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
+                                        const std::vector<LabelledFrame>& frames,
+                                        const std::vector<OffsetSetting>& settings) {
+    features::PatchFeatureExtractor extractor(set);
+    std::vector<std::vector<double>> offsets(settings.size());
     for (const LabelledFrame& f : frames) {
         extractor.prepare(f.bgr);
-        segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, classifier,
-                                     model.config.search, kRawOffsetColumns, offsets);
+        for (std::size_t k = 0; k < settings.size(); ++k) {
+            segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, *settings[k].classifier,
+                                         settings[k].search, kRawOffsetColumns, offsets[k]);
+        }
     }
-    return segment::median_offset(std::move(offsets));
+    std::vector<double> medians;
+    for (auto& o : offsets) medians.push_back(segment::median_offset(std::move(o)));
+    return medians;
+}
+
+double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
+    const classify::KnnRatioClassifier classifier = make_classifier(model);
+    return measure_raw_offsets(model.config.features, frames, {{&classifier, model.config.search}})
+        .front();
 }
 
 }  // namespace
@@ -422,34 +438,23 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         m.config.knn.threshold = t;
         classifiers.push_back(make_classifier(m));
     }
-    struct Setting {
-        std::size_t classifier = 0;
-        segment::ColumnSearchConfig search;
-        std::vector<double> offsets;
-    };
-    std::vector<Setting> settings;
+    // The grid's settings in order (confirm-major), each with its own raw offset.
+    std::vector<OffsetSetting> settings;
     for (const int confirm : FeatureStudy::kConfirmGrid) {
-        for (std::size_t t = 0; t < classifiers.size(); ++t) {
-            Setting s;
-            s.classifier = t;
-            s.search = base.config.search;
+        for (const auto& classifier : classifiers) {
+            OffsetSetting s{&classifier, base.config.search};
             s.search.confirm_patches = confirm;
-            settings.push_back(std::move(s));
+            settings.push_back(s);
         }
     }
-    // Each frame's features are prepared once and serve every setting. First the raw offset of
-    // each setting, measured on the training frames as train_pixellaser does...
+    const std::vector<double> offsets = measure_raw_offsets(config.features, train, settings);
+    std::vector<segment::ColumnSearcher> searchers;
+    for (std::size_t k = 0; k < settings.size(); ++k) {
+        settings[k].search.raw_offset_px = offsets[k];
+        searchers.emplace_back(settings[k].search);
+    }
     features::PatchFeatureExtractor extractor(config.features);
-    for (const LabelledFrame& f : train) {
-        extractor.prepare(f.bgr);
-        for (Setting& s : settings) {
-            segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor,
-                                         classifiers[s.classifier], s.search, kRawOffsetColumns,
-                                         s.offsets);
-        }
-    }
-    for (Setting& s : settings) s.search.raw_offset_px = segment::median_offset(s.offsets);
-    // ... then the search on the test frames, each ray scored against the truth.
+    // Then each setting searches the test frames, each ray scored against the truth.
     segment::Boundary found;
     for (const LabelledFrame& f : test) {
         extractor.prepare(f.bgr);
@@ -458,8 +463,7 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         const float top = static_cast<float>(
             std::min(config.search.top_row, f.bgr.rows - config.search.patch_size));
         for (std::size_t k = 0; k < settings.size(); ++k) {
-            segment::ColumnSearcher searcher(settings[k].search);
-            searcher.search(f.bgr, extractor, classifiers[settings[k].classifier], columns, found);
+            searchers[k].search(f.bgr, extractor, *settings[k].classifier, columns, found);
             SearchSettingScore& r = scores[k];
             for (std::size_t i = 0; i < found.size(); ++i) {
                 const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
