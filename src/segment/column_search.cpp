@@ -137,7 +137,9 @@ float ColumnSearcher::search_from(int x, int y0, int coarse) {
     // PixelLaser 2.4: classify upward until the first untraversable patch. y_trav is the patch
     // row known traversable (bottom + coarse: "below the image"), y_untrav the one known not.
     int y_trav = bottom + coarse, y_untrav = 0;
-    if (traversable_at(x, y0)) {
+    // The confirm rule holds for the first patch too: a lone obstacle patch at the start (a
+    // fleck at the bottom of the image) does not end the search.
+    if (traversable_at(x, y0) || !obstacle_confirmed(x, y0, coarse)) {
         y_trav = y0;
         int y = y0;
         for (;;) {

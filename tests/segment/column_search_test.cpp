@@ -190,6 +190,24 @@ TEST(ColumnSearch, AllFloorGivesNoBoundary) {
     EXPECT_TRUE(std::isnan(b.rows[1]));
 }
 
+TEST(ColumnSearch, ConfirmRuleHoldsForTheBottomPatch) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 1);
+    auto test = testing::make_scene(160, 120, 55.0, 0.0, 2);
+    // A wall-like fleck one patch tall at the bottom of column 80 (the first patch searched).
+    test.bgr(cv::Rect(0, 0, 20, 20)).copyTo(test.bgr(cv::Rect(70, 100, 20, 20)));
+    const auto clf = train_on(scene, 20);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(test.bgr);
+    Boundary paper, confirmed;
+    ColumnSearcher(calibrated(scene, clf, {.confirm_patches = 1}))
+        .search(test.bgr, ex, clf, {80}, paper);
+    ColumnSearcher(calibrated(scene, clf, {.confirm_patches = 2}))
+        .search(test.bgr, ex, clf, {80}, confirmed);
+    // The paper's rule stops at the fleck; two patches in a row are needed to stop with 2.
+    EXPECT_GT(paper.raw_rows[0], 100.0f);
+    EXPECT_NEAR(confirmed.rows[0], test.boundary[80], 3.0);
+}
+
 TEST(ColumnSearch, SnapToEdge) {
     cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
     grey.rowRange(0, 16).setTo(200);  // rows 0..15 obstacle, 16.. floor: boundary row 15
