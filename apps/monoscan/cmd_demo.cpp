@@ -73,12 +73,13 @@ void run_demo(const DemoOptions& o, bool quiet) {
         if (!study.search.empty()) {
             to.confirm_patches = study.search.front().confirm_patches;
             to.threshold = study.search.front().threshold;
+            to.snap_radius_px = study.search.front().snap_radius_px;
         }
     }
     char threshold[32];
     std::snprintf(threshold, sizeof threshold, "%.2f", to.threshold);
     step("train on " + to.features + ", confirm " + std::to_string(to.confirm_patches) +
-         ", threshold " + threshold);
+         ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

@@ -13,7 +13,7 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
         "features",
         "patch accuracy of each feature alone and in pairs (PixelLaser 2.2); suggests a set and "
-        "a stopping rule for train");
+        "a stopping rule and snap radius for train");
     auto o = std::make_shared<FeatureStudyOptions>();
     cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
     cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");

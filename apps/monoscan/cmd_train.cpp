@@ -30,6 +30,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "first one; 2 ignores a lone misclassified floor patch)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--snap-radius", o->snap_radius_px,
+                    "pixels up or down a boundary may move to the strongest edge (PixelLaser "
+                    "3.2; 0 = stay at the classifier's row)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

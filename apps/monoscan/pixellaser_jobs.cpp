@@ -30,6 +30,8 @@ using pipeline::PixelLaserModel;
 
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+// The feature study prints its best search settings only (the grid has 45).
+constexpr std::size_t kSearchRowsShown = 15;
 
 double median_of(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -249,6 +251,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.knn.neighbors = o.neighbors;
     config.knn.threshold = o.threshold;
     config.search.confirm_patches = o.confirm_patches;
+    config.search.snap_radius_px = o.snap_radius_px;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -619,22 +622,30 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
           study.forward);
     const std::string suggestion = suggested_features(study);
     if (!study.search.empty()) {
-        out << "Where a column's search stops (train --confirm, --threshold), with " << suggestion
+        out << "Where a column's search stops and how far it snaps (train --confirm, --threshold,\n"
+               "--snap-radius), with "
+            << suggestion
             << ":\n  searches of the test frames and back (two-fold), best first; mean boundary "
                "error\n  per ray, a missed boundary counted at the top row\n"
-               "  error px  missed  spurious  confirm  threshold\n";
-        for (const auto& r : study.search) {
+               "  error px  missed  spurious  confirm  threshold  snap px\n";
+        const std::size_t shown = std::min<std::size_t>(study.search.size(), kSearchRowsShown);
+        for (std::size_t i = 0; i < shown; ++i) {
+            const auto& r = study.search[i];
             out << "  " << std::setw(8) << fixed(r.mean_error_px, 2) << "  " << std::setw(6)
                 << r.missed << "  " << std::setw(8) << r.spurious << "  " << std::setw(7)
-                << r.confirm_patches << "  " << std::setw(9) << fixed(r.threshold, 2) << "\n";
+                << r.confirm_patches << "  " << std::setw(9) << fixed(r.threshold, 2) << "  "
+                << std::setw(7) << r.snap_radius_px << "\n";
         }
+        if (shown < study.search.size())
+            out << "  (" << study.search.size() - shown << " more settings not shown)\n";
         out << "  (" << study.search.front().rays << " rays with a true boundary)\n\n";
     }
     if (!suggestion.empty()) {
         out << "To train on the last set: monoscan train --features " << suggestion;
         if (!study.search.empty()) {
             out << " --confirm " << study.search.front().confirm_patches << " --threshold "
-                << fixed(study.search.front().threshold, 2);
+                << fixed(study.search.front().threshold, 2) << " --snap-radius "
+                << study.search.front().snap_radius_px;
         }
         out << " ...\n";
     }

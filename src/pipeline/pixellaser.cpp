@@ -424,11 +424,12 @@ std::vector<features::Feature> FeatureStudy::suggested_features() const {
 namespace {
 
 // One direction of search_setting_study: trains on `train`, searches `test`, and adds each
-// setting's counts and error sum (not yet divided) to `scores` (grid order).
+// setting's counts and error sum (not yet divided) to `scores` (grid order: confirm, then
+// threshold, then snap radius).
 void add_search_scores(const std::vector<LabelledFrame>& train,
                        const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                        std::uint64_t seed, std::vector<SearchSettingScore>& scores) {
-    if (scores.size() != FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size())
+    if (scores.size() != FeatureStudy::kSearchSettings)
         throw std::logic_error("add_search_scores: one score per setting of the grid");
     const PixelLaserModel base = train_pixellaser(train, config, seed);
     // One classifier per threshold (the k-d trees are the same; the threshold is a member).
@@ -438,15 +439,19 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         m.config.knn.threshold = t;
         classifiers.push_back(make_classifier(m));
     }
-    // The grid's settings in order (confirm-major), each with its own raw offset.
+    // The stopping rules in grid order (confirm-major), each with its own raw offset. They
+    // search without snapping; the raw rows are snapped below with each radius of the grid.
     std::vector<OffsetSetting> settings;
     for (const int confirm : FeatureStudy::kConfirmGrid) {
         for (const auto& classifier : classifiers) {
             OffsetSetting s{&classifier, base.config.search};
             s.search.confirm_patches = confirm;
+            s.search.snap_to_edge = false;
             settings.push_back(s);
         }
     }
+    const segment::ColumnSearchConfig& snap = base.config.search;
+    constexpr std::size_t kRadii = FeatureStudy::kSnapRadiusGrid.size();
     const std::vector<double> offsets = measure_raw_offsets(config.features, train, settings);
     std::vector<segment::ColumnSearcher> searchers;
     for (std::size_t k = 0; k < settings.size(); ++k) {
@@ -464,21 +469,28 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
             std::min(config.search.top_row, f.bgr.rows - config.search.patch_size));
         for (std::size_t k = 0; k < settings.size(); ++k) {
             searchers[k].search(f.bgr, extractor, *settings[k].classifier, columns, found);
-            SearchSettingScore& r = scores[k];
-            for (std::size_t i = 0; i < found.size(); ++i) {
-                const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
-                const float row = found.rows[i];
-                if (!std::isfinite(truth)) {
-                    // Not scored, as eval leaves out beams without a true range (the truth may
-                    // also just not know: unlabelled pixels of real frames).
-                    if (std::isfinite(row)) ++r.spurious;
-                    continue;
+            for (std::size_t j = 0; j < kRadii; ++j) {
+                SearchSettingScore& r = scores[k * kRadii + j];
+                for (std::size_t i = 0; i < found.size(); ++i) {
+                    const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
+                    const float row =
+                        snap.snap_to_edge
+                            ? segment::snap_to_edge(f.bgr, found.columns[i], found.raw_rows[i],
+                                                    FeatureStudy::kSnapRadiusGrid[j],
+                                                    snap.snap_min_gradient)
+                            : found.raw_rows[i];
+                    if (!std::isfinite(truth)) {
+                        // Not scored, as eval leaves out beams without a true range (the truth
+                        // may also just not know: unlabelled pixels of real frames).
+                        if (std::isfinite(row)) ++r.spurious;
+                        continue;
+                    }
+                    ++r.rays;
+                    if (!std::isfinite(row)) ++r.missed;
+                    // A missing boundary claims "floor up to the top of the search region".
+                    const float b = std::isfinite(row) ? row : top;
+                    r.mean_error_px += std::abs(static_cast<double>(b) - truth);  // sum for now
                 }
-                ++r.rays;
-                if (!std::isfinite(row)) ++r.missed;
-                // A missing boundary claims "floor up to the top of the search region".
-                const float b = std::isfinite(row) ? row : top;
-                r.mean_error_px += std::abs(static_cast<double>(b) - truth);  // a sum until the end
             }
         }
     }
@@ -495,10 +507,13 @@ std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledF
     std::vector<SearchSettingScore> out;
     for (const int confirm : FeatureStudy::kConfirmGrid) {
         for (const double t : FeatureStudy::kThresholdGrid) {
-            SearchSettingScore r;
-            r.confirm_patches = confirm;
-            r.threshold = t;
-            out.push_back(r);
+            for (const int radius : FeatureStudy::kSnapRadiusGrid) {
+                SearchSettingScore r;
+                r.confirm_patches = confirm;
+                r.threshold = t;
+                r.snap_radius_px = radius;
+                out.push_back(r);
+            }
         }
     }
     // Both ways round (two-fold cross-validation): twice the rays for the same frames, and a

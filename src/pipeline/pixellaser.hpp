@@ -121,12 +121,14 @@ struct FeatureScore {
     std::vector<features::Feature> features;  ///< the set scored
     double accuracy = 0.0;                    ///< fraction of test patches classified right
 };
-/// How well the column search does on the study's test frames with one pair of the settings
+/// How well the column search does on the study's test frames with one choice of the settings
 /// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches and
-/// classify::KnnConfig::threshold).
+/// classify::KnnConfig::threshold) and how far its row may snap to an edge
+/// (segment::ColumnSearchConfig::snap_radius_px).
 struct SearchSettingScore {
     int confirm_patches = 1;
     double threshold = 0.8;
+    int snap_radius_px = 6;
     /// Mean absolute boundary error per ray with a true boundary. Unlike `eval`'s mean, which
     /// leaves missed rays out, a missed boundary counts as if it were at the top of the search
     /// region: the robot would take the floor to reach the horizon, as `eval`'s range error
@@ -143,13 +145,19 @@ struct FeatureStudy {
     /// Forward selection from the best pair: entry k has k + 2 features, up to
     /// kMaxForwardFeatures; it stops early when no feature raises the accuracy.
     std::vector<FeatureScore> forward;
-    /// The search settings of kConfirmGrid x kThresholdGrid with the suggested features, best
-    /// first (the paper's confirm 1, threshold 0.8 wins ties).
+    /// The search settings of kConfirmGrid x kThresholdGrid x kSnapRadiusGrid with the
+    /// suggested features, best first (the defaults, confirm 1, threshold 0.8 and snap radius
+    /// 6, win ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
     static constexpr int kMaxForwardFeatures = 8;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
+    /// Snap radii (PixelLaser 3.2 "a few pixels"): the default, and up to most of a patch, since
+    /// the classifier's row can be off by that much where the two textures blend at a distance.
+    static constexpr std::array<int, 3> kSnapRadiusGrid = {6, 10, 14};
+    static constexpr std::size_t kSearchSettings =
+        kConfirmGrid.size() * kThresholdGrid.size() * kSnapRadiusGrid.size();
     static constexpr int kSearchColumns = 64;  ///< columns searched per test frame
     /// The set the study suggests: the last forward-selection set (the largest that still
     /// helped), else the best pair; empty when there are no pairs.
@@ -159,10 +167,11 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed);
 
-/// Beyond the paper: the stopping rule's two settings chosen per environment, as the features
-/// are. A model with `config`'s features is trained on `train` (PixelLaser 2.1-2.3); for each
-/// setting of the grid, the raw offset is measured on `train` as train_pixellaser does, and
-/// kSearchColumns columns of each `test` frame are searched and scored (SearchSettingScore);
+/// Beyond the paper: the stopping rule's two settings and the snap radius chosen per
+/// environment, as the features are. A model with `config`'s features is trained on `train`
+/// (PixelLaser 2.1-2.3); for each stopping rule of the grid, the raw offset is measured on
+/// `train` as train_pixellaser does, kSearchColumns columns of each `test` frame are searched,
+/// and their raw rows snapped with each radius are scored (SearchSettingScore);
 /// then the same with `train` and `test` swapped (two-fold), and the scores are pooled. Best
 /// first. Throws std::invalid_argument as train_pixellaser does, or when `test` is empty.
 std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledFrame>& train,

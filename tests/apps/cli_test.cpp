@@ -114,6 +114,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     const std::string args = r.out.substr(from, r.out.find(" ...", from) - from);
     EXPECT_NE(args.find(" --confirm "), std::string::npos) << args;
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
+    EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     const CmdResult t = run(args + " --dataset '" + data().string() + "' --frames 0:2 --out '" +
                             (work_dir() / "suggested.yaml").string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "../segment/synthetic_scene.hpp"
 
@@ -135,8 +136,7 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     }
     EXPECT_LE(study.forward.size(), FeatureStudy::kMaxForwardFeatures - 2u);
     // The search settings are studied with the suggested set.
-    EXPECT_EQ(study.search.size(),
-              FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size());
+    EXPECT_EQ(study.search.size(), FeatureStudy::kSearchSettings);
     const auto suggested = study.suggested_features();
     EXPECT_EQ(suggested,
               study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
@@ -145,10 +145,11 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
 // The study's score of one setting, the slow obvious way: train a model with that setting
 // (train_pixellaser measures its raw offset) and search each test frame with it, both ways.
 double reference_search_error(const std::vector<LabelledFrame>& a,
-                              const std::vector<LabelledFrame>& b, int confirm, double threshold) {
+                              const std::vector<LabelledFrame>& b, const SearchSettingScore& s) {
     PixelLaserConfig config;
-    config.search.confirm_patches = confirm;
-    config.knn.threshold = threshold;
+    config.search.confirm_patches = s.confirm_patches;
+    config.knn.threshold = s.threshold;
+    config.search.snap_radius_px = s.snap_radius_px;
     double sum = 0.0;
     std::size_t rays = 0;
     for (const auto* dir : {&a, &b}) {
@@ -192,27 +193,26 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
     // Flecks on one half only (on the other they would be learnt as floor).
     const auto a = frames(50, 2), b = flecked(frames(60, 2));
     const auto study = search_setting_study(a, b, PixelLaserConfig{}, 1);
-    ASSERT_EQ(study.size(),
-              FeatureStudy::kConfirmGrid.size() * FeatureStudy::kThresholdGrid.size());
-    std::set<std::pair<int, double>> seen;
+    ASSERT_EQ(study.size(), FeatureStudy::kSearchSettings);
+    std::set<std::tuple<int, double, int>> seen;
     for (std::size_t k = 0; k < study.size(); ++k) {
         const auto& r = study[k];
-        seen.insert({r.confirm_patches, r.threshold});
+        seen.insert({r.confirm_patches, r.threshold, r.snap_radius_px});
         if (k > 0) {
             EXPECT_LE(study[k - 1].mean_error_px, r.mean_error_px);  // best first
         }
         EXPECT_EQ(r.rays, 4u * FeatureStudy::kSearchColumns);  // 2 + 2 frames, all with a boundary
         EXPECT_LE(r.missed, r.rays);
-        EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r.confirm_patches, r.threshold),
-                    1e-9)
-            << "confirm " << r.confirm_patches << " threshold " << r.threshold;
+        EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r), 1e-9)
+            << "confirm " << r.confirm_patches << " threshold " << r.threshold << " snap "
+            << r.snap_radius_px;
     }
     EXPECT_EQ(seen.size(), study.size());  // every setting of the grid once
     // Flecks stop the paper's rule (the first untraversable patch) short of the boundary; a
     // rule that wants two in a row passes them, and the study finds that out.
     EXPECT_GE(study.front().confirm_patches, 2);
     const auto paper = std::find_if(study.begin(), study.end(), [](const auto& r) {
-        return r.confirm_patches == 1 && r.threshold == 0.8;
+        return r.confirm_patches == 1 && r.threshold == 0.8 && r.snap_radius_px == 6;
     });
     ASSERT_NE(paper, study.end());
     EXPECT_LT(study.front().mean_error_px, paper->mean_error_px);
