@@ -51,7 +51,7 @@ struct TrainOptions {
     int neighbors = 10;
     double threshold = 0.8;
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
-    int snap_radius_px = 6;   ///< see segment::ColumnSearchConfig::snap_radius_px
+    int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;  ///< its default
     std::uint64_t seed = 1;
 };
 struct TrainReport {

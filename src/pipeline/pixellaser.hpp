@@ -128,7 +128,7 @@ struct FeatureScore {
 struct SearchSettingScore {
     int confirm_patches = 1;
     double threshold = 0.8;
-    int snap_radius_px = 6;
+    int snap_radius_px = 10;
     /// Mean absolute boundary error per ray with a true boundary. Unlike `eval`'s mean, which
     /// leaves missed rays out, a missed boundary counts as if it were at the top of the search
     /// region: the robot would take the floor to reach the horizon, as `eval`'s range error
@@ -147,15 +147,16 @@ struct FeatureStudy {
     std::vector<FeatureScore> forward;
     /// The search settings of kConfirmGrid x kThresholdGrid x kSnapRadiusGrid with the
     /// suggested features, best first (the defaults, confirm 1, threshold 0.8 and snap radius
-    /// 6, win ties).
+    /// 10, win ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
     static constexpr int kMaxForwardFeatures = 8;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
-    /// Snap radii (PixelLaser 3.2 "a few pixels"): the default, and up to most of a patch, since
-    /// the classifier's row can be off by that much where the two textures blend at a distance.
-    static constexpr std::array<int, 3> kSnapRadiusGrid = {6, 10, 14};
+    /// Snap radii (PixelLaser 3.2 "a few pixels"): the default (half a patch) first, a tighter
+    /// one, and most of a patch, since the classifier's row can be off by that much where the
+    /// two textures blend at a distance.
+    static constexpr std::array<int, 3> kSnapRadiusGrid = {10, 6, 14};
     static constexpr std::size_t kSearchSettings =
         kConfirmGrid.size() * kThresholdGrid.size() * kSnapRadiusGrid.size();
     static constexpr int kSearchColumns = 64;  ///< columns searched per test frame

@@ -29,7 +29,8 @@ struct ColumnSearchConfig {
     int row_step_px = 5;              ///< final resolution of the bottom-up search
     int coarse_step_px = 20;          ///< first pass step (<= patch_size so no row is skipped)
     bool snap_to_edge = true;         ///< PixelLaser 3.2 edge snapping
-    int snap_radius_px = 6;           ///< search the edge within +-radius of the classifier's row
+    /// Search the edge within +-radius of the classifier's row: half a patch (docs/pixellaser.md).
+    int snap_radius_px = 10;
     double snap_min_gradient = 12.0;  ///< grey levels per pixel; weaker edges are not snapped
     int coarse_grid_px = 16;          ///< coarse-to-fine: spacing of the fully searched columns
     int fine_margin_px = 5;           ///< coarse-to-fine: start this far below the interpolated row

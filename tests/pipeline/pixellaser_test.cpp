@@ -212,7 +212,7 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
     // rule that wants two in a row passes them, and the study finds that out.
     EXPECT_GE(study.front().confirm_patches, 2);
     const auto paper = std::find_if(study.begin(), study.end(), [](const auto& r) {
-        return r.confirm_patches == 1 && r.threshold == 0.8 && r.snap_radius_px == 6;
+        return r.confirm_patches == 1 && r.threshold == 0.8 && r.snap_radius_px == 10;
     });
     ASSERT_NE(paper, study.end());
     EXPECT_LT(study.front().mean_error_px, paper->mean_error_px);
