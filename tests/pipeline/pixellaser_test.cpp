@@ -145,8 +145,8 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
 // The study's score of one setting, the slow obvious way: train a model with that setting
 // (train_pixellaser measures its raw offset) and search each test frame with it, both ways.
 double reference_search_error(const std::vector<LabelledFrame>& a,
-                              const std::vector<LabelledFrame>& b, const SearchSettingScore& s) {
-    PixelLaserConfig config;
+                              const std::vector<LabelledFrame>& b, const SearchSettingScore& s,
+                              PixelLaserConfig config = {}) {
     config.search.confirm_patches = s.confirm_patches;
     config.knn.threshold = s.threshold;
     config.search.snap_radius_px = s.snap_radius_px;
@@ -228,6 +228,25 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
         EXPECT_EQ(r.mean_error_px, 0.0);  // nothing to score
         EXPECT_LE(r.spurious, static_cast<std::size_t>(FeatureStudy::kSearchColumns));
     }
+}
+
+TEST(PixelLaser, SearchSettingStudyScoresEachSnapRadiusAsASearchWould) {
+    // Without the bisection the raw row is only known to a patch (+-10 px), so how far the
+    // snap may reach matters; each radius must score as a search with that radius does.
+    PixelLaserConfig config;
+    config.search.row_step_px = config.search.coarse_step_px;
+    const auto a = frames(50, 2), b = frames(60, 2);
+    const auto study = search_setting_study(a, b, config, 1);
+    ASSERT_EQ(study.size(), FeatureStudy::kSearchSettings);
+    std::set<double> errors_of_the_default_rule;
+    for (const auto& r : study) {
+        if (r.confirm_patches == 1 && r.threshold == 0.8)
+            errors_of_the_default_rule.insert(r.mean_error_px);
+        if (r.threshold != 0.8) continue;  // the radius dimension, for every confirm
+        EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r, config), 1e-9)
+            << "confirm " << r.confirm_patches << " snap " << r.snap_radius_px;
+    }
+    EXPECT_EQ(errors_of_the_default_rule.size(), FeatureStudy::kSnapRadiusGrid.size());
 }
 
 TEST(PixelLaser, BadInputIsRejected) {
