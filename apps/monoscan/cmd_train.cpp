@@ -29,12 +29,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "untraversable patches in a row that end a column's search (1 = the paper's "
                     "first one; 2 ignores a lone misclassified floor patch)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(at_least(1));
     cmd->add_option("--snap-radius", o->snap_radius_px,
                     "pixels up or down a boundary may move to the strongest edge (PixelLaser "
                     "3.2; 0 = stay at the classifier's row)")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->check(at_least(0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

@@ -4,6 +4,7 @@
 // (exit 1) and UsageError for wrong arguments (exit 2); main() prints either as one line.
 
 #include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +20,19 @@ class UsageError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
+
+/// Checks an option's number against a lower bound with a short message ("--confirm: must be
+/// >= 1, got 0"); CLI::PositiveNumber's message spells out the whole range of a double.
+inline CLI::Validator at_least(double lo, bool strict = false) {
+    const std::string bound = (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
+    return CLI::Validator(
+        [lo, strict, bound](std::string& text) -> std::string {
+            double v = 0.0;
+            if (!CLI::detail::lexical_cast(text, v)) return "not a number: " + text;
+            return (strict ? v > lo : v >= lo) ? "" : "must be " + bound + ", got " + text;
+        },
+        bound);
+}
 
 void register_sim(CLI::App& app, const GlobalOptions& global);
 void register_train(CLI::App& app, const GlobalOptions& global);

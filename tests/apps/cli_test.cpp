@@ -165,6 +165,19 @@ TEST_F(Cli, BadFramesAndColumns) {
     EXPECT_EQ(c.code, 2) << c.err;
 }
 
+TEST_F(Cli, NumbersOutOfRangeSayWhatIsAllowed) {
+    const std::string train = "train --dataset '" + data().string() + "' --out '" +
+                              (work_dir() / "m.yaml").string() + "' ";
+    for (const auto& [arg, message] :
+         {std::pair{"--confirm 0", "--confirm: must be >= 1, got 0"},
+          std::pair{"--snap-radius -1", "--snap-radius: must be >= 0, got -1"}}) {
+        const CmdResult r = run(train + arg);
+        EXPECT_EQ(r.code, 2) << arg;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_LT(r.err.size(), 200u) << r.err;  // not the whole range of a double
+    }
+}
+
 TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
     std::string text = slurp(model());
     const auto at = text.find("red_mean, ");
