@@ -3,6 +3,8 @@
 // options and a callback that does the work. Callbacks throw monoscan::Error for bad input
 // (exit 1) and UsageError for wrong arguments (exit 2); main() prints either as one line.
 
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -24,14 +26,16 @@ class UsageError : public std::runtime_error {
 /// Checks an option's number against a lower bound with a short message ("--confirm: must be
 /// >= 1, got 0"); CLI::PositiveNumber's message spells out the whole range of a double.
 inline CLI::Validator at_least(double lo, bool strict = false) {
-    const std::string bound = (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
+    std::ostringstream bound;
+    bound << (strict ? "> " : ">= ") << lo;
     return CLI::Validator(
-        [lo, strict, bound](std::string& text) -> std::string {
-            double v = 0.0;
-            if (!CLI::detail::lexical_cast(text, v)) return "not a number: " + text;
+        [lo, strict, bound = bound.str()](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0') return "not a number: " + text;
             return (strict ? v > lo : v >= lo) ? "" : "must be " + bound + ", got " + text;
         },
-        bound);
+        bound.str());
 }
 
 void register_sim(CLI::App& app, const GlobalOptions& global);
