@@ -111,7 +111,7 @@ void register_calibrate(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--board", o->board, "inner corners <cols>x<rows>, e.g. 9x6")->required();
     cmd->add_option("--square", o->square_m, "square side, metres")
         ->required()
-        ->check(at_least(0.0, /*strict=*/true));
+        ->check(greater_than(0.0));
     cmd->add_option("--out", o->out, "camera YAML to write (OpenCV layout)")->required();
     cmd->add_flag("--fix-aspect-ratio", o->fix_aspect_ratio, "force fx = fy");
     cmd->add_option("--reject-outliers", o->outlier_factor,

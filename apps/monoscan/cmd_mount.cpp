@@ -165,7 +165,7 @@ void register_mount(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--depth", o->depth, "16-bit depth image(s) (--from depth)");
     cmd->add_option("--depth-scale", o->depth_scale_m, "metres per depth unit (TUM: 0.0002)")
         ->capture_default_str()
-        ->check(at_least(0.0, /*strict=*/true));
+        ->check(greater_than(0.0));
     cmd->add_option("--image", o->image, "image of a chessboard lying on the floor (--from board)");
     cmd->add_option("--board", o->board, "inner corners <cols>x<rows> (--from board)");
     cmd->add_option("--square", o->square_m, "square side, metres (--from board)");

@@ -23,9 +23,9 @@ class UsageError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Checks an option's number against a lower bound with a short message ("--confirm: must be
-/// >= 1, got 0"); CLI::PositiveNumber's message spells out the whole range of a double.
-inline CLI::Validator at_least(double lo, bool strict = false) {
+/// A lower bound on an option's number with a short message ("--confirm: must be >= 1, got
+/// 0"); CLI::PositiveNumber's message spells out the whole range of a double.
+inline CLI::Validator lower_bound_check(double lo, bool strict) {
     std::ostringstream bound;
     bound << (strict ? "> " : ">= ") << lo;
     return CLI::Validator(
@@ -37,6 +37,8 @@ inline CLI::Validator at_least(double lo, bool strict = false) {
         },
         bound.str());
 }
+inline CLI::Validator at_least(double lo) { return lower_bound_check(lo, false); }
+inline CLI::Validator greater_than(double lo) { return lower_bound_check(lo, true); }
 
 void register_sim(CLI::App& app, const GlobalOptions& global);
 void register_train(CLI::App& app, const GlobalOptions& global);
