@@ -383,8 +383,8 @@ json summary_json(const pipeline::ErrorSummary& s) {
             {"max", number_or_null(s.max)}};
 }
 
-json metrics_json(const pipeline::EvaluationResult& r, const io::Dataset& dataset,
-                  const fs::path& scans) {
+json metrics_json(const pipeline::EvaluationResult& r, const pipeline::EvaluationConfig& config,
+                  const io::Dataset& dataset, const fs::path& scans) {
     json j;
     j["dataset"] = dataset.root.string();
     j["scans"] = scans.string();
@@ -415,6 +415,33 @@ json metrics_json(const pipeline::EvaluationResult& r, const io::Dataset& datase
         j["thin_within_10cm"] =
             static_cast<double>(r.thin_rays_within_tol) / static_cast<double>(r.thin_rays);
     }
+    // Where the error comes from: each group's share of the summed absolute errors.
+    double px_total = 0.0, m_total = 0.0;
+    for (const auto& g : r.groups) {
+        px_total += g.boundary_px_sum;
+        m_total += g.range_m_sum;
+    }
+    const auto share = [](double part, double total) {
+        return total > 0.0 ? json(part / total) : json(nullptr);
+    };
+    json groups = json::array();
+    for (std::size_t k = 0; k < pipeline::kRayGroups; ++k) {
+        const auto& g = r.groups[k];
+        const auto group = static_cast<pipeline::RayGroup>(k);
+        // Missed rays have no boundary error in pixels.
+        const json px_share = group == pipeline::RayGroup::kMissed
+                                  ? json(nullptr)
+                                  : share(g.boundary_px_sum, px_total);
+        groups.push_back({{"group", pipeline::ray_group_name(group)},
+                          {"rays", g.rays},
+                          {"boundary_px_sum", g.boundary_px_sum},
+                          {"boundary_px_share", px_share},
+                          {"range_beams", g.range_beams},
+                          {"range_m_sum", g.range_m_sum},
+                          {"range_share", share(g.range_m_sum, m_total)}});
+    }
+    j["error_groups"] = groups;
+    j["error_groups_px"] = {{"near", config.near_px}, {"far", config.far_px}};
     return j;
 }
 
@@ -544,11 +571,38 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     report.result = evaluator.result();
     if (report.result.frames == 0)
         throw Error(scans_path.string(), 0, "no scanned frame in the selection has ground truth");
-    report.metrics = metrics_json(report.result, dataset, o.scans);
+    report.metrics = metrics_json(report.result, config, dataset, o.scans);
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
     if (o.pictures) write_pictures(report.result, report.picture_dir);
     return report;
 }
+
+namespace {
+// "error by ray group": each group's rays and share of the summed boundary and range errors.
+void print_error_groups(std::ostream& out, const json& m) {
+    if (!m.contains("error_groups")) return;
+    const std::string near = fixed(m.at("error_groups_px").at("near").get<double>(), 0);
+    const std::string far = fixed(m.at("error_groups_px").at("far").get<double>(), 0);
+    const auto label = [&](const std::string& group) -> std::string {
+        if (group == "within") return "within " + near + " px";
+        if (group == "near") return near + "-" + far + " px";
+        if (group == "short_stop") return "stopped > " + far + " px short";
+        if (group == "run_past") return "ran > " + far + " px past";
+        if (group == "thin") return "thin legs";
+        return "no boundary found";
+    };
+    const auto percent = [](const json& v) {
+        return v.is_null() ? std::string("  -") : fixed(100 * v.get<double>(), 0) + " %";
+    };
+    out << "error by ray group     rays    share of boundary / range error\n";
+    for (const json& g : m.at("error_groups")) {
+        out << "  " << std::left << std::setw(21) << label(g.at("group").get<std::string>())
+            << std::right << std::setw(6) << g.at("rays").get<std::size_t>() << "    "
+            << std::setw(5) << percent(g.at("boundary_px_share")) << " / "
+            << std::setw(5) << percent(g.at("range_share")) << "\n";
+    }
+}
+}  // namespace
 
 void print_metrics(std::ostream& out, const json& m) {
     const auto num = [&](const char* key, double scale, int digits) {
@@ -573,6 +627,7 @@ void print_metrics(std::ostream& out, const json& m) {
     if (m.contains("thin_within_10cm"))
         out << "thin rays within 10 cm " << num("thin_within_10cm", 100, 1) << " % of "
             << m.at("thin_rays") << "\n";
+    print_error_groups(out, m);
 }
 
 // ---- features -------------------------------------------------------------------------------

@@ -21,6 +21,8 @@ void EvaluationConfig::validate() const {
     if (!(range_max_m > 0.0)) throw std::invalid_argument("EvaluationConfig.range_max_m <= 0");
     if (!(thin_tolerance_m >= 0.0))
         throw std::invalid_argument("EvaluationConfig.thin_tolerance_m < 0");
+    if (!(near_px >= 0.0 && far_px >= near_px))
+        throw std::invalid_argument("EvaluationConfig: needs 0 <= near_px <= far_px");
 }
 
 ColumnReference reference_from_mask(const Mask& mask, const CameraModel& camera,
@@ -71,6 +73,18 @@ ErrorSummary summarize_abs(std::span<const float> errors) {
     return s;
 }
 
+const char* ray_group_name(RayGroup group) {
+    switch (group) {
+        case RayGroup::kWithin: return "within";
+        case RayGroup::kNear: return "near";
+        case RayGroup::kShortStop: return "short_stop";
+        case RayGroup::kRunPast: return "run_past";
+        case RayGroup::kThin: return "thin";
+        case RayGroup::kMissed: return "missed";
+    }
+    return "?";
+}
+
 ScanEvaluator::ScanEvaluator(EvaluationConfig config) : config_(config) { config_.validate(); }
 
 void ScanEvaluator::add_frame(const FrameScanEval& f) {
@@ -92,11 +106,29 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
         // PixelLaser 3.2: pixels per ray, before conversion to distance.
         const float true_row = f.true_row[c];
         const float found_row = f.found_row[i];
+        RayGroupTotals* group = nullptr;  // rays with a true boundary only
         if (std::isfinite(true_row)) {
-            if (std::isfinite(found_row))
-                acc_.boundary_errors_px.push_back(found_row - true_row);
-            else
+            const bool thin = !f.thin.empty() && f.thin[c] != 0;
+            if (std::isfinite(found_row)) {
+                const float error = found_row - true_row;
+                acc_.boundary_errors_px.push_back(error);
+                RayGroup g = RayGroup::kNear;
+                if (thin)
+                    g = RayGroup::kThin;
+                else if (std::abs(error) <= config_.near_px)
+                    g = RayGroup::kWithin;
+                else if (error > config_.far_px)
+                    g = RayGroup::kShortStop;
+                else if (error < -config_.far_px)
+                    g = RayGroup::kRunPast;
+                group = &acc_.groups[static_cast<std::size_t>(g)];
+                group->boundary_px_sum += std::abs(static_cast<double>(error));
+            } else {
                 ++acc_.boundary_missed;
+                group = &acc_.groups[static_cast<std::size_t>(thin ? RayGroup::kThin
+                                                                   : RayGroup::kMissed)];
+            }
+            ++group->rays;
             if (!f.found_row_raw.empty() && std::isfinite(f.found_row_raw[i]))
                 raw_errors_px_.push_back(f.found_row_raw[i] - true_row);
         } else if (std::isfinite(found_row)) {
@@ -114,6 +146,10 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
         found_range = std::min(found_range, static_cast<float>(config_.range_max_m));
         const float error = found_range - true_range;
         acc_.range_errors_m.push_back(error);
+        if (group != nullptr) {
+            ++group->range_beams;
+            group->range_m_sum += std::abs(static_cast<double>(error));
+        }
         if (!f.thin.empty() && f.thin[c] != 0) {
             ++acc_.thin_rays;
             if (std::abs(error) <= config_.thin_tolerance_m) ++acc_.thin_rays_within_tol;

@@ -31,6 +31,8 @@ namespace monoscan::pipeline {
 struct EvaluationConfig {
     double range_max_m = 5.0;        ///< rays whose true range is beyond this are not scored
     double thin_tolerance_m = 0.10;  ///< a thin-leg ray is "found" within this range error
+    double near_px = 3.0;            ///< RayGroup::kWithin: |boundary error| up to this
+    double far_px = 20.0;            ///< short stop / run past: off by more (one patch)
     void validate() const;           ///< throws std::invalid_argument naming the field
 };
 
@@ -78,6 +80,30 @@ struct ErrorSummary {
 };
 ErrorSummary summarize_abs(std::span<const float> errors);
 
+/// Where the error comes from (beyond the paper's metrics): each ray with a true boundary falls
+/// in one group, by the truth's thin flag and its signed boundary error found - true (rows grow
+/// downward, so > 0 is a search that stopped short of the boundary, on the floor).
+enum class RayGroup : std::uint8_t {
+    kWithin,     ///< |error| <= near_px
+    kNear,       ///< near_px < |error| <= far_px
+    kShortStop,  ///< error > far_px: a floor patch called obstacle ended the search
+    kRunPast,    ///< error < -far_px: an obstacle patch called floor
+    kThin,       ///< the truth's boundary is a thin leg (whatever the error, missed included)
+    kMissed,     ///< no boundary found (not a thin leg)
+};
+inline constexpr std::size_t kRayGroups = 6;
+/// Short stable name of a group for files ("within", "near", "short_stop", ...).
+const char* ray_group_name(RayGroup group);
+/// Totals of one group: its rays, the sum of their absolute boundary errors (missed rays add
+/// none: they have no error in pixels), and the sum of absolute range errors of the group's
+/// beams that are scored for range (EvaluationResult::range_m).
+struct RayGroupTotals {
+    std::size_t rays = 0;
+    double boundary_px_sum = 0.0;
+    std::size_t range_beams = 0;
+    double range_m_sum = 0.0;
+};
+
 struct EvaluationResult {
     int frames = 0;                         ///< frames with a scan
     std::size_t rays = 0;                   ///< beams seen, all frames
@@ -94,6 +120,7 @@ struct EvaluationResult {
     std::size_t patches = 0;
     std::size_t thin_rays = 0;             ///< rays on thin obstacles with a scored range
     std::size_t thin_rays_within_tol = 0;  ///< ... whose range error <= thin_tolerance_m
+    std::array<RayGroupTotals, kRayGroups> groups{};  ///< indexed by RayGroup
 };
 
 /// Accumulates metrics over frames. Not thread-safe.

@@ -95,6 +95,13 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     EXPECT_EQ(m.at("frames").get<int>(), 3);
     EXPECT_EQ(m.at("confusion").size(), 2u);
     EXPECT_GT(m.at("patch_accuracy").get<double>(), 0.5);
+    // Every ray with a true boundary is in one group of the error breakdown.
+    EXPECT_NE(eval.out.find("error by ray group"), std::string::npos) << eval.out;
+    std::size_t grouped = 0;
+    for (const auto& g : m.at("error_groups")) grouped += g.at("rays").get<std::size_t>();
+    EXPECT_EQ(m.at("error_groups").size(), 6u);
+    EXPECT_EQ(grouped, m.at("columns").get<std::size_t>() +
+                           m.at("boundary_missed").get<std::size_t>());
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_boundary_px.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_range_m.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "overlays" / "000003.png"));

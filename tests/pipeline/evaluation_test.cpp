@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -107,6 +108,39 @@ TEST(ScanEvaluator, AccumulatesOverFrames) {
     EXPECT_DOUBLE_EQ(r.range_m.mean, 0.0);
 }
 
+// One ray per group, errors found - true: 1 (within 3 px), -8 (3-20 px), 30 (short stop),
+// -25 (run past), a thin leg off by 40, a missed boundary, and a ray without a true boundary.
+TEST(ScanEvaluator, RayGroupsSplitTheErrorByHand) {
+    const std::vector<float> true_row{100, 100, 100, 100, 100, 100, kNaN};
+    const std::vector<float> true_range{1.f, 1.f, 1.f, 1.f, 1.f, 2.f, kInf};
+    const std::vector<std::uint8_t> thin{0, 0, 0, 0, 1, 0, 0};
+    const std::vector<int> columns{0, 1, 2, 3, 4, 5, 6};
+    const std::vector<float> found_row{101, 92, 130, 75, 60, kNaN, 50};
+    const std::vector<float> found_range{1.1f, 1.2f, 0.5f, 3.0f, 4.0f, kInf, 3.f};
+    ScanEvaluator ev;
+    ev.add_frame({columns, found_row, {}, found_range, true_row, true_range, thin});
+    const auto r = ev.result();
+    const auto g = [&](RayGroup k) { return r.groups[static_cast<std::size_t>(k)]; };
+    const std::vector<std::pair<RayGroup, double>> px{
+        {RayGroup::kWithin, 1}, {RayGroup::kNear, 8},  {RayGroup::kShortStop, 30},
+        {RayGroup::kRunPast, 25}, {RayGroup::kThin, 40}, {RayGroup::kMissed, 0}};
+    // Range errors: 0.1, 0.2, 0.5, 2.0, 3.0 and the missed +inf scored as range_max 5 - 2.
+    const std::vector<double> metres{0.1, 0.2, 0.5, 2.0, 3.0, 3.0};
+    double px_sum = 0.0, m_sum = 0.0;
+    for (std::size_t k = 0; k < px.size(); ++k) {
+        EXPECT_EQ(g(px[k].first).rays, 1u) << ray_group_name(px[k].first);
+        EXPECT_DOUBLE_EQ(g(px[k].first).boundary_px_sum, px[k].second);
+        EXPECT_EQ(g(px[k].first).range_beams, 1u);
+        EXPECT_NEAR(g(px[k].first).range_m_sum, metres[k], 1e-6);
+        px_sum += g(px[k].first).boundary_px_sum;
+        m_sum += g(px[k].first).range_m_sum;
+    }
+    // The groups add up to the totals behind the means (the ray without truth is in none).
+    EXPECT_NEAR(px_sum, r.boundary_px.mean * static_cast<double>(r.boundary_px.count), 1e-4);
+    EXPECT_NEAR(m_sum, r.range_m.mean * static_cast<double>(r.range_m.count), 1e-4);
+    EXPECT_STREQ(ray_group_name(RayGroup::kShortStop), "short_stop");
+}
+
 TEST(ScanEvaluator, RejectsInconsistentInput) {
     const std::vector<float> true_row{10, 10};
     const std::vector<float> true_range{1.f, 1.f};
@@ -122,6 +156,9 @@ TEST(ScanEvaluator, RejectsInconsistentInput) {
     EvaluationConfig bad;
     bad.range_max_m = 0;
     EXPECT_THROW(ScanEvaluator{bad}, std::invalid_argument);
+    EvaluationConfig crossed;
+    crossed.near_px = 30.0;  // above far_px
+    EXPECT_THROW(ScanEvaluator{crossed}, std::invalid_argument);
 }
 
 TEST(ReferenceFromMask, BoundaryAndRangeFollowTheMask) {
