@@ -15,6 +15,17 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 void require(bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("ScanEvaluator::add_frame: " + what);
 }
+
+// The group of a ray with a true boundary (found_row NaN: none found).
+RayGroup ray_group(float found_row, float true_row, bool thin, const EvaluationConfig& config) {
+    if (thin) return RayGroup::kThin;
+    if (!std::isfinite(found_row)) return RayGroup::kMissed;
+    const float error = found_row - true_row;
+    if (std::abs(error) <= config.near_px) return RayGroup::kWithin;
+    if (error > config.far_px) return RayGroup::kShortStop;
+    if (error < -config.far_px) return RayGroup::kRunPast;
+    return RayGroup::kNear;
+}
 }  // namespace
 
 void EvaluationConfig::validate() const {
@@ -109,26 +120,16 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
         RayGroupTotals* group = nullptr;  // rays with a true boundary only
         if (std::isfinite(true_row)) {
             const bool thin = !f.thin.empty() && f.thin[c] != 0;
+            group = &acc_.groups[static_cast<std::size_t>(
+                ray_group(found_row, true_row, thin, config_))];
+            ++group->rays;
             if (std::isfinite(found_row)) {
                 const float error = found_row - true_row;
                 acc_.boundary_errors_px.push_back(error);
-                RayGroup g = RayGroup::kNear;
-                if (thin)
-                    g = RayGroup::kThin;
-                else if (std::abs(error) <= config_.near_px)
-                    g = RayGroup::kWithin;
-                else if (error > config_.far_px)
-                    g = RayGroup::kShortStop;
-                else if (error < -config_.far_px)
-                    g = RayGroup::kRunPast;
-                group = &acc_.groups[static_cast<std::size_t>(g)];
                 group->boundary_px_sum += std::abs(static_cast<double>(error));
             } else {
                 ++acc_.boundary_missed;
-                group = &acc_.groups[static_cast<std::size_t>(thin ? RayGroup::kThin
-                                                                   : RayGroup::kMissed)];
             }
-            ++group->rays;
             if (!f.found_row_raw.empty() && std::isfinite(f.found_row_raw[i]))
                 raw_errors_px_.push_back(f.found_row_raw[i] - true_row);
         } else if (std::isfinite(found_row)) {
