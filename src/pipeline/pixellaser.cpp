@@ -470,15 +470,14 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         for (std::size_t k = 0; k < settings.size(); ++k) {
             searchers[k].search(f.bgr, extractor, *settings[k].classifier, columns, found);
             for (std::size_t j = 0; j < kRadii; ++j) {
+                // found.rows: the raw rows (the searchers do not snap), else snapped with radius j.
+                if (snap.snap_to_edge)
+                    segment::snap_boundary(f.bgr, FeatureStudy::kSnapRadiusGrid[j],
+                                           snap.snap_min_gradient, found);
                 SearchSettingScore& r = scores[k * kRadii + j];
                 for (std::size_t i = 0; i < found.size(); ++i) {
                     const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];
-                    const float row =
-                        snap.snap_to_edge
-                            ? segment::snap_to_edge(f.bgr, found.columns[i], found.raw_rows[i],
-                                                    FeatureStudy::kSnapRadiusGrid[j],
-                                                    snap.snap_min_gradient)
-                            : found.raw_rows[i];
+                    const float row = found.rows[i];
                     if (!std::isfinite(truth)) {
                         // Not scored, as eval leaves out beams without a true range (the truth
                         // may also just not know: unlabelled pixels of real frames).
@@ -528,7 +527,7 @@ std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledF
     }
     for (SearchSettingScore& r : out)
         r.mean_error_px /= static_cast<double>(std::max<std::size_t>(r.rays, 1));
-    // The grid starts with the paper's setting, so a stable sort lets it win ties.
+    // The grid starts with the defaults, so a stable sort lets them win ties.
     std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
         return a.mean_error_px < b.mean_error_px;
     });

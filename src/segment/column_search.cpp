@@ -91,6 +91,12 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     return static_cast<float>(best_r + offset);
 }
 
+void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, Boundary& b) {
+    b.rows.resize(b.raw_rows.size());
+    for (std::size_t i = 0; i < b.raw_rows.size(); ++i)
+        b.rows[i] = snap_to_edge(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient);
+}
+
 int patch_left(int column, int width, int patch_size) {
     return std::clamp(column - patch_size / 2, 0, width - patch_size);
 }
@@ -269,12 +275,10 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
         }
     }
     // PixelLaser 3.2: snap to the strongest nearby intensity edge.
-    for (std::size_t i = 0; i < n; ++i) {
-        out.rows[i] = config_.snap_to_edge
-                          ? snap_to_edge(bgr, columns[i], out.raw_rows[i], config_.snap_radius_px,
-                                         config_.snap_min_gradient)
-                          : out.raw_rows[i];
-    }
+    if (config_.snap_to_edge)
+        snap_boundary(bgr, config_.snap_radius_px, config_.snap_min_gradient, out);
+    else
+        out.rows = out.raw_rows;
     extractor_ = nullptr;
     classifier_ = nullptr;
 }

@@ -29,8 +29,7 @@ struct ColumnSearchConfig {
     int row_step_px = 5;              ///< final resolution of the bottom-up search
     int coarse_step_px = 20;          ///< first pass step (<= patch_size so no row is skipped)
     bool snap_to_edge = true;         ///< PixelLaser 3.2 edge snapping
-    /// Search the edge within +-radius of the classifier's row: half a patch (docs/pixellaser.md).
-    int snap_radius_px = 10;
+    int snap_radius_px = 10;          ///< snap within +-radius of the raw row (half a patch)
     double snap_min_gradient = 12.0;  ///< grey levels per pixel; weaker edges are not snapped
     int coarse_grid_px = 16;          ///< coarse-to-fine: spacing of the fully searched columns
     int fine_margin_px = 5;           ///< coarse-to-fine: start this far below the interpolated row
@@ -128,5 +127,7 @@ double median_offset(std::vector<double> offsets);
 /// of `row`; returns r (the first non-floor row at that edge), or `row` unchanged when no edge
 /// reaches min_gradient (grey levels per pixel). `image` is CV_8UC1 (grey) or CV_8UC3 (BGR).
 float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient);
+/// snap_to_edge for a whole boundary: b.rows[i] from b.raw_rows[i] at column b.columns[i].
+void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, Boundary& b);
 
 }  // namespace monoscan::segment
