@@ -598,8 +598,8 @@ void print_error_groups(std::ostream& out, const json& m) {
     for (const json& g : m.at("error_groups")) {
         out << "  " << std::left << std::setw(21) << label(g.at("group").get<std::string>())
             << std::right << std::setw(6) << g.at("rays").get<std::size_t>() << "    "
-            << std::setw(5) << percent(g.at("boundary_px_share")) << " / "
-            << std::setw(5) << percent(g.at("range_share")) << "\n";
+            << std::setw(5) << percent(g.at("boundary_px_share")) << " / " << std::setw(5)
+            << percent(g.at("range_share")) << "\n";
     }
 }
 }  // namespace

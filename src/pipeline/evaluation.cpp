@@ -86,12 +86,18 @@ ErrorSummary summarize_abs(std::span<const float> errors) {
 
 const char* ray_group_name(RayGroup group) {
     switch (group) {
-        case RayGroup::kWithin: return "within";
-        case RayGroup::kNear: return "near";
-        case RayGroup::kShortStop: return "short_stop";
-        case RayGroup::kRunPast: return "run_past";
-        case RayGroup::kThin: return "thin";
-        case RayGroup::kMissed: return "missed";
+        case RayGroup::kWithin:
+            return "within";
+        case RayGroup::kNear:
+            return "near";
+        case RayGroup::kShortStop:
+            return "short_stop";
+        case RayGroup::kRunPast:
+            return "run_past";
+        case RayGroup::kThin:
+            return "thin";
+        case RayGroup::kMissed:
+            return "missed";
     }
     return "?";
 }
@@ -117,9 +123,9 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
         // PixelLaser 3.2: pixels per ray, before conversion to distance.
         const float true_row = f.true_row[c];
         const float found_row = f.found_row[i];
+        const bool thin = !f.thin.empty() && f.thin[c] != 0;
         RayGroupTotals* group = nullptr;  // rays with a true boundary only
         if (std::isfinite(true_row)) {
-            const bool thin = !f.thin.empty() && f.thin[c] != 0;
             group = &acc_.groups[static_cast<std::size_t>(
                 ray_group(found_row, true_row, thin, config_))];
             ++group->rays;
@@ -151,7 +157,7 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
             ++group->range_beams;
             group->range_m_sum += std::abs(static_cast<double>(error));
         }
-        if (!f.thin.empty() && f.thin[c] != 0) {
+        if (thin) {
             ++acc_.thin_rays;
             if (std::abs(error) <= config_.thin_tolerance_m) ++acc_.thin_rays_within_tol;
         }

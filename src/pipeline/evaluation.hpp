@@ -91,7 +91,7 @@ enum class RayGroup : std::uint8_t {
     kThin,       ///< the truth's boundary is a thin leg (whatever the error, missed included)
     kMissed,     ///< no boundary found (not a thin leg)
 };
-inline constexpr std::size_t kRayGroups = 6;
+inline constexpr std::size_t kRayGroups = static_cast<std::size_t>(RayGroup::kMissed) + 1;
 /// Short stable name of a group for files ("within", "near", "short_stop", ...).
 const char* ray_group_name(RayGroup group);
 /// Totals of one group: its rays, the sum of their absolute boundary errors (missed rays add

@@ -100,8 +100,8 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     std::size_t grouped = 0;
     for (const auto& g : m.at("error_groups")) grouped += g.at("rays").get<std::size_t>();
     EXPECT_EQ(m.at("error_groups").size(), 6u);
-    EXPECT_EQ(grouped, m.at("columns").get<std::size_t>() +
-                           m.at("boundary_missed").get<std::size_t>());
+    EXPECT_EQ(grouped,
+              m.at("columns").get<std::size_t>() + m.at("boundary_missed").get<std::size_t>());
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_boundary_px.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_range_m.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "overlays" / "000003.png"));

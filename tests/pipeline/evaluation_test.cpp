@@ -122,7 +122,7 @@ TEST(ScanEvaluator, RayGroupsSplitTheErrorByHand) {
     const auto r = ev.result();
     const auto g = [&](RayGroup k) { return r.groups[static_cast<std::size_t>(k)]; };
     const std::vector<std::pair<RayGroup, double>> px{
-        {RayGroup::kWithin, 1}, {RayGroup::kNear, 8},  {RayGroup::kShortStop, 30},
+        {RayGroup::kWithin, 1},   {RayGroup::kNear, 8},  {RayGroup::kShortStop, 30},
         {RayGroup::kRunPast, 25}, {RayGroup::kThin, 40}, {RayGroup::kMissed, 0}};
     // Range errors: 0.1, 0.2, 0.5, 2.0, 3.0 and the missed +inf scored as range_max 5 - 2.
     const std::vector<double> metres{0.1, 0.2, 0.5, 2.0, 3.0, 3.0};
