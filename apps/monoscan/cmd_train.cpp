@@ -21,6 +21,7 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--features", o->features,
                     "feature set: 'paper' or comma-separated names (see 'monoscan features')")
         ->capture_default_str();
+    add_hsv_smoothing_option(cmd, o->hsv_smoothing);
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str();
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")

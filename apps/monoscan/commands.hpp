@@ -40,6 +40,16 @@ inline CLI::Validator lower_bound_check(double lo, bool strict) {
 inline CLI::Validator at_least(double lo) { return lower_bound_check(lo, false); }
 inline CLI::Validator greater_than(double lo) { return lower_bound_check(lo, true); }
 
+/// --hsv-smoothing for the commands that compute features (train, features): the size of the
+/// binomial kernel applied before the HSV conversion (features::FeatureSet::hsv_smoothing).
+inline void add_hsv_smoothing_option(CLI::App* cmd, int& size) {
+    cmd->add_option("--hsv-smoothing", size,
+                    "binomial kernel size that smooths the frame before hue, saturation and value "
+                    "(1 = per pixel, as the paper; 3; 5 takes most pixel noise out of them)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({1, 3, 5}));
+}
+
 void register_sim(CLI::App& app, const GlobalOptions& global);
 void register_train(CLI::App& app, const GlobalOptions& global);
 void register_scan(CLI::App& app, const GlobalOptions& global);

@@ -59,6 +59,8 @@ inline const std::vector<SettingField>& setting_fields() {
         int_field("image_width", [](M& m) -> int& { return m.image_width; }),
         int_field("image_height", [](M& m) -> int& { return m.image_height; }),
         int_field("patches_per_group", [](M& m) -> int& { return m.config.patches_per_group; }),
+        int_field("features.hsv_smoothing",
+                  [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),
         double_field("knn.threshold", [](M& m) -> double& { return m.config.knn.threshold; }),
         bool_field("knn.standardize", [](M& m) -> bool& { return m.config.knn.standardize; }),
@@ -138,6 +140,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
             throw Error(p, 0, std::string("features: ") + e.what());
         }
     }
+    // Files from before the setting existed were trained on HSV of the unsmoothed frame.
+    m.config.features.hsv_smoothing = 1;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

@@ -245,6 +245,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     pipeline::PixelLaserConfig config;
     try {
         config.features = features::FeatureSet::parse(o.features);
+        config.features.hsv_smoothing = o.hsv_smoothing;
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--features: ") + e.what());
     }
@@ -651,6 +652,7 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     const auto train_frames = load_labelled_frames(dataset, train.first, train.second, quiet);
     const auto test_frames = load_labelled_frames(dataset, test.first, test.second, quiet);
     pipeline::PixelLaserConfig config;
+    config.features.hsv_smoothing = o.hsv_smoothing;
     try {
         return pipeline::feature_study(train_frames, test_frames, config, o.seed);
     } catch (const std::invalid_argument& e) {
@@ -702,6 +704,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
                 << fixed(study.search.front().threshold, 2) << " --snap-radius "
                 << study.search.front().snap_radius_px;
         }
+        if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
+            out << " --hsv-smoothing " << study.hsv_smoothing;
         out << " ...\n";
     }
 }

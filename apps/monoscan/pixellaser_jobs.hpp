@@ -47,7 +47,8 @@ struct TrainOptions {
     std::string frames;  ///< "A:B", "" = all
     std::string method = "knn";
     std::filesystem::path out;
-    std::string features = "paper";  ///< FeatureSet::parse text
+    std::string features = "paper";                            ///< FeatureSet::parse text
+    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     int neighbors = 10;
     double threshold = 0.8;
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
@@ -96,6 +97,7 @@ struct FeatureStudyOptions {
     std::filesystem::path dataset;
     std::string frames;       ///< training frames, "" = first half
     std::string test_frames;  ///< test frames, "" = the frames not used for training
+    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace monoscan::features {
 
@@ -119,6 +120,17 @@ void FeatureSet::validate() const {
             }
         }
     }
+    if (hsv_smoothing != 1 && hsv_smoothing != 3 && hsv_smoothing != 5) {
+        throw std::invalid_argument("features: hsv_smoothing must be 1, 3 or 5, got " +
+                                    std::to_string(hsv_smoothing));
+    }
+}
+
+bool FeatureSet::uses_hsv() const {
+    return std::any_of(features.begin(), features.end(), [](Feature f) {
+        const FeatureInfo info = feature_info(f);
+        return !info.is_laws && info.channel >= Channel::H;
+    });
 }
 
 }  // namespace monoscan::features

@@ -13,8 +13,9 @@
 namespace monoscan::features {
 
 /// Colour channels. R, G, B are the 8-bit values (0..255); H, S, V are OpenCV's 8-bit HSV
-/// (H in 0..179 is half the hue angle, S and V 0..255). Hue is circular; the paper treats it as
-/// a plain number, and so do we.
+/// (H in 0..179 is half the hue angle, S and V 0..255) of the frame after a small binomial
+/// smoothing (FeatureSet::hsv_smoothing). Hue is circular; the paper treats it as a plain
+/// number, and so do we.
 enum class Channel { R, G, B, H, S, V };
 
 /// The nine 3x3 Laws masks are the outer products a^T b of L3 = [1 2 1] (level), E3 = [-1 0 1]
@@ -81,6 +82,15 @@ FeatureInfo feature_info(Feature f);
 
 struct FeatureSet {
     std::vector<Feature> features;  ///< order = order of values in a feature vector
+    /// Side of the binomial kernel ([1 2 1] for 3, [1 4 6 4 1] for 5, squared; reflect-101 at
+    /// the image border) that smooths the frame before its HSV conversion: 1 (none, as the
+    /// paper), 3 or 5. Hue and saturation are nonlinear in R, G and B, so pixel noise does not
+    /// average out of their patch means: it raises the mean saturation of a grey surface and
+    /// scatters its hue, the more the darker the pixels (vignetted corners, a floor after the
+    /// auto-exposure darkened the frame). Smoothing first takes most of the noise out (5 cuts
+    /// its standard deviation by 3.7) at the cost of blurring texture finer than ~2 pixels in
+    /// the HSV variances. RGB and the Laws filters never see the smoothing.
+    int hsv_smoothing = 5;
 
     /// PixelLaser 2.2: red and green means and variances, variance and kurtosis of Laws filter 6
     /// (E3S3): [red_mean, red_var, green_mean, green_var, laws_e3s3_var, laws_e3s3_kurtosis].
@@ -95,8 +105,11 @@ struct FeatureSet {
     static FeatureSet parse(const std::string& text);
 
     int dims() const { return static_cast<int>(features.size()); }
-    /// Throws std::invalid_argument when empty or when a feature repeats.
+    /// Throws std::invalid_argument when empty, when a feature repeats or when hsv_smoothing
+    /// is not 1, 3 or 5.
     void validate() const;
+    /// True when a feature reads H, S or V (so hsv_smoothing matters).
+    bool uses_hsv() const;
     bool operator==(const FeatureSet&) const = default;
 };
 

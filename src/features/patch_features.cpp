@@ -115,6 +115,7 @@ void PatchFeatureExtractor::allocate(int width, int height) {
     row_values_.assign(static_cast<std::size_t>(width) * channel_of_plane_.size(), 0);
     vertical_.assign(3 * static_cast<std::size_t>(width), 0);
     if (need_hsv_) hsv_.create(height, width, CV_8UC3);
+    if (need_hsv_ && set_.hsv_smoothing > 1) smoothed_.create(height, width, CV_8UC3);
     if (need_grey_) grey_.create(height, width, CV_8UC1);
 }
 
@@ -400,11 +401,25 @@ void PatchFeatureExtractor::split_channels(int row_begin, int row_end) {
     }
 }
 
+cv::Mat PatchFeatureExtractor::smoothed_rows(int row_begin, int row_end) {
+    const int k = set_.hsv_smoothing;
+    if (k <= 1) return bgr_.rowRange(row_begin, row_end);
+    // The rows and k / 2 more on each side (inside the frame), isolated from whatever lies
+    // around the frame in memory, so the result is the whole frame's smoothing (reflect-101 at
+    // its border) whichever rows are prepared. OpenCV's 8-bit Gaussian of size 3 or 5 with
+    // sigma 0 is the binomial kernel in exact fixed point (the reference below checks it).
+    const int lo = std::max(0, row_begin - k / 2), hi = std::min(height_, row_end + k / 2);
+    cv::Mat dst = smoothed_.rowRange(lo, hi);
+    cv::GaussianBlur(bgr_.rowRange(lo, hi), dst, cv::Size(k, k), 0.0, 0.0,
+                     cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+    return smoothed_.rowRange(row_begin, row_end);
+}
+
 void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
     if (need_hsv_) {
         const cv::Range rows(row_begin, row_end);
         cv::Mat dst = hsv_.rowRange(rows);
-        cv::cvtColor(bgr_.rowRange(rows), dst, cv::COLOR_BGR2HSV);
+        cv::cvtColor(smoothed_rows(row_begin, row_end), dst, cv::COLOR_BGR2HSV);
     }
     if (need_grey_) {
         const int lo = std::max(0, row_begin - 1);
@@ -508,6 +523,35 @@ void PatchFeatureExtractor::compute_from_columns(int x, int y, int size, float* 
     }
 }
 
+cv::Mat binomial_smoothing(const cv::Mat& bgr, int size) {
+    check_image(bgr);
+    if (size != 1 && size != 3 && size != 5)
+        throw std::invalid_argument("binomial_smoothing: size must be 1, 3 or 5");
+    if (size == 1) return bgr.clone();
+    static constexpr int kRow3[3] = {1, 2, 1}, kRow5[5] = {1, 4, 6, 4, 1};
+    const int* w = size == 3 ? kRow3 : kRow5;
+    const int half = size / 2, total = size == 3 ? 16 : 256;  // sum of the 2-D weights
+    cv::Mat out(bgr.size(), CV_8UC3);
+    for (int r = 0; r < bgr.rows; ++r) {
+        for (int c = 0; c < bgr.cols; ++c) {
+            for (int ch = 0; ch < 3; ++ch) {
+                int sum = 0;
+                for (int i = -half; i <= half; ++i) {
+                    for (int j = -half; j <= half; ++j) {
+                        sum += w[i + half] * w[j + half] *
+                               bgr.at<cv::Vec3b>(reflect101(r + i, bgr.rows),
+                                                 reflect101(c + j, bgr.cols))[ch];
+                    }
+                }
+                // sum / total rounded half up.
+                out.at<cv::Vec3b>(r, c)[ch] =
+                    static_cast<std::uint8_t>((2 * sum + total) / (2 * total));
+            }
+        }
+    }
+    return out;
+}
+
 std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet& set, int x, int y,
                                             int size) {
     check_image(bgr);
@@ -516,7 +560,7 @@ std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet
         throw std::invalid_argument("reference_patch_features: the patch is outside the image");
     }
     cv::Mat hsv, grey;
-    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::cvtColor(binomial_smoothing(bgr, set.hsv_smoothing), hsv, cv::COLOR_BGR2HSV);
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
     std::vector<float> out;
     for (const Feature f : set.features) {

@@ -68,13 +68,14 @@ class PatchFeatureExtractor {
   private:
     void allocate(int width, int height);
     void begin_frame(const cv::Mat& bgr);
-    void process_rows(int row_begin, int row_end);    // rows [row_begin, row_end), bottom-up
-    void fill_row_values(int r);                      // channel values of row r, per plane
-    void accumulate_integral_row(int r);              // 2-D integral row r from row r + 1
-    void accumulate_column_row(int r);                // dense strips: column sums row r
-    void accumulate_sparse_strip_row(int r);          // few strips: strip sums row r, directly
-    void split_channels(int row_begin, int row_end);  // sparse strips: 8-bit channel planes
-    void choose_column_widths(int size);              // 32- or 64-bit column sums per slot
+    void process_rows(int row_begin, int row_end);      // rows [row_begin, row_end), bottom-up
+    cv::Mat smoothed_rows(int row_begin, int row_end);  // the frame's rows for HSV (smoothed)
+    void fill_row_values(int r);                        // channel values of row r, per plane
+    void accumulate_integral_row(int r);                // 2-D integral row r from row r + 1
+    void accumulate_column_row(int r);                  // dense strips: column sums row r
+    void accumulate_sparse_strip_row(int r);            // few strips: strip sums row r, directly
+    void split_channels(int row_begin, int row_end);    // sparse strips: 8-bit channel planes
+    void choose_column_widths(int size);                // 32- or 64-bit column sums per slot
     void compute_from_columns(int x, int y, int size, float* out) const;  // dense strips
 
     FeatureSet set_;
@@ -83,6 +84,7 @@ class PatchFeatureExtractor {
     cv::Mat bgr_;  // header of the current frame (shares its data)
     bool need_hsv_ = false, need_grey_ = false;
     bool need_vertical_[3] = {false, false, false};  // vertical Laws factors L3, E3, S3 used
+    cv::Mat smoothed_;    // full-size: the frame after FeatureSet::hsv_smoothing, for HSV only
     cv::Mat hsv_, grey_;  // full-size buffers, filled for prepared rows (+1 row margin for grey)
     int grey_top_ = 0;
     std::vector<int> channel_of_plane_;    // source per plane: 0..5 = R G B H S V, 6..14 = Laws
@@ -123,9 +125,13 @@ class PatchFeatureExtractor {
     std::vector<std::uint64_t> columns64_;
 };
 
-/// Slow, obvious reference for tests: converts the image, filters it by direct 3x3 loops
-/// (border: reflect-101, as OpenCV's default) and computes the moments of the patch by two-pass
-/// loops in double. Same conventions as PatchFeatureExtractor.
+/// Slow, obvious reference of FeatureSet::hsv_smoothing for tests: each channel convolved with
+/// the size x size binomial kernel by direct loops (reflect-101 border), rounded half up.
+cv::Mat binomial_smoothing(const cv::Mat& bgr, int size);
+
+/// Slow, obvious reference for tests: converts the image (HSV from binomial_smoothing), filters it
+/// by direct 3x3 loops (border: reflect-101, as OpenCV's default) and computes the moments of the
+/// patch by two-pass loops in double. Same conventions as PatchFeatureExtractor.
 std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet& set, int x, int y,
                                             int size);
 

@@ -349,7 +349,8 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed) {
     config.validate();
-    const features::FeatureSet all = features::FeatureSet::all();
+    features::FeatureSet all = features::FeatureSet::all();
+    all.hsv_smoothing = config.features.hsv_smoothing;
     const int s = config.search.patch_size;
     const Samples tr = sample_features(train, all, s, config.patches_per_group, seed);
     const Samples te = sample_features(test, all, s, config.patches_per_group, seed + 1);
@@ -359,6 +360,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     }
     const int d = all.dims();
     FeatureStudy study;
+    study.hsv_smoothing = all.hsv_smoothing;
     study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
     study.test_patches = (te.trav.size() + te.untrav.size()) / d;
     const auto accuracy = [&](const std::vector<int>& keep) {

@@ -150,6 +150,7 @@ struct FeatureStudy {
     /// 10, win ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
+    int hsv_smoothing = 5;  ///< features::FeatureSet::hsv_smoothing the study ran with
     static constexpr int kMaxForwardFeatures = 8;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};

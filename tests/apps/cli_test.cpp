@@ -185,6 +185,45 @@ TEST_F(Cli, NumbersOutOfRangeSayWhatIsAllowed) {
     }
 }
 
+TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
+    // train records --hsv-smoothing; a model file without the setting (written before it
+    // existed) was trained per pixel and must be read so: its scan equals the one of a model
+    // trained with --hsv-smoothing 1, and differs from the default smoothing's.
+    const auto train = [&](const std::string& name, const std::string& smoothing) {
+        const fs::path out = work_dir() / name;
+        const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:3 " +
+                                "--features hue_mean,saturation_mean,saturation_var" + smoothing +
+                                " --out '" + out.string() + "'");
+        EXPECT_EQ(r.code, 0) << r.err;
+        return out;
+    };
+    const auto scores = [&](const fs::path& model) {  // the patch scores of a 2-frame scan
+        const fs::path out = work_dir() / ("scans-" + model.stem().string());
+        const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
+                                data().string() + "' --frames 3:5 --out '" + out.string() + "'");
+        EXPECT_EQ(r.code, 0) << r.err;
+        return slurp(out / "patches.jsonl");
+    };
+    const fs::path per_pixel = train("hsv1.yaml", " --hsv-smoothing 1");
+    const fs::path smoothed = train("hsv5.yaml", "");
+    EXPECT_NE(slurp(per_pixel).find("features.hsv_smoothing: 1\n"), std::string::npos);
+    EXPECT_NE(slurp(smoothed).find("features.hsv_smoothing: 5\n"), std::string::npos);
+    std::string old_text = slurp(per_pixel);
+    old_text.erase(old_text.find("  features.hsv_smoothing: 1\n"), 28);
+    const fs::path old_file = work_dir() / "hsv-old.yaml";
+    std::ofstream(old_file) << old_text;
+    const std::string old_scores = scores(old_file);
+    EXPECT_EQ(old_scores, scores(per_pixel));
+    EXPECT_NE(old_scores, scores(smoothed));
+    // Only the kernel sizes there are, said in one short line.
+    const CmdResult bad =
+        run("train --dataset '" + data().string() + "' --hsv-smoothing 4 --out '" +
+            (work_dir() / "m.yaml").string() + "'");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--hsv-smoothing: 4 not in {1,3,5}"), std::string::npos) << bad.err;
+    EXPECT_LT(bad.err.size(), 200u) << bad.err;
+}
+
 TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
     std::string text = slurp(model());
     const auto at = text.find("red_mean, ");

@@ -6,6 +6,9 @@
 #include <random>
 #include <stdexcept>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 namespace monoscan::features {
 namespace {
 
@@ -95,12 +98,16 @@ TEST(PatchFeatures, FlatPatchHasZeroVarianceAndKurtosis) {
 
 TEST(PatchFeatures, LazyBottomUpPreparationEqualsFullPreparation) {
     const cv::Mat img = random_image(64, 48, 3);
-    const FeatureSet set = FeatureSet::paper_default();
+    // With HSV features, so that the smoothing before the HSV conversion is extended row by
+    // row too (it must read the rows above and below the prepared ones).
+    const FeatureSet set = FeatureSet::parse(
+        "red_mean,green_var,hue_mean,saturation_var,laws_e3s3_var,laws_e3s3_kurtosis");
     PatchFeatureExtractor full(set), lazy(set);
     full.prepare(img);
     lazy.prepare_rows(img, 40);
     EXPECT_EQ(lazy.prepared_top(), 40);
     EXPECT_FALSE(lazy.patch_fits(0, 20, 20));
+    for (int top = 39; top >= 36; --top) lazy.extend_up(top);
     lazy.extend_up(25);
     lazy.extend_up(3);
     EXPECT_TRUE(lazy.patch_fits(0, 3, 20));
@@ -212,11 +219,62 @@ TEST(PatchFeatures, ReusesBuffersAcrossFramesOfTheSameSize) {
     expect_close(reference_patch_features(b, set, 2, 3, 20), f, set);
 }
 
+TEST(PatchFeatures, HsvSmoothingIsTheBinomialKernel) {
+    // The extractor smooths with OpenCV's 8-bit Gaussian (sigma 0); for sizes 3 and 5 that is
+    // the binomial kernel in exact fixed point, which the slow reference computes directly.
+    const cv::Mat img = random_image(37, 29, 5);
+    for (const int k : {3, 5}) {
+        cv::Mat fast;
+        cv::GaussianBlur(img, fast, cv::Size(k, k), 0.0, 0.0, cv::BORDER_REFLECT_101);
+        const cv::Mat slow = binomial_smoothing(img, k);
+        EXPECT_EQ(cv::norm(fast, slow, cv::NORM_INF), 0.0) << "size " << k;
+    }
+    EXPECT_EQ(cv::norm(binomial_smoothing(img, 1), img, cv::NORM_INF), 0.0);
+    EXPECT_THROW(binomial_smoothing(img, 7), std::invalid_argument);
+}
+
+TEST(PatchFeatures, HsvSmoothingTakesTheNoiseBiasOutOfSaturation) {
+    // A flat grey-brown surface (the lab carpet's colour, R 84, G 77, B 69: saturation
+    // 255 * 15 / 84 = 45.5), lit fully and at half (a vignetted corner, a darker exposure),
+    // under the same pixel noise of 6 grey levels. Per pixel, noise widens max - min of the
+    // three channels, so the patch's mean saturation comes out too high, the more the darker
+    // the surface: the same floor looks different by brightness. Smoothed first, it stays
+    // close to the surface's saturation at both brightnesses.
+    const auto saturation_mean = [](double gain, int smoothing) {
+        cv::Mat img(60, 60, CV_8UC3);
+        std::mt19937 rng(7);
+        std::normal_distribution<double> noise(0.0, 6.0);
+        const double bgr[3] = {69, 77, 84};
+        for (int r = 0; r < img.rows; ++r) {
+            for (int c = 0; c < img.cols; ++c) {
+                for (int ch = 0; ch < 3; ++ch)
+                    img.at<cv::Vec3b>(r, c)[ch] =
+                        cv::saturate_cast<std::uint8_t>(gain * bgr[ch] + noise(rng));
+            }
+        }
+        FeatureSet set = FeatureSet::parse("saturation_mean");
+        set.hsv_smoothing = smoothing;
+        PatchFeatureExtractor ex(set);
+        ex.prepare(img);
+        float f = 0.0f;
+        ex.compute(20, 20, 20, &f);
+        return static_cast<double>(f);
+    };
+    const double truth = 255.0 * 15.0 / 84.0;
+    // Measured: per pixel 50.2 and 67.3, smoothed 46.3 and 47.3.
+    EXPECT_GT(saturation_mean(0.5, 1) - saturation_mean(1.0, 1), 10.0);
+    EXPECT_LT(std::abs(saturation_mean(0.5, 5) - saturation_mean(1.0, 5)), 3.0);
+    for (const double gain : {1.0, 0.5}) EXPECT_NEAR(saturation_mean(gain, 5), truth, 3.0) << gain;
+}
+
 TEST(PatchFeatures, BadInputIsRejected) {
     PatchFeatureExtractor ex(FeatureSet::paper_default());
     EXPECT_THROW(ex.prepare(cv::Mat()), std::invalid_argument);
     EXPECT_THROW(ex.prepare(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
     EXPECT_THROW(PatchFeatureExtractor(FeatureSet{}), std::invalid_argument);
+    FeatureSet even = FeatureSet::parse("hue_mean");
+    even.hsv_smoothing = 4;
+    EXPECT_THROW(PatchFeatureExtractor{even}, std::invalid_argument);
     const cv::Mat img = random_image(20, 20, 1);
     EXPECT_THROW(reference_patch_features(img, FeatureSet::paper_default(), 5, 5, 20),
                  std::invalid_argument);
