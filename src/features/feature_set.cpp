@@ -126,11 +126,4 @@ void FeatureSet::validate() const {
     }
 }
 
-bool FeatureSet::uses_hsv() const {
-    return std::any_of(features.begin(), features.end(), [](Feature f) {
-        const FeatureInfo info = feature_info(f);
-        return !info.is_laws && info.channel >= Channel::H;
-    });
-}
-
 }  // namespace monoscan::features

@@ -108,8 +108,6 @@ struct FeatureSet {
     /// Throws std::invalid_argument when empty, when a feature repeats or when hsv_smoothing
     /// is not 1, 3 or 5.
     void validate() const;
-    /// True when a feature reads H, S or V (so hsv_smoothing matters).
-    bool uses_hsv() const;
     bool operator==(const FeatureSet&) const = default;
 };
 

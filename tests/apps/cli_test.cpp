@@ -108,8 +108,9 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
 }
 
 TEST_F(Cli, FeatureStudyPrintsATable) {
-    const CmdResult r =
-        run("features --dataset '" + data().string() + "' --frames 0:2 --test-frames 2:4");
+    // With a smoothing other than the default, which the suggestion must then carry.
+    const CmdResult r = run("features --dataset '" + data().string() +
+                            "' --frames 0:2 --test-frames 2:4 --hsv-smoothing 3");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("red_mean"), std::string::npos);
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
@@ -122,9 +123,12 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --confirm "), std::string::npos) << args;
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
+    EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
+    const fs::path suggested = work_dir() / "suggested.yaml";
     const CmdResult t = run(args + " --dataset '" + data().string() + "' --frames 0:2 --out '" +
-                            (work_dir() / "suggested.yaml").string() + "'");
+                            suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
+    EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
 }
 
 TEST(CliHelp, EveryPixelLaserCommandHasHelp) {
