@@ -159,7 +159,12 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
         m.config.validate();
         m.validate();
     } catch (const std::invalid_argument& e) {
-        throw Error(p, 0, e.what());
+        // The settings' checks name the setting ("knn.threshold must be ..."): point at its line.
+        const std::string what = e.what();
+        int line = 0;
+        for (const auto& s : file.settings)
+            if (what.rfind(s.key + " ", 0) == 0) line = s.line;
+        throw Error(p, line, what);
     }
     return m;
 }

@@ -662,7 +662,11 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
 
 void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study) {
     out << "PixelLaser 2.2 feature study: " << study.train_patches << " training patches, "
-        << study.test_patches << " test patches\n\n";
+        << study.test_patches << " test patches; hue, saturation and value "
+        << (study.hsv_smoothing > 1 ? "after a " + std::to_string(study.hsv_smoothing) + "x" +
+                                          std::to_string(study.hsv_smoothing) + " smoothing"
+                                    : std::string("per pixel"))
+        << "\n\n";
     const auto table = [&](const char* title, const std::vector<pipeline::FeatureScore>& rows) {
         out << title << "\n  accuracy  feature(s)\n";
         for (const auto& r : rows) {

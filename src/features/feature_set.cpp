@@ -121,7 +121,7 @@ void FeatureSet::validate() const {
         }
     }
     if (hsv_smoothing != 1 && hsv_smoothing != 3 && hsv_smoothing != 5) {
-        throw std::invalid_argument("features: hsv_smoothing must be 1, 3 or 5, got " +
+        throw std::invalid_argument("features.hsv_smoothing must be 1, 3 or 5, got " +
                                     std::to_string(hsv_smoothing));
     }
 }

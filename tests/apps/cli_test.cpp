@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -219,6 +220,23 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     const std::string old_scores = scores(old_file);
     EXPECT_EQ(old_scores, scores(per_pixel));
     EXPECT_NE(old_scores, scores(smoothed));
+    // A model file with another size names the file and the setting's line.
+    std::string bad_text = slurp(smoothed);
+    const std::size_t key = bad_text.find("features.hsv_smoothing: 5");
+    bad_text.replace(key, 25, "features.hsv_smoothing: 4");
+    const int key_line =
+        1 + static_cast<int>(std::count(bad_text.begin(), bad_text.begin() + key, '\n'));
+    const fs::path bad_file = work_dir() / "hsv-bad.yaml";
+    std::ofstream(bad_file) << bad_text;
+    const CmdResult bad_model =
+        run("scan --model '" + bad_file.string() + "' --dataset '" + data().string() +
+            "' --frames 3:4 --out '" + (work_dir() / "x").string() + "'");
+    EXPECT_EQ(bad_model.code, 1);
+    EXPECT_EQ(lines(bad_model.err), 1) << bad_model.err;
+    EXPECT_NE(bad_model.err.find("hsv-bad.yaml:" + std::to_string(key_line) +
+                                 ": features.hsv_smoothing must be 1, 3 or 5, got 4"),
+              std::string::npos)
+        << bad_model.err;
     // Only the kernel sizes there are, said in one short line.
     const CmdResult bad =
         run("train --dataset '" + data().string() + "' --hsv-smoothing 4 --out '" +
