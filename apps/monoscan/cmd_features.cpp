@@ -19,6 +19,9 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");
     cmd->add_option("--test-frames", o->test_frames,
                     "test frames A:B (default: the frames after the training frames)");
+    cmd->add_option("--features", o->features,
+                    "choose the search settings for this set ('paper' or comma-separated names) "
+                    "instead of the one the study suggests");
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback(

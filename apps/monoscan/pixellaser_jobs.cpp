@@ -634,6 +634,14 @@ void print_metrics(std::ostream& out, const json& m) {
 // ---- features -------------------------------------------------------------------------------
 
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quiet) {
+    std::vector<features::Feature> given;
+    if (!o.features.empty()) {
+        try {
+            given = features::FeatureSet::parse(o.features).features;
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--features: ") + e.what());
+        }
+    }
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const int n = static_cast<int>(dataset.frames.size());
     if (n < 2 && (o.frames.empty() || o.test_frames.empty()))
@@ -654,7 +662,7 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     pipeline::PixelLaserConfig config;
     config.features.hsv_smoothing = o.hsv_smoothing;
     try {
-        return pipeline::feature_study(train_frames, test_frames, config, o.seed);
+        return pipeline::feature_study(train_frames, test_frames, config, o.seed, given);
     } catch (const std::invalid_argument& e) {
         throw Error(frames_csv(dataset), 0, std::string("feature study: ") + e.what());
     }
@@ -702,7 +710,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
         out << "  (" << study.search.front().rays << " rays with a true boundary)\n\n";
     }
     if (!suggestion.empty()) {
-        out << "To train on the last set: monoscan train --features " << suggestion;
+        out << (study.given.empty() ? "To train on the last set" : "To train on the given set")
+            << ": monoscan train --features " << suggestion;
         if (!study.search.empty()) {
             out << " --confirm " << study.search.front().confirm_patches << " --threshold "
                 << fixed(study.search.front().threshold, 2) << " --snap-radius "

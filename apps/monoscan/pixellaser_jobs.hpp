@@ -97,6 +97,7 @@ struct FeatureStudyOptions {
     std::filesystem::path dataset;
     std::string frames;       ///< training frames, "" = first half
     std::string test_frames;  ///< test frames, "" = the frames not used for training
+    std::string features;     ///< FeatureSet::parse text: search settings for this set; "" = chosen
     int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     std::uint64_t seed = 1;
 };

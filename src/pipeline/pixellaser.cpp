@@ -347,7 +347,7 @@ std::size_t PixelLaserScanner::classified_patches() const {
 
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, const std::vector<features::Feature>& search_set) {
     config.validate();
     features::FeatureSet all = features::FeatureSet::all();
     all.hsv_smoothing = config.features.hsv_smoothing;
@@ -361,6 +361,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     const int d = all.dims();
     FeatureStudy study;
     study.hsv_smoothing = all.hsv_smoothing;
+    study.given = search_set;
     study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
     study.test_patches = (te.trav.size() + te.untrav.size()) / d;
     const auto accuracy = [&](const std::vector<int>& keep) {
@@ -418,6 +419,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
 }
 
 std::vector<features::Feature> FeatureStudy::suggested_features() const {
+    if (!given.empty()) return given;
     if (!forward.empty()) return forward.back().features;
     if (!pairs.empty()) return pairs.front().features;
     return {};

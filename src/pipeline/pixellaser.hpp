@@ -161,13 +161,19 @@ struct FeatureStudy {
     static constexpr std::size_t kSearchSettings =
         kConfirmGrid.size() * kThresholdGrid.size() * kSnapRadiusGrid.size();
     static constexpr int kSearchColumns = 64;  ///< columns searched per test frame
-    /// The set the study suggests: the last forward-selection set (the largest that still
-    /// helped), else the best pair; empty when there are no pairs.
+    /// The set the caller gave for the search settings (feature_study's `search_set`); empty
+    /// when the study chose it.
+    std::vector<features::Feature> given;
+    /// The set the search settings go with: `given`, else the last forward-selection set (the
+    /// largest that still helped), else the best pair; empty when there are no pairs.
     std::vector<features::Feature> suggested_features() const;
 };
+/// `search_set` (optional): study the search settings for this set instead of the suggested
+/// one (singles, pairs and forward selection are computed all the same).
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
-                           std::uint64_t seed);
+                           std::uint64_t seed,
+                           const std::vector<features::Feature>& search_set = {});
 
 /// Beyond the paper: the stopping rule's two settings and the snap radius chosen per
 /// environment, as the features are. A model with `config`'s features is trained on `train`

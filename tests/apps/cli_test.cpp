@@ -130,6 +130,17 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
                             suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
+    // A given set: the search settings are chosen for it, and the suggestion says so.
+    const CmdResult g = run("features --dataset '" + data().string() +
+                            "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var");
+    ASSERT_EQ(g.code, 0) << g.err;
+    EXPECT_NE(g.out.find("To train on the given set: monoscan train --features red_mean,green_var "
+                         "--confirm "),
+              std::string::npos)
+        << g.out;
+    const CmdResult bad = run("features --dataset '" + data().string() + "' --features bogus");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--features: unknown feature 'bogus'"), std::string::npos) << bad.err;
 }
 
 TEST(CliHelp, EveryPixelLaserCommandHasHelp) {

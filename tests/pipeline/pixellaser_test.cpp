@@ -142,6 +142,29 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
               study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
 }
 
+TEST(PixelLaser, FeatureStudyScoresTheSearchSettingsOfAGivenSet) {
+    // A set the caller gives replaces the suggestion for the search settings; the feature
+    // tables are the same as without it.
+    const auto train = frames(20, 1), test = frames(30, 1);
+    const std::vector<features::Feature> given = {features::Feature::RMean,
+                                                  features::Feature::GVar};
+    const FeatureStudy chosen = feature_study(train, test, PixelLaserConfig{}, 1);
+    const FeatureStudy study = feature_study(train, test, PixelLaserConfig{}, 1, given);
+    EXPECT_EQ(study.suggested_features(), given);
+    EXPECT_EQ(study.pairs.front().features, chosen.pairs.front().features);
+    EXPECT_EQ(study.forward.size(), chosen.forward.size());
+    PixelLaserConfig with_given;
+    with_given.features.features = given;
+    const auto expected = search_setting_study(train, test, with_given, 1);
+    ASSERT_EQ(study.search.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_EQ(study.search[i].confirm_patches, expected[i].confirm_patches) << i;
+        EXPECT_EQ(study.search[i].threshold, expected[i].threshold) << i;
+        EXPECT_EQ(study.search[i].snap_radius_px, expected[i].snap_radius_px) << i;
+        EXPECT_EQ(study.search[i].mean_error_px, expected[i].mean_error_px) << i;
+    }
+}
+
 // The study's score of one setting, the slow obvious way: train a model with that setting
 // (train_pixellaser measures its raw offset) and search each test frame with it, both ways.
 double reference_search_error(const std::vector<LabelledFrame>& a,
