@@ -33,6 +33,15 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // The feature study prints its best search settings only (the grid has 45).
 constexpr std::size_t kSearchRowsShown = 15;
 
+// --features text (FeatureSet::parse) or a usage error naming the option.
+features::FeatureSet parse_features_option(const std::string& text) {
+    try {
+        return features::FeatureSet::parse(text);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--features: ") + e.what());
+    }
+}
+
 double median_of(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
     std::sort(v.begin(), v.end());
@@ -243,12 +252,8 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     const auto [first, last] =
         io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
     pipeline::PixelLaserConfig config;
-    try {
-        config.features = features::FeatureSet::parse(o.features);
-        config.features.hsv_smoothing = o.hsv_smoothing;
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--features: ") + e.what());
-    }
+    config.features = parse_features_option(o.features);
+    config.features.hsv_smoothing = o.hsv_smoothing;
     config.knn.neighbors = o.neighbors;
     config.knn.threshold = o.threshold;
     config.search.confirm_patches = o.confirm_patches;
@@ -634,14 +639,9 @@ void print_metrics(std::ostream& out, const json& m) {
 // ---- features -------------------------------------------------------------------------------
 
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quiet) {
-    std::vector<features::Feature> given;
-    if (!o.features.empty()) {
-        try {
-            given = features::FeatureSet::parse(o.features).features;
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--features: ") + e.what());
-        }
-    }
+    const std::vector<features::Feature> given = o.features.empty()
+                                                     ? std::vector<features::Feature>{}
+                                                     : parse_features_option(o.features).features;
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const int n = static_cast<int>(dataset.frames.size());
     if (n < 2 && (o.frames.empty() || o.test_frames.empty()))
