@@ -676,19 +676,24 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
                                     : std::string("per pixel"))
         << "\n\n";
     const auto table = [&](const char* title, const std::vector<pipeline::FeatureScore>& rows) {
-        out << title << "\n  accuracy  feature(s)\n";
+        out << title << "\n    AUC   accuracy  feature(s)\n";
         for (const auto& r : rows) {
-            out << "  " << std::setw(6) << fixed(100 * r.accuracy, 1) << " %  ";
+            out << "  " << fixed(r.auc, 4) << "  " << std::setw(6) << fixed(100 * r.accuracy, 1)
+                << " %  ";
             for (std::size_t i = 0; i < r.features.size(); ++i)
                 out << (i ? " + " : "") << features::feature_name(r.features[i]);
             out << "\n";
         }
         out << "\n";
     };
+    out << "AUC: the chance that a floor patch scores above an obstacle patch (ranks the sets);\n"
+           "accuracy: patches classified right at the paper's threshold, 0.8 (its measure)\n\n";
     table("Single features, best first", study.singles);
     table("Pairs, best first", study.pairs);
-    table("Forward selection from the best pair (each row adds the feature that helps most)",
-          study.forward);
+    table(
+        "Forward selection from the best pair (each row adds the feature that raises the AUC "
+        "most)",
+        study.forward);
     const std::string suggestion = suggested_features(study);
     if (!study.search.empty()) {
         out << "Where a column's search stops and how far it snaps (train --confirm, --threshold,\n"

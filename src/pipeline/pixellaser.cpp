@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "classify/roc_auc.hpp"
+
 namespace monoscan::pipeline {
 
 namespace {
@@ -355,8 +357,9 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     const Samples tr = sample_features(train, all, s, config.patches_per_group, seed);
     const Samples te = sample_features(test, all, s, config.patches_per_group, seed + 1);
     check_classes(tr);
-    if (te.trav.empty() && te.untrav.empty()) {
-        throw std::invalid_argument("feature study: no test patches");
+    if (te.trav.empty() || te.untrav.empty()) {
+        throw std::invalid_argument(std::string("the test frames give no ") +
+                                    (te.trav.empty() ? "floor" : "obstacle") + " patches");
     }
     const int d = all.dims();
     FeatureStudy study;
@@ -364,53 +367,60 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     study.given = search_set;
     study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
     study.test_patches = (te.trav.size() + te.untrav.size()) / d;
-    const auto accuracy = [&](const std::vector<int>& keep) {
+    // A set's scores on the test patches: the paper's accuracy at the configured threshold, and
+    // the ROC AUC of the traversability score, which ranks the sets (see FeatureScore).
+    const auto score_set = [&](const std::vector<int>& keep) {
         const int k = static_cast<int>(keep.size());
         const classify::KnnRatioClassifier clf(select_dims(tr.trav, d, keep),
                                                select_dims(tr.untrav, d, keep), k, config.knn);
-        std::size_t right = 0;
+        std::vector<double> trav_scores, untrav_scores;
         for (const auto* m : {&te.trav, &te.untrav}) {
-            const bool truth = m == &te.trav;
+            auto& scores = m == &te.trav ? trav_scores : untrav_scores;
             const std::vector<float> x = select_dims(*m, d, keep);
-            for (std::size_t i = 0; i < x.size(); i += keep.size()) {
-                if (clf.traversable(x.data() + i) == truth) ++right;
-            }
+            for (std::size_t i = 0; i < x.size(); i += keep.size())
+                scores.push_back(clf.score(x.data() + i));
         }
-        return static_cast<double>(right) / static_cast<double>(study.test_patches);
+        const double t = config.knn.threshold;
+        const auto right = std::count_if(trav_scores.begin(), trav_scores.end(),
+                                         [t](double v) { return v >= t; }) +
+                           std::count_if(untrav_scores.begin(), untrav_scores.end(),
+                                         [t](double v) { return v < t; });
+        FeatureScore score;
+        for (const int i : keep) score.features.push_back(all.features[i]);
+        score.accuracy = static_cast<double>(right) / static_cast<double>(study.test_patches);
+        score.auc = classify::roc_auc(trav_scores, std::move(untrav_scores));
+        return score;
     };
     for (int i = 0; i < d; ++i) {
-        study.singles.push_back({{all.features[i]}, accuracy({i})});
-        for (int j = i + 1; j < d; ++j) {
-            study.pairs.push_back({{all.features[i], all.features[j]}, accuracy({i, j})});
-        }
+        study.singles.push_back(score_set({i}));
+        for (int j = i + 1; j < d; ++j) study.pairs.push_back(score_set({i, j}));
     }
     const auto best_first = [](const FeatureScore& a, const FeatureScore& b) {
-        return a.accuracy > b.accuracy;
+        return a.auc != b.auc ? a.auc > b.auc : a.accuracy > b.accuracy;
     };
     std::stable_sort(study.singles.begin(), study.singles.end(), best_first);
     std::stable_sort(study.pairs.begin(), study.pairs.end(), best_first);
-    // Forward selection from the best pair (ties keep the lower feature index: deterministic).
+    // Forward selection from the best pair while the AUC rises (ties keep the lower feature
+    // index: deterministic).
     const auto index_of = [&](features::Feature f) {
         return static_cast<int>(std::find(all.features.begin(), all.features.end(), f) -
                                 all.features.begin());
     };
     std::vector<int> chosen = {index_of(study.pairs.front().features[0]),
                                index_of(study.pairs.front().features[1])};
-    double best = study.pairs.front().accuracy;
+    FeatureScore best = study.pairs.front();
     while (static_cast<int>(chosen.size()) < std::min(d, FeatureStudy::kMaxForwardFeatures)) {
         int add = -1;
         for (int i = 0; i < d; ++i) {
             if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
             std::vector<int> trial = chosen;
             trial.push_back(i);
-            const double a = accuracy(trial);
-            if (a > best) best = a, add = i;
+            FeatureScore score = score_set(trial);
+            if (score.auc > best.auc) best = std::move(score), add = i;
         }
         if (add < 0) break;
         chosen.push_back(add);
-        FeatureScore step{{}, best};
-        for (const int i : chosen) step.features.push_back(all.features[i]);
-        study.forward.push_back(std::move(step));
+        study.forward.push_back(best);
     }
     PixelLaserConfig with_chosen = config;
     with_chosen.features.features = study.suggested_features();

@@ -117,9 +117,19 @@ class PixelLaserScanner {
 /// `test`, with the kNN ratio classifier of `knn`. Beyond the paper, a greedy forward selection
 /// grows the best pair one feature at a time (the one that helps most), since the best single
 /// features are often redundant with each other (e.g. red and green means).
+///
+/// Also beyond the paper, the sets are ranked, and forward selection grown, by the ROC AUC of
+/// the traversability score rather than by the accuracy at one threshold. The threshold is
+/// chosen afterwards with the search settings, so the features should order floor above
+/// obstacle patches at any threshold; and the top sets' accuracies differ by a few of the
+/// study's test patches, less than their noise, while the AUC counts every pair of patches
+/// whose order changes. On two draws of the three simulated worlds, ranking by AUC lowered
+/// the whole searches' mean boundary error on four and tied on two (docs/results.md).
 struct FeatureScore {
     std::vector<features::Feature> features;  ///< the set scored
-    double accuracy = 0.0;                    ///< fraction of test patches classified right
+    double accuracy = 0.0;  ///< fraction of test patches classified right at knn.threshold
+    /// P(a floor test patch scores above an obstacle test patch), ties half: the ranking key.
+    double auc = 0.0;
 };
 /// How well the column search does on the study's test frames with one choice of the settings
 /// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches and
@@ -143,7 +153,7 @@ struct FeatureStudy {
     std::vector<FeatureScore> singles;  ///< every feature, best first
     std::vector<FeatureScore> pairs;    ///< every pair, best first
     /// Forward selection from the best pair: entry k has k + 2 features, up to
-    /// kMaxForwardFeatures; it stops early when no feature raises the accuracy.
+    /// kMaxForwardFeatures; it stops early when no feature raises the AUC.
     std::vector<FeatureScore> forward;
     /// The search settings of kConfirmGrid x kThresholdGrid x kSnapRadiusGrid with the
     /// suggested features, best first (the defaults, confirm 1, threshold 0.8 and snap radius
@@ -169,7 +179,9 @@ struct FeatureStudy {
     std::vector<features::Feature> suggested_features() const;
 };
 /// `search_set` (optional): study the search settings for this set instead of the suggested
-/// one (singles, pairs and forward selection are computed all the same).
+/// one (singles, pairs and forward selection are computed all the same). Throws
+/// std::invalid_argument as train_pixellaser does, or when the test frames give no patches of
+/// one class.
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed,

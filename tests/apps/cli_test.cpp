@@ -115,6 +115,8 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("red_mean"), std::string::npos);
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
+    // Both measures head the tables: the AUC that ranks the sets and the paper's accuracy.
+    EXPECT_NE(r.out.find("    AUC   accuracy  feature(s)\n"), std::string::npos);
     // The stopping-rule table, and a suggestion that `train` accepts as it is.
     EXPECT_NE(r.out.find("Where a column's search stops"), std::string::npos);
     const std::size_t at = r.out.find("To train on the last set: monoscan train ");

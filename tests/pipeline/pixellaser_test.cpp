@@ -123,16 +123,29 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     EXPECT_EQ(study.pairs.size(), 435u);
     EXPECT_EQ(study.test_patches, 128u);
     EXPECT_GT(study.singles.front().accuracy, 0.9);  // the two textures differ in colour
-    EXPECT_GE(study.singles.front().accuracy, study.singles.back().accuracy);
-    EXPECT_GE(study.pairs.front().accuracy, study.pairs.back().accuracy);
-    // Forward selection: each step adds one new feature and strictly raises the accuracy.
-    double previous = study.pairs.front().accuracy;
+    EXPECT_GT(study.singles.front().auc, 0.95);
+    // Ranked by AUC, best first; the accuracy is the paper's, at the default threshold.
+    const auto by_auc = [](const FeatureScore& a, const FeatureScore& b) { return a.auc > b.auc; };
+    EXPECT_TRUE(std::is_sorted(study.singles.begin(), study.singles.end(), by_auc));
+    EXPECT_TRUE(std::is_sorted(study.pairs.begin(), study.pairs.end(), by_auc));
+    for (const auto* rows : {&study.singles, &study.pairs}) {
+        for (const FeatureScore& r : *rows) {
+            EXPECT_GE(r.auc, 0.0);
+            EXPECT_LE(r.auc, 1.0);
+            EXPECT_GE(r.accuracy, 0.0);
+            EXPECT_LE(r.accuracy, 1.0);
+        }
+    }
+    // A feature that cannot tell the textures apart orders the patches about as a coin would.
+    EXPECT_LT(study.singles.back().auc, 0.75);
+    // Forward selection: each step adds one new feature and strictly raises the AUC.
+    double previous = study.pairs.front().auc;
     for (std::size_t k = 0; k < study.forward.size(); ++k) {
         const auto& set = study.forward[k].features;
         EXPECT_EQ(set.size(), k + 3);
         EXPECT_EQ(std::set<features::Feature>(set.begin(), set.end()).size(), set.size());
-        EXPECT_GT(study.forward[k].accuracy, previous);
-        previous = study.forward[k].accuracy;
+        EXPECT_GT(study.forward[k].auc, previous);
+        previous = study.forward[k].auc;
     }
     EXPECT_LE(study.forward.size(), FeatureStudy::kMaxForwardFeatures - 2u);
     // The search settings are studied with the suggested set.
@@ -140,6 +153,19 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     const auto suggested = study.suggested_features();
     EXPECT_EQ(suggested,
               study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
+}
+
+TEST(PixelLaser, FeatureStudyNeedsBothClassesInItsTestFrames) {
+    // The AUC compares floor with obstacle patches, so a test set without floor is an error.
+    std::vector<LabelledFrame> no_floor = frames(40, 2);
+    for (LabelledFrame& f : no_floor)
+        std::fill(f.boundary_row.begin(), f.boundary_row.end(), 119.f);
+    try {
+        (void)feature_study(frames(20, 2), no_floor, PixelLaserConfig{}, 1);
+        ADD_FAILURE() << "expected std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "the test frames give no floor patches");
+    }
 }
 
 TEST(PixelLaser, FeatureStudyScoresTheSearchSettingsOfAGivenSet) {
