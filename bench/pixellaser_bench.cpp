@@ -117,9 +117,11 @@ void BM_PixelLaser_Classify(benchmark::State& state) {
 }
 BENCHMARK(BM_PixelLaser_Classify)->Unit(benchmark::kMicrosecond);
 
-void scan_benchmark(benchmark::State& state, int columns, double interpolate_within_px = 0.0) {
+void scan_benchmark(benchmark::State& state, int columns, double interpolate_within_px = 0.0,
+                    double thin_min_contrast = 0.0) {
     Fixture f(columns);
     f.model.config.search.interpolate_within_px = interpolate_within_px;
+    f.model.config.search.thin_min_contrast = thin_min_contrast;
     pipeline::PixelLaserScanner scanner(f.model, bench_camera());
     for (auto _ : state) {
         const auto& r = scanner.scan(f.test, 0.0);
@@ -141,6 +143,18 @@ void BM_PixelLaser_ScanAllColumnsInterpolated_640x480(benchmark::State& state) {
     scan_benchmark(state, 0, 8.0);
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsInterpolated_640x480)->Unit(benchmark::kMillisecond);
+
+// Thin bars on (ColumnSearchConfig::thin_min_contrast, off by default; the study's value 6):
+// the frame's running grey sums plus one scan of column means per patch.
+void BM_PixelLaser_Scan32ColumnsThinBars_640x480(benchmark::State& state) {
+    scan_benchmark(state, 32, 0.0, 6.0);
+}
+BENCHMARK(BM_PixelLaser_Scan32ColumnsThinBars_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_ScanAllColumnsThinBars_640x480(benchmark::State& state) {
+    scan_benchmark(state, 0, 0.0, 6.0);
+}
+BENCHMARK(BM_PixelLaser_ScanAllColumnsThinBars_640x480)->Unit(benchmark::kMillisecond);
 
 // A model trained on 20 frames: read the file and build the classifier's two k-d trees.
 void BM_PixelLaser_LoadModel20Frames(benchmark::State& state) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "io/text.hpp"
 #include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
@@ -74,12 +75,14 @@ void run_demo(const DemoOptions& o, bool quiet) {
             to.confirm_patches = study.search.front().confirm_patches;
             to.threshold = study.search.front().threshold;
             to.snap_radius_px = study.search.front().snap_radius_px;
+            to.thin_contrast = study.search.front().thin_min_contrast;
         }
     }
     char threshold[32];
     std::snprintf(threshold, sizeof threshold, "%.2f", to.threshold);
     step("train on " + to.features + ", confirm " + std::to_string(to.confirm_patches) +
-         ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px));
+         ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px) +
+         (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : ""));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

@@ -36,6 +36,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "3.2; 0 = stay at the classifier's row)")
         ->capture_default_str()
         ->check(at_least(0));
+    cmd->add_option("--thin-contrast", o->thin_contrast,
+                    "grey levels by which a thin vertical bar through a patch's middle column "
+                    "must differ from both its sides to make the patch an obstacle (a chair leg "
+                    "too thin to change the patch's features; 0 = off, as the paper)")
+        ->capture_default_str()
+        ->check(at_least(0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

@@ -258,6 +258,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.knn.threshold = o.threshold;
     config.search.confirm_patches = o.confirm_patches;
     config.search.snap_radius_px = o.snap_radius_px;
+    config.search.thin_min_contrast = o.thin_contrast;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -697,18 +698,19 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     const std::string suggestion = suggested_features(study);
     if (!study.search.empty()) {
         out << "Where a column's search stops and how far it snaps (train --confirm, --threshold,\n"
-               "--snap-radius), with "
+               "--thin-contrast, --snap-radius), with "
             << suggestion
             << ":\n  searches of the test frames and back (two-fold), best first; mean boundary "
-               "error\n  per ray, a missed boundary counted at the top row\n"
-               "  error px  missed  spurious  confirm  threshold  snap px\n";
+               "error\n  per ray, a missed boundary counted at the top row; thin 0 = off\n"
+               "  error px  missed  spurious  confirm  threshold  thin  snap px\n";
         const std::size_t shown = std::min<std::size_t>(study.search.size(), kSearchRowsShown);
         for (std::size_t i = 0; i < shown; ++i) {
             const auto& r = study.search[i];
             out << "  " << std::setw(8) << fixed(r.mean_error_px, 2) << "  " << std::setw(6)
                 << r.missed << "  " << std::setw(8) << r.spurious << "  " << std::setw(7)
                 << r.confirm_patches << "  " << std::setw(9) << fixed(r.threshold, 2) << "  "
-                << std::setw(7) << r.snap_radius_px << "\n";
+                << std::setw(4) << fixed(r.thin_min_contrast, 0) << "  " << std::setw(7)
+                << r.snap_radius_px << "\n";
         }
         if (shown < study.search.size())
             out << "  (" << study.search.size() - shown << " more settings not shown)\n";
@@ -718,9 +720,11 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
         out << (study.given.empty() ? "To train on the last set" : "To train on the given set")
             << ": monoscan train --features " << suggestion;
         if (!study.search.empty()) {
-            out << " --confirm " << study.search.front().confirm_patches << " --threshold "
-                << fixed(study.search.front().threshold, 2) << " --snap-radius "
-                << study.search.front().snap_radius_px;
+            const auto& best = study.search.front();
+            out << " --confirm " << best.confirm_patches << " --threshold "
+                << fixed(best.threshold, 2) << " --snap-radius " << best.snap_radius_px;
+            if (best.thin_min_contrast > 0.0)
+                out << " --thin-contrast " << io::format_number(best.thin_min_contrast);
         }
         if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
             out << " --hsv-smoothing " << study.hsv_smoothing;

@@ -132,12 +132,13 @@ struct FeatureScore {
     double auc = 0.0;
 };
 /// How well the column search does on the study's test frames with one choice of the settings
-/// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches and
-/// classify::KnnConfig::threshold) and how far its row may snap to an edge
-/// (segment::ColumnSearchConfig::snap_radius_px).
+/// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches,
+/// classify::KnnConfig::threshold and segment::ColumnSearchConfig::thin_min_contrast) and how
+/// far its row may snap to an edge (segment::ColumnSearchConfig::snap_radius_px).
 struct SearchSettingScore {
     int confirm_patches = 1;
     double threshold = 0.8;
+    double thin_min_contrast = 0.0;  ///< segment::ColumnSearchConfig::thin_min_contrast
     int snap_radius_px = 10;
     /// Mean absolute boundary error per ray with a true boundary. Unlike `eval`'s mean, which
     /// leaves missed rays out, a missed boundary counts as if it were at the top of the search
@@ -155,9 +156,9 @@ struct FeatureStudy {
     /// Forward selection from the best pair: entry k has k + 2 features, up to
     /// kMaxForwardFeatures; it stops early when no feature raises the AUC.
     std::vector<FeatureScore> forward;
-    /// The search settings of kConfirmGrid x kThresholdGrid x kSnapRadiusGrid with the
-    /// suggested features, best first (the defaults, confirm 1, threshold 0.8 and snap radius
-    /// 10, win ties).
+    /// The search settings of kConfirmGrid x kThresholdGrid x kThinContrastGrid x
+    /// kSnapRadiusGrid with the suggested features, best first (the defaults, confirm 1,
+    /// threshold 0.8, no thin bars and snap radius 10, win ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
     int hsv_smoothing = 5;  ///< features::FeatureSet::hsv_smoothing the study ran with
@@ -168,8 +169,12 @@ struct FeatureStudy {
     /// one, and most of a patch, since the classifier's row can be off by that much where the
     /// two textures blend at a distance.
     static constexpr std::array<int, 3> kSnapRadiusGrid = {10, 6, 14};
-    static constexpr std::size_t kSearchSettings =
-        kConfirmGrid.size() * kThresholdGrid.size() * kSnapRadiusGrid.size();
+    /// Thin-bar contrast (segment::ColumnSearchConfig::thin_min_contrast): off, as the paper,
+    /// or 6 grey levels (tried on the lab's test frames with 6 and 8; docs/results.md).
+    static constexpr std::array<double, 2> kThinContrastGrid = {0.0, 6.0};
+    static constexpr std::size_t kSearchSettings = kConfirmGrid.size() * kThresholdGrid.size() *
+                                                   kThinContrastGrid.size() *
+                                                   kSnapRadiusGrid.size();
     static constexpr int kSearchColumns = 64;  ///< columns searched per test frame
     /// The set the caller gave for the search settings (feature_study's `search_set`); empty
     /// when the study chose it.
@@ -187,7 +192,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            std::uint64_t seed,
                            const std::vector<features::Feature>& search_set = {});
 
-/// Beyond the paper: the stopping rule's two settings and the snap radius chosen per
+/// Beyond the paper: the stopping rule's three settings and the snap radius chosen per
 /// environment, as the features are. A model with `config`'s features is trained on `train`
 /// (PixelLaser 2.1-2.3); for each stopping rule of the grid, the raw offset is measured on
 /// `train` as train_pixellaser does, kSearchColumns columns of each `test` frame are searched,

@@ -1,11 +1,15 @@
 #include "segment/column_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
 
 namespace monoscan::segment {
 
@@ -41,6 +45,9 @@ void ColumnSearchConfig::validate() const {
     require(top_row >= 0, "top_row", "must be >= 0");
     require(confirm_patches >= 1, "confirm_patches", "must be >= 1");
     require(interpolate_within_px >= 0.0, "interpolate_within_px", "must be >= 0 (0 = off)");
+    require(thin_min_contrast >= 0.0, "thin_min_contrast", "must be >= 0 (0 = off)");
+    require(thin_max_width_px >= 1 && thin_max_width_px <= kMaxThinWidthPx, "thin_max_width_px",
+            "must be in [1, " + std::to_string(kMaxThinWidthPx) + "]");
 }
 
 std::vector<int> evenly_spaced_columns(int width, int count) {
@@ -97,6 +104,100 @@ void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, Bou
         b.rows[i] = snap_to_edge(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient);
 }
 
+namespace {
+
+constexpr int kBarSide = 3;  // columns on each side of a thin bar that it is compared with
+// Columns a thin bar or its sides may touch around column x: [x - max_width - 2, x + max_width
+// + 3), clipped to the image; at most kBarColumns of them.
+constexpr int kBarColumns = 2 * ColumnSearchConfig::kMaxThinWidthPx + 2 * kBarSide - 1;
+std::pair<int, int> bar_columns(int x, int max_width, int width) {
+    return {std::max(0, x - max_width - kBarSide + 1), std::min(width, x + max_width + kBarSide)};
+}
+
+// thin_bar_contrast from the column means m[c - c0] of the columns [c0, c1) of bar_columns.
+double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
+    const auto at = [&](int c) { return m[c - c0]; };
+    double best = 0.0;
+    for (int w = 1; w <= max_width; ++w) {
+        // Bars [a, a + w) that contain column x.
+        for (int a = x - w + 1; a <= x; ++a) {
+            if (a - kBarSide < c0 || a + w + kBarSide > c1) continue;
+            // Every column of the bar beyond every side column, all on the same side.
+            double side_lo = std::numeric_limits<double>::infinity(), side_hi = -side_lo;
+            for (int k = 1; k <= kBarSide; ++k) {
+                for (const int c : {a - k, a + w - 1 + k}) {
+                    side_lo = std::min(side_lo, at(c));
+                    side_hi = std::max(side_hi, at(c));
+                }
+            }
+            double bar_lo = std::numeric_limits<double>::infinity(), bar_hi = -bar_lo;
+            for (int c = a; c < a + w; ++c) {
+                bar_lo = std::min(bar_lo, at(c));
+                bar_hi = std::max(bar_hi, at(c));
+            }
+            best = std::max({best, bar_lo - side_hi, side_lo - bar_hi});
+        }
+    }
+    return best;
+}
+
+cv::Mat grey_of(const cv::Mat& image) {
+    if (image.type() == CV_8UC1) return image;
+    if (image.type() != CV_8UC3)
+        throw std::invalid_argument("thin bars: the image must be 8-bit grey or BGR");
+    cv::Mat grey;
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    return grey;
+}
+
+}  // namespace
+
+double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int max_width) {
+    max_width = std::clamp(max_width, 1, ColumnSearchConfig::kMaxThinWidthPx);
+    top = std::max(top, 0);
+    const int bottom = std::min(top + height, image.rows);  // rows [top, bottom)
+    if (bottom <= top) return 0.0;
+    const auto [c0, c1] = bar_columns(x, max_width, image.cols);
+    const cv::Mat grey = grey_of(image(cv::Range(top, bottom), cv::Range(c0, c1)));
+    std::array<double, kBarColumns> m{};
+    for (int c = c0; c < c1; ++c) {
+        double sum = 0.0;
+        for (int r = 0; r < bottom - top; ++r) sum += grey.at<std::uint8_t>(r, c - c0);
+        m[static_cast<std::size_t>(c - c0)] = sum / (bottom - top);
+    }
+    return bar_contrast(m.data(), c0, c1, x, max_width);
+}
+
+void ColumnGreySums::prepare(const cv::Mat& image) {
+    const cv::Mat grey = grey_of(image);
+    width_ = grey.cols;
+    height_ = grey.rows;
+    const auto w = static_cast<std::size_t>(width_);
+    sums_.assign((static_cast<std::size_t>(height_) + 1) * w, 0);
+    for (int r = 0; r < height_; ++r) {
+        const std::uint8_t* row = grey.ptr<std::uint8_t>(r);
+        const std::int32_t* above = sums_.data() + static_cast<std::size_t>(r) * w;
+        std::int32_t* below = sums_.data() + static_cast<std::size_t>(r + 1) * w;
+        for (std::size_t c = 0; c < w; ++c) below[c] = above[c] + row[c];
+    }
+}
+
+double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) const {
+    max_width = std::clamp(max_width, 1, ColumnSearchConfig::kMaxThinWidthPx);
+    top = std::max(top, 0);
+    const int bottom = std::min(top + height, height_);
+    if (bottom <= top) return 0.0;
+    const auto [c0, c1] = bar_columns(x, max_width, width_);
+    const auto w = static_cast<std::size_t>(width_);
+    const std::int32_t* upper = sums_.data() + static_cast<std::size_t>(top) * w;
+    const std::int32_t* lower = sums_.data() + static_cast<std::size_t>(bottom) * w;
+    std::array<double, kBarColumns> m{};
+    for (int c = c0; c < c1; ++c)
+        m[static_cast<std::size_t>(c - c0)] =
+            static_cast<double>(lower[c] - upper[c]) / (bottom - top);
+    return bar_contrast(m.data(), c0, c1, x, max_width);
+}
+
 int patch_left(int column, int width, int patch_size) {
     return std::clamp(column - patch_size / 2, 0, width - patch_size);
 }
@@ -119,9 +220,18 @@ bool ColumnSearcher::traversable_at(int x, int y) {
                             static_cast<std::size_t>(left);
     if (memo_stamp_[key] == generation_) return memo_value_[key] != 0;
     if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
-    extractor_->compute(left, y, s, feature_.data());
-    ++classified_;
-    const bool traversable = classifier_->traversable(feature_.data());
+    // Beyond the paper: a thin bar through the patch's middle column ends it as an obstacle
+    // does, and saves the classification.
+    const bool thin_bar =
+        config_.thin_min_contrast > 0.0 &&
+        grey_sums_.thin_bar_contrast(left + s / 2, y, s, config_.thin_max_width_px) >=
+            config_.thin_min_contrast;
+    bool traversable = false;
+    if (!thin_bar) {
+        extractor_->compute(left, y, s, feature_.data());
+        ++classified_;
+        traversable = classifier_->traversable(feature_.data());
+    }
     memo_stamp_[key] = generation_;
     memo_value_[key] = traversable ? 1 : 0;
     return traversable;
@@ -199,6 +309,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     }
     extractor_ = &extractor;
     classifier_ = &classifier;
+    if (config_.thin_min_contrast > 0.0) grey_sums_.prepare(bgr);
     width_ = extractor.width();
     height_ = extractor.height();
     top_ = std::min(config_.top_row, height_ - config_.patch_size);

@@ -3,7 +3,9 @@
 // x, 20x20 patches centred on the column (left edge x - size/2) are classified upward from the
 // bottom of the image until the first untraversable one; the boundary row is placed inside the
 // step where the classification changed, then snapped to the strongest vertical intensity edge
-// within a few pixels (Fig. 4's red contour), when that edge is strong enough.
+// within a few pixels (Fig. 4's red contour), when that edge is strong enough. Beyond the
+// paper, a thin vertical bar through a patch's middle column can make it untraversable too
+// (ColumnSearchConfig::thin_min_contrast, off by default): the paper's thin-leg failure.
 //
 // Row step: the paper steps by whole patches. We classify upward in steps of `row_step_px`
 // (default 5 = patch/4): a finer step localises the change to +-2.5 px before snapping instead
@@ -50,6 +52,15 @@ struct ColumnSearchConfig {
     /// boundaries; misses an obstacle narrower than the coarse grid standing in front of
     /// agreeing neighbours.
     double interpolate_within_px = 0.0;
+    /// Beyond the paper (its thin-leg failure, 3.4): a patch is also untraversable when a thin
+    /// vertical bar runs through its middle column with at least this contrast (grey levels,
+    /// thin_bar_contrast); 0 = off (the paper). A chair leg a few pixels wide fills too little of a
+    /// 20x20 patch to change its features, but over the patch's 20 rows it is a steady stripe
+    /// that floor texture, averaged over the same rows, is not. The confirm rule applies to
+    /// it as to the classifier: a leg goes on upward, a stripe on the floor does not.
+    double thin_min_contrast = 0.0;
+    int thin_max_width_px = 8;  ///< widest bar that counts as thin (pixels, 1..kMaxThinWidthPx)
+    static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
@@ -71,6 +82,28 @@ std::vector<int> evenly_spaced_columns(int width, int count);
 /// patches the search classifies in that column (for preparing features on those only).
 int patch_left(int column, int width, int patch_size);
 std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size);
+
+/// Contrast of a thin vertical bar through column x in rows [top, top + height) (rows clipped
+/// to the image): with m(c) the mean grey level of column c over those rows, the largest
+/// margin by which every column of a bar [a, a + w) containing x, w = 1..max_width, lies above
+/// (or below) every one of the 3 columns on each side of it. A step edge, a bar wider than
+/// max_width and a column beside a bar score 0; bars whose sides leave the image are skipped.
+/// `image` is CV_8UC1 (grey) or CV_8UC3 (BGR, grey by cv::COLOR_BGR2GRAY). Slow, obvious: a pass
+/// over the rows per call (the reference for ColumnGreySums).
+double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int max_width);
+
+/// The grey image's running sums down each column, so that thin_bar_contrast takes one
+/// difference per column instead of a pass over the rows (what the search uses). Same grey
+/// values, so the same contrasts as the free function.
+class ColumnGreySums {
+  public:
+    void prepare(const cv::Mat& image);  ///< CV_8UC1 or CV_8UC3 (BGR)
+    double thin_bar_contrast(int x, int top, int height, int max_width) const;
+
+  private:
+    int width_ = 0, height_ = 0;
+    std::vector<std::int32_t> sums_;  // (height + 1) x width: rows [0, r) of each column
+};
 
 /// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).
 class ColumnSearcher {
@@ -108,6 +141,7 @@ class ColumnSearcher {
     std::vector<float> feature_;                            // scratch feature vector
     features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
     const classify::KnnRatioClassifier* classifier_ = nullptr;
+    ColumnGreySums grey_sums_;  // of the frame, when thin bars are on
     int width_ = 0, height_ = 0, top_ = 0;
 };
 

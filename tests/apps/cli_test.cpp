@@ -259,6 +259,32 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     EXPECT_LT(bad.err.size(), 200u) << bad.err;
 }
 
+TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
+    const fs::path on = work_dir() / "thin.yaml", off = work_dir() / "nothin.yaml";
+    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
+    ASSERT_EQ(run(train + on.string() + "' --thin-contrast 6").code, 0);
+    ASSERT_EQ(run(train + off.string() + "'").code, 0);
+    EXPECT_NE(slurp(on).find("search.thin_min_contrast: 6\n"), std::string::npos);
+    EXPECT_NE(slurp(off).find("search.thin_min_contrast: 0\n"), std::string::npos);
+    // A file without the key (written before it existed) reads as off: it scans as `off` does.
+    std::string old_text = slurp(off);
+    old_text.erase(old_text.find("  search.thin_min_contrast: 0\n"), 30);
+    const fs::path old_file = work_dir() / "thin-old.yaml";
+    std::ofstream(old_file) << old_text;
+    const auto scan = [&](const fs::path& model) {
+        const fs::path out = work_dir() / ("scans-" + model.stem().string());
+        const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
+                                data().string() + "' --frames 3:5 --out '" + out.string() + "'");
+        EXPECT_EQ(r.code, 0) << r.err;
+        return slurp(out / "scans.jsonl");
+    };
+    EXPECT_EQ(scan(old_file), scan(off));
+    const CmdResult bad = run(train + off.string() + "' --thin-contrast -1");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--thin-contrast"), std::string::npos) << bad.err;
+    EXPECT_LT(bad.err.size(), 200u) << bad.err;
+}
+
 TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
     std::string text = slurp(model());
     const auto at = text.find("red_mean, ");

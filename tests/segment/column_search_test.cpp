@@ -233,9 +233,91 @@ TEST(ColumnSearch, SnapToEdgeIsSubPixel) {
     EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 14.7f, 0.15f);
 }
 
+TEST(ColumnSearch, ThinBarContrastMeasuresAThinVerticalStripe) {
+    cv::Mat grey(40, 40, CV_8UC1, cv::Scalar(100));
+    grey(cv::Rect(20, 5, 3, 20)).setTo(60);  // a dark bar 3 px wide, columns 20..22, rows 5..24
+    // Over the bar's rows, every column of it is 40 below both sides.
+    for (const int x : {20, 21, 22}) EXPECT_DOUBLE_EQ(thin_bar_contrast(grey, x, 5, 20, 8), 40.0);
+    // A bar has to contain the column: next to it there is none on uniform floor.
+    EXPECT_DOUBLE_EQ(thin_bar_contrast(grey, 18, 5, 20, 8), 0.0);
+    EXPECT_DOUBLE_EQ(thin_bar_contrast(grey, 24, 5, 20, 8), 0.0);
+    // Over rows half on the bar, the column means (and so the contrast) are halved.
+    EXPECT_DOUBLE_EQ(thin_bar_contrast(grey, 21, 15, 20, 8), 20.0);
+    // Wider than max_width: not thin, nor is any part of it.
+    for (const int x : {20, 21, 22}) EXPECT_DOUBLE_EQ(thin_bar_contrast(grey, x, 5, 20, 2), 0.0);
+    // A step edge is not a bar.
+    cv::Mat step(30, 40, CV_8UC1, cv::Scalar(100));
+    step.colRange(20, 40).setTo(180);
+    for (int x = 0; x < 40; ++x) EXPECT_DOUBLE_EQ(thin_bar_contrast(step, x, 0, 30, 8), 0.0) << x;
+    // At the image's sides the bars without room for their sides are skipped; rows are clipped.
+    cv::Mat edge(30, 40, CV_8UC1, cv::Scalar(100));
+    edge.col(0).setTo(200);
+    edge.col(39).setTo(200);
+    EXPECT_DOUBLE_EQ(thin_bar_contrast(edge, 0, 0, 30, 8), 0.0);
+    EXPECT_DOUBLE_EQ(thin_bar_contrast(edge, 39, 20, 30, 8), 0.0);
+    // BGR gives the grey image's value (BT.601 weights).
+    cv::Mat bgr;
+    cv::Mat channels[] = {grey, grey, grey};
+    cv::merge(channels, 3, bgr);
+    EXPECT_NEAR(thin_bar_contrast(bgr, 21, 5, 20, 8), 40.0, 1e-9);
+}
+
+TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
+    // A noisy colour frame with a few bars of different widths and contrasts.
+    cv::Mat bgr(60, 90, CV_8UC3);
+    cv::RNG rng(5);
+    rng.fill(bgr, cv::RNG::UNIFORM, cv::Scalar(60, 70, 80), cv::Scalar(140, 150, 160));
+    bgr(cv::Rect(20, 10, 2, 40)).setTo(cv::Scalar(20, 25, 30));
+    bgr(cv::Rect(50, 0, 5, 60)).setTo(cv::Scalar(230, 220, 210));
+    ColumnGreySums sums;
+    sums.prepare(bgr);
+    int bars = 0;
+    for (const int max_width : {1, 3, 8}) {
+        for (int x = 0; x < 90; ++x) {
+            for (const int top : {-5, 0, 17, 45}) {
+                const double slow = thin_bar_contrast(bgr, x, top, 20, max_width);
+                EXPECT_NEAR(sums.thin_bar_contrast(x, top, 20, max_width), slow, 1e-9)
+                    << x << " " << top << " " << max_width;
+                bars += slow > 30.0;
+            }
+        }
+    }
+    EXPECT_GT(bars, 10);  // the bars were seen
+    EXPECT_THROW(sums.prepare(cv::Mat(4, 4, CV_32F)), std::invalid_argument);
+}
+
+TEST(ColumnSearch, ThinBarsStopTheSearchAtALeg) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 1);
+    auto test = testing::make_scene(160, 120, 40.0, 0.0, 2);
+    // A dark leg 4 px wide standing on the floor at columns 79..82 down to row 89: too thin
+    // for the 20x20 patches to see.
+    test.bgr(cv::Rect(79, 41, 4, 49)).setTo(cv::Scalar(30, 30, 30));
+    const auto clf = train_on(scene, 20);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(test.bgr);
+    // The synthetic carpet's pixels vary by +-45 grey levels, so its 20-row column means vary by
+    // about 6: a threshold well above that, well below the leg's ~65.
+    const ColumnSearchConfig off = calibrated(scene, clf, {});
+    ColumnSearchConfig on = off;
+    on.thin_min_contrast = 30.0;
+    Boundary without, with;
+    ColumnSearcher(off).search(test.bgr, ex, clf, {40, 80, 120}, without);
+    ColumnSearcher(on).search(test.bgr, ex, clf, {40, 80, 120}, with);
+    EXPECT_LT(without.rows[1], 60.0f);      // ran past the leg to the wall
+    EXPECT_NEAR(with.rows[1], 89.0f, 3.0);  // the leg's last row
+    // Away from the leg nothing changes.
+    EXPECT_EQ(with.rows[0], without.rows[0]);
+    EXPECT_EQ(with.rows[2], without.rows[2]);
+    EXPECT_NEAR(with.rows[0], test.boundary[40], 3.0);
+}
+
 TEST(ColumnSearch, BadInputIsRejected) {
     EXPECT_THROW(ColumnSearcher({.row_step_px = 0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.patch_size = 20, .coarse_step_px = 30}), std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.thin_min_contrast = -1.0}), std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.thin_max_width_px = 0}), std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.thin_max_width_px = ColumnSearchConfig::kMaxThinWidthPx + 1}),
+                 std::invalid_argument);
     EXPECT_THROW(evenly_spaced_columns(0, 3), std::invalid_argument);
     const auto scene = testing::make_scene(64, 48, 25.0, 2.0, 7);  // patches fit around b
     const auto clf = train_on(scene, 20);
