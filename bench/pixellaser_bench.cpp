@@ -144,6 +144,18 @@ void BM_PixelLaser_ScanAllColumnsInterpolated_640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsInterpolated_640x480)->Unit(benchmark::kMillisecond);
 
+// The per-frame part of thin bars: the grey image's running sums down each column.
+void BM_PixelLaser_ColumnGreySums_640x480(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const cv::Mat frame = testing::make_scene(kWidth, kHeight, 250.0, 40.0, 7).bgr;
+    segment::ColumnGreySums sums;
+    for (auto _ : state) {
+        sums.prepare(frame);
+        benchmark::DoNotOptimize(sums.thin_bar_contrast(320, 200, 20, 8));
+    }
+}
+BENCHMARK(BM_PixelLaser_ColumnGreySums_640x480)->Unit(benchmark::kMillisecond);
+
 // Thin bars on (ColumnSearchConfig::thin_min_contrast, off by default; the study's value 6):
 // the frame's running grey sums plus one scan of column means per patch.
 void BM_PixelLaser_Scan32ColumnsThinBars_640x480(benchmark::State& state) {
