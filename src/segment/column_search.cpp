@@ -219,15 +219,15 @@ bool ColumnSearcher::traversable_at(int x, int y) {
     const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
                             static_cast<std::size_t>(left);
     if (memo_stamp_[key] == generation_) return memo_value_[key] != 0;
-    if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
     // Beyond the paper: a thin bar through the patch's middle column ends it as an obstacle
-    // does, and saves the classification.
+    // does, and saves the classification (and the features' preparation for its rows).
     const bool thin_bar =
         config_.thin_min_contrast > 0.0 &&
         grey_sums_.thin_bar_contrast(left + s / 2, y, s, config_.thin_max_width_px) >=
             config_.thin_min_contrast;
     bool traversable = false;
     if (!thin_bar) {
+        if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
         extractor_->compute(left, y, s, feature_.data());
         ++classified_;
         traversable = classifier_->traversable(feature_.data());
