@@ -12,8 +12,8 @@ namespace monoscan::cli {
 void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
         "features",
-        "patch accuracy of each feature alone and in pairs (PixelLaser 2.2); suggests a set and "
-        "a stopping rule and snap radius for train");
+        "ROC AUC and patch accuracy of each feature alone and in pairs (PixelLaser 2.2); "
+        "suggests a set, a stopping rule (thin bars included) and a snap radius for train");
     auto o = std::make_shared<FeatureStudyOptions>();
     cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
     cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");

@@ -37,9 +37,10 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(at_least(0));
     cmd->add_option("--thin-contrast", o->thin_contrast,
-                    "grey levels by which a thin vertical bar through a patch's middle column "
-                    "must differ from both its sides to make the patch an obstacle (a chair leg "
-                    "too thin to change the patch's features; 0 = off, as the paper)")
+                    "a patch is also an obstacle when a vertical bar at most 8 px wide runs "
+                    "through its middle column, every column of it at least this many grey "
+                    "levels above or below the 3 columns on each side (a chair leg too thin to "
+                    "change the patch's features; 0 = off, as the paper)")
         ->capture_default_str()
         ->check(at_least(0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
