@@ -141,13 +141,13 @@ double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
     return best;
 }
 
-cv::Mat grey_of(const cv::Mat& image) {
+// The image itself when grey, else its cv::COLOR_BGR2GRAY conversion into `buffer` (reused).
+const cv::Mat& grey_into(const cv::Mat& image, cv::Mat& buffer) {
     if (image.type() == CV_8UC1) return image;
     if (image.type() != CV_8UC3)
         throw std::invalid_argument("thin bars: the image must be 8-bit grey or BGR");
-    cv::Mat grey;
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-    return grey;
+    cv::cvtColor(image, buffer, cv::COLOR_BGR2GRAY);
+    return buffer;
 }
 
 }  // namespace
@@ -158,7 +158,9 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
     const int bottom = std::min(top + height, image.rows);  // rows [top, bottom)
     if (bottom <= top) return 0.0;
     const auto [c0, c1] = bar_columns(x, max_width, image.cols);
-    const cv::Mat grey = grey_of(image(cv::Range(top, bottom), cv::Range(c0, c1)));
+    const cv::Mat window = image(cv::Range(top, bottom), cv::Range(c0, c1));
+    cv::Mat buffer;
+    const cv::Mat& grey = grey_into(window, buffer);
     std::array<double, kBarColumns> m{};
     for (int c = c0; c < c1; ++c) {
         double sum = 0.0;
@@ -169,7 +171,7 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
 }
 
 void ColumnGreySums::prepare(const cv::Mat& image) {
-    const cv::Mat grey = grey_of(image);
+    const cv::Mat& grey = grey_into(image, grey_);
     width_ = grey.cols;
     height_ = grey.rows;
     const auto w = static_cast<std::size_t>(width_);

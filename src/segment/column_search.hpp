@@ -102,6 +102,7 @@ class ColumnGreySums {
 
   private:
     int width_ = 0, height_ = 0;
+    cv::Mat grey_;                    // the BGR frame's grey image (reused between frames)
     std::vector<std::int32_t> sums_;  // (height + 1) x width: rows [0, r) of each column
 };
 

@@ -46,6 +46,15 @@ class Cli : public ::testing::Test {
     static fs::path root() { return MONOSCAN_CLI_FIXTURE_DIR; }
     static fs::path data() { return root() / "lab"; }
     static fs::path model() { return root() / "model.yaml"; }
+    /// `monoscan scan` of the fixture's frames 3:5 with `model`; returns the contents of the
+    /// scan folder's `file` (e.g. scans.jsonl, patches.jsonl).
+    static std::string scan_output(const fs::path& model, const std::string& file) {
+        const fs::path out = work_dir() / ("scans-" + model.stem().string());
+        const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
+                                data().string() + "' --frames 3:5 --out '" + out.string() + "'");
+        EXPECT_EQ(r.code, 0) << r.err;
+        return slurp(out / file);
+    }
 
   private:
     static void make_fixture(const std::string& stamp) {
@@ -215,12 +224,8 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
         EXPECT_EQ(r.code, 0) << r.err;
         return out;
     };
-    const auto scores = [&](const fs::path& model) {  // the patch scores of a 2-frame scan
-        const fs::path out = work_dir() / ("scans-" + model.stem().string());
-        const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
-                                data().string() + "' --frames 3:5 --out '" + out.string() + "'");
-        EXPECT_EQ(r.code, 0) << r.err;
-        return slurp(out / "patches.jsonl");
+    const auto scores = [](const fs::path& model) {  // the patch scores of a 2-frame scan
+        return scan_output(model, "patches.jsonl");
     };
     const fs::path per_pixel = train("hsv1.yaml", " --hsv-smoothing 1");
     const fs::path smoothed = train("hsv5.yaml", "");
@@ -271,14 +276,7 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
     old_text.erase(old_text.find("  search.thin_min_contrast: 0\n"), 30);
     const fs::path old_file = work_dir() / "thin-old.yaml";
     std::ofstream(old_file) << old_text;
-    const auto scan = [&](const fs::path& model) {
-        const fs::path out = work_dir() / ("scans-" + model.stem().string());
-        const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
-                                data().string() + "' --frames 3:5 --out '" + out.string() + "'");
-        EXPECT_EQ(r.code, 0) << r.err;
-        return slurp(out / "scans.jsonl");
-    };
-    EXPECT_EQ(scan(old_file), scan(off));
+    EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
     const CmdResult bad = run(train + off.string() + "' --thin-contrast -1");
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("--thin-contrast"), std::string::npos) << bad.err;
