@@ -52,8 +52,8 @@ struct TrainOptions {
     int neighbors = 10;
     double threshold = 0.8;
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
-    int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;  ///< its default
-    double thin_contrast = 0.0;  ///< segment::ColumnSearchConfig::thin_min_contrast (0 = off)
+    int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;       ///< its default
+    double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
     std::uint64_t seed = 1;
 };
 struct TrainReport {
