@@ -69,6 +69,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
         FeatureStudyOptions fo;
         fo.dataset = train;
         const pipeline::FeatureStudy study = run_feature_study(fo, quiet);
+        to.augment_gain = study.augment_gain;
         to.features = suggested_features(study);
         if (to.features.empty()) to.features = "paper";
         if (!study.search.empty()) {

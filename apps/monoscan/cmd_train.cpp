@@ -22,6 +22,7 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "feature set: 'paper' or comma-separated names (see 'monoscan features')")
         ->capture_default_str();
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
+    add_augment_gain_option(cmd, o->augment_gain);
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str();
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")

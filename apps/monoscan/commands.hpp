@@ -3,6 +3,7 @@
 // options and a callback that does the work. Callbacks throw monoscan::Error for bad input
 // (exit 1) and UsageError for wrong arguments (exit 2); main() prints either as one line.
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -23,22 +24,27 @@ class UsageError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// A lower bound on an option's number with a short message ("--confirm: must be >= 1, got
-/// 0"); CLI::PositiveNumber's message spells out the whole range of a double.
-inline CLI::Validator lower_bound_check(double lo, bool strict) {
+/// Bounds on an option's number with a short message ("--confirm: must be >= 1, got 0");
+/// CLI::PositiveNumber's and CLI::Range's messages spell out the whole range of a double.
+inline CLI::Validator bounds_check(double lo, bool strict, double hi) {
     std::ostringstream bound;
-    bound << (strict ? "> " : ">= ") << lo;
+    if (hi < HUGE_VAL)
+        bound << "in [" << lo << ", " << hi << "]";
+    else
+        bound << (strict ? "> " : ">= ") << lo;
     return CLI::Validator(
-        [lo, strict, bound = bound.str()](std::string& text) -> std::string {
+        [lo, strict, hi, bound = bound.str()](std::string& text) -> std::string {
             char* end = nullptr;
             const double v = std::strtod(text.c_str(), &end);
             if (end == text.c_str() || *end != '\0') return "not a number: " + text;
-            return (strict ? v > lo : v >= lo) ? "" : "must be " + bound + ", got " + text;
+            return (strict ? v > lo : v >= lo) && v <= hi ? ""
+                                                          : "must be " + bound + ", got " + text;
         },
         bound.str());
 }
-inline CLI::Validator at_least(double lo) { return lower_bound_check(lo, false); }
-inline CLI::Validator greater_than(double lo) { return lower_bound_check(lo, true); }
+inline CLI::Validator at_least(double lo) { return bounds_check(lo, false, HUGE_VAL); }
+inline CLI::Validator greater_than(double lo) { return bounds_check(lo, true, HUGE_VAL); }
+inline CLI::Validator in_range(double lo, double hi) { return bounds_check(lo, false, hi); }
 
 /// --hsv-smoothing for the commands that compute features (train, features): the size of the
 /// binomial kernel applied before the HSV conversion (features::FeatureSet::hsv_smoothing).
@@ -48,6 +54,17 @@ inline void add_hsv_smoothing_option(CLI::App* cmd, int& size) {
                     "(1 = per pixel, as the paper; 3; 5 takes most pixel noise out of them)")
         ->capture_default_str()
         ->check(CLI::IsMember({1, 3, 5}));
+}
+
+/// --augment-gain for the commands that train (train, features): the brightness range of the
+/// training patches' scaled copies (pipeline::PixelLaserConfig::augment_gain).
+inline void add_augment_gain_option(CLI::App* cmd, double& gain) {
+    cmd->add_option("--augment-gain", gain,
+                    "also train on copies of each frame with its pixel values scaled by G^-1, "
+                    "G^-1/2, G^1/2 and G, so the classifier has seen floor and obstacles brighter "
+                    "and darker, as auto-exposure and shadows make them (1 = off, as the paper)")
+        ->capture_default_str()
+        ->check(in_range(1.0, 4.0));
 }
 
 void register_sim(CLI::App& app, const GlobalOptions& global);

@@ -59,6 +59,7 @@ inline const std::vector<SettingField>& setting_fields() {
         int_field("image_width", [](M& m) -> int& { return m.image_width; }),
         int_field("image_height", [](M& m) -> int& { return m.image_height; }),
         int_field("patches_per_group", [](M& m) -> int& { return m.config.patches_per_group; }),
+        double_field("augment_gain", [](M& m) -> double& { return m.config.augment_gain; }),
         int_field("features.hsv_smoothing",
                   [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),

@@ -259,6 +259,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.confirm_patches = o.confirm_patches;
     config.search.snap_radius_px = o.snap_radius_px;
     config.search.thin_min_contrast = o.thin_contrast;
+    config.augment_gain = o.augment_gain;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -662,6 +663,7 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     const auto test_frames = load_labelled_frames(dataset, test.first, test.second, quiet);
     pipeline::PixelLaserConfig config;
     config.features.hsv_smoothing = o.hsv_smoothing;
+    config.augment_gain = o.augment_gain;
     try {
         return pipeline::feature_study(train_frames, test_frames, config, o.seed, given);
     } catch (const std::invalid_argument& e) {
@@ -728,6 +730,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
         }
         if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
             out << " --hsv-smoothing " << study.hsv_smoothing;
+        if (study.augment_gain != pipeline::PixelLaserConfig{}.augment_gain)
+            out << " --augment-gain " << io::format_number(study.augment_gain);
         out << " ...\n";
     }
 }

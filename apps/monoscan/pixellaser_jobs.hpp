@@ -54,6 +54,7 @@ struct TrainOptions {
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
     int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;       ///< its default
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
+    double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
     std::uint64_t seed = 1;
 };
 struct TrainReport {
@@ -99,7 +100,8 @@ struct FeatureStudyOptions {
     std::string frames;       ///< training frames, "" = first half
     std::string test_frames;  ///< test frames, "" = the frames not used for training
     std::string features;     ///< FeatureSet::parse text: search settings for this set; "" = chosen
-    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
+    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;         ///< see FeatureSet
+    double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;  ///< of the training side
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

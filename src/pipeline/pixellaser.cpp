@@ -37,25 +37,46 @@ struct Samples {
     std::vector<float> trav, untrav;
 };
 
-// PixelLaser 2.1 + 2.2: features of the sampled patches of each frame.
+// The gains of PixelLaserConfig::augment_gain's copies of a frame, the frame itself first.
+std::vector<double> augment_gains(double augment_gain) {
+    std::vector<double> gains = {1.0};
+    if (augment_gain == 1.0) return gains;
+    for (const double step : PixelLaserConfig::kAugmentSteps)
+        gains.push_back(std::pow(augment_gain, step));
+    return gains;
+}
+
+// PixelLaser 2.1 + 2.2: features of the sampled patches of each frame. With augment_gain, the
+// frames again for each gain, scaled, as if they were further frames: copy k of frame i samples
+// its own patches, as frame k * n + i of a longer list would (n frames), so the copies add
+// patches at other places too. The unscaled frames come first and sample as without.
 Samples sample_features(const std::vector<LabelledFrame>& frames, const features::FeatureSet& set,
-                        int patch_size, int per_group, std::uint64_t seed) {
+                        int patch_size, int per_group, double augment_gain, std::uint64_t seed) {
     if (frames.empty()) throw std::invalid_argument("training data: no frames");
     for (std::size_t i = 0; i < frames.size(); ++i) check_frame(frames[i], i);
     features::PatchFeatureExtractor extractor(set);
     std::vector<float> f(static_cast<std::size_t>(set.dims()));
+    const std::vector<double> gains = augment_gains(augment_gain);
+    cv::Mat scaled;
     Samples out;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        const LabelledFrame& frame = frames[i];
-        const auto patches =
-            sample_training_patches(frame.bgr.cols, frame.bgr.rows, frame.boundary_row, patch_size,
-                                    per_group, frame_seed(seed, i));
-        if (patches.empty()) continue;
-        extractor.prepare(frame.bgr);
-        for (const PatchSample& p : patches) {
-            extractor.compute(p.x, p.y, patch_size, f.data());
-            auto& dst = p.traversable ? out.trav : out.untrav;
-            dst.insert(dst.end(), f.begin(), f.end());
+    for (std::size_t k = 0; k < gains.size(); ++k) {
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+            const LabelledFrame& frame = frames[i];
+            const auto patches = sample_training_patches(frame.bgr.cols, frame.bgr.rows,
+                                                         frame.boundary_row, patch_size, per_group,
+                                                         frame_seed(seed, k * frames.size() + i));
+            if (patches.empty()) continue;
+            if (gains[k] == 1.0) {
+                extractor.prepare(frame.bgr);
+            } else {
+                frame.bgr.convertTo(scaled, -1, gains[k]);  // rounds and saturates at 0 and 255
+                extractor.prepare(scaled);
+            }
+            for (const PatchSample& p : patches) {
+                extractor.compute(p.x, p.y, patch_size, f.data());
+                auto& dst = p.traversable ? out.trav : out.untrav;
+                dst.insert(dst.end(), f.begin(), f.end());
+            }
         }
     }
     return out;
@@ -133,6 +154,9 @@ void PixelLaserConfig::validate() const {
     search.validate();
     scan.validate();
     if (patches_per_group < 1) throw std::invalid_argument("patches_per_group must be >= 1");
+    if (!(augment_gain >= 1.0 && augment_gain <= 4.0)) {
+        throw std::invalid_argument("augment_gain must be in [1, 4] (1 = off)");
+    }
 }
 
 void PixelLaserModel::validate() const {
@@ -215,7 +239,7 @@ PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
         }
     }
     Samples s = sample_features(frames, config.features, config.search.patch_size,
-                                config.patches_per_group, seed);
+                                config.patches_per_group, config.augment_gain, seed);
     check_classes(s);
     PixelLaserModel model;
     model.config = config;
@@ -354,8 +378,10 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     features::FeatureSet all = features::FeatureSet::all();
     all.hsv_smoothing = config.features.hsv_smoothing;
     const int s = config.search.patch_size;
-    const Samples tr = sample_features(train, all, s, config.patches_per_group, seed);
-    const Samples te = sample_features(test, all, s, config.patches_per_group, seed + 1);
+    // The test patches are the frames as they are: augmentation is part of the training.
+    const Samples tr =
+        sample_features(train, all, s, config.patches_per_group, config.augment_gain, seed);
+    const Samples te = sample_features(test, all, s, config.patches_per_group, 1.0, seed + 1);
     check_classes(tr);
     if (te.trav.empty() || te.untrav.empty()) {
         throw std::invalid_argument(std::string("the test frames give no ") +
@@ -364,6 +390,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     const int d = all.dims();
     FeatureStudy study;
     study.hsv_smoothing = all.hsv_smoothing;
+    study.augment_gain = config.augment_gain;
     study.given = search_set;
     study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
     study.test_patches = (te.trav.size() + te.untrav.size()) / d;

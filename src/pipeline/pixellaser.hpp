@@ -34,7 +34,15 @@ struct PixelLaserConfig {
     segment::ColumnSearchConfig search;
     scan::ScanConfig scan;
     int patches_per_group = 32;  ///< PixelLaser 2.1: 32 above, 32 below, 32 + 32 further away
-    void validate() const;       ///< throws std::invalid_argument naming the field
+    /// Beyond the paper (1 = off, as the paper): patches are also sampled from four copies of
+    /// each training frame with every pixel value scaled by augment_gain^-1, ^-1/2, ^1/2 and ^1
+    /// (kAugmentSteps), each copy sampled as a further frame would be, so the classifier has
+    /// seen the floor and the obstacles as auto-exposure, a shadow or another lamp makes them:
+    /// darker and brighter. Scanning is unchanged (the samples are the model). Helps the
+    /// simulated lab and hall, hurts the corridors: docs/results.md.
+    double augment_gain = 1.0;
+    static constexpr std::array<double, 4> kAugmentSteps = {-1.0, -0.5, 0.5, 1.0};
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// A training frame: the image and the true boundary row per image column (the first non-floor
@@ -60,7 +68,8 @@ struct PixelLaserModel {
 /// PixelLaser 2.1 patch sampling: per frame, at patches_per_group random columns with a known
 /// boundary, the patch immediately above the boundary (untraversable) and immediately below
 /// (traversable); at another patches_per_group columns, one patch further above and one further
-/// below. Deterministic for a seed. Throws std::invalid_argument when there are no frames, a
+/// below (and as many of each brightness-scaled copy, see augment_gain).
+/// Deterministic for a seed. Throws std::invalid_argument when there are no frames, a
 /// frame is not CV_8UC3, its boundary_row size differs from its width, frames differ in size,
 /// or a class ends up empty (e.g. no frame has a boundary).
 PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
@@ -161,7 +170,8 @@ struct FeatureStudy {
     /// threshold 0.8, no thin bars and snap radius 10, win ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
-    int hsv_smoothing = 5;  ///< features::FeatureSet::hsv_smoothing the study ran with
+    int hsv_smoothing = 5;      ///< features::FeatureSet::hsv_smoothing the study ran with
+    double augment_gain = 1.0;  ///< PixelLaserConfig::augment_gain of its training patches
     static constexpr int kMaxForwardFeatures = 8;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};

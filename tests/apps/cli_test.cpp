@@ -118,9 +118,11 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
 }
 
 TEST_F(Cli, FeatureStudyPrintsATable) {
-    // With a smoothing other than the default, which the suggestion must then carry.
-    const CmdResult r = run("features --dataset '" + data().string() +
-                            "' --frames 0:2 --test-frames 2:4 --hsv-smoothing 3");
+    // With a smoothing and an augmentation other than the defaults, which the suggestion must
+    // then carry.
+    const CmdResult r =
+        run("features --dataset '" + data().string() +
+            "' --frames 0:2 --test-frames 2:4 --hsv-smoothing 3 --augment-gain 1.2");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("red_mean"), std::string::npos);
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
@@ -136,11 +138,13 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
+    EXPECT_NE(args.find(" --augment-gain 1.2"), std::string::npos) << args;
     const fs::path suggested = work_dir() / "suggested.yaml";
     const CmdResult t = run(args + " --dataset '" + data().string() + "' --frames 0:2 --out '" +
                             suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find("augment_gain: 1.2\n"), std::string::npos);
     // A given set: the search settings are chosen for it, and the suggestion says so.
     const CmdResult g = run("features --dataset '" + data().string() +
                             "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var");
@@ -280,6 +284,29 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
     const CmdResult bad = run(train + off.string() + "' --thin-contrast -1");
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("--thin-contrast"), std::string::npos) << bad.err;
+    EXPECT_LT(bad.err.size(), 200u) << bad.err;
+}
+
+TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
+    const fs::path on = work_dir() / "augment.yaml", off = work_dir() / "plain.yaml";
+    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
+    const CmdResult plain = run(train + off.string() + "'");
+    const CmdResult augmented = run(train + on.string() + "' --augment-gain 1.4");
+    ASSERT_EQ(plain.code, 0) << plain.err;
+    ASSERT_EQ(augmented.code, 0) << augmented.err;
+    EXPECT_NE(slurp(on).find("augment_gain: 1.4\n"), std::string::npos);
+    EXPECT_NE(slurp(off).find("augment_gain: 1\n"), std::string::npos);
+    // Four scaled copies of every training patch: five times the samples.
+    const auto patches = [](const std::string& out) {
+        const auto at = out.find("frames: ");
+        return at == std::string::npos ? -1 : std::stoi(out.substr(at + 8));
+    };
+    EXPECT_GT(patches(plain.out), 0) << plain.out;
+    EXPECT_EQ(patches(augmented.out), 5 * patches(plain.out)) << augmented.out;
+    const CmdResult bad = run(train + off.string() + "' --augment-gain 0.5");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--augment-gain: must be in [1, 4], got 0.5"), std::string::npos)
+        << bad.err;
     EXPECT_LT(bad.err.size(), 200u) << bad.err;
 }
 

@@ -68,6 +68,47 @@ TEST(PixelLaser, TrainingSamplesFollowSection21) {
     EXPECT_TRUE(model.standardization.has_value());
 }
 
+TEST(PixelLaser, AugmentGainTrainsOnBrightnessScaledCopiesOfTheFrames) {
+    const auto f = frames(1, 2);
+    PixelLaserConfig config;
+    config.features = features::FeatureSet::parse("red_mean,green_var");
+    const PixelLaserModel plain = train_pixellaser(f, config, 3);
+    config.augment_gain = 1.5;
+    const PixelLaserModel augmented = train_pixellaser(f, config, 3);
+    // Reference: a plain model of the frames followed by their copies scaled by hand by 1.5^-1,
+    // 1.5^-1/2, 1.5^1/2 and 1.5, each copy sampled as the frame at its place in that list.
+    std::vector<LabelledFrame> list = f;
+    for (const double gain : {1 / 1.5, 1 / std::sqrt(1.5), std::sqrt(1.5), 1.5}) {
+        for (const LabelledFrame& frame : f) {
+            cv::Mat scaled;
+            frame.bgr.convertTo(scaled, -1, gain);
+            list.push_back({scaled, frame.boundary_row});
+        }
+    }
+    PixelLaserConfig one_gain = config;
+    one_gain.augment_gain = 1.0;
+    const PixelLaserModel by_hand = train_pixellaser(list, one_gain, 3);
+    ASSERT_EQ(augmented.traversable.size(), 5 * plain.traversable.size());
+    EXPECT_EQ(augmented.traversable, by_hand.traversable);
+    EXPECT_EQ(augmented.untraversable, by_hand.untraversable);
+    // The unscaled frames come first and sample as without augmentation.
+    EXPECT_TRUE(std::equal(plain.traversable.begin(), plain.traversable.end(),
+                           augmented.traversable.begin()));
+    // Darker copies have darker patches: the mean red of the first copy's floor patches.
+    const auto mean_red = [](const std::vector<float>& s, std::size_t from, std::size_t to) {
+        double sum = 0;
+        for (std::size_t i = from; i < to; i += 2) sum += s[i];
+        return sum / static_cast<double>((to - from) / 2);
+    };
+    const std::size_t n = plain.traversable.size();
+    EXPECT_NEAR(mean_red(augmented.traversable, n, 2 * n), mean_red(plain.traversable, 0, n) / 1.5,
+                5.0);
+    config.augment_gain = 0.5;
+    EXPECT_THROW(config.validate(), std::invalid_argument);
+    config.augment_gain = 4.5;
+    EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
 TEST(PixelLaser, EndToEndOnSyntheticFrames) {
     const CameraModel cam = small_camera();
     PixelLaserConfig config;
