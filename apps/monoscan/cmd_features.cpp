@@ -23,7 +23,11 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
                     "choose the search settings for this set ('paper' or comma-separated names) "
                     "instead of the one the study suggests");
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
-    add_augment_gain_option(cmd, o->augment_gain);
+    cmd->add_option("--augment-gain", o->augment_gain,
+                    "also run the study with this brightness augmentation (train --augment-gain) "
+                    "and keep it where its best search setting does better (1 = never)")
+        ->capture_default_str()
+        ->check(in_range(1.0, 4.0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback(
         [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });

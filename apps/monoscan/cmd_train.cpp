@@ -22,7 +22,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "feature set: 'paper' or comma-separated names (see 'monoscan features')")
         ->capture_default_str();
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
-    add_augment_gain_option(cmd, o->augment_gain);
+    cmd->add_option("--augment-gain", o->augment_gain,
+                    "also train on copies of each frame with its pixel values scaled by G^-1, "
+                    "G^-1/2, G^1/2 and G, so the classifier has seen floor and obstacles brighter "
+                    "and darker, as auto-exposure and shadows make them (1 = off, as the paper)")
+        ->capture_default_str()
+        ->check(in_range(1.0, 4.0));
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str();
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")

@@ -56,17 +56,6 @@ inline void add_hsv_smoothing_option(CLI::App* cmd, int& size) {
         ->check(CLI::IsMember({1, 3, 5}));
 }
 
-/// --augment-gain for the commands that train (train, features): the brightness range of the
-/// training patches' scaled copies (pipeline::PixelLaserConfig::augment_gain).
-inline void add_augment_gain_option(CLI::App* cmd, double& gain) {
-    cmd->add_option("--augment-gain", gain,
-                    "also train on copies of each frame with its pixel values scaled by G^-1, "
-                    "G^-1/2, G^1/2 and G, so the classifier has seen floor and obstacles brighter "
-                    "and darker, as auto-exposure and shadows make them (1 = off, as the paper)")
-        ->capture_default_str()
-        ->check(in_range(1.0, 4.0));
-}
-
 void register_sim(CLI::App& app, const GlobalOptions& global);
 void register_train(CLI::App& app, const GlobalOptions& global);
 void register_scan(CLI::App& app, const GlobalOptions& global);

@@ -663,9 +663,9 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     const auto test_frames = load_labelled_frames(dataset, test.first, test.second, quiet);
     pipeline::PixelLaserConfig config;
     config.features.hsv_smoothing = o.hsv_smoothing;
-    config.augment_gain = o.augment_gain;
     try {
-        return pipeline::feature_study(train_frames, test_frames, config, o.seed, given);
+        return pipeline::feature_study_choosing_augmentation(train_frames, test_frames, config,
+                                                             o.augment_gain, o.seed, given);
     } catch (const std::invalid_argument& e) {
         throw Error(frames_csv(dataset), 0, std::string("feature study: ") + e.what());
     }
@@ -717,6 +717,19 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
         if (shown < study.search.size())
             out << "  (" << study.search.size() - shown << " more settings not shown)\n";
         out << "  (" << study.search.front().rays << " rays with a true boundary)\n\n";
+    }
+    if (!study.augment_scores.empty()) {
+        out << "Brightness augmentation (train --augment-gain; the best setting's error, the study "
+               "run each way):\n ";
+        for (const auto& a : study.augment_scores) {
+            out << (&a == &study.augment_scores.front() ? " " : ", ")
+                << (a.gain == 1.0 ? std::string("off") : io::format_number(a.gain)) << " "
+                << fixed(a.search_error_px, 2) << " px";
+        }
+        out << "; the tables above are "
+            << (study.augment_gain == 1.0 ? std::string("without it")
+                                          : "with " + io::format_number(study.augment_gain))
+            << "\n\n";
     }
     if (!suggestion.empty()) {
         out << (study.given.empty() ? "To train on the last set" : "To train on the given set")

@@ -100,8 +100,9 @@ struct FeatureStudyOptions {
     std::string frames;       ///< training frames, "" = first half
     std::string test_frames;  ///< test frames, "" = the frames not used for training
     std::string features;     ///< FeatureSet::parse text: search settings for this set; "" = chosen
-    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;         ///< see FeatureSet
-    double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;  ///< of the training side
+    int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
+    /// The brightness augmentation tried besides none (1 = only none).
+    double augment_gain = pipeline::FeatureStudy::kAugmentGainTried;
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

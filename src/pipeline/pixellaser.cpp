@@ -455,6 +455,27 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     return study;
 }
 
+FeatureStudy feature_study_choosing_augmentation(const std::vector<LabelledFrame>& train,
+                                                 const std::vector<LabelledFrame>& test,
+                                                 const PixelLaserConfig& config, double gain,
+                                                 std::uint64_t seed,
+                                                 const std::vector<features::Feature>& search_set) {
+    PixelLaserConfig off = config;
+    off.augment_gain = 1.0;
+    FeatureStudy best = feature_study(train, test, off, seed, search_set);
+    if (gain == 1.0) return best;
+    PixelLaserConfig on = config;
+    on.augment_gain = gain;
+    FeatureStudy augmented = feature_study(train, test, on, seed, search_set);
+    const auto error = [](const FeatureStudy& s) {
+        return s.search.empty() ? HUGE_VAL : s.search.front().mean_error_px;
+    };
+    std::vector<FeatureStudy::AugmentScore> scores = {{1.0, error(best)}, {gain, error(augmented)}};
+    if (error(augmented) < error(best)) best = std::move(augmented);
+    best.augment_scores = std::move(scores);
+    return best;
+}
+
 std::vector<features::Feature> FeatureStudy::suggested_features() const {
     if (!given.empty()) return given;
     if (!forward.empty()) return forward.back().features;

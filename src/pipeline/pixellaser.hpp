@@ -172,7 +172,18 @@ struct FeatureStudy {
     std::size_t train_patches = 0, test_patches = 0;
     int hsv_smoothing = 5;      ///< features::FeatureSet::hsv_smoothing the study ran with
     double augment_gain = 1.0;  ///< PixelLaserConfig::augment_gain of its training patches
+    /// feature_study_choosing_augmentation: each gain it tried, in order, with the two-fold
+    /// error of that study's best search setting (empty when the study ran with one gain).
+    struct AugmentScore {
+        double gain = 1.0;
+        double search_error_px = 0.0;
+    };
+    std::vector<AugmentScore> augment_scores;
     static constexpr int kMaxForwardFeatures = 8;
+    /// The brightness augmentation `monoscan features` tries besides none
+    /// (feature_study_choosing_augmentation): the best of three ranges tried on the lab
+    /// (docs/results.md).
+    static constexpr double kAugmentGainTried = 1.4;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
     /// Snap radii (PixelLaser 3.2 "a few pixels"): the default (half a patch) first, a tighter
@@ -201,6 +212,18 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed,
                            const std::vector<features::Feature>& search_set = {});
+
+/// Beyond the paper: brightness augmentation (PixelLaserConfig::augment_gain) chosen per
+/// environment, as the thin bars are. Runs feature_study without augmentation and with
+/// `gain` (> 1) and returns the study whose best search setting has the lower two-fold error
+/// (SearchSettingScore::mean_error_px; no augmentation wins ties and studies without search
+/// settings), with both errors in FeatureStudy::augment_scores. Augmentation helps where the
+/// classes differ in more than brightness and the light changes; where brightness is what
+/// tells the floor from the walls, it hurts (docs/results.md). `gain` 1 runs one study.
+FeatureStudy feature_study_choosing_augmentation(
+    const std::vector<LabelledFrame>& train, const std::vector<LabelledFrame>& test,
+    const PixelLaserConfig& config, double gain, std::uint64_t seed,
+    const std::vector<features::Feature>& search_set = {});
 
 /// Beyond the paper: the stopping rule's three settings and the snap radius chosen per
 /// environment, as the features are. A model with `config`'s features is trained on `train`

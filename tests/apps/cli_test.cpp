@@ -138,13 +138,19 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
-    EXPECT_NE(args.find(" --augment-gain 1.2"), std::string::npos) << args;
+    // The study ran without and with --augment-gain 1.2 and says which it kept; the
+    // suggestion carries the gain exactly when it kept it.
+    EXPECT_NE(r.out.find("Brightness augmentation (train --augment-gain"), std::string::npos);
+    const bool kept = r.out.find("the tables above are with 1.2\n") != std::string::npos;
+    EXPECT_TRUE(kept || r.out.find("the tables above are without it\n") != std::string::npos);
+    EXPECT_EQ(args.find(" --augment-gain 1.2") != std::string::npos, kept) << args;
     const fs::path suggested = work_dir() / "suggested.yaml";
     const CmdResult t = run(args + " --dataset '" + data().string() + "' --frames 0:2 --out '" +
                             suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
-    EXPECT_NE(slurp(suggested).find("augment_gain: 1.2\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find(kept ? "augment_gain: 1.2\n" : "augment_gain: 1\n"),
+              std::string::npos);
     // A given set: the search settings are chosen for it, and the suggestion says so.
     const CmdResult g = run("features --dataset '" + data().string() +
                             "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var");

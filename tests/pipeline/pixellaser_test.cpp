@@ -209,6 +209,36 @@ TEST(PixelLaser, FeatureStudyNeedsBothClassesInItsTestFrames) {
     }
 }
 
+TEST(PixelLaser, FeatureStudyKeepsTheAugmentationWhoseSearchDoesBetter) {
+    // A given set keeps the test short: the choice is the same for any set.
+    const auto train = frames(20, 2), test = frames(30, 2);
+    const std::vector<features::Feature> set = {features::Feature::RMean, features::Feature::GVar};
+    PixelLaserConfig off, on;
+    on.augment_gain = 1.4;
+    const FeatureStudy plain = feature_study(train, test, off, 1, set);
+    const FeatureStudy augmented = feature_study(train, test, on, 1, set);
+    EXPECT_EQ(augmented.augment_gain, 1.4);
+    EXPECT_EQ(augmented.train_patches, 5 * plain.train_patches);
+    EXPECT_EQ(augmented.test_patches, plain.test_patches);  // the test patches stay as they are
+    const FeatureStudy chosen = feature_study_choosing_augmentation(train, test, on, 1.4, 1, set);
+    ASSERT_EQ(chosen.augment_scores.size(), 2u);
+    EXPECT_EQ(chosen.augment_scores[0].gain, 1.0);
+    EXPECT_EQ(chosen.augment_scores[0].search_error_px, plain.search.front().mean_error_px);
+    EXPECT_EQ(chosen.augment_scores[1].gain, 1.4);
+    EXPECT_EQ(chosen.augment_scores[1].search_error_px, augmented.search.front().mean_error_px);
+    const FeatureStudy& better =
+        augmented.search.front().mean_error_px < plain.search.front().mean_error_px ? augmented
+                                                                                    : plain;
+    EXPECT_EQ(chosen.augment_gain, better.augment_gain);
+    EXPECT_EQ(chosen.search.front().mean_error_px, better.search.front().mean_error_px);
+    EXPECT_EQ(chosen.pairs.front().auc, better.pairs.front().auc);
+    // Gain 1: one study, without augmentation, whatever the config says.
+    const FeatureStudy one = feature_study_choosing_augmentation(train, test, on, 1.0, 1, set);
+    EXPECT_TRUE(one.augment_scores.empty());
+    EXPECT_EQ(one.augment_gain, 1.0);
+    EXPECT_EQ(one.search.front().mean_error_px, plain.search.front().mean_error_px);
+}
+
 TEST(PixelLaser, FeatureStudyScoresTheSearchSettingsOfAGivenSet) {
     // A set the caller gives replaces the suggestion for the search settings; the feature
     // tables are the same as without it.
