@@ -6,7 +6,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/error.hpp"
@@ -77,13 +80,51 @@ std::string inconsistency(const ModelFile& m) {
     return {};
 }
 
+// yaml-cpp scans a plain scalar character by character, about 0.1 us each, and the sample
+// blobs are nearly all of a model file: with brightness augmentation a 20-frame model is
+// 0.4-0.5 MB, and parsing it took 60-70 ms against 1 ms to decode its blobs. So the blobs are
+// cut out of the text before it is parsed and put back by line: a line "<indent>data: <token>"
+// whose token is only base64 characters keeps "data: """ (the same lines, so the same line
+// numbers in errors), and the token goes to `blobs`. Any other spelling (quoted, folded, with a
+// comment) is left to yaml-cpp.
+std::string cut_blobs(const std::string& text, std::map<int, std::string>& blobs) {
+    constexpr std::string_view kKey = "data: ";
+    constexpr std::size_t kMinBlob = 64;  // shorter values are not worth it
+    static const std::string base64 = std::string(kAlphabet) + "=";
+    std::string out;
+    out.reserve(text.size() / 8 + 256);
+    int line = 1;
+    for (std::size_t at = 0; at < text.size(); ++line) {
+        std::size_t end = text.find('\n', at);
+        if (end == std::string::npos) end = text.size();
+        const std::string_view l(text.data() + at, end - at);
+        const std::size_t indent = l.find_first_not_of(' ');
+        const bool blob =
+            indent != std::string_view::npos && l.substr(indent, kKey.size()) == kKey &&
+            l.size() - indent - kKey.size() >= kMinBlob &&
+            l.find_first_not_of(base64, indent + kKey.size()) == std::string_view::npos;
+        if (blob) {
+            blobs[line] = std::string(l.substr(indent + kKey.size()));
+            out.append(l.substr(0, indent + kKey.size())).append("\"\"");
+        } else {
+            out.append(l);
+        }
+        if (end < text.size()) out.push_back('\n');
+        at = end + 1;
+    }
+    return out;
+}
+
 void check_samples(const fs::path& path, const YAML::Node& node, std::size_t dims,
-                   const std::string& name, std::vector<float>& out) {
+                   const std::string& name, const std::map<int, std::string>& blobs,
+                   std::vector<float>& out) {
     check_keys(path, node, {"count", "data"}, "samples." + name);
     const auto count = scalar<long long>(path, required(path, node, "count"), "count");
     const YAML::Node data = required(path, node, "data");
     try {
-        out = decode_floats_base64(scalar<std::string>(path, data, "data"));
+        const auto cut = blobs.find(line_of(data));
+        out = decode_floats_base64(cut != blobs.end() ? cut->second
+                                                      : scalar<std::string>(path, data, "data"));
     } catch (const std::invalid_argument& e) {
         fail(path, data, std::string("samples.") + name + ".data: " + e.what());
     }
@@ -161,9 +202,14 @@ std::vector<float> decode_floats_base64(const std::string& text) {
 
 ModelFile read_model_file(const fs::path& path) {
     if (!fs::exists(path)) throw Error(path.string(), 0, "no such model file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path.string(), 0, "cannot open the model file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::map<int, std::string> blobs;  // see cut_blobs
     YAML::Node root;
     try {
-        root = YAML::LoadFile(path.string());
+        root = YAML::Load(cut_blobs(text.str(), blobs));
     } catch (const YAML::Exception& e) {
         throw Error(path.string(), e.mark.line + 1, "bad YAML: " + e.msg);
     }
@@ -222,9 +268,10 @@ ModelFile read_model_file(const fs::path& path) {
 
     const YAML::Node samples = required(path, root, "samples");
     check_keys(path, samples, {"traversable", "obstacle"}, "samples");
-    check_samples(path, required(path, samples, "traversable"), m.dims(), "traversable",
+    check_samples(path, required(path, samples, "traversable"), m.dims(), "traversable", blobs,
                   m.traversable);
-    check_samples(path, required(path, samples, "obstacle"), m.dims(), "obstacle", m.obstacle);
+    check_samples(path, required(path, samples, "obstacle"), m.dims(), "obstacle", blobs,
+                  m.obstacle);
     if (const std::string bad = inconsistency(m); !bad.empty()) fail(path, root, bad);
     return m;
 }

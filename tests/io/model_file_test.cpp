@@ -137,6 +137,34 @@ TEST_F(BadModelFile, SampleCountDoesNotMatchBlob) {
     EXPECT_NE(msg.find("expected 5 x 6"), std::string::npos) << msg;
 }
 
+TEST_F(BadModelFile, BlobsSpelledOtherwiseReadTheSame) {
+    // The reader cuts plain base64 blobs out before parsing (speed); a blob quoted, or on a
+    // line with a comment, goes through the YAML parser and must give the same samples.
+    std::string quoted, commented;
+    std::istringstream lines(good_);
+    for (std::string line; std::getline(lines, line);) {
+        const auto at = line.find("data: ");
+        quoted += at == std::string::npos
+                      ? line
+                      : line.substr(0, at + 6) + '"' + line.substr(at + 6) + '"';
+        commented += line + (at == std::string::npos ? "" : "  # the samples");
+        quoted += '\n';
+        commented += '\n';
+    }
+    const ModelFile plain = read_model_file(dir_ / "good.yaml");
+    for (const std::string& text : {quoted, commented}) {
+        spit(dir_ / "other.yaml", text);
+        const ModelFile r = read_model_file(dir_ / "other.yaml");
+        EXPECT_EQ(r.traversable, plain.traversable);
+        EXPECT_EQ(r.obstacle, plain.obstacle);
+    }
+    // Errors about a cut blob still name its line.
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < good_.find("data: "); ++i) line += good_[i] == '\n';
+    const auto msg = error_for(testing::replace_once(good_, "count: 4", "count: 5"));
+    EXPECT_NE(msg.find("bad.yaml:" + std::to_string(line) + ":"), std::string::npos) << msg;
+}
+
 TEST_F(BadModelFile, BrokenYamlAndGarbage) {
     error_for("format: [unclosed\n");
     error_for("just text\n");
