@@ -46,10 +46,10 @@ std::vector<double> augment_gains(double augment_gain) {
     return gains;
 }
 
-// PixelLaser 2.1 + 2.2: features of the sampled patches of each frame. With augment_gain, the
-// frames again for each gain, scaled, as if they were further frames: copy k of frame i samples
-// its own patches, as frame k * n + i of a longer list would (n frames), so the copies add
-// patches at other places too. The unscaled frames come first and sample as without.
+// PixelLaser 2.1 + 2.2: features of the sampled patches of each frame. With augment_gain, each
+// frame is sampled again for each gain, scaled, as a further frame would be: copy k of frame i
+// samples its own patches as frame k * n + i of a longer list (n frames), so the copies add
+// patches at other places too. The unscaled frames come first and sample exactly as without.
 Samples sample_features(const std::vector<LabelledFrame>& frames, const features::FeatureSet& set,
                         int patch_size, int per_group, double augment_gain, std::uint64_t seed) {
     if (frames.empty()) throw std::invalid_argument("training data: no frames");
