@@ -214,7 +214,10 @@ TEST_F(Cli, NumbersOutOfRangeSayWhatIsAllowed) {
                               (work_dir() / "m.yaml").string() + "' ";
     for (const auto& [arg, message] :
          {std::pair{"--confirm 0", "--confirm: must be >= 1, got 0"},
-          std::pair{"--snap-radius -1", "--snap-radius: must be >= 0, got -1"}}) {
+          std::pair{"--snap-radius -1", "--snap-radius: must be >= 0, got -1"},
+          std::pair{"--thin-contrast -1", "--thin-contrast: must be >= 0, got -1"},
+          std::pair{"--augment-gain 0.5", "--augment-gain: must be in [1, 4], got 0.5"},
+          std::pair{"--augment-gain 5", "--augment-gain: must be in [1, 4], got 5"}}) {
         const CmdResult r = run(train + arg);
         EXPECT_EQ(r.code, 2) << arg;
         EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
@@ -287,10 +290,7 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
     const fs::path old_file = work_dir() / "thin-old.yaml";
     std::ofstream(old_file) << old_text;
     EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
-    const CmdResult bad = run(train + off.string() + "' --thin-contrast -1");
-    EXPECT_EQ(bad.code, 2);
-    EXPECT_NE(bad.err.find("--thin-contrast"), std::string::npos) << bad.err;
-    EXPECT_LT(bad.err.size(), 200u) << bad.err;
+    // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
 }
 
 TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
@@ -309,11 +309,7 @@ TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
     };
     EXPECT_GT(patches(plain.out), 0) << plain.out;
     EXPECT_EQ(patches(augmented.out), 5 * patches(plain.out)) << augmented.out;
-    const CmdResult bad = run(train + off.string() + "' --augment-gain 0.5");
-    EXPECT_EQ(bad.code, 2);
-    EXPECT_NE(bad.err.find("--augment-gain: must be in [1, 4], got 0.5"), std::string::npos)
-        << bad.err;
-    EXPECT_LT(bad.err.size(), 200u) << bad.err;
+    // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
 }
 
 TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {
