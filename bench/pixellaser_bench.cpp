@@ -6,7 +6,8 @@
 //
 // The frames are synthetic two-texture scenes (noisy carpet below a wavy boundary around the
 // middle of the image, a smooth wall above), the same generator the tests use. Also the load
-// of a 20-frame model file (read + both k-d trees built), with the file's size as a counter.
+// of a 20-frame model file (read + both k-d trees built), with the file's size as a counter,
+// and the edge snap of a whole boundary with grey and with colour edges.
 // The program ends with every median as a ratio to the floor (bench/ratio_reporter.hpp).
 
 #include <benchmark/benchmark.h>
@@ -167,6 +168,27 @@ void BM_PixelLaser_ScanAllColumnsThinBars_640x480(benchmark::State& state) {
     scan_benchmark(state, 0, 0.0, 6.0);
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsThinBars_640x480)->Unit(benchmark::kMillisecond);
+
+// The edge snap of a whole 640-column boundary (PixelLaser 3.2; radius 10), grey-level edges
+// (the paper's) against colour edges (the default).
+void snap_benchmark(benchmark::State& state, segment::SnapEdge edge) {
+    const auto scene = testing::make_scene(kWidth, kHeight, 240.0, 30.0, 3);
+    segment::Boundary b;
+    b.columns = segment::evenly_spaced_columns(kWidth, 0);
+    for (const int x : b.columns) b.raw_rows.push_back(scene.boundary[x] + 4.0f);
+    for (auto _ : state) {
+        segment::snap_boundary(scene.bgr, 10, 12.0, edge, b);
+        benchmark::DoNotOptimize(b.rows.data());
+    }
+}
+void BM_PixelLaser_SnapGrey640Columns(benchmark::State& state) {
+    snap_benchmark(state, segment::SnapEdge::grey);
+}
+BENCHMARK(BM_PixelLaser_SnapGrey640Columns)->Unit(benchmark::kMillisecond);
+void BM_PixelLaser_SnapColour640Columns(benchmark::State& state) {
+    snap_benchmark(state, segment::SnapEdge::colour);
+}
+BENCHMARK(BM_PixelLaser_SnapColour640Columns)->Unit(benchmark::kMillisecond);
 
 // A model trained on 20 frames: read the file and build the classifier's two k-d trees.
 void BM_PixelLaser_LoadModel20Frames(benchmark::State& state) {

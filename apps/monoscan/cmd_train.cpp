@@ -42,6 +42,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "3.2; 0 = stay at the classifier's row)")
         ->capture_default_str()
         ->check(at_least(0));
+    cmd->add_option("--snap-edge", o->snap_edge,
+                    "what the snap looks for: colour (any of B, G, R changes; also the edge "
+                    "between a beige wall and a grey carpet of the same brightness) or grey (the "
+                    "paper's intensity edge)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"colour", "grey"}));
     cmd->add_option("--thin-contrast", o->thin_contrast,
                     "a patch is also an obstacle when a vertical bar at most 8 px wide runs "
                     "through its middle column, every column of it at least this many grey "

@@ -53,6 +53,18 @@ inline SettingField bool_field(const char* key, Ref ref) {
             }};
 }
 
+template <typename Ref>
+inline SettingField snap_edge_field(const char* key, Ref ref) {
+    return {key, [ref](PixelLaserModel& m) { return std::string(segment::snap_edge_name(ref(m))); },
+            [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
+                try {
+                    ref(m) = segment::parse_snap_edge(v);
+                } catch (const std::invalid_argument& e) {
+                    throw Error(f, line, std::string(key) + ": " + e.what());
+                }
+            }};
+}
+
 inline const std::vector<SettingField>& setting_fields() {
     using M = PixelLaserModel;
     static const std::vector<SettingField> fields = {
@@ -76,6 +88,8 @@ inline const std::vector<SettingField>& setting_fields() {
                   [](M& m) -> int& { return m.config.search.snap_radius_px; }),
         double_field("search.snap_min_gradient",
                      [](M& m) -> double& { return m.config.search.snap_min_gradient; }),
+        snap_edge_field("search.snap_edge",
+                        [](M& m) -> segment::SnapEdge& { return m.config.search.snap_edge; }),
         int_field("search.coarse_grid_px",
                   [](M& m) -> int& { return m.config.search.coarse_grid_px; }),
         int_field("search.fine_margin_px",
@@ -147,6 +161,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     }
     // Files from before the setting existed were trained on HSV of the unsmoothed frame.
     m.config.features.hsv_smoothing = 1;
+    // ... and snapped to grey-level edges.
+    m.config.search.snap_edge = segment::SnapEdge::grey;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

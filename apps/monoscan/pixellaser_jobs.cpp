@@ -258,6 +258,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.knn.threshold = o.threshold;
     config.search.confirm_patches = o.confirm_patches;
     config.search.snap_radius_px = o.snap_radius_px;
+    config.search.snap_edge = segment::parse_snap_edge(o.snap_edge);  // CLI11 checked it
     config.search.thin_min_contrast = o.thin_contrast;
     config.augment_gain = o.augment_gain;
     config.scan.range_min_m = dataset.info.range_min_m;

@@ -52,7 +52,8 @@ struct TrainOptions {
     int neighbors = 10;
     double threshold = 0.8;
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
-    int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;       ///< its default
+    int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;  ///< its default
+    std::string snap_edge = segment::snap_edge_name(segment::ColumnSearchConfig{}.snap_edge);
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
     std::uint64_t seed = 1;

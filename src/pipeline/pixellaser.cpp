@@ -538,7 +538,7 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
                 // found.rows: the raw rows (the searchers do not snap), else snapped with radius j.
                 if (snap.snap_to_edge)
                     segment::snap_boundary(f.bgr, FeatureStudy::kSnapRadiusGrid[j],
-                                           snap.snap_min_gradient, found);
+                                           snap.snap_min_gradient, snap.snap_edge, found);
                 SearchSettingScore& r = scores[k * kRadii + j];
                 for (std::size_t i = 0; i < found.size(); ++i) {
                     const float truth = f.boundary_row[static_cast<std::size_t>(found.columns[i])];

@@ -60,7 +60,16 @@ std::vector<int> evenly_spaced_columns(int width, int count) {
     return cols;
 }
 
-float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient) {
+const char* snap_edge_name(SnapEdge edge) { return edge == SnapEdge::grey ? "grey" : "colour"; }
+
+SnapEdge parse_snap_edge(const std::string& name) {
+    if (name == "grey") return SnapEdge::grey;
+    if (name == "colour") return SnapEdge::colour;
+    throw std::invalid_argument("expected grey or colour, got '" + name + "'");
+}
+
+float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
+                   SnapEdge edge) {
     if (!std::isfinite(row) || image.empty()) return row;
     const int h = image.rows;
     const int c0 = std::max(0, x - 2), c1 = std::min(image.cols - 1, x + 2);
@@ -69,13 +78,28 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     const int r_lo = std::max(1, center - radius_px);
     const int r_hi = std::min(h - 3, center + radius_px);
     // Edge strength between rows r and r + 1 (rows r - 1 .. r + 2, columns c0 .. c1).
+    const double pixels = 2.0 * (c1 - c0 + 1);
+    const bool colour = edge == SnapEdge::colour && image.type() == CV_8UC3;
     const auto gradient = [&](int r) {
-        double upper = 0.0, lower = 0.0;
-        for (int c = c0; c <= c1; ++c) {
-            upper += grey_at(image, r - 1, c) + grey_at(image, r, c);
-            lower += grey_at(image, r + 1, c) + grey_at(image, r + 2, c);
+        if (!colour) {
+            double upper = 0.0, lower = 0.0;
+            for (int c = c0; c <= c1; ++c) {
+                upper += grey_at(image, r - 1, c) + grey_at(image, r, c);
+                lower += grey_at(image, r + 1, c) + grey_at(image, r + 2, c);
+            }
+            return std::abs(upper - lower) / pixels;
         }
-        return std::abs(upper - lower) / (2.0 * (c1 - c0 + 1));
+        // Per channel: (rows r - 1, r) minus (rows r + 1, r + 2); then the root mean square.
+        std::array<int, 3> diff{};
+        for (int c = c0; c <= c1; ++c) {
+            const cv::Vec3b &a = image.at<cv::Vec3b>(r - 1, c), &b = image.at<cv::Vec3b>(r, c);
+            const cv::Vec3b &d = image.at<cv::Vec3b>(r + 1, c), &e = image.at<cv::Vec3b>(r + 2, c);
+            for (int k = 0; k < 3; ++k) diff[k] += a[k] + b[k] - d[k] - e[k];
+        }
+        const double square = static_cast<double>(diff[0]) * diff[0] +
+                              static_cast<double>(diff[1]) * diff[1] +
+                              static_cast<double>(diff[2]) * diff[2];
+        return std::sqrt(square / 3.0) / pixels;
     };
     double best = -1.0;
     int best_r = center;
@@ -98,10 +122,11 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     return static_cast<float>(best_r + offset);
 }
 
-void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, Boundary& b) {
+void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
+                   Boundary& b) {
     b.rows.resize(b.raw_rows.size());
     for (std::size_t i = 0; i < b.raw_rows.size(); ++i)
-        b.rows[i] = snap_to_edge(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient);
+        b.rows[i] = snap_to_edge(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient, edge);
 }
 
 namespace {
@@ -387,9 +412,10 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
             out.raw_rows[i] = search_from(columns[i], y0, fine_step);
         }
     }
-    // PixelLaser 3.2: snap to the strongest nearby intensity edge.
+    // PixelLaser 3.2: snap to the strongest nearby intensity (or colour) edge.
     if (config_.snap_to_edge)
-        snap_boundary(bgr, config_.snap_radius_px, config_.snap_min_gradient, out);
+        snap_boundary(bgr, config_.snap_radius_px, config_.snap_min_gradient, config_.snap_edge,
+                      out);
     else
         out.rows = out.raw_rows;
     extractor_ = nullptr;

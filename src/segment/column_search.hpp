@@ -18,6 +18,7 @@
 // neighbours (DESIGN.md "Where the time goes").
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "classify/knn_classifier.hpp"
@@ -25,17 +26,28 @@
 
 namespace monoscan::segment {
 
+/// What the edge snap measures. PixelLaser 3.2 snaps to the strongest *intensity* edge (grey);
+/// colour also sees the edges between surfaces of about the same brightness and different
+/// hue (a beige wall over a grey carpet), which a grey image does not show (docs/pixellaser.md).
+enum class SnapEdge { grey, colour };
+const char* snap_edge_name(SnapEdge edge);  ///< "grey", "colour"
+/// "grey" or "colour" -> SnapEdge; throws std::invalid_argument naming what is allowed.
+SnapEdge parse_snap_edge(const std::string& name);
+
 struct ColumnSearchConfig {
-    int patch_size = 20;              ///< pixels, square patches (PixelLaser 2.1)
-    int columns = 32;                 ///< number of image columns searched; 0 = every column
-    int row_step_px = 5;              ///< final resolution of the bottom-up search
-    int coarse_step_px = 20;          ///< first pass step (<= patch_size so no row is skipped)
-    bool snap_to_edge = true;         ///< PixelLaser 3.2 edge snapping
-    int snap_radius_px = 10;          ///< snap within +-radius of the raw row (half a patch)
-    double snap_min_gradient = 12.0;  ///< grey levels per pixel; weaker edges are not snapped
-    int coarse_grid_px = 16;          ///< coarse-to-fine: spacing of the fully searched columns
-    int fine_margin_px = 5;           ///< coarse-to-fine: start this far below the interpolated row
-    int top_row = 0;                  ///< search region: rows >= top_row (e.g. below the horizon)
+    int patch_size = 20;       ///< pixels, square patches (PixelLaser 2.1)
+    int columns = 32;          ///< number of image columns searched; 0 = every column
+    int row_step_px = 5;       ///< final resolution of the bottom-up search
+    int coarse_step_px = 20;   ///< first pass step (<= patch_size so no row is skipped)
+    bool snap_to_edge = true;  ///< PixelLaser 3.2 edge snapping
+    int snap_radius_px = 10;   ///< snap within +-radius of the raw row (half a patch)
+    /// Levels per pixel (for colour, the root mean square over B, G and R, so a grey step
+    /// scores the same either way); weaker edges are not snapped.
+    double snap_min_gradient = 12.0;
+    SnapEdge snap_edge = SnapEdge::colour;  ///< grey = the paper's intensity edge
+    int coarse_grid_px = 16;  ///< coarse-to-fine: spacing of the fully searched columns
+    int fine_margin_px = 5;   ///< coarse-to-fine: start this far below the interpolated row
+    int top_row = 0;          ///< search region: rows >= top_row (e.g. below the horizon)
     /// Consecutive untraversable patches (one coarse step apart) that stop the upward search.
     /// 1 is the paper's rule (stop at the first); 2 ignores a lone floor patch called obstacle
     /// (a shadow, a fleck) at the price of missing obstacles shorter than two coarse steps.
@@ -157,12 +169,16 @@ void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
 /// Median of the collected offsets (0 when there are none).
 double median_offset(std::vector<double> offsets);
 
-/// PixelLaser 3.2 edge snapping: the strongest grey-level edge between rows r and r + 1 of
-/// column x (averaged over columns x-2..x+2, difference of 2-row sums) for r within +-radius
+/// PixelLaser 3.2 edge snapping: the strongest edge between rows r and r + 1 of column x
+/// (averaged over columns x-2..x+2, difference of 2-row sums: of the grey level, or for
+/// SnapEdge::colour the root mean square of the B, G and R differences) for r within +-radius
 /// of `row`; returns r (the first non-floor row at that edge), or `row` unchanged when no edge
-/// reaches min_gradient (grey levels per pixel). `image` is CV_8UC1 (grey) or CV_8UC3 (BGR).
-float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient);
+/// reaches min_gradient (levels per pixel). `image` is CV_8UC1 (grey; both kinds are then the
+/// same) or CV_8UC3 (BGR).
+float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
+                   SnapEdge edge);
 /// snap_to_edge for a whole boundary: b.rows[i] from b.raw_rows[i] at column b.columns[i].
-void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, Boundary& b);
+void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
+                   Boundary& b);
 
 }  // namespace monoscan::segment

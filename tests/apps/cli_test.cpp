@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -54,6 +55,31 @@ class Cli : public ::testing::Test {
                                 data().string() + "' --frames 3:5 --out '" + out.string() + "'");
         EXPECT_EQ(r.code, 0) << r.err;
         return slurp(out / file);
+    }
+    /// Writes `model`'s text with its setting line `from` (e.g. "  knn.neighbors: 10\n")
+    /// replaced by `to` ("" drops it) to work_dir() / name; returns that file and the line.
+    static std::pair<fs::path, int> edit_setting(const fs::path& model, const std::string& from,
+                                                 const std::string& to, const std::string& name) {
+        std::string text = slurp(model);
+        const std::size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at == std::string::npos) return {model, 0};
+        text.replace(at, from.size(), to);
+        const fs::path out = work_dir() / name;
+        std::ofstream(out) << text;
+        return {out, 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'))};
+    }
+    /// Scanning with `model` fails (code 1) with one line naming the file, the line and what.
+    static void expect_model_error(const std::pair<fs::path, int>& model, const std::string& what) {
+        const CmdResult r =
+            run("scan --model '" + model.first.string() + "' --dataset '" + data().string() +
+                "' --frames 3:4 --out '" + (work_dir() / "x").string() + "'");
+        EXPECT_EQ(r.code, 1);
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(model.first.filename().string() + ":" + std::to_string(model.second) +
+                             ": " + what),
+                  std::string::npos)
+            << r.err;
     }
 
   private:
@@ -244,30 +270,15 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     const fs::path smoothed = train("hsv5.yaml", "");
     EXPECT_NE(slurp(per_pixel).find("features.hsv_smoothing: 1\n"), std::string::npos);
     EXPECT_NE(slurp(smoothed).find("features.hsv_smoothing: 5\n"), std::string::npos);
-    std::string old_text = slurp(per_pixel);
-    old_text.erase(old_text.find("  features.hsv_smoothing: 1\n"), 28);
-    const fs::path old_file = work_dir() / "hsv-old.yaml";
-    std::ofstream(old_file) << old_text;
+    const fs::path old_file =
+        edit_setting(per_pixel, "  features.hsv_smoothing: 1\n", "", "hsv-old.yaml").first;
     const std::string old_scores = scores(old_file);
     EXPECT_EQ(old_scores, scores(per_pixel));
     EXPECT_NE(old_scores, scores(smoothed));
     // A model file with another size names the file and the setting's line.
-    std::string bad_text = slurp(smoothed);
-    const std::size_t key = bad_text.find("features.hsv_smoothing: 5");
-    bad_text.replace(key, 25, "features.hsv_smoothing: 4");
-    const int key_line =
-        1 + static_cast<int>(std::count(bad_text.begin(), bad_text.begin() + key, '\n'));
-    const fs::path bad_file = work_dir() / "hsv-bad.yaml";
-    std::ofstream(bad_file) << bad_text;
-    const CmdResult bad_model =
-        run("scan --model '" + bad_file.string() + "' --dataset '" + data().string() +
-            "' --frames 3:4 --out '" + (work_dir() / "x").string() + "'");
-    EXPECT_EQ(bad_model.code, 1);
-    EXPECT_EQ(lines(bad_model.err), 1) << bad_model.err;
-    EXPECT_NE(bad_model.err.find("hsv-bad.yaml:" + std::to_string(key_line) +
-                                 ": features.hsv_smoothing must be 1, 3 or 5, got 4"),
-              std::string::npos)
-        << bad_model.err;
+    expect_model_error(edit_setting(smoothed, "features.hsv_smoothing: 5",
+                                    "features.hsv_smoothing: 4", "hsv-bad.yaml"),
+                       "features.hsv_smoothing must be 1, 3 or 5, got 4");
     // Only the kernel sizes there are, said in one short line.
     const CmdResult bad =
         run("train --dataset '" + data().string() + "' --hsv-smoothing 4 --out '" +
@@ -285,10 +296,8 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
     EXPECT_NE(slurp(on).find("search.thin_min_contrast: 6\n"), std::string::npos);
     EXPECT_NE(slurp(off).find("search.thin_min_contrast: 0\n"), std::string::npos);
     // A file without the key (written before it existed) reads as off: it scans as `off` does.
-    std::string old_text = slurp(off);
-    old_text.erase(old_text.find("  search.thin_min_contrast: 0\n"), 30);
-    const fs::path old_file = work_dir() / "thin-old.yaml";
-    std::ofstream(old_file) << old_text;
+    const fs::path old_file =
+        edit_setting(off, "  search.thin_min_contrast: 0\n", "", "thin-old.yaml").first;
     EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
     // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
 }
@@ -310,6 +319,30 @@ TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
     EXPECT_GT(patches(plain.out), 0) << plain.out;
     EXPECT_EQ(patches(augmented.out), 5 * patches(plain.out)) << augmented.out;
     // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
+}
+
+TEST_F(Cli, SnapEdgeIsRecordedInTheModel) {
+    const fs::path colour = work_dir() / "colour.yaml", grey = work_dir() / "grey.yaml";
+    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
+    ASSERT_EQ(run(train + colour.string() + "'").code, 0);
+    ASSERT_EQ(run(train + grey.string() + "' --snap-edge grey").code, 0);
+    EXPECT_NE(slurp(colour).find("search.snap_edge: colour\n"), std::string::npos);
+    EXPECT_NE(slurp(grey).find("search.snap_edge: grey\n"), std::string::npos);
+    // A file without the key (written before it existed) snapped to grey edges, and still does.
+    const fs::path old_file =
+        edit_setting(colour, "  search.snap_edge: colour\n", "", "snap-old.yaml").first;
+    const std::string grey_scans = scan_output(grey, "scans.jsonl");
+    EXPECT_EQ(scan_output(old_file, "scans.jsonl"), grey_scans);
+    EXPECT_NE(scan_output(colour, "scans.jsonl"), grey_scans);  // so the check above can fail
+    // Another word: in the file, its line; on the command line, what is allowed.
+    expect_model_error(edit_setting(colour, "search.snap_edge: colour", "search.snap_edge: purple",
+                                    "snap-bad.yaml"),
+                       "search.snap_edge: expected grey or colour, got 'purple'");
+    const CmdResult bad = run(train + (work_dir() / "m.yaml").string() + "' --snap-edge purple");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--snap-edge: purple not in {colour,grey}"), std::string::npos)
+        << bad.err;
+    EXPECT_LT(bad.err.size(), 200u) << bad.err;
 }
 
 TEST_F(Cli, ModelFromAnotherFeatureSetIsRejected) {

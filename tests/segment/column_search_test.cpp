@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
 
 #include "synthetic_scene.hpp"
 
@@ -211,14 +215,20 @@ TEST(ColumnSearch, ConfirmRuleHoldsForTheBottomPatch) {
 TEST(ColumnSearch, SnapToEdge) {
     cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
     grey.rowRange(0, 16).setTo(200);  // rows 0..15 obstacle, 16.. floor: boundary row 15
-    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 15.0f);
-    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 12.0f, 6, 10.0), 15.0f);
-    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 30.0f, 6, 10.0), 30.0f);   // edge out of reach
-    EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 14.0f, 6, 500.0), 14.0f);  // edge too weak
     cv::Mat bgr;
     cv::Mat channels[] = {grey, grey, grey};
     cv::merge(channels, 3, bgr);
-    EXPECT_FLOAT_EQ(snap_to_edge(bgr, 0, 18.0f, 6, 10.0), 15.0f);
+    // A grey step is the same edge to both kinds of snap.
+    for (const SnapEdge edge : {SnapEdge::grey, SnapEdge::colour}) {
+        SCOPED_TRACE(snap_edge_name(edge));
+        EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 10.0, edge), 15.0f);
+        EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 12.0f, 6, 10.0, edge), 15.0f);
+        EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 30.0f, 6, 10.0, edge), 30.0f);   // out of reach
+        EXPECT_FLOAT_EQ(snap_to_edge(grey, 5, 14.0f, 6, 500.0, edge), 14.0f);  // too weak
+        EXPECT_FLOAT_EQ(snap_to_edge(bgr, 0, 18.0f, 6, 10.0, edge), 15.0f);
+        EXPECT_FLOAT_EQ(snap_to_edge(bgr, 5, 14.0f, 6, 149.0, edge), 15.0f);  // 150 per pixel
+        EXPECT_FLOAT_EQ(snap_to_edge(bgr, 5, 14.0f, 6, 151.0, edge), 14.0f);
+    }
 }
 
 TEST(ColumnSearch, SnapToEdgeIsSubPixel) {
@@ -227,10 +237,74 @@ TEST(ColumnSearch, SnapToEdgeIsSubPixel) {
     cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
     grey.rowRange(0, 16).setTo(200);
     grey.row(16).setTo(50 + 0.3 * 150);
-    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 15.3f, 0.15f);
+    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey), 15.3f, 0.15f);
     grey.row(16).setTo(50);
     grey.row(15).setTo(50 + 0.7 * 150);  // now the edge is 0.3 rows above the border
-    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0), 14.7f, 0.15f);
+    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey), 14.7f, 0.15f);
+    cv::Mat bgr;
+    cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
+    EXPECT_NEAR(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::colour), 14.7f, 0.15f);
+}
+
+TEST(ColumnSearch, ColourSnapFindsTheEdgeBetweenSurfacesOfOneBrightness) {
+    // A beige wall (B 70, G 100, R 120) over a grey floor of the same grey level (103): the
+    // grey image has no edge there, the colours do.
+    cv::Mat bgr(40, 10, CV_8UC3, cv::Scalar(103, 103, 103));
+    bgr.rowRange(0, 16).setTo(cv::Scalar(70, 100, 120));
+    EXPECT_FLOAT_EQ(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::grey), 19.0f);
+    EXPECT_FLOAT_EQ(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::colour), 15.0f);
+}
+
+// Slow, obvious reference of the colour snap's edge strength between rows r and r + 1: the root
+// mean square over B, G and R of the mean of rows r - 1, r minus the mean of rows r + 1, r + 2,
+// over columns x - 2 .. x + 2.
+double colour_edge_reference(const cv::Mat& bgr, int x, int r) {
+    const int c0 = std::max(0, x - 2), c1 = std::min(bgr.cols - 1, x + 2);
+    const cv::Scalar d = cv::mean(bgr(cv::Rect(c0, r - 1, c1 - c0 + 1, 2))) -
+                         cv::mean(bgr(cv::Rect(c0, r + 1, c1 - c0 + 1, 2)));
+    return std::sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3.0);
+}
+
+TEST(ColumnSearch, ColourSnapPicksTheStrongestEdgeOfAReference) {
+    // Smoothed colour noise over a colour step (rows 60 on): edges of many strengths and
+    // directions. For each start row the snap must land within half a row (its sub-pixel
+    // step) of the reference's strongest edge, or stay put when that edge is below the threshold.
+    cv::Mat noise(120, 60, CV_8UC3);
+    cv::RNG rng(7);
+    rng.fill(noise, cv::RNG::UNIFORM, cv::Scalar::all(100), cv::Scalar::all(140));
+    noise.rowRange(60, 120) += cv::Scalar(12, 0, 6);
+    cv::Mat bgr;
+    cv::GaussianBlur(noise, bgr, cv::Size(0, 0), 1.5);
+    const int radius = 8;
+    const double min_gradient = 4.0;
+    int snapped = 0, stayed = 0;
+    for (const int x : {0, 1, 17, 30, 58, 59}) {
+        for (int row = 0; row < bgr.rows; row += 3) {
+            double best = -1.0;
+            int best_r = row;
+            for (int r = std::max(1, row - radius); r <= std::min(bgr.rows - 3, row + radius);
+                 ++r) {
+                const double g = colour_edge_reference(bgr, x, r);
+                if (g > best + 1e-9 ||
+                    (std::abs(g - best) <= 1e-9 && std::abs(r - row) < std::abs(best_r - row))) {
+                    best = g;
+                    best_r = r;
+                }
+            }
+            const float got = snap_to_edge(bgr, x, static_cast<float>(row), radius, min_gradient,
+                                           SnapEdge::colour);
+            SCOPED_TRACE("x " + std::to_string(x) + " row " + std::to_string(row));
+            if (best < min_gradient) {
+                EXPECT_FLOAT_EQ(got, static_cast<float>(row));
+                ++stayed;
+            } else {
+                EXPECT_NEAR(got, best_r, 0.5 + 1e-4);
+                ++snapped;
+            }
+        }
+    }
+    EXPECT_GT(snapped, 20);  // both branches are exercised
+    EXPECT_GT(stayed, 20);
 }
 
 TEST(ColumnSearch, ThinBarContrastMeasuresAThinVerticalStripe) {
