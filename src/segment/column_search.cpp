@@ -23,13 +23,6 @@ void require(bool ok, const char* field, const std::string& what) {
     if (!ok) throw std::invalid_argument(std::string("search.") + field + " " + what);
 }
 
-// Grey level of a pixel, BT.601 weights as cv::COLOR_BGR2GRAY.
-inline double grey_at(const cv::Mat& image, int r, int c) {
-    if (image.type() == CV_8UC1) return image.at<std::uint8_t>(r, c);
-    const cv::Vec3b& p = image.at<cv::Vec3b>(r, c);
-    return 0.114 * p[0] + 0.587 * p[1] + 0.299 * p[2];
-}
-
 }  // namespace
 
 void ColumnSearchConfig::validate() const {
@@ -68,8 +61,15 @@ SnapEdge parse_snap_edge(const std::string& name) {
     throw std::invalid_argument("expected grey or colour, got '" + name + "'");
 }
 
-float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
-                   SnapEdge edge) {
+namespace {
+
+using ChannelSums = std::array<int, 3>;  // B, G, R (a grey image: the first only)
+
+// snap_to_edge with a buffer for the window's row sums that a whole boundary reuses. Each row's
+// channels are summed over the window's columns once; an edge strength is then a difference of
+// four row sums (the sums are integers, so the order they are added in does not matter).
+float snap_column(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
+                  SnapEdge edge, std::vector<ChannelSums>& sums) {
     if (!std::isfinite(row) || image.empty()) return row;
     const int h = image.rows;
     const int c0 = std::max(0, x - 2), c1 = std::min(image.cols - 1, x + 2);
@@ -77,29 +77,37 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     // Edge between rows r and r + 1 uses rows r - 1 .. r + 2.
     const int r_lo = std::max(1, center - radius_px);
     const int r_hi = std::min(h - 3, center + radius_px);
-    // Edge strength between rows r and r + 1 (rows r - 1 .. r + 2, columns c0 .. c1).
+    if (r_lo > r_hi) return row;
+    // Rows of the edges r_lo - 1 .. r_hi + 1 (the sub-pixel step reads the peak's neighbours).
+    const int first = std::max(0, r_lo - 2), last = std::min(h - 1, r_hi + 3);
+    const bool grey_image = image.type() == CV_8UC1;
+    const int channels = grey_image ? 1 : 3;
+    const auto step = static_cast<std::ptrdiff_t>(image.elemSize());
+    sums.resize(static_cast<std::size_t>(last - first + 1));
+    for (int r = first; r <= last; ++r) {
+        ChannelSums sum{};
+        const std::uint8_t* p = image.ptr<std::uint8_t>(r) + c0 * step;
+        for (int c = c0; c <= c1; ++c, p += step)
+            for (int k = 0; k < channels; ++k) sum[static_cast<std::size_t>(k)] += p[k];
+        sums[static_cast<std::size_t>(r - first)] = sum;
+    }
     const double pixels = 2.0 * (c1 - c0 + 1);
-    const bool colour = edge == SnapEdge::colour && image.type() == CV_8UC3;
+    const bool colour = edge == SnapEdge::colour && !grey_image;
+    // Edge strength between rows r and r + 1: per channel, (rows r - 1, r) minus (rows r + 1,
+    // r + 2) over columns c0 .. c1, per pixel; the grey level's, or the channels' root mean
+    // square.
     const auto gradient = [&](int r) {
-        if (!colour) {
-            double upper = 0.0, lower = 0.0;
-            for (int c = c0; c <= c1; ++c) {
-                upper += grey_at(image, r - 1, c) + grey_at(image, r, c);
-                lower += grey_at(image, r + 1, c) + grey_at(image, r + 2, c);
-            }
-            return std::abs(upper - lower) / pixels;
-        }
-        // Per channel: (rows r - 1, r) minus (rows r + 1, r + 2); then the root mean square.
-        std::array<int, 3> diff{};
-        for (int c = c0; c <= c1; ++c) {
-            const cv::Vec3b &a = image.at<cv::Vec3b>(r - 1, c), &b = image.at<cv::Vec3b>(r, c);
-            const cv::Vec3b &d = image.at<cv::Vec3b>(r + 1, c), &e = image.at<cv::Vec3b>(r + 2, c);
-            for (int k = 0; k < 3; ++k) diff[k] += a[k] + b[k] - d[k] - e[k];
-        }
-        const double square = static_cast<double>(diff[0]) * diff[0] +
-                              static_cast<double>(diff[1]) * diff[1] +
-                              static_cast<double>(diff[2]) * diff[2];
-        return std::sqrt(square / 3.0) / pixels;
+        const auto at = [&](int rr) -> const ChannelSums& {
+            return sums[static_cast<std::size_t>(rr - first)];
+        };
+        const ChannelSums &a = at(r - 1), &b = at(r), &d = at(r + 1), &e = at(r + 2);
+        std::array<double, 3> diff{};
+        for (std::size_t k = 0; k < 3; ++k) diff[k] = a[k] + b[k] - d[k] - e[k];
+        if (grey_image) return std::abs(diff[0]) / pixels;
+        if (!colour)  // BT.601 weights, as cv::COLOR_BGR2GRAY
+            return std::abs(0.114 * diff[0] + 0.587 * diff[1] + 0.299 * diff[2]) / pixels;
+        return std::sqrt((diff[0] * diff[0] + diff[1] * diff[1] + diff[2] * diff[2]) / 3.0) /
+               pixels;
     };
     double best = -1.0;
     int best_r = center;
@@ -122,11 +130,21 @@ float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double
     return static_cast<float>(best_r + offset);
 }
 
+}  // namespace
+
+float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
+                   SnapEdge edge) {
+    std::vector<ChannelSums> sums;
+    return snap_column(image, x, row, radius_px, min_gradient, edge, sums);
+}
+
 void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
                    Boundary& b) {
     b.rows.resize(b.raw_rows.size());
+    std::vector<ChannelSums> sums;
     for (std::size_t i = 0; i < b.raw_rows.size(); ++i)
-        b.rows[i] = snap_to_edge(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient, edge);
+        b.rows[i] =
+            snap_column(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient, edge, sums);
 }
 
 namespace {

@@ -255,56 +255,60 @@ TEST(ColumnSearch, ColourSnapFindsTheEdgeBetweenSurfacesOfOneBrightness) {
     EXPECT_FLOAT_EQ(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::colour), 15.0f);
 }
 
-// Slow, obvious reference of the colour snap's edge strength between rows r and r + 1: the root
-// mean square over B, G and R of the mean of rows r - 1, r minus the mean of rows r + 1, r + 2,
-// over columns x - 2 .. x + 2.
-double colour_edge_reference(const cv::Mat& bgr, int x, int r) {
+// Slow, obvious reference of the snap's edge strength between rows r and r + 1: with d the mean
+// of rows r - 1, r minus the mean of rows r + 1, r + 2 over columns x - 2 .. x + 2 per channel,
+// the root mean square of d over B, G and R (colour), or |d| of the grey level (BT.601).
+double edge_reference(const cv::Mat& bgr, int x, int r, SnapEdge edge) {
     const int c0 = std::max(0, x - 2), c1 = std::min(bgr.cols - 1, x + 2);
     const cv::Scalar d = cv::mean(bgr(cv::Rect(c0, r - 1, c1 - c0 + 1, 2))) -
                          cv::mean(bgr(cv::Rect(c0, r + 1, c1 - c0 + 1, 2)));
+    if (edge == SnapEdge::grey) return std::abs(0.114 * d[0] + 0.587 * d[1] + 0.299 * d[2]);
     return std::sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3.0);
 }
 
-TEST(ColumnSearch, ColourSnapPicksTheStrongestEdgeOfAReference) {
+TEST(ColumnSearch, SnapPicksTheStrongestEdgeOfAReference) {
     // Smoothed colour noise over a colour step (rows 60 on): edges of many strengths and
     // directions. For each start row the snap must land within half a row (its sub-pixel
     // step) of the reference's strongest edge, or stay put when that edge is below the threshold.
     cv::Mat noise(120, 60, CV_8UC3);
     cv::RNG rng(7);
     rng.fill(noise, cv::RNG::UNIFORM, cv::Scalar::all(100), cv::Scalar::all(140));
-    noise.rowRange(60, 120) += cv::Scalar(12, 0, 6);
+    noise.rowRange(60, 120) += cv::Scalar(12, 10, 6);
     cv::Mat bgr;
     cv::GaussianBlur(noise, bgr, cv::Size(0, 0), 1.5);
     const int radius = 8;
     const double min_gradient = 4.0;
-    int snapped = 0, stayed = 0;
-    for (const int x : {0, 1, 17, 30, 58, 59}) {
-        for (int row = 0; row < bgr.rows; row += 3) {
-            double best = -1.0;
-            int best_r = row;
-            for (int r = std::max(1, row - radius); r <= std::min(bgr.rows - 3, row + radius);
-                 ++r) {
-                const double g = colour_edge_reference(bgr, x, r);
-                if (g > best + 1e-9 ||
-                    (std::abs(g - best) <= 1e-9 && std::abs(r - row) < std::abs(best_r - row))) {
-                    best = g;
-                    best_r = r;
+    for (const SnapEdge edge : {SnapEdge::grey, SnapEdge::colour}) {
+        SCOPED_TRACE(snap_edge_name(edge));
+        int snapped = 0, stayed = 0;
+        for (const int x : {0, 1, 17, 30, 58, 59}) {
+            for (int row = 0; row < bgr.rows; row += 3) {
+                double best = -1.0;
+                int best_r = row;
+                for (int r = std::max(1, row - radius); r <= std::min(bgr.rows - 3, row + radius);
+                     ++r) {
+                    const double g = edge_reference(bgr, x, r, edge);
+                    if (g > best + 1e-9 || (std::abs(g - best) <= 1e-9 &&
+                                            std::abs(r - row) < std::abs(best_r - row))) {
+                        best = g;
+                        best_r = r;
+                    }
+                }
+                const float got =
+                    snap_to_edge(bgr, x, static_cast<float>(row), radius, min_gradient, edge);
+                SCOPED_TRACE("x " + std::to_string(x) + " row " + std::to_string(row));
+                if (best < min_gradient) {
+                    EXPECT_FLOAT_EQ(got, static_cast<float>(row));
+                    ++stayed;
+                } else {
+                    EXPECT_NEAR(got, best_r, 0.5 + 1e-4);
+                    ++snapped;
                 }
             }
-            const float got = snap_to_edge(bgr, x, static_cast<float>(row), radius, min_gradient,
-                                           SnapEdge::colour);
-            SCOPED_TRACE("x " + std::to_string(x) + " row " + std::to_string(row));
-            if (best < min_gradient) {
-                EXPECT_FLOAT_EQ(got, static_cast<float>(row));
-                ++stayed;
-            } else {
-                EXPECT_NEAR(got, best_r, 0.5 + 1e-4);
-                ++snapped;
-            }
         }
+        EXPECT_GT(snapped, 20);  // both branches are exercised
+        EXPECT_GT(stayed, 20);
     }
-    EXPECT_GT(snapped, 20);  // both branches are exercised
-    EXPECT_GT(stayed, 20);
 }
 
 TEST(ColumnSearch, ThinBarContrastMeasuresAThinVerticalStripe) {
