@@ -43,9 +43,9 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(at_least(0));
     cmd->add_option("--snap-edge", o->snap_edge,
-                    "what the snap looks for: colour (any of B, G, R changes; also the edge "
-                    "between a beige wall and a grey carpet of the same brightness) or grey (the "
-                    "paper's intensity edge)")
+                    "what the snap looks for: colour (the root mean square of the B, G and R "
+                    "changes, so it also finds a beige wall's foot on a grey carpet of the same "
+                    "brightness) or grey (the paper's intensity edge)")
         ->capture_default_str()
         ->check(CLI::IsMember({"colour", "grey"}));
     cmd->add_option("--thin-contrast", o->thin_contrast,
