@@ -56,6 +56,21 @@ class Cli : public ::testing::Test {
         EXPECT_EQ(r.code, 0) << r.err;
         return slurp(out / file);
     }
+    /// `monoscan train` on the fixture's frames 0:3 with `args` into work_dir() / name; checks
+    /// that it succeeds and that the file records `setting` (a "key: value" line).
+    struct Trained {
+        fs::path file;
+        std::string out;  ///< what train printed
+    };
+    static Trained train_recording(const std::string& name, const std::string& args,
+                                   const std::string& setting) {
+        const fs::path file = work_dir() / name;
+        const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:3 " + args +
+                                " --out '" + file.string() + "'");
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(slurp(file).find("  " + setting + "\n"), std::string::npos) << setting;
+        return {file, r.out};
+    }
     /// Writes `model`'s text with its setting line `from` (e.g. "  knn.neighbors: 10\n")
     /// replaced by `to` ("" drops it) to work_dir() / name; returns that file and the line.
     static std::pair<fs::path, int> edit_setting(const fs::path& model, const std::string& from,
@@ -255,21 +270,15 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     // train records --hsv-smoothing; a model file without the setting (written before it
     // existed) was trained per pixel and must be read so: its scan equals the one of a model
     // trained with --hsv-smoothing 1, and differs from the default smoothing's.
-    const auto train = [&](const std::string& name, const std::string& smoothing) {
-        const fs::path out = work_dir() / name;
-        const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:3 " +
-                                "--features hue_mean,saturation_mean,saturation_var" + smoothing +
-                                " --out '" + out.string() + "'");
-        EXPECT_EQ(r.code, 0) << r.err;
-        return out;
-    };
     const auto scores = [](const fs::path& model) {  // the patch scores of a 2-frame scan
         return scan_output(model, "patches.jsonl");
     };
-    const fs::path per_pixel = train("hsv1.yaml", " --hsv-smoothing 1");
-    const fs::path smoothed = train("hsv5.yaml", "");
-    EXPECT_NE(slurp(per_pixel).find("features.hsv_smoothing: 1\n"), std::string::npos);
-    EXPECT_NE(slurp(smoothed).find("features.hsv_smoothing: 5\n"), std::string::npos);
+    const std::string features = "--features hue_mean,saturation_mean,saturation_var";
+    const fs::path per_pixel =
+        train_recording("hsv1.yaml", features + " --hsv-smoothing 1", "features.hsv_smoothing: 1")
+            .file;
+    const fs::path smoothed =
+        train_recording("hsv5.yaml", features, "features.hsv_smoothing: 5").file;
     const fs::path old_file =
         edit_setting(per_pixel, "  features.hsv_smoothing: 1\n", "", "hsv-old.yaml").first;
     const std::string old_scores = scores(old_file);
@@ -289,12 +298,8 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
 }
 
 TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
-    const fs::path on = work_dir() / "thin.yaml", off = work_dir() / "nothin.yaml";
-    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
-    ASSERT_EQ(run(train + on.string() + "' --thin-contrast 6").code, 0);
-    ASSERT_EQ(run(train + off.string() + "'").code, 0);
-    EXPECT_NE(slurp(on).find("search.thin_min_contrast: 6\n"), std::string::npos);
-    EXPECT_NE(slurp(off).find("search.thin_min_contrast: 0\n"), std::string::npos);
+    train_recording("thin.yaml", "--thin-contrast 6", "search.thin_min_contrast: 6");
+    const fs::path off = train_recording("nothin.yaml", "", "search.thin_min_contrast: 0").file;
     // A file without the key (written before it existed) reads as off: it scans as `off` does.
     const fs::path old_file =
         edit_setting(off, "  search.thin_min_contrast: 0\n", "", "thin-old.yaml").first;
@@ -303,14 +308,9 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
 }
 
 TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
-    const fs::path on = work_dir() / "augment.yaml", off = work_dir() / "plain.yaml";
-    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
-    const CmdResult plain = run(train + off.string() + "'");
-    const CmdResult augmented = run(train + on.string() + "' --augment-gain 1.4");
-    ASSERT_EQ(plain.code, 0) << plain.err;
-    ASSERT_EQ(augmented.code, 0) << augmented.err;
-    EXPECT_NE(slurp(on).find("augment_gain: 1.4\n"), std::string::npos);
-    EXPECT_NE(slurp(off).find("augment_gain: 1\n"), std::string::npos);
+    const Trained plain = train_recording("plain.yaml", "", "augment_gain: 1");
+    const Trained augmented =
+        train_recording("augment.yaml", "--augment-gain 1.4", "augment_gain: 1.4");
     // Four scaled copies of every training patch: five times the samples.
     const auto patches = [](const std::string& out) {
         const auto at = out.find("frames: ");
@@ -322,12 +322,9 @@ TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
 }
 
 TEST_F(Cli, SnapEdgeIsRecordedInTheModel) {
-    const fs::path colour = work_dir() / "colour.yaml", grey = work_dir() / "grey.yaml";
-    const std::string train = "train --dataset '" + data().string() + "' --frames 0:3 --out '";
-    ASSERT_EQ(run(train + colour.string() + "'").code, 0);
-    ASSERT_EQ(run(train + grey.string() + "' --snap-edge grey").code, 0);
-    EXPECT_NE(slurp(colour).find("search.snap_edge: colour\n"), std::string::npos);
-    EXPECT_NE(slurp(grey).find("search.snap_edge: grey\n"), std::string::npos);
+    const fs::path colour = train_recording("colour.yaml", "", "search.snap_edge: colour").file;
+    const fs::path grey =
+        train_recording("grey.yaml", "--snap-edge grey", "search.snap_edge: grey").file;
     // A file without the key (written before it existed) snapped to grey edges, and still does.
     const fs::path old_file =
         edit_setting(colour, "  search.snap_edge: colour\n", "", "snap-old.yaml").first;
@@ -338,7 +335,9 @@ TEST_F(Cli, SnapEdgeIsRecordedInTheModel) {
     expect_model_error(edit_setting(colour, "search.snap_edge: colour", "search.snap_edge: purple",
                                     "snap-bad.yaml"),
                        "search.snap_edge: expected grey or colour, got 'purple'");
-    const CmdResult bad = run(train + (work_dir() / "m.yaml").string() + "' --snap-edge purple");
+    const CmdResult bad =
+        run("train --dataset '" + data().string() + "' --snap-edge purple --out '" +
+            (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("--snap-edge: purple not in {colour,grey}"), std::string::npos)
         << bad.err;
