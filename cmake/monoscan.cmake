@@ -45,7 +45,6 @@ function(monoscan_add_tests module)
       MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
       MONOSCAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   monoscan_set_warnings(test_${module})
-  target_precompile_headers(test_${module} PRIVATE <gtest/gtest.h>)
   gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "MONOSCAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -7,5 +7,5 @@ add_executable(monoscan
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11)
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")
 monoscan_set_warnings(monoscan)
-# CLI11 is header-only and heavy; one precompiled header keeps the per-command files cheap.
-target_precompile_headers(monoscan PRIVATE <CLI/CLI.hpp> <opencv2/core.hpp>)
+# No precompiled headers (docs/design-notes.md): in unity batches they saved no time and took
+# 1.2 GB of disk per build folder.
