@@ -119,10 +119,11 @@ void BM_PixelLaser_Classify(benchmark::State& state) {
 BENCHMARK(BM_PixelLaser_Classify)->Unit(benchmark::kMicrosecond);
 
 void scan_benchmark(benchmark::State& state, int columns, double interpolate_within_px = 0.0,
-                    double thin_min_contrast = 0.0) {
+                    double thin_min_contrast = 0.0, double side_min_contrast = 0.0) {
     Fixture f(columns);
     f.model.config.search.interpolate_within_px = interpolate_within_px;
     f.model.config.search.thin_min_contrast = thin_min_contrast;
+    f.model.config.search.side_min_contrast = side_min_contrast;
     pipeline::PixelLaserScanner scanner(f.model, bench_camera());
     for (auto _ : state) {
         const auto& r = scanner.scan(f.test, 0.0);
@@ -168,6 +169,20 @@ void BM_PixelLaser_ScanAllColumnsThinBars_640x480(benchmark::State& state) {
     scan_benchmark(state, 0, 0.0, 6.0);
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsThinBars_640x480)->Unit(benchmark::kMillisecond);
+
+// Side edges on (ColumnSearchConfig::side_min_contrast, off by default; 6 as in
+// docs/results.md): the features are then prepared for every left edge within half a patch of
+// the columns' (dense strips at 32 columns), plus column sums and a moved patch per obstacle
+// patch.
+void BM_PixelLaser_Scan32ColumnsSideEdges_640x480(benchmark::State& state) {
+    scan_benchmark(state, 32, 0.0, 0.0, 6.0);
+}
+BENCHMARK(BM_PixelLaser_Scan32ColumnsSideEdges_640x480)->Unit(benchmark::kMillisecond);
+
+void BM_PixelLaser_ScanAllColumnsSideEdges_640x480(benchmark::State& state) {
+    scan_benchmark(state, 0, 0.0, 0.0, 6.0);
+}
+BENCHMARK(BM_PixelLaser_ScanAllColumnsSideEdges_640x480)->Unit(benchmark::kMillisecond);
 
 // The edge snap of a whole 640-column boundary (PixelLaser 3.2; radius 10), grey-level edges
 // (the paper's) against colour edges (the default).

@@ -55,6 +55,14 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "change the patch's features; 0 = off, as the paper)")
         ->capture_default_str()
         ->check(at_least(0));
+    cmd->add_option("--side-contrast", o->side_contrast,
+                    "a patch called obstacle still counts as floor when its strongest vertical "
+                    "edge (at least this many levels per pixel of colour contrast) lies more "
+                    "than 2 px beside its middle column and the patch moved to the middle "
+                    "column's side of that edge is floor (a beam passing beside a leg or a box; "
+                    "0 = off, as the paper)")
+        ->capture_default_str()
+        ->check(at_least(0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

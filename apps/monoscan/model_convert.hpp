@@ -103,6 +103,8 @@ inline const std::vector<SettingField>& setting_fields() {
                      [](M& m) -> double& { return m.config.search.thin_min_contrast; }),
         int_field("search.thin_max_width_px",
                   [](M& m) -> int& { return m.config.search.thin_max_width_px; }),
+        double_field("search.side_min_contrast",
+                     [](M& m) -> double& { return m.config.search.side_min_contrast; }),
         double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),
         double_field("scan.range_max_m", [](M& m) -> double& { return m.config.scan.range_max_m; }),
         double_field("scan.boundary_sigma_px",

@@ -260,6 +260,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.snap_radius_px = o.snap_radius_px;
     config.search.snap_edge = segment::parse_snap_edge(o.snap_edge);  // CLI11 checked it
     config.search.thin_min_contrast = o.thin_contrast;
+    config.search.side_min_contrast = o.side_contrast;
     config.augment_gain = o.augment_gain;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;

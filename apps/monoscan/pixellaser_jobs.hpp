@@ -55,6 +55,7 @@ struct TrainOptions {
     int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;  ///< its default
     std::string snap_edge = segment::snap_edge_name(segment::ColumnSearchConfig{}.snap_edge);
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
+    double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;  ///< 0 = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
     std::uint64_t seed = 1;
 };

@@ -39,6 +39,7 @@ void ColumnSearchConfig::validate() const {
     require(confirm_patches >= 1, "confirm_patches", "must be >= 1");
     require(interpolate_within_px >= 0.0, "interpolate_within_px", "must be >= 0 (0 = off)");
     require(thin_min_contrast >= 0.0, "thin_min_contrast", "must be >= 0 (0 = off)");
+    require(side_min_contrast >= 0.0, "side_min_contrast", "must be >= 0 (0 = off)");
     require(thin_max_width_px >= 1 && thin_max_width_px <= kMaxThinWidthPx, "thin_max_width_px",
             "must be in [1, " + std::to_string(kMaxThinWidthPx) + "]");
 }
@@ -254,6 +255,23 @@ std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int pat
     return lefts;
 }
 
+std::vector<int> search_patch_lefts(const ColumnSearchConfig& config,
+                                    const std::vector<int>& columns, int width) {
+    std::vector<int> lefts = patch_lefts(columns, width, config.patch_size);
+    if (config.side_min_contrast <= 0.0) return lefts;
+    // floor_beside_side_edge moves a patch by 3 - size/2 ... size/2 - 2 columns.
+    std::vector<bool> used(static_cast<std::size_t>(std::max(width - config.patch_size + 1, 0)));
+    const int half = config.patch_size / 2;
+    for (const int l : lefts) {
+        for (int x = std::max(l - half, 0); x <= std::min(l + half, width - config.patch_size); ++x)
+            used[static_cast<std::size_t>(x)] = true;
+    }
+    lefts.clear();
+    for (std::size_t x = 0; x < used.size(); ++x)
+        if (used[x]) lefts.push_back(static_cast<int>(x));
+    return lefts;
+}
+
 ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
 
 bool ColumnSearcher::traversable_at(int x, int y) {
@@ -276,10 +294,54 @@ bool ColumnSearcher::traversable_at(int x, int y) {
         extractor_->compute(left, y, s, feature_.data());
         ++classified_;
         traversable = classifier_->traversable(feature_.data());
+        if (!traversable && config_.side_min_contrast > 0.0)
+            traversable = floor_beside_side_edge(left, y);
     }
     memo_stamp_[key] = generation_;
     memo_value_[key] = traversable ? 1 : 0;
     return traversable;
+}
+
+bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
+    const int s = config_.patch_size;
+    const int mid = left + s / 2;  // the beam's column (as the thin bars' middle column)
+    const int bottom = std::min(y + s, height_);
+    // Sums of B, G and R down each column of the patch.
+    side_sums_.assign(static_cast<std::size_t>(3 * s), 0);
+    for (int r = y; r < bottom; ++r) {
+        const std::uint8_t* px = bgr_->ptr<std::uint8_t>(r) + 3 * left;
+        for (int i = 0; i < 3 * s; ++i) side_sums_[static_cast<std::size_t>(i)] += px[i];
+    }
+    // The strongest edge between columns e and e + 1 inside the patch: the difference of
+    // 2-column sums per channel (as the snap's rows), root mean square over B, G and R.
+    const auto sum = [&](int c, int k) {
+        return static_cast<double>(side_sums_[static_cast<std::size_t>(3 * c + k)]);
+    };
+    int edge = -1;
+    double strongest = 0.0;  // sum of the squared channel differences
+    for (int e = 1; e + 2 < s; ++e) {
+        double sq = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            const double d = sum(e - 1, k) + sum(e, k) - sum(e + 1, k) - sum(e + 2, k);
+            sq += d * d;
+        }
+        if (sq > strongest) strongest = sq, edge = left + e;
+    }
+    const double contrast = std::sqrt(strongest / 3.0) / (2.0 * (bottom - y));
+    // An edge at the beam (within 2 px) is the beam's own obstacle: no side to move to.
+    if (edge < 0 || contrast < config_.side_min_contrast || (edge >= mid - 2 && edge <= mid + 1))
+        return false;
+    // The patch on the beam's side of the edge, ending (or starting) at it: it holds the beam's
+    // column and none of the columns past the edge.
+    const int moved = std::clamp(edge > mid ? edge - s + 1 : edge + 1, 0, width_ - s);
+    if (!extractor_->patch_fits(moved, y, s)) {
+        throw std::logic_error(
+            "column search: side edges need the extractor to hold the patches beside the "
+            "columns' (search_patch_lefts)");
+    }
+    extractor_->compute(moved, y, s, feature_.data());
+    ++classified_;
+    return classifier_->traversable(feature_.data());
 }
 
 bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {
@@ -354,6 +416,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     }
     extractor_ = &extractor;
     classifier_ = &classifier;
+    bgr_ = &bgr;
     if (config_.thin_min_contrast > 0.0) grey_sums_.prepare(bgr);
     width_ = extractor.width();
     height_ = extractor.height();
@@ -438,6 +501,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
         out.rows = out.raw_rows;
     extractor_ = nullptr;
     classifier_ = nullptr;
+    bgr_ = nullptr;
 }
 
 void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,

@@ -5,7 +5,9 @@
 // step where the classification changed, then snapped to the strongest vertical intensity edge
 // within a few pixels (Fig. 4's red contour), when that edge is strong enough. Beyond the
 // paper, a thin vertical bar through a patch's middle column can make it untraversable too
-// (ColumnSearchConfig::thin_min_contrast, off by default): the paper's thin-leg failure.
+// (ColumnSearchConfig::thin_min_contrast, off by default): the paper's thin-leg failure; and a
+// patch beside an obstacle's side edge can count as floor when the beam's side of it is floor
+// (ColumnSearchConfig::side_min_contrast, off by default).
 //
 // Row step: the paper steps by whole patches. We classify upward in steps of `row_step_px`
 // (default 5 = patch/4): a finer step localises the change to +-2.5 px before snapping instead
@@ -72,6 +74,16 @@ struct ColumnSearchConfig {
     /// it as to the classifier: a leg goes on upward, a stripe on the floor does not.
     double thin_min_contrast = 0.0;
     int thin_max_width_px = 8;  ///< widest bar that counts as thin (pixels, 1..kMaxThinWidthPx)
+    /// Beyond the paper (side edges): a patch the classifier calls untraversable still counts
+    /// as floor when the strongest vertical edge across it (colour contrast of its column means
+    /// over the patch's rows, levels per pixel, at least this) lies more than 2 px to one side
+    /// of the beam's column, and the patch moved to the beam's side of that edge (still holding
+    /// the beam's column) is floor. 0 = off (the paper). The patch is 20 px wide but its beam is
+    /// one column: beside a leg or a box, the obstacle's side fills part of the patch while the
+    /// beam's own column still sees floor, and the search stops short of the true boundary
+    /// (docs/pixellaser.md, 2.4). Needs the extractor to hold every patch within half a patch
+    /// of the columns' (search_patch_lefts).
+    double side_min_contrast = 0.0;
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
@@ -94,6 +106,11 @@ std::vector<int> evenly_spaced_columns(int width, int count);
 /// patches the search classifies in that column (for preparing features on those only).
 int patch_left(int column, int width, int patch_size);
 std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size);
+/// The left edges of every patch a search of `columns` may classify: patch_lefts when side
+/// edges are off; with them on (ColumnSearchConfig::side_min_contrast), every left edge within
+/// half a patch of those (sorted, distinct).
+std::vector<int> search_patch_lefts(const ColumnSearchConfig& config,
+                                    const std::vector<int>& columns, int width);
 
 /// Contrast of a thin vertical bar through column x in rows [top, top + height) (rows clipped
 /// to the image): with m(c) the mean grey level of column c over those rows, the largest
@@ -144,6 +161,10 @@ class ColumnSearcher {
     // Brackets and refines the transition in column x starting from patch row y0; returns the
     // raw boundary row or NaN when the floor reaches the top of the search region.
     float search_from(int x, int y0, int step);
+    // Side edges (ColumnSearchConfig::side_min_contrast): true when the patch at (left, y),
+    // called untraversable, has a strong vertical edge beside its middle column and the patch
+    // on the middle column's side of that edge is floor.
+    bool floor_beside_side_edge(int left, int y);
 
     ColumnSearchConfig config_;
     std::size_t classified_ = 0;
@@ -154,7 +175,9 @@ class ColumnSearcher {
     std::vector<float> feature_;                            // scratch feature vector
     features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
     const classify::KnnRatioClassifier* classifier_ = nullptr;
-    ColumnGreySums grey_sums_;  // of the frame, when thin bars are on
+    ColumnGreySums grey_sums_;             // of the frame, when thin bars are on
+    const cv::Mat* bgr_ = nullptr;         // during search()
+    std::vector<std::int32_t> side_sums_;  // scratch: B, G, R sums of each patch column
     int width_ = 0, height_ = 0, top_ = 0;
 };
 

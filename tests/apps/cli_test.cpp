@@ -257,6 +257,7 @@ TEST_F(Cli, NumbersOutOfRangeSayWhatIsAllowed) {
          {std::pair{"--confirm 0", "--confirm: must be >= 1, got 0"},
           std::pair{"--snap-radius -1", "--snap-radius: must be >= 0, got -1"},
           std::pair{"--thin-contrast -1", "--thin-contrast: must be >= 0, got -1"},
+          std::pair{"--side-contrast -1", "--side-contrast: must be >= 0, got -1"},
           std::pair{"--augment-gain 0.5", "--augment-gain: must be in [1, 4], got 0.5"},
           std::pair{"--augment-gain 5", "--augment-gain: must be in [1, 4], got 5"}}) {
         const CmdResult r = run(train + arg);
@@ -305,6 +306,18 @@ TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
         edit_setting(off, "  search.thin_min_contrast: 0\n", "", "thin-old.yaml").first;
     EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
     // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
+}
+
+TEST_F(Cli, SideContrastIsRecordedInTheModel) {
+    const fs::path on =
+        train_recording("side.yaml", "--side-contrast 6", "search.side_min_contrast: 6").file;
+    const fs::path off = train_recording("noside.yaml", "", "search.side_min_contrast: 0").file;
+    // A file without the key (written before it existed) reads as off: it scans as `off` does.
+    const fs::path old_file =
+        edit_setting(off, "  search.side_min_contrast: 0\n", "", "side-old.yaml").first;
+    EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
+    // And the scanner's strips hold the moved patches (a scan with side edges runs).
+    EXPECT_FALSE(scan_output(on, "scans.jsonl").empty());
 }
 
 TEST_F(Cli, AugmentGainIsRecordedInTheModel) {

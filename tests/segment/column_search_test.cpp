@@ -389,10 +389,68 @@ TEST(ColumnSearch, ThinBarsStopTheSearchAtALeg) {
     EXPECT_NEAR(with.rows[0], test.boundary[40], 3.0);
 }
 
+// A floor scene (wall above row 40) with a box of wall texture standing on the floor at
+// columns 86..125, rows 50..89.
+testing::SyntheticScene scene_with_box(unsigned seed) {
+    auto scene = testing::make_scene(160, 120, 40.0, 0.0, seed);
+    scene.bgr(cv::Rect(86, 0, 40, 40)).copyTo(scene.bgr(cv::Rect(86, 50, 40, 40)));
+    for (int c = 86; c < 126; ++c) scene.boundary[static_cast<std::size_t>(c)] = 89.0f;
+    return scene;
+}
+
+TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
+    // Trained as PixelLaser 2.1 samples: patches centred on each column just above and below
+    // its true boundary. Centred on the box's first columns, the obstacle patches hold the
+    // box's side with floor beside it, so a patch holding part of the box is called obstacle.
+    const auto train = scene_with_box(1);
+    const FeatureSet set = FeatureSet::parse("red_mean,green_mean,blue_mean");
+    PatchFeatureExtractor ex(set);
+    ex.prepare(train.bgr);
+    std::vector<float> trav, untrav, f(3);
+    for (int c = 10; c + 10 < 160; c += 2) {
+        const int b = static_cast<int>(train.boundary[static_cast<std::size_t>(c)]);
+        ex.compute(c - 10, b - 19, 20, f.data());
+        untrav.insert(untrav.end(), f.begin(), f.end());
+        ex.compute(c - 10, 100, 20, f.data());  // the floor at the bottom of the frame
+        trav.insert(trav.end(), f.begin(), f.end());
+    }
+    const classify::KnnRatioClassifier clf(trav, untrav, 3, {.neighbors = 1});
+    const auto test = scene_with_box(2);
+    ex.prepare(test.bgr);
+    const ColumnSearchConfig off{};
+    ColumnSearchConfig on = off;
+    on.side_min_contrast = 30.0;
+    // Beams: on the floor far from the box, 3 px beside its side, 1 px beside it (the edge
+    // is at the beam: left alone), on the box.
+    const std::vector<int> columns = {40, 83, 84, 106};
+    Boundary without, with;
+    ColumnSearcher(off).search(test.bgr, ex, clf, columns, without);
+    ColumnSearcher(on).search(test.bgr, ex, clf, columns, with);
+    EXPECT_NEAR(without.rows[1], 89.0f, 4.0);  // stopped at the box's foot, short of the wall
+    EXPECT_NEAR(with.rows[1], 40.0f, 1.0);     // the beam's own column: floor up to the wall
+    EXPECT_EQ(with.rows[2], without.rows[2]);
+    EXPECT_NEAR(with.rows[3], 89.0f, 1.0);  // on the box it still stops at its foot
+    EXPECT_EQ(with.rows[0], without.rows[0]);
+    EXPECT_NEAR(with.rows[0], 40.0f, 1.0);
+    // The scanner's strips: search_patch_lefts holds the moved patches, patch_lefts does not.
+    PatchFeatureExtractor strips(set);
+    strips.prepare_strips(test.bgr, 100, 20, search_patch_lefts(on, columns, 160));
+    Boundary from_strips;
+    ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips);
+    EXPECT_EQ(from_strips.rows, with.rows);
+    strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
+    EXPECT_THROW(ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips),
+                 std::logic_error);
+    EXPECT_EQ(search_patch_lefts(off, columns, 160), patch_lefts(columns, 160, 20));
+    EXPECT_EQ(search_patch_lefts(on, {15}, 160),
+              (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
+}
+
 TEST(ColumnSearch, BadInputIsRejected) {
     EXPECT_THROW(ColumnSearcher({.row_step_px = 0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.patch_size = 20, .coarse_step_px = 30}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.thin_min_contrast = -1.0}), std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.side_min_contrast = -1.0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.thin_max_width_px = 0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.thin_max_width_px = ColumnSearchConfig::kMaxThinWidthPx + 1}),
                  std::invalid_argument);
