@@ -77,13 +77,15 @@ void run_demo(const DemoOptions& o, bool quiet) {
             to.threshold = study.search.front().threshold;
             to.snap_radius_px = study.search.front().snap_radius_px;
             to.thin_contrast = study.search.front().thin_min_contrast;
+            to.side_contrast = study.search.front().side_min_contrast;
         }
     }
     char threshold[32];
     std::snprintf(threshold, sizeof threshold, "%.2f", to.threshold);
     step("train on " + to.features + ", confirm " + std::to_string(to.confirm_patches) +
          ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px) +
-         (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : ""));
+         (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : "") +
+         (to.side_contrast > 0.0 ? ", side edges " + io::format_number(to.side_contrast) : ""));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

@@ -702,19 +702,20 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
     const std::string suggestion = suggested_features(study);
     if (!study.search.empty()) {
         out << "Where a column's search stops and how far it snaps (train --confirm, --threshold,\n"
-               "--thin-contrast, --snap-radius), with "
+               "--thin-contrast, --side-contrast, --snap-radius), with "
             << suggestion
             << ":\n  searches of the test frames and back (two-fold), best first; mean boundary "
-               "error\n  per ray, a missed boundary counted at the top row; thin 0 = off\n"
-               "  error px  missed  spurious  confirm  threshold  thin  snap px\n";
+               "error\n  per ray, a missed boundary counted at the top row; thin, side 0 = off\n"
+               "  error px  missed  spurious  confirm  threshold  thin  side  snap px\n";
         const std::size_t shown = std::min<std::size_t>(study.search.size(), kSearchRowsShown);
         for (std::size_t i = 0; i < shown; ++i) {
             const auto& r = study.search[i];
             out << "  " << std::setw(8) << fixed(r.mean_error_px, 2) << "  " << std::setw(6)
                 << r.missed << "  " << std::setw(8) << r.spurious << "  " << std::setw(7)
                 << r.confirm_patches << "  " << std::setw(9) << fixed(r.threshold, 2) << "  "
-                << std::setw(4) << fixed(r.thin_min_contrast, 0) << "  " << std::setw(7)
-                << r.snap_radius_px << "\n";
+                << std::setw(4) << fixed(r.thin_min_contrast, 0) << "  " << std::setw(4)
+                << fixed(r.side_min_contrast, 0) << "  " << std::setw(7) << r.snap_radius_px
+                << "\n";
         }
         if (shown < study.search.size())
             out << "  (" << study.search.size() - shown << " more settings not shown)\n";
@@ -742,6 +743,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
                 << fixed(best.threshold, 2) << " --snap-radius " << best.snap_radius_px;
             if (best.thin_min_contrast > 0.0)
                 out << " --thin-contrast " << io::format_number(best.thin_min_contrast);
+            if (best.side_min_contrast > 0.0)
+                out << " --side-contrast " << io::format_number(best.side_min_contrast);
         }
         if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
             out << " --hsv-smoothing " << study.hsv_smoothing;

@@ -487,7 +487,7 @@ namespace {
 
 // One direction of search_setting_study: trains on `train`, searches `test`, and adds each
 // setting's counts and error sum (not yet divided) to `scores` (grid order: confirm, then
-// threshold, then thin-bar contrast, then snap radius).
+// threshold, then thin-bar contrast, then side-edge contrast, then snap radius).
 void add_search_scores(const std::vector<LabelledFrame>& train,
                        const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                        std::uint64_t seed, std::vector<SearchSettingScore>& scores) {
@@ -507,11 +507,14 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
     for (const int confirm : FeatureStudy::kConfirmGrid) {
         for (const auto& classifier : classifiers) {
             for (const double thin : FeatureStudy::kThinContrastGrid) {
-                OffsetSetting s{&classifier, base.config.search};
-                s.search.confirm_patches = confirm;
-                s.search.thin_min_contrast = thin;
-                s.search.snap_to_edge = false;
-                settings.push_back(s);
+                for (const double side : FeatureStudy::kSideContrastGrid) {
+                    OffsetSetting s{&classifier, base.config.search};
+                    s.search.confirm_patches = confirm;
+                    s.search.thin_min_contrast = thin;
+                    s.search.side_min_contrast = side;
+                    s.search.snap_to_edge = false;
+                    settings.push_back(s);
+                }
             }
         }
     }
@@ -572,13 +575,16 @@ std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledF
     for (const int confirm : FeatureStudy::kConfirmGrid) {
         for (const double t : FeatureStudy::kThresholdGrid) {
             for (const double thin : FeatureStudy::kThinContrastGrid) {
-                for (const int radius : FeatureStudy::kSnapRadiusGrid) {
-                    SearchSettingScore r;
-                    r.confirm_patches = confirm;
-                    r.threshold = t;
-                    r.thin_min_contrast = thin;
-                    r.snap_radius_px = radius;
-                    out.push_back(r);
+                for (const double side : FeatureStudy::kSideContrastGrid) {
+                    for (const int radius : FeatureStudy::kSnapRadiusGrid) {
+                        SearchSettingScore r;
+                        r.confirm_patches = confirm;
+                        r.threshold = t;
+                        r.thin_min_contrast = thin;
+                        r.side_min_contrast = side;
+                        r.snap_radius_px = radius;
+                        out.push_back(r);
+                    }
                 }
             }
         }

@@ -142,12 +142,14 @@ struct FeatureScore {
 };
 /// How well the column search does on the study's test frames with one choice of the settings
 /// that decide where a column's search stops (segment::ColumnSearchConfig::confirm_patches,
-/// classify::KnnConfig::threshold and segment::ColumnSearchConfig::thin_min_contrast) and how
+/// classify::KnnConfig::threshold, segment::ColumnSearchConfig::thin_min_contrast and
+/// side_min_contrast) and how
 /// far its row may snap to an edge (segment::ColumnSearchConfig::snap_radius_px).
 struct SearchSettingScore {
     int confirm_patches = 1;
     double threshold = 0.8;
     double thin_min_contrast = 0.0;  ///< segment::ColumnSearchConfig::thin_min_contrast
+    double side_min_contrast = 0.0;  ///< segment::ColumnSearchConfig::side_min_contrast
     int snap_radius_px = 10;
     /// Mean absolute boundary error per ray with a true boundary. Unlike `eval`'s mean, which
     /// leaves missed rays out, a missed boundary counts as if it were at the top of the search
@@ -166,8 +168,9 @@ struct FeatureStudy {
     /// kMaxForwardFeatures; it stops early when no feature raises the AUC.
     std::vector<FeatureScore> forward;
     /// The search settings of kConfirmGrid x kThresholdGrid x kThinContrastGrid x
-    /// kSnapRadiusGrid with the suggested features, best first (the defaults, confirm 1,
-    /// threshold 0.8, no thin bars and snap radius 10, win ties).
+    /// kSideContrastGrid x kSnapRadiusGrid with the suggested features, best first (the
+    /// defaults, confirm 1, threshold 0.8, no thin bars, no side edges and snap radius 10, win
+    /// ties).
     std::vector<SearchSettingScore> search;
     std::size_t train_patches = 0, test_patches = 0;
     int hsv_smoothing = 5;      ///< features::FeatureSet::hsv_smoothing the study ran with
@@ -193,9 +196,12 @@ struct FeatureStudy {
     /// Thin-bar contrast (segment::ColumnSearchConfig::thin_min_contrast): off, as the paper,
     /// or 6 grey levels (tried on the lab's test frames with 6 and 8; docs/results.md).
     static constexpr std::array<double, 2> kThinContrastGrid = {0.0, 6.0};
-    static constexpr std::size_t kSearchSettings = kConfirmGrid.size() * kThresholdGrid.size() *
-                                                   kThinContrastGrid.size() *
-                                                   kSnapRadiusGrid.size();
+    /// Side edges (segment::ColumnSearchConfig::side_min_contrast): off, as the paper, or 6
+    /// levels (tried on the simulated worlds' test frames with 6, 8, 10 and 15; docs/results.md).
+    static constexpr std::array<double, 2> kSideContrastGrid = {0.0, 6.0};
+    static constexpr std::size_t kSearchSettings =
+        kConfirmGrid.size() * kThresholdGrid.size() * kThinContrastGrid.size() *
+        kSideContrastGrid.size() * kSnapRadiusGrid.size();
     static constexpr int kSearchColumns = 64;  ///< columns searched per test frame
     /// The set the caller gave for the search settings (feature_study's `search_set`); empty
     /// when the study chose it.

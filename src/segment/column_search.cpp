@@ -18,6 +18,10 @@ namespace {
 constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
 // The extractor is extended upward in chunks of this many rows, to amortise the per-call work.
 constexpr int kExtendChunkRows = 24;
+// Side edges: the moved patch counts as floor when its score is at least this many times the
+// threshold (1.5, 2 and 3 tried on the simulated worlds; at 1 the corridors' textured walls
+// let searches run past; docs/results.md).
+constexpr double kSideFloorMargin = 2.0;
 
 void require(bool ok, const char* field, const std::string& what) {
     if (!ok) throw std::invalid_argument(std::string("search.") + field + " " + what);
@@ -341,7 +345,10 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
     }
     extractor_->compute(moved, y, s, feature_.data());
     ++classified_;
-    return classifier_->traversable(feature_.data());
+    // Clearly floor: a second chance at another patch must not let the classifier's noise on a
+    // textured wall (a score near the threshold) through.
+    return classifier_->score(feature_.data()) >=
+           kSideFloorMargin * classifier_->config().threshold;
 }
 
 bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {

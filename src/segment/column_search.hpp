@@ -78,7 +78,8 @@ struct ColumnSearchConfig {
     /// as floor when the strongest vertical edge across it (colour contrast of its column means
     /// over the patch's rows, levels per pixel, at least this) lies more than 2 px to one side
     /// of the beam's column, and the patch moved to the beam's side of that edge (still holding
-    /// the beam's column) is floor. 0 = off (the paper). The patch is 20 px wide but its beam is
+    /// the beam's column) is clearly floor (score at least twice the threshold). 0 = off (the
+    /// paper). The patch is 20 px wide but its beam is
     /// one column: beside a leg or a box, the obstacle's side fills part of the patch while the
     /// beam's own column still sees floor, and the search stops short of the true boundary
     /// (docs/pixellaser.md, 2.4). Needs the extractor to hold every patch within half a patch

@@ -270,6 +270,7 @@ double reference_search_error(const std::vector<LabelledFrame>& a,
     config.search.confirm_patches = s.confirm_patches;
     config.knn.threshold = s.threshold;
     config.search.thin_min_contrast = s.thin_min_contrast;
+    config.search.side_min_contrast = s.side_min_contrast;
     config.search.snap_radius_px = s.snap_radius_px;
     double sum = 0.0;
     std::size_t rays = 0;
@@ -315,10 +316,11 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
     const auto a = frames(50, 2), b = flecked(frames(60, 2));
     const auto study = search_setting_study(a, b, PixelLaserConfig{}, 1);
     ASSERT_EQ(study.size(), FeatureStudy::kSearchSettings);
-    std::set<std::tuple<int, double, double, int>> seen;
+    std::set<std::tuple<int, double, double, double, int>> seen;
     for (std::size_t k = 0; k < study.size(); ++k) {
         const auto& r = study[k];
-        seen.insert({r.confirm_patches, r.threshold, r.thin_min_contrast, r.snap_radius_px});
+        seen.insert({r.confirm_patches, r.threshold, r.thin_min_contrast, r.side_min_contrast,
+                     r.snap_radius_px});
         if (k > 0) {
             EXPECT_LE(study[k - 1].mean_error_px, r.mean_error_px);  // best first
         }
@@ -326,7 +328,8 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
         EXPECT_LE(r.missed, r.rays);
         EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r), 1e-9)
             << "confirm " << r.confirm_patches << " threshold " << r.threshold << " thin "
-            << r.thin_min_contrast << " snap " << r.snap_radius_px;
+            << r.thin_min_contrast << " side " << r.side_min_contrast << " snap "
+            << r.snap_radius_px;
     }
     EXPECT_EQ(seen.size(), study.size());  // every setting of the grid once
     // Flecks stop the paper's rule (the first untraversable patch) short of the boundary; a
@@ -334,7 +337,7 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSettingAsASearchWould) {
     EXPECT_GE(study.front().confirm_patches, 2);
     const auto paper = std::find_if(study.begin(), study.end(), [](const auto& r) {
         return r.confirm_patches == 1 && r.threshold == 0.8 && r.thin_min_contrast == 0.0 &&
-               r.snap_radius_px == 10;
+               r.side_min_contrast == 0.0 && r.snap_radius_px == 10;
     });
     ASSERT_NE(paper, study.end());
     EXPECT_LT(study.front().mean_error_px, paper->mean_error_px);
@@ -362,11 +365,13 @@ TEST(PixelLaser, SearchSettingStudyScoresEachSnapRadiusAsASearchWould) {
     ASSERT_EQ(study.size(), FeatureStudy::kSearchSettings);
     std::set<double> errors_of_the_default_rule;
     for (const auto& r : study) {
-        if (r.confirm_patches == 1 && r.threshold == 0.8 && r.thin_min_contrast == 0.0)
+        if (r.confirm_patches == 1 && r.threshold == 0.8 && r.thin_min_contrast == 0.0 &&
+            r.side_min_contrast == 0.0)
             errors_of_the_default_rule.insert(r.mean_error_px);
         if (r.threshold != 0.8) continue;  // the radius dimension, for every confirm
         EXPECT_NEAR(r.mean_error_px, reference_search_error(a, b, r, config), 1e-9)
-            << "confirm " << r.confirm_patches << " snap " << r.snap_radius_px;
+            << "confirm " << r.confirm_patches << " side " << r.side_min_contrast << " snap "
+            << r.snap_radius_px;
     }
     EXPECT_EQ(errors_of_the_default_rule.size(), FeatureStudy::kSnapRadiusGrid.size());
 }
