@@ -170,10 +170,9 @@ void BM_PixelLaser_ScanAllColumnsThinBars_640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsThinBars_640x480)->Unit(benchmark::kMillisecond);
 
-// Side edges on (ColumnSearchConfig::side_min_contrast, off by default; 6 as in
-// docs/results.md): the features are then prepared for every left edge within half a patch of
-// the columns' (dense strips at 32 columns), plus column sums and a moved patch per obstacle
-// patch.
+// Side edges on (ColumnSearchConfig::side_min_contrast, off by default; 6 as the study's grid):
+// for each patch called obstacle, the column sums of its pixels and, where a side edge is
+// found, the moved patch's features summed directly (compute_direct).
 void BM_PixelLaser_Scan32ColumnsSideEdges_640x480(benchmark::State& state) {
     scan_benchmark(state, 32, 0.0, 0.0, 6.0);
 }

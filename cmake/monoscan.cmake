@@ -6,7 +6,11 @@ function(monoscan_set_warnings target)
                          -Wno-sign-conversion $<$<BOOL:${MONOSCAN_WERROR}>:-Werror>
                          # GCC 12 reports false maybe-uninitialized warnings inside libstdc++
                          # (std::regex, std::function) when the sanitizers instrument the code.
-                         $<$<BOOL:${MONOSCAN_SANITIZE}>:-Wno-maybe-uninitialized>)
+                         $<$<BOOL:${MONOSCAN_SANITIZE}>:-Wno-maybe-uninitialized>
+                         # GCC 12 in C++20 mode at -O3 (CMake's Release default; scripts/test
+                         # builds -O2) reports false -Wrestrict overlaps inside std::string's
+                         # "literal" + std::string, a known false positive of that version.
+                         $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 endfunction()
 
 if(MONOSCAN_SANITIZE)

@@ -492,6 +492,47 @@ void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
     }
 }
 
+void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) const {
+    if (size <= 0 || x < 0 || y < top_ || x + size > width_ || y + size > height_) {
+        throw std::invalid_argument(
+            "patch features: compute_direct: the patch is outside the "
+            "image or the prepared rows");
+    }
+    for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
+        const int src = channel_of_plane_[static_cast<std::size_t>(feature_plane_[i])];
+        const int powers = feature_moment_[i] == 4 ? 4 : 2;
+        std::uint64_t sums[4] = {};
+        for (int r = y; r < y + size; ++r) {
+            for (int c = x; c < x + size; ++c) {
+                // The plane's value at (r, c), as fill_row_values makes it.
+                std::int64_t value = 0;
+                if (src < 3) {
+                    value = bgr_.ptr<std::uint8_t>(r)[3 * c + (2 - src)];  // BGR storage
+                } else if (src < kLawsBase) {
+                    value = hsv_.ptr<std::uint8_t>(r)[3 * c + (src - 3)];
+                } else {
+                    const int* vk = kLaws1d[(src - kLawsBase) / 3];
+                    const int* hk = kLaws1d[(src - kLawsBase) % 3];
+                    const std::uint8_t* rows[3] = {
+                        grey_.ptr<std::uint8_t>(reflect101(r - 1, height_)),
+                        grey_.ptr<std::uint8_t>(r),
+                        grey_.ptr<std::uint8_t>(reflect101(r + 1, height_))};
+                    for (int j = 0; j < 3; ++j) {
+                        const int cc = reflect101(c + j - 1, width_);
+                        value += hk[j] *
+                                 (vk[0] * rows[0][cc] + vk[1] * rows[1][cc] + vk[2] * rows[2][cc]);
+                    }
+                }
+                // Powers in wrapping 64-bit arithmetic, as the integrals hold them.
+                const auto v = static_cast<std::uint64_t>(value);
+                std::uint64_t pw = v;
+                for (int e = 0; e < powers; ++e, pw *= v) sums[e] += pw;
+            }
+        }
+        out[i] = feature_from_sums(sums, size * size, feature_moment_[i]);
+    }
+}
+
 void PatchFeatureExtractor::compute_from_columns(int x, int y, int size, float* out) const {
     const auto wz = static_cast<std::size_t>(width_);
     const std::size_t row32 = static_cast<std::size_t>(narrow_slots_) * wz;

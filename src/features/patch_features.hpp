@@ -56,6 +56,11 @@ class PatchFeatureExtractor {
     /// must have the strips' size and one of their left edges.
     void compute(int x, int y, int size, float* out) const;
     bool patch_fits(int x, int y, int size) const;
+    /// compute() for any patch inside the image and the prepared rows, whatever the mode, by
+    /// summing its pixels' values directly (size^2 per feature; the same exact integer sums, so
+    /// the same vector): for the occasional patch that the strips do not hold. Throws
+    /// std::invalid_argument when the patch is outside the image or the prepared rows.
+    void compute_direct(int x, int y, int size, float* out) const;
 
     int dims() const { return set_.dims(); }
     int width() const { return width_; }

@@ -264,7 +264,7 @@ struct PixelLaserScanner::Impl {
     features::PatchFeatureExtractor extractor;
     segment::ColumnSearcher searcher;
     scan::BeamLayout layout;
-    std::vector<int> lefts;  // left edges of the patches a search of the layout may classify
+    std::vector<int> lefts;  // patch left edges of the layout's columns
     Result result;
     cv::Mat frame;  // header of the last scanned frame (for patch_score)
     bool have_frame = false;
@@ -290,7 +290,7 @@ struct PixelLaserScanner::Impl {
           extractor(m.config.features),
           searcher(search_config(m, cam, lay)),
           layout(std::move(lay)),
-          lefts(segment::search_patch_lefts(m.config.search, layout.columns, cam.width)) {}
+          lefts(segment::patch_lefts(layout.columns, cam.width, m.config.search.patch_size)) {}
 };
 
 namespace {

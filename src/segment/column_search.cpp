@@ -259,23 +259,6 @@ std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int pat
     return lefts;
 }
 
-std::vector<int> search_patch_lefts(const ColumnSearchConfig& config,
-                                    const std::vector<int>& columns, int width) {
-    std::vector<int> lefts = patch_lefts(columns, width, config.patch_size);
-    if (config.side_min_contrast <= 0.0) return lefts;
-    // floor_beside_side_edge moves a patch by 3 - size/2 ... size/2 - 2 columns.
-    std::vector<bool> used(static_cast<std::size_t>(std::max(width - config.patch_size + 1, 0)));
-    const int half = config.patch_size / 2;
-    for (const int l : lefts) {
-        for (int x = std::max(l - half, 0); x <= std::min(l + half, width - config.patch_size); ++x)
-            used[static_cast<std::size_t>(x)] = true;
-    }
-    lefts.clear();
-    for (std::size_t x = 0; x < used.size(); ++x)
-        if (used[x]) lefts.push_back(static_cast<int>(x));
-    return lefts;
-}
-
 ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
 
 bool ColumnSearcher::traversable_at(int x, int y) {
@@ -338,12 +321,11 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
     // The patch on the beam's side of the edge, ending (or starting) at it: it holds the beam's
     // column and none of the columns past the edge.
     const int moved = std::clamp(edge > mid ? edge - s + 1 : edge + 1, 0, width_ - s);
-    if (!extractor_->patch_fits(moved, y, s)) {
-        throw std::logic_error(
-            "column search: side edges need the extractor to hold the patches beside the "
-            "columns' (search_patch_lefts)");
-    }
-    extractor_->compute(moved, y, s, feature_.data());
+    // The scanner's strips hold only the columns' own patches: sum this one directly.
+    if (extractor_->patch_fits(moved, y, s))
+        extractor_->compute(moved, y, s, feature_.data());
+    else
+        extractor_->compute_direct(moved, y, s, feature_.data());
     ++classified_;
     // Clearly floor: a second chance at another patch must not let the classifier's noise on a
     // textured wall (a score near the threshold) through.

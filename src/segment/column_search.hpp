@@ -79,11 +79,10 @@ struct ColumnSearchConfig {
     /// over the patch's rows, levels per pixel, at least this) lies more than 2 px to one side
     /// of the beam's column, and the patch moved to the beam's side of that edge (still holding
     /// the beam's column) is clearly floor (score at least twice the threshold). 0 = off (the
-    /// paper). The patch is 20 px wide but its beam is
-    /// one column: beside a leg or a box, the obstacle's side fills part of the patch while the
-    /// beam's own column still sees floor, and the search stops short of the true boundary
-    /// (docs/pixellaser.md, 2.4). Needs the extractor to hold every patch within half a patch
-    /// of the columns' (search_patch_lefts).
+    /// paper). The patch is 20 px wide but its beam is one column: beside a leg or a box, the
+    /// obstacle's side fills part of the patch while the beam's own column still sees floor,
+    /// and the search stops short of the true boundary (docs/pixellaser.md, 2.4). The moved
+    /// patch's features come from compute_direct when the extractor's strips do not hold it.
     double side_min_contrast = 0.0;
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
@@ -107,11 +106,6 @@ std::vector<int> evenly_spaced_columns(int width, int count);
 /// patches the search classifies in that column (for preparing features on those only).
 int patch_left(int column, int width, int patch_size);
 std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size);
-/// The left edges of every patch a search of `columns` may classify: patch_lefts when side
-/// edges are off; with them on (ColumnSearchConfig::side_min_contrast), every left edge within
-/// half a patch of those (sorted, distinct).
-std::vector<int> search_patch_lefts(const ColumnSearchConfig& config,
-                                    const std::vector<int>& columns, int width);
 
 /// Contrast of a thin vertical bar through column x in rows [top, top + height) (rows clipped
 /// to the image): with m(c) the mean grey level of column c over those rows, the largest

@@ -198,6 +198,48 @@ TEST(PatchFeatures, StripModeEqualsTwoDimensionalIntegral) {
     EXPECT_TRUE(strips.patch_fits(1, 0, size + 1));
 }
 
+// compute_direct sums any patch's pixels: bit for bit the 2-D integral's features, in every
+// mode (2-D, sparse and dense strips, lazily prepared rows), on random and extreme images.
+TEST(PatchFeatures, DirectSumsEqualTheIntegrals) {
+    cv::Mat extreme(60, 90, CV_8UC3);
+    for (int r = 0; r < extreme.rows; ++r) {
+        for (int c = 0; c < extreme.cols; ++c) {
+            const bool on = (r + c) % 2 == 0;
+            extreme.at<cv::Vec3b>(r, c) = on ? cv::Vec3b(255, 255, 255) : cv::Vec3b(0, 0, 0);
+        }
+    }
+    const FeatureSet set = FeatureSet::all();
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const cv::Mat& img : {random_image(90, 60, 5), extreme}) {
+        PatchFeatureExtractor full(set), other(set);
+        full.prepare(img);
+        std::vector<int> dense;
+        for (int x = 0; x + 20 <= img.cols; ++x) dense.push_back(x);
+        for (int mode = 0; mode < 4; ++mode) {
+            if (mode == 0) other.prepare(img);
+            if (mode == 1) other.prepare_rows(img, 25);
+            if (mode == 2) other.prepare_strips(img, 25, 20, {0, 35});
+            if (mode == 3) other.prepare_strips(img, 25, 20, dense);
+            for (int y = 25; y + 20 <= img.rows; y += 7) {
+                for (int x = 0; x + 20 <= img.cols; x += 3) {
+                    full.compute(x, y, 20, a.data());
+                    other.compute_direct(x, y, 20, b.data());
+                    for (std::size_t i = 0; i < a.size(); ++i) {
+                        ASSERT_EQ(a[i], b[i]) << "mode " << mode << " x " << x << " y " << y << " "
+                                              << feature_name(set.features[i]);
+                    }
+                }
+            }
+            // Above the prepared rows (all modes but the first) or outside the image: refused.
+            if (mode > 0) {
+                EXPECT_THROW(other.compute_direct(0, 24, 20, b.data()), std::invalid_argument);
+            }
+            EXPECT_THROW(other.compute_direct(img.cols - 19, 30, 20, b.data()),
+                         std::invalid_argument);
+        }
+    }
+}
+
 TEST(PatchFeatures, StripModeRejectsBadLayouts) {
     const cv::Mat img = random_image(40, 30, 2);
     PatchFeatureExtractor ex(FeatureSet::paper_default());

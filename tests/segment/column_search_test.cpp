@@ -432,18 +432,13 @@ TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
     EXPECT_NEAR(with.rows[3], 89.0f, 1.0);  // on the box it still stops at its foot
     EXPECT_EQ(with.rows[0], without.rows[0]);
     EXPECT_NEAR(with.rows[0], 40.0f, 1.0);
-    // The scanner's strips: search_patch_lefts holds the moved patches, patch_lefts does not.
+    // The scanner's strips hold only the columns' own patches; the moved ones are summed
+    // directly (compute_direct), to the same rows.
     PatchFeatureExtractor strips(set);
-    strips.prepare_strips(test.bgr, 100, 20, search_patch_lefts(on, columns, 160));
+    strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
     Boundary from_strips;
     ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips);
     EXPECT_EQ(from_strips.rows, with.rows);
-    strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
-    EXPECT_THROW(ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips),
-                 std::logic_error);
-    EXPECT_EQ(search_patch_lefts(off, columns, 160), patch_lefts(columns, 160, 20));
-    EXPECT_EQ(search_patch_lefts(on, {15}, 160),
-              (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}));
 }
 
 TEST(ColumnSearch, BadInputIsRejected) {
