@@ -13,7 +13,8 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
         "features",
         "ROC AUC and patch accuracy of each feature alone and in pairs (PixelLaser 2.2); "
-        "suggests a set, a stopping rule (thin bars included) and a snap radius for train");
+        "suggests a set, a stopping rule (thin bars and side edges included) and a snap radius "
+        "for train");
     auto o = std::make_shared<FeatureStudyOptions>();
     cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
     cmd->add_option("--frames", o->frames, "training frames A:B (default: first half)");
