@@ -501,6 +501,9 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
     for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
         const int src = channel_of_plane_[static_cast<std::size_t>(feature_plane_[i])];
         const int powers = feature_moment_[i] == 4 ? 4 : 2;
+        const bool laws = src >= kLawsBase;
+        const int* vk = laws ? kLaws1d[(src - kLawsBase) / 3] : nullptr;  // vertical factor
+        const int* hk = laws ? kLaws1d[(src - kLawsBase) % 3] : nullptr;  // horizontal
         std::uint64_t sums[4] = {};
         for (int r = y; r < y + size; ++r) {
             for (int c = x; c < x + size; ++c) {
@@ -511,8 +514,6 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
                 } else if (src < kLawsBase) {
                     value = hsv_.ptr<std::uint8_t>(r)[3 * c + (src - 3)];
                 } else {
-                    const int* vk = kLaws1d[(src - kLawsBase) / 3];
-                    const int* hk = kLaws1d[(src - kLawsBase) % 3];
                     const std::uint8_t* rows[3] = {
                         grey_.ptr<std::uint8_t>(reflect101(r - 1, height_)),
                         grey_.ptr<std::uint8_t>(r),

@@ -23,6 +23,12 @@ constexpr int kExtendChunkRows = 24;
 // let searches run past; docs/results.md).
 constexpr double kSideFloorMargin = 2.0;
 
+// Colour contrast of a step whose B, G and R differ by d[0], d[1], d[2]: their root mean
+// square, so that a grey step of d levels scores d (the snap's colour edges, the side edges).
+inline double channel_rms(const std::array<double, 3>& d) {
+    return std::sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3.0);
+}
+
 void require(bool ok, const char* field, const std::string& what) {
     if (!ok) throw std::invalid_argument(std::string("search.") + field + " " + what);
 }
@@ -111,8 +117,7 @@ float snap_column(const cv::Mat& image, int x, float row, int radius_px, double 
         if (grey_image) return std::abs(diff[0]) / pixels;
         if (!colour)  // BT.601 weights, as cv::COLOR_BGR2GRAY
             return std::abs(0.114 * diff[0] + 0.587 * diff[1] + 0.299 * diff[2]) / pixels;
-        return std::sqrt((diff[0] * diff[0] + diff[1] * diff[1] + diff[2] * diff[2]) / 3.0) /
-               pixels;
+        return channel_rms(diff) / pixels;
     };
     double best = -1.0;
     int best_r = center;
@@ -305,16 +310,16 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
         return static_cast<double>(side_sums_[static_cast<std::size_t>(3 * c + k)]);
     };
     int edge = -1;
-    double strongest = 0.0;  // sum of the squared channel differences
+    double strongest = 0.0;
     for (int e = 1; e + 2 < s; ++e) {
-        double sq = 0.0;
-        for (int k = 0; k < 3; ++k) {
-            const double d = sum(e - 1, k) + sum(e, k) - sum(e + 1, k) - sum(e + 2, k);
-            sq += d * d;
-        }
-        if (sq > strongest) strongest = sq, edge = left + e;
+        std::array<double, 3> diff{};
+        for (int k = 0; k < 3; ++k)
+            diff[static_cast<std::size_t>(k)] =
+                sum(e - 1, k) + sum(e, k) - sum(e + 1, k) - sum(e + 2, k);
+        const double strength = channel_rms(diff);
+        if (strength > strongest) strongest = strength, edge = left + e;
     }
-    const double contrast = std::sqrt(strongest / 3.0) / (2.0 * (bottom - y));
+    const double contrast = strongest / (2.0 * (bottom - y));  // levels per pixel
     // An edge at the beam (within 2 px) is the beam's own obstacle: no side to move to.
     if (edge < 0 || contrast < config_.side_min_contrast || (edge >= mid - 2 && edge <= mid + 1))
         return false;
