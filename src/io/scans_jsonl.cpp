@@ -198,6 +198,7 @@ std::vector<ScanRecord> read_scans_jsonl(const fs::path& path) {
         }
         try {
             scans.push_back(parse_record(object, at));
+            scans.back().line = reader.line_number();
         } catch (const json::exception& e) {
             bad(at, std::string("unexpected JSON value: ") + e.what());
         }

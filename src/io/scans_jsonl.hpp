@@ -16,6 +16,7 @@ struct ScanRecord {
     RangeScan scan;               ///< scan.stamp is the frame's stamp
     std::vector<int> columns;     ///< image columns used, one per beam
     std::vector<float> boundary;  ///< boundary image row per column; NaN = none
+    int line = 0;                 ///< read_scans_jsonl: the record's line in the file (not written)
 };
 
 void write_scans_jsonl(const std::filesystem::path& path, const std::vector<ScanRecord>& scans);

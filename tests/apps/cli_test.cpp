@@ -410,6 +410,32 @@ TEST_F(Cli, TrainingDataWithOneClassEmpty) {
     EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
+TEST_F(Cli, EvalRefusesScansOfImagesOfAnotherSize) {
+    // Scans of the 320-pixel-wide fixture scored against a 160-pixel-wide dataset would index
+    // the wrong truth columns: eval must say so, naming the file and the record's line.
+    const fs::path scans = work_dir() / "scans-320";
+    const CmdResult scan =
+        run("scan --model '" + model().string() + "' --dataset '" + data().string() +
+            "' --frames 0:2 --columns 16 --out '" + scans.string() + "'");
+    ASSERT_EQ(scan.code, 0) << scan.err;
+    const fs::path narrow = work_dir() / "lab-160";
+    const CmdResult sim = run("sim --world lab --out '" + narrow.string() +
+                              "' --frames 2 --size 160x120 --rate 1 --no-sweep --sheet-frames 0");
+    ASSERT_EQ(sim.code, 0) << sim.err;
+    const CmdResult wrong =
+        run("eval --dataset '" + narrow.string() + "' --scans '" + scans.string() + "'");
+    EXPECT_EQ(wrong.code, 1) << wrong.err;
+    EXPECT_EQ(lines(wrong.err), 1) << wrong.err;
+    EXPECT_NE(wrong.err.find("scans.jsonl:1: frame 0: its 16 beams span image columns 310..10, "
+                             "but on the dataset's 160-pixel-wide images they would span 155..5"),
+              std::string::npos)
+        << wrong.err;
+    // The same scans against their own dataset pass the check.
+    const CmdResult right = run("eval --dataset '" + data().string() + "' --scans '" +
+                                scans.string() + "' --no-pictures");
+    EXPECT_EQ(right.code, 0) << right.err;
+}
+
 TEST_F(Cli, MaskOfTheWrongSize) {
     const fs::path d = copy_with_masks(data(), "small_masks", cv::Mat(24, 32, CV_8UC1, 255));
     const CmdResult r = run("train --dataset '" + d.string() + "' --frames 0:2 --out '" +

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "io_test_util.hpp"
 
@@ -53,8 +55,17 @@ TEST(ScansJsonl, RoundTrip) {
         EXPECT_EQ(b.columns, a.columns);
         EXPECT_EQ(b.boundary[0], 400.5f);
         EXPECT_TRUE(std::isnan(b.boundary[1]));
+        EXPECT_EQ(b.line, static_cast<int>(k) + 1);
     }
     EXPECT_EQ(back[0].scan.sigmas[3], 0.001f);
+    // Each record knows its line in the file (for errors), blank lines counted.
+    std::stringstream text;
+    text << "\n" << std::ifstream(file).rdbuf();
+    std::ofstream(file) << text.str();
+    const auto shifted = read_scans_jsonl(file);
+    ASSERT_EQ(shifted.size(), 2u);
+    EXPECT_EQ(shifted[0].line, 2);
+    EXPECT_EQ(shifted[1].line, 3);
 }
 
 TEST(ScansJsonl, TextIsDesignMdLayout) {
