@@ -21,7 +21,6 @@
 #include "io/progress.hpp"
 #include "io/scans_jsonl.hpp"
 #include "io/text.hpp"
-#include "segment/column_search.hpp"
 #include "segment/mask_boundary.hpp"
 
 namespace monoscan::cli {
@@ -498,22 +497,23 @@ void write_pictures(const pipeline::EvaluationResult& r, const fs::path& dir) {
                "median |e|: " + fixed(100 * r.range_m.median, 1) + " cm"};
     io::write_image_atomic(dir / "histogram_range_m.png", io::draw_histogram(r.range_errors_m, m));
 }
+
 // The beams of a scan index the truth by image column, so a scan of images of another width
-// would be scored against the wrong columns without any error. `monoscan scan` spreads its
-// beams over the image as segment::evenly_spaced_columns does (scan::beam_columns), so the
-// first beam is the rightmost of those columns and the last the leftmost, whatever the lens.
-void check_beams_fit_the_images(const std::vector<int>& columns, int width, const std::string& file,
-                                int line, const std::string& where) {
+// would be scored against the wrong columns without any error. `monoscan scan` lays its beams
+// out with scan::beam_columns, whose first and last beams sit on the rightmost and the leftmost
+// of evenly spaced columns whatever the lens: the scan's must sit there on the dataset's images.
+void check_beams_fit_the_images(const std::vector<int>& columns, const CameraModel& camera,
+                                const std::string& file, int line, const std::string& where) {
     if (columns.empty()) throw Error(file, line, where + "the scan has no beams");
-    const std::vector<int> spread =
-        segment::evenly_spaced_columns(width, static_cast<int>(columns.size()));
-    if (columns.front() != spread.back() || columns.back() != spread.front()) {
+    const std::vector<int> expected =
+        scan::beam_columns(camera, static_cast<int>(columns.size()), 0).columns;
+    if (columns.front() != expected.front() || columns.back() != expected.back()) {
         throw Error(file, line,
                     where + "its " + std::to_string(columns.size()) + " beams span image columns " +
                         std::to_string(columns.front()) + ".." + std::to_string(columns.back()) +
-                        ", but on the dataset's " + std::to_string(width) +
-                        "-pixel-wide images they would span " + std::to_string(spread.back()) +
-                        ".." + std::to_string(spread.front()) +
+                        ", but on the dataset's " + std::to_string(camera.width) +
+                        "-pixel-wide images they would span " + std::to_string(expected.front()) +
+                        ".." + std::to_string(expected.back()) +
                         " (scanned from another dataset or image size?)");
     }
 }
@@ -547,7 +547,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         const std::string where = "frame " + std::to_string(s.frame) + ": ";
         if (s.frame < 0 || s.frame >= static_cast<int>(dataset.frames.size()))
             throw Error(scans_path.string(), s.line, where + "not in the dataset");
-        check_beams_fit_the_images(s.columns, cam.width, scans_path.string(), s.line, where);
+        check_beams_fit_the_images(s.columns, cam, scans_path.string(), s.line, where);
         const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
         const FrameTruth truth = load_frame_truth(dataset, rec);
         if (!truth.known) {
