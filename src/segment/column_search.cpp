@@ -309,6 +309,9 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
     const auto sum = [&](int c, int k) {
         return static_cast<double>(side_sums_[static_cast<std::size_t>(3 * c + k)]);
     };
+    // Levels per pixel of each edge (side_strength_[e]).
+    const double per_pixel = 1.0 / (2.0 * (bottom - y));
+    side_strength_.assign(static_cast<std::size_t>(s), 0.0);
     int edge = -1;
     double strongest = 0.0;
     for (int e = 1; e + 2 < s; ++e) {
@@ -316,13 +319,20 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
         for (int k = 0; k < 3; ++k)
             diff[static_cast<std::size_t>(k)] =
                 sum(e - 1, k) + sum(e, k) - sum(e + 1, k) - sum(e + 2, k);
-        const double strength = channel_rms(diff);
+        const double strength = channel_rms(diff) * per_pixel;
+        side_strength_[static_cast<std::size_t>(e)] = strength;
         if (strength > strongest) strongest = strength, edge = left + e;
     }
-    const double contrast = strongest / (2.0 * (bottom - y));  // levels per pixel
     // An edge at the beam (within 2 px) is the beam's own obstacle: no side to move to.
-    if (edge < 0 || contrast < config_.side_min_contrast || (edge >= mid - 2 && edge <= mid + 1))
-        return false;
+    const auto at_beam = [&](int e) { return e >= mid - 2 && e <= mid + 1; };
+    if (edge < 0 || strongest < config_.side_min_contrast || at_beam(edge)) return false;
+    // The strongest edge tells the obstacle's side; the patch moves to the edge on that side
+    // nearest to the beam that is strong enough too. A leg has two edges and the far one can be
+    // the stronger (a darker wall behind it): a patch ending there would still hold the leg.
+    const int step = edge > mid ? -1 : 1;  // from the strongest edge towards the beam
+    for (int e = edge + step; !at_beam(e); e += step)
+        if (side_strength_[static_cast<std::size_t>(e - left)] >= config_.side_min_contrast)
+            edge = e;
     // The patch on the beam's side of the edge, ending (or starting) at it: it holds the beam's
     // column and none of the columns past the edge.
     const int moved = std::clamp(edge > mid ? edge - s + 1 : edge + 1, 0, width_ - s);

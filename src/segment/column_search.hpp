@@ -77,12 +77,13 @@ struct ColumnSearchConfig {
     /// Beyond the paper (side edges): a patch the classifier calls untraversable still counts
     /// as floor when the strongest vertical edge across it (colour contrast of its column means
     /// over the patch's rows, levels per pixel, at least this) lies more than 2 px to one side
-    /// of the beam's column, and the patch moved to the beam's side of that edge (still holding
-    /// the beam's column) is clearly floor (score at least twice the threshold). 0 = off (the
-    /// paper). The patch is 20 px wide but its beam is one column: beside a leg or a box, the
-    /// obstacle's side fills part of the patch while the beam's own column still sees floor,
-    /// and the search stops short of the true boundary (docs/pixellaser.md, 2.4). The moved
-    /// patch's features come from compute_direct when the extractor's strips do not hold it.
+    /// of the beam's column, and the patch moved to the beam's side of the edge on that side
+    /// nearest to the beam with this contrast (still holding the beam's column) is clearly
+    /// floor (score at least twice the threshold). 0 = off (the paper). The patch is 20 px wide
+    /// but its beam is one column: beside a leg or a box, the obstacle's side fills part of the
+    /// patch while the beam's own column still sees floor, and the search stops short of the
+    /// true boundary (docs/pixellaser.md, 2.4). The moved patch's features come from
+    /// compute_direct when the extractor's strips do not hold it.
     double side_min_contrast = 0.0;
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
@@ -173,6 +174,7 @@ class ColumnSearcher {
     ColumnGreySums grey_sums_;             // of the frame, when thin bars are on
     const cv::Mat* bgr_ = nullptr;         // during search()
     std::vector<std::int32_t> side_sums_;  // scratch: B, G, R sums of each patch column
+    std::vector<double> side_strength_;    // scratch: each edge's contrast across the patch
     int width_ = 0, height_ = 0, top_ = 0;
 };
 

@@ -398,24 +398,37 @@ testing::SyntheticScene scene_with_box(unsigned seed) {
     return scene;
 }
 
+// The side-edge tests' classifier: 1-NN over the RGB means of the 20x20 patches added.
+struct RgbMeanSamples {
+    const FeatureSet set = FeatureSet::parse("red_mean,green_mean,blue_mean");
+    PatchFeatureExtractor ex{set};
+    std::vector<float> trav, untrav;
+    explicit RgbMeanSamples(const cv::Mat& bgr) { ex.prepare(bgr); }
+    void add(int x, int y, bool traversable) {
+        std::vector<float> f(3);
+        ex.compute(x, y, 20, f.data());
+        auto& dst = traversable ? trav : untrav;
+        dst.insert(dst.end(), f.begin(), f.end());
+    }
+    classify::KnnRatioClassifier classifier() const {
+        return classify::KnnRatioClassifier(trav, untrav, 3, {.neighbors = 1});
+    }
+};
+
 TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
     // Trained as PixelLaser 2.1 samples: patches centred on each column just above and below
     // its true boundary. Centred on the box's first columns, the obstacle patches hold the
     // box's side with floor beside it, so a patch holding part of the box is called obstacle.
     const auto train = scene_with_box(1);
-    const FeatureSet set = FeatureSet::parse("red_mean,green_mean,blue_mean");
-    PatchFeatureExtractor ex(set);
-    ex.prepare(train.bgr);
-    std::vector<float> trav, untrav, f(3);
+    RgbMeanSamples samples(train.bgr);
     for (int c = 10; c + 10 < 160; c += 2) {
         const int b = static_cast<int>(train.boundary[static_cast<std::size_t>(c)]);
-        ex.compute(c - 10, b - 19, 20, f.data());
-        untrav.insert(untrav.end(), f.begin(), f.end());
-        ex.compute(c - 10, 100, 20, f.data());  // the floor at the bottom of the frame
-        trav.insert(trav.end(), f.begin(), f.end());
+        samples.add(c - 10, b - 19, false);
+        samples.add(c - 10, 100, true);  // the floor at the bottom of the frame
     }
-    const classify::KnnRatioClassifier clf(trav, untrav, 3, {.neighbors = 1});
+    const classify::KnnRatioClassifier clf = samples.classifier();
     const auto test = scene_with_box(2);
+    PatchFeatureExtractor ex(samples.set);
     ex.prepare(test.bgr);
     const ColumnSearchConfig off{};
     ColumnSearchConfig on = off;
@@ -434,11 +447,49 @@ TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
     EXPECT_NEAR(with.rows[0], 40.0f, 1.0);
     // The scanner's strips hold only the columns' own patches; the moved ones are summed
     // directly (compute_direct), to the same rows.
-    PatchFeatureExtractor strips(set);
+    PatchFeatureExtractor strips(samples.set);
     strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
     Boundary from_strips;
     ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips);
     EXPECT_EQ(from_strips.rows, with.rows);
+}
+
+// The floor scene with a leg of wall texture at columns 86..89 standing on the floor (foot at
+// row 89) in front of a dark box (wall texture at a quarter, columns 90..125): the leg's far
+// edge, against the box, is stronger than its near edge against the floor.
+testing::SyntheticScene scene_with_leg_before_dark_box(unsigned seed) {
+    auto scene = scene_with_box(seed);
+    cv::Mat box = scene.bgr(cv::Rect(90, 50, 36, 40));
+    box *= 0.25;  // all of the box but its first 4 columns, which are the leg
+    return scene;
+}
+
+TEST(ColumnSearch, SideEdgesMoveToTheObstaclesNearerEdge) {
+    // Trained on every patch position along the leg's and box's rows: a patch is an obstacle
+    // when it holds any column of them; and on the wall just above the floor elsewhere.
+    RgbMeanSamples samples(scene_with_leg_before_dark_box(1).bgr);
+    for (int x = 0; x + 20 <= 160; ++x) {
+        samples.add(x, 70, x + 19 < 86 || x > 125);
+        samples.add(x, 21, false);  // the wall above the floor
+    }
+    const classify::KnnRatioClassifier clf = samples.classifier();
+    const auto test = scene_with_leg_before_dark_box(2);
+    PatchFeatureExtractor ex(samples.set);
+    ex.prepare(test.bgr);
+    ColumnSearchConfig on{};
+    on.side_min_contrast = 30.0;
+    // A beam 3 px beside the leg: its patch holds the leg and some of the box. The strongest
+    // edge is the leg's far one; a patch ending there still holds the leg. The patch ending at
+    // the leg's near edge is floor, and the beam goes on to the wall.
+    const std::vector<int> columns = {83};
+    Boundary without, with;
+    ColumnSearcher(ColumnSearchConfig{}).search(test.bgr, ex, clf, columns, without);
+    ColumnSearcher(on).search(test.bgr, ex, clf, columns, with);
+    // Without side edges (and with the strongest edge) the search stops at the leg's foot or
+    // below it (the beam's column has no edge there to snap to), far short of the wall.
+    EXPECT_GT(without.rows[0], 85.0f);
+    EXPECT_LT(without.rows[0], 105.0f);
+    EXPECT_NEAR(with.rows[0], 40.0f, 4.0);  // floor up to the wall (the floor's top)
 }
 
 TEST(ColumnSearch, BadInputIsRejected) {
