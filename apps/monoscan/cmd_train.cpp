@@ -59,8 +59,9 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "a patch called obstacle still counts as floor when its strongest vertical "
                     "edge (at least this many levels per pixel of colour contrast) lies more "
                     "than 2 px beside its middle column and the patch moved to the middle "
-                    "column's side of that edge is clearly floor, scoring at least twice the "
-                    "threshold (a beam passing beside a leg or a box; 0 = off, as the paper)")
+                    "column's side of the nearest such edge on that side is clearly floor, "
+                    "scoring at least twice the threshold (a beam passing beside a leg or a "
+                    "box; 0 = off, as the paper)")
         ->capture_default_str()
         ->check(at_least(0));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
