@@ -486,8 +486,9 @@ std::vector<features::Feature> FeatureStudy::suggested_features() const {
 namespace {
 
 // One direction of search_setting_study: trains on `train`, searches `test`, and adds each
-// setting's counts and error sum (not yet divided) to `scores` (grid order: confirm, then
-// threshold, then thin-bar contrast, then side-edge contrast, then snap radius).
+// setting's counts and error sum (not yet divided) to `scores`, which hold the grid's settings
+// in its order (confirm, then threshold, then thin-bar contrast, then side-edge contrast, then
+// snap radius).
 void add_search_scores(const std::vector<LabelledFrame>& train,
                        const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                        std::uint64_t seed, std::vector<SearchSettingScore>& scores) {
@@ -501,25 +502,24 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         m.config.knn.threshold = t;
         classifiers.push_back(make_classifier(m));
     }
-    // The stopping rules in grid order (confirm-major), each with its own raw offset. They
-    // search without snapping; the raw rows are snapped below with each radius of the grid.
+    // The stopping rules, one per run of kRadii scores (the radius varies fastest), each with
+    // its own raw offset. They search without snapping; the raw rows are snapped below with
+    // each radius of the grid.
+    constexpr std::size_t kRadii = FeatureStudy::kSnapRadiusGrid.size();
     std::vector<OffsetSetting> settings;
-    for (const int confirm : FeatureStudy::kConfirmGrid) {
-        for (const auto& classifier : classifiers) {
-            for (const double thin : FeatureStudy::kThinContrastGrid) {
-                for (const double side : FeatureStudy::kSideContrastGrid) {
-                    OffsetSetting s{&classifier, base.config.search};
-                    s.search.confirm_patches = confirm;
-                    s.search.thin_min_contrast = thin;
-                    s.search.side_min_contrast = side;
-                    s.search.snap_to_edge = false;
-                    settings.push_back(s);
-                }
-            }
-        }
+    for (std::size_t k = 0; k < scores.size(); k += kRadii) {
+        const SearchSettingScore& rule = scores[k];
+        const auto t = std::find(FeatureStudy::kThresholdGrid.begin(),
+                                 FeatureStudy::kThresholdGrid.end(), rule.threshold) -
+                       FeatureStudy::kThresholdGrid.begin();
+        OffsetSetting s{&classifiers.at(static_cast<std::size_t>(t)), base.config.search};
+        s.search.confirm_patches = rule.confirm_patches;
+        s.search.thin_min_contrast = rule.thin_min_contrast;
+        s.search.side_min_contrast = rule.side_min_contrast;
+        s.search.snap_to_edge = false;
+        settings.push_back(s);
     }
     const segment::ColumnSearchConfig& snap = base.config.search;
-    constexpr std::size_t kRadii = FeatureStudy::kSnapRadiusGrid.size();
     const std::vector<double> offsets = measure_raw_offsets(config.features, train, settings);
     std::vector<segment::ColumnSearcher> searchers;
     for (std::size_t k = 0; k < settings.size(); ++k) {
