@@ -4,7 +4,7 @@
 // (DESIGN.md "Benchmarks": performance claims are ratios measured in one run). Also the model
 // file's size and load time (read + k-d trees built).
 //
-// Usage: bench_e2e <dataset dir> <model.yaml> [max frames]
+// Usage: bench_e2e <dataset dir> <model.yaml> [max frames] [columns: 32, 0 (= every) or both]
 
 #include <algorithm>
 #include <chrono>
@@ -39,7 +39,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
     using namespace monoscan;
     if (argc < 3) {
-        std::cerr << "usage: bench_e2e <dataset dir> <model.yaml> [max frames]\n";
+        std::cerr << "usage: bench_e2e <dataset dir> <model.yaml> [max frames] [columns]\n";
         return 2;
     }
     cv::setNumThreads(0);  // one thread: the floor and the pipeline alike
@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
         const io::Dataset dataset = io::read_dataset(argv[1]);
         const std::filesystem::path model_path = argv[2];
         const int max_frames = argc > 3 ? std::stoi(argv[3]) : 30;
+        // One column count (a profiler's run), or both.
+        std::vector<int> column_counts{32, 0};
+        if (argc > 4) column_counts = {std::stoi(argv[4])};
 
         const CameraModel& cam = dataset.info.camera;
         // Load = read the file + build the classifier's two k-d trees (a ready scanner).
@@ -82,7 +85,7 @@ int main(int argc, char** argv) {
                     median(load_ms));
         std::printf("%-28s %12s %14s %10s\n", "stage", "median ms", "x 3x3 filter", "patches");
         std::printf("%-28s %12.3f %14.1f %10s\n", "3x3 filter2D (floor)", floor, 1.0, "-");
-        for (const int columns : {32, 0}) {
+        for (const int columns : column_counts) {
             pipeline::PixelLaserModel m = model;
             m.config.search.columns = columns;
             pipeline::PixelLaserScanner scanner(m, cam);

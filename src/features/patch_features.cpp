@@ -1,6 +1,7 @@
 #include "features/patch_features.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -498,39 +499,53 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
             "patch features: compute_direct: the patch is outside the "
             "image or the prepared rows");
     }
-    for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
-        const int src = channel_of_plane_[static_cast<std::size_t>(feature_plane_[i])];
-        const int powers = feature_moment_[i] == 4 ? 4 : 2;
-        const bool laws = src >= kLawsBase;
-        const int* vk = laws ? kLaws1d[(src - kLawsBase) / 3] : nullptr;  // vertical factor
-        const int* hk = laws ? kLaws1d[(src - kLawsBase) % 3] : nullptr;  // horizontal
-        std::uint64_t sums[4] = {};
+    // Per plane, the sums of the powers its features need, in wrapping 64-bit arithmetic as the
+    // integrals hold them; a plane's values are made once, as fill_row_values makes them, a
+    // block of columns of a row at a time.
+    constexpr int kBlock = 64;
+    std::array<std::array<std::uint64_t, 4>, kLawsBase + 9> plane_sums{};
+    std::array<std::int32_t, kBlock> values{};
+    std::array<std::int32_t, kBlock + 2> vertical{};  // a Laws plane's columns c - 1 .. c + n
+    for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
+        const int src = channel_of_plane_[p];
+        const bool fourth = powers_of_plane_[p] == 4;
+        std::uint64_t s1 = 0, s2 = 0, s3 = 0, s4 = 0;
         for (int r = y; r < y + size; ++r) {
-            for (int c = x; c < x + size; ++c) {
-                // The plane's value at (r, c), as fill_row_values makes it.
-                std::int64_t value = 0;
-                if (src < 3) {
-                    value = bgr_.ptr<std::uint8_t>(r)[3 * c + (2 - src)];  // BGR storage
-                } else if (src < kLawsBase) {
-                    value = hsv_.ptr<std::uint8_t>(r)[3 * c + (src - 3)];
+            for (int c0 = x; c0 < x + size; c0 += kBlock) {
+                const int n = std::min(kBlock, x + size - c0);
+                if (src < kLawsBase) {
+                    // BGR storage: R is byte 2, G 1, B 0; HSV bytes 0, 1, 2.
+                    const std::uint8_t* base = src < 3 ? bgr_.ptr<std::uint8_t>(r) + (2 - src)
+                                                       : hsv_.ptr<std::uint8_t>(r) + (src - 3);
+                    for (int i = 0; i < n; ++i) values[i] = base[3 * (c0 + i)];
                 } else {
-                    const std::uint8_t* rows[3] = {
-                        grey_.ptr<std::uint8_t>(reflect101(r - 1, height_)),
-                        grey_.ptr<std::uint8_t>(r),
-                        grey_.ptr<std::uint8_t>(reflect101(r + 1, height_))};
-                    for (int j = 0; j < 3; ++j) {
-                        const int cc = reflect101(c + j - 1, width_);
-                        value += hk[j] *
-                                 (vk[0] * rows[0][cc] + vk[1] * rows[1][cc] + vk[2] * rows[2][cc]);
+                    const int* vk = kLaws1d[(src - kLawsBase) / 3];  // vertical factor
+                    const int* hk = kLaws1d[(src - kLawsBase) % 3];  // horizontal
+                    const std::uint8_t* up = grey_.ptr<std::uint8_t>(reflect101(r - 1, height_));
+                    const std::uint8_t* mid = grey_.ptr<std::uint8_t>(r);
+                    const std::uint8_t* down = grey_.ptr<std::uint8_t>(reflect101(r + 1, height_));
+                    for (int i = 0; i < n + 2; ++i) {
+                        const int cc = reflect101(c0 + i - 1, width_);
+                        vertical[i] = vk[0] * up[cc] + vk[1] * mid[cc] + vk[2] * down[cc];
                     }
+                    for (int i = 0; i < n; ++i)
+                        values[i] =
+                            hk[0] * vertical[i] + hk[1] * vertical[i + 1] + hk[2] * vertical[i + 2];
                 }
-                // Powers in wrapping 64-bit arithmetic, as the integrals hold them.
-                const auto v = static_cast<std::uint64_t>(value);
-                std::uint64_t pw = v;
-                for (int e = 0; e < powers; ++e, pw *= v) sums[e] += pw;
+                for (int i = 0; i < n; ++i) {
+                    const auto v = static_cast<std::uint64_t>(static_cast<std::int64_t>(values[i]));
+                    const std::uint64_t v2 = v * v;
+                    s1 += v;
+                    s2 += v2;
+                    if (fourth) s3 += v2 * v, s4 += v2 * v2;
+                }
             }
         }
-        out[i] = feature_from_sums(sums, size * size, feature_moment_[i]);
+        plane_sums[p] = {s1, s2, s3, s4};
+    }
+    for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
+        out[i] = feature_from_sums(plane_sums[static_cast<std::size_t>(feature_plane_[i])].data(),
+                                   size * size, feature_moment_[i]);
     }
 }
 

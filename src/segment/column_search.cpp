@@ -11,6 +11,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace monoscan::segment {
 
 namespace {
@@ -22,6 +26,33 @@ constexpr int kExtendChunkRows = 24;
 // threshold (1.5, 2 and 3 tried on the simulated worlds; at 1 the corridors' textured walls
 // let searches run past; docs/results.md).
 constexpr double kSideFloorMargin = 2.0;
+
+// ColumnGreySums sums this many more rows than a query needs when it reaches above the summed ones.
+constexpr int kSumChunkRows = 32;
+
+// out[i] = sums[i] + bytes[i] for n values (out may be sums; reads no byte past the n), 16 per
+// SSE2 step: a row of ColumnGreySums (the sums of the rows beneath plus this row), and the side
+// edges' column sums.
+void add_bytes(const std::uint8_t* bytes, const std::int32_t* sums, std::int32_t* out,
+               std::size_t n) {
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128();
+    const auto add = [&](std::size_t at, __m128i values) {
+        const __m128i old = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sums + at));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + at), _mm_add_epi32(old, values));
+    };
+    for (; i + 16 <= n; i += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i));
+        const __m128i lo = _mm_unpacklo_epi8(v, zero), hi = _mm_unpackhi_epi8(v, zero);
+        add(i, _mm_unpacklo_epi16(lo, zero));
+        add(i + 4, _mm_unpackhi_epi16(lo, zero));
+        add(i + 8, _mm_unpacklo_epi16(hi, zero));
+        add(i + 12, _mm_unpackhi_epi16(hi, zero));
+    }
+#endif
+    for (; i < n; ++i) out[i] = sums[i] + bytes[i];
+}
 
 // Colour contrast of a step whose B, G and R differ by d[0], d[1], d[2]: their root mean
 // square, so that a grey step of d levels scores d (the snap's colour edges, the side edges).
@@ -167,28 +198,37 @@ std::pair<int, int> bar_columns(int x, int max_width, int width) {
     return {std::max(0, x - max_width - kBarSide + 1), std::min(width, x + max_width + kBarSide)};
 }
 
-// thin_bar_contrast from the column means m[c - c0] of the columns [c0, c1) of bar_columns.
+// thin_bar_contrast from the column means m[c - c0] of the columns [c0, c1) of bar_columns:
+// over the bars [a, a + w) (1 <= w <= max_width) that contain column x and have kBarSide side
+// columns inside [c0, c1) on each side, the largest amount by which every column of the bar
+// lies above (or below) every side column. By left edge a, the bar's extremes are running ones
+// as w grows, so a bar costs a few comparisons (bar_contrast_reference in the tests is the
+// plain loop over all bars; the same extremes, so the same double).
 double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
-    const auto at = [&](int c) { return m[c - c0]; };
+    // The extremes of every kBarSide consecutive columns [c, c + kBarSide), by c - c0: a bar's
+    // side columns are two such runs.
+    constexpr int kRuns = kBarColumns - kBarSide + 1;
+    std::array<double, kRuns> run_lo{}, run_hi{};
+    const int runs = c1 - c0 - kBarSide + 1;
+    for (int i = 0; i < runs; ++i) {
+        double& lo = run_lo[static_cast<std::size_t>(i)];
+        double& hi = run_hi[static_cast<std::size_t>(i)];
+        lo = hi = m[i];
+        for (int k = 1; k < kBarSide; ++k) lo = std::min(lo, m[i + k]), hi = std::max(hi, m[i + k]);
+    }
     double best = 0.0;
-    for (int w = 1; w <= max_width; ++w) {
-        // Bars [a, a + w) that contain column x.
-        for (int a = x - w + 1; a <= x; ++a) {
-            if (a - kBarSide < c0 || a + w + kBarSide > c1) continue;
-            // Every column of the bar beyond every side column, all on the same side.
-            double side_lo = std::numeric_limits<double>::infinity(), side_hi = -side_lo;
-            for (int k = 1; k <= kBarSide; ++k) {
-                for (const int c : {a - k, a + w - 1 + k}) {
-                    side_lo = std::min(side_lo, at(c));
-                    side_hi = std::max(side_hi, at(c));
-                }
-            }
-            double bar_lo = std::numeric_limits<double>::infinity(), bar_hi = -bar_lo;
-            for (int c = a; c < a + w; ++c) {
-                bar_lo = std::min(bar_lo, at(c));
-                bar_hi = std::max(bar_hi, at(c));
-            }
-            best = std::max({best, bar_lo - side_hi, side_lo - bar_hi});
+    for (int a = std::max(x - max_width + 1, c0 + kBarSide); a <= x; ++a) {
+        const auto left = static_cast<std::size_t>(a - kBarSide - c0);
+        double bar_lo = m[a - c0], bar_hi = bar_lo;
+        for (int end = a + 1; end <= a + max_width && end + kBarSide <= c1; ++end) {
+            // The bar is [a, end).
+            bar_lo = std::min(bar_lo, m[end - 1 - c0]);
+            bar_hi = std::max(bar_hi, m[end - 1 - c0]);
+            if (end <= x) continue;  // does not reach column x yet
+            const auto right = static_cast<std::size_t>(end - c0);
+            const double side_lo = std::min(run_lo[left], run_lo[right]);
+            const double side_hi = std::max(run_hi[left], run_hi[right]);
+            best = std::max(best, std::max(bar_lo - side_hi, side_lo - bar_hi));
         }
     }
     return best;
@@ -224,32 +264,51 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
 }
 
 void ColumnGreySums::prepare(const cv::Mat& image) {
-    const cv::Mat& grey = grey_into(image, grey_);
-    width_ = grey.cols;
-    height_ = grey.rows;
+    if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
+        throw std::invalid_argument("thin bars: the image must be 8-bit grey or BGR");
+    image_ = image;
+    width_ = image.cols;
+    height_ = image.rows;
+    top_ = height_;
     const auto w = static_cast<std::size_t>(width_);
-    sums_.assign((static_cast<std::size_t>(height_) + 1) * w, 0);
-    for (int r = 0; r < height_; ++r) {
-        const std::uint8_t* row = grey.ptr<std::uint8_t>(r);
-        const std::int32_t* above = sums_.data() + static_cast<std::size_t>(r) * w;
-        std::int32_t* below = sums_.data() + static_cast<std::size_t>(r + 1) * w;
-        for (std::size_t c = 0; c < w; ++c) below[c] = above[c] + row[c];
-    }
+    sums_.resize((static_cast<std::size_t>(height_) + 1) * w);
+    std::fill_n(sums_.begin() + static_cast<std::ptrdiff_t>(height_ * w), w, 0);
+    if (image.channels() == 3) grey_.create(image.size(), CV_8UC1);
 }
 
-double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) const {
+const std::int32_t* ColumnGreySums::sums_from(int row) {
+    assert(row >= 0 && row <= height_);
+    const auto w = static_cast<std::size_t>(width_);
+    if (row < top_) {
+        const int first = std::max(0, std::min(row, top_ - kSumChunkRows));
+        const cv::Range rows(first, top_);
+        cv::Mat grey = image_;
+        if (image_.channels() == 3) {
+            cv::Mat dst = grey_.rowRange(rows);
+            cv::cvtColor(image_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
+            grey = grey_;
+        }
+        for (int r = top_ - 1; r >= first; --r) {
+            add_bytes(grey.ptr<std::uint8_t>(r), sums_.data() + static_cast<std::size_t>(r + 1) * w,
+                      sums_.data() + static_cast<std::size_t>(r) * w, w);
+        }
+        top_ = first;
+    }
+    return sums_.data() + static_cast<std::size_t>(row) * w;
+}
+
+double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) {
     max_width = std::clamp(max_width, 1, ColumnSearchConfig::kMaxThinWidthPx);
     top = std::max(top, 0);
     const int bottom = std::min(top + height, height_);
     if (bottom <= top) return 0.0;
     const auto [c0, c1] = bar_columns(x, max_width, width_);
-    const auto w = static_cast<std::size_t>(width_);
-    const std::int32_t* upper = sums_.data() + static_cast<std::size_t>(top) * w;
-    const std::int32_t* lower = sums_.data() + static_cast<std::size_t>(bottom) * w;
+    const std::int32_t* from_top = sums_from(top);
+    const std::int32_t* from_bottom = sums_from(bottom);
     std::array<double, kBarColumns> m{};
     for (int c = c0; c < c1; ++c)
         m[static_cast<std::size_t>(c - c0)] =
-            static_cast<double>(lower[c] - upper[c]) / (bottom - top);
+            static_cast<double>(from_top[c] - from_bottom[c]) / (bottom - top);
     return bar_contrast(m.data(), c0, c1, x, max_width);
 }
 
@@ -299,11 +358,11 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
     const int mid = left + s / 2;  // the beam's column (as the thin bars' middle column)
     const int bottom = std::min(y + s, height_);
     // Sums of B, G and R down each column of the patch.
-    side_sums_.assign(static_cast<std::size_t>(3 * s), 0);
-    for (int r = y; r < bottom; ++r) {
-        const std::uint8_t* px = bgr_->ptr<std::uint8_t>(r) + 3 * left;
-        for (int i = 0; i < 3 * s; ++i) side_sums_[static_cast<std::size_t>(i)] += px[i];
-    }
+    const auto bytes = static_cast<std::size_t>(3 * s);
+    side_sums_.assign(bytes, 0);
+    for (int r = y; r < bottom; ++r)
+        add_bytes(bgr_->ptr<std::uint8_t>(r) + 3 * left, side_sums_.data(), side_sums_.data(),
+                  bytes);
     // The strongest edge between columns e and e + 1 inside the patch: the difference of
     // 2-column sums per channel (as the snap's rows), root mean square over B, G and R.
     const auto sum = [&](int c, int k) {

@@ -117,18 +117,27 @@ std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int pat
 /// over the rows per call (the reference for ColumnGreySums).
 double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int max_width);
 
-/// The grey image's running sums down each column, so that thin_bar_contrast takes one
-/// difference per column instead of a pass over the rows (what the search uses). Same grey
-/// values, so the same contrasts as the free function.
+/// The grey image's running sums down each column, from the bottom row up, so that
+/// thin_bar_contrast takes one difference per column instead of a pass over the rows (what the
+/// search uses; same grey values, so the same contrasts as the free function). The rows are
+/// summed lazily, a chunk at a time, as queries reach higher rows: a search that stays low in
+/// the frame pays only for the rows it reaches.
 class ColumnGreySums {
   public:
-    void prepare(const cv::Mat& image);  ///< CV_8UC1 or CV_8UC3 (BGR)
-    double thin_bar_contrast(int x, int top, int height, int max_width) const;
+    /// `image` is CV_8UC1 or CV_8UC3 (BGR; std::invalid_argument otherwise). It must stay alive
+    /// and unchanged while the sums are used.
+    void prepare(const cv::Mat& image);
+    double thin_bar_contrast(int x, int top, int height, int max_width);
 
   private:
+    // Sums of rows [row, height) of each column; sums the rows up to `row` first when needed.
+    const std::int32_t* sums_from(int row);
+
+    cv::Mat image_;  // the frame (a header: the caller keeps the pixels)
     int width_ = 0, height_ = 0;
-    cv::Mat grey_;                    // the BGR frame's grey image (reused between frames)
-    std::vector<std::int32_t> sums_;  // (height + 1) x width: rows [0, r) of each column
+    int top_ = 0;                     // rows [top_, height_) are summed
+    cv::Mat grey_;                    // the grey rows of a BGR frame (reused between frames)
+    std::vector<std::int32_t> sums_;  // (height + 1) x width: rows [r, height) of each column
 };
 
 /// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -340,27 +341,92 @@ TEST(ColumnSearch, ThinBarContrastMeasuresAThinVerticalStripe) {
     EXPECT_NEAR(thin_bar_contrast(bgr, 21, 5, 20, 8), 40.0, 1e-9);
 }
 
-TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
-    // A noisy colour frame with a few bars of different widths and contrasts.
-    cv::Mat bgr(60, 90, CV_8UC3);
-    cv::RNG rng(5);
-    rng.fill(bgr, cv::RNG::UNIFORM, cv::Scalar(60, 70, 80), cv::Scalar(140, 150, 160));
-    bgr(cv::Rect(20, 10, 2, 40)).setTo(cv::Scalar(20, 25, 30));
-    bgr(cv::Rect(50, 0, 5, 60)).setTo(cv::Scalar(230, 220, 210));
-    ColumnGreySums sums;
-    sums.prepare(bgr);
-    int bars = 0;
-    for (const int max_width : {1, 3, 8}) {
-        for (int x = 0; x < 90; ++x) {
-            for (const int top : {-5, 0, 17, 45}) {
-                const double slow = thin_bar_contrast(bgr, x, top, 20, max_width);
-                EXPECT_NEAR(sums.thin_bar_contrast(x, top, 20, max_width), slow, 1e-9)
-                    << x << " " << top << " " << max_width;
-                bars += slow > 30.0;
+// The plain loop over every bar [a, a + w) that contains column x (the definition in the
+// header), from the column means of rows [top, top + height) of a grey image.
+double bar_contrast_reference(const cv::Mat& grey, int x, int top, int height, int max_width) {
+    const int side = 3;
+    std::vector<double> m(static_cast<std::size_t>(grey.cols));
+    for (int c = 0; c < grey.cols; ++c) {
+        double sum = 0.0;
+        for (int r = top; r < top + height; ++r) sum += grey.at<std::uint8_t>(r, c);
+        m[static_cast<std::size_t>(c)] = sum / height;
+    }
+    const auto at = [&](int c) { return m[static_cast<std::size_t>(c)]; };
+    double best = 0.0;
+    for (int w = 1; w <= max_width; ++w) {
+        for (int a = x - w + 1; a <= x; ++a) {
+            if (a - side < 0 || a + w + side > grey.cols) continue;
+            double side_lo = 1e9, side_hi = -1e9, bar_lo = 1e9, bar_hi = -1e9;
+            for (int k = 1; k <= side; ++k) {
+                for (const int c : {a - k, a + w - 1 + k}) {
+                    side_lo = std::min(side_lo, at(c));
+                    side_hi = std::max(side_hi, at(c));
+                }
             }
+            for (int c = a; c < a + w; ++c) {
+                bar_lo = std::min(bar_lo, at(c));
+                bar_hi = std::max(bar_hi, at(c));
+            }
+            best = std::max({best, bar_lo - side_hi, side_lo - bar_hi});
         }
     }
-    EXPECT_GT(bars, 10);  // the bars were seen
+    return best;
+}
+
+TEST(ColumnSearch, ThinBarContrastIsThePlainLoopOverBars) {
+    // Random grey columns, bright and dark bars of every width up to the largest allowed and
+    // beyond it, up to the image's sides.
+    cv::Mat grey(8, 120, CV_8UC1);
+    cv::RNG rng(11);
+    rng.fill(grey, cv::RNG::UNIFORM, 90, 140);
+    int x0 = 1;
+    for (const int w : {1, 2, 3, 5, 8, 13, 32, 40}) {
+        grey.colRange(x0, std::min(grey.cols, x0 + w)).setTo(w % 2 ? 20 : 230);
+        x0 += w + 2;
+        if (x0 >= grey.cols) break;
+    }
+    int bars = 0;
+    for (const int max_width : {1, 2, 4, 8, 31, ColumnSearchConfig::kMaxThinWidthPx}) {
+        for (int x = 0; x < grey.cols; ++x) {
+            const double expected = bar_contrast_reference(grey, x, 1, 6, max_width);
+            ASSERT_EQ(thin_bar_contrast(grey, x, 1, 6, max_width), expected)
+                << "x " << x << " max_width " << max_width;
+            bars += expected > 50.0;
+        }
+    }
+    EXPECT_GT(bars, 80);  // the bars were seen
+}
+
+TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
+    // Noisy colour frames with a few bars of different widths and contrasts.
+    const auto frame = [](std::uint64_t seed, int dark_bar) {
+        cv::Mat bgr(60, 90, CV_8UC3);
+        cv::RNG rng(seed);
+        rng.fill(bgr, cv::RNG::UNIFORM, cv::Scalar(60, 70, 80), cv::Scalar(140, 150, 160));
+        bgr(cv::Rect(dark_bar, 10, 2, 40)).setTo(cv::Scalar(20, 25, 30));
+        bgr(cv::Rect(50, 0, 5, 60)).setTo(cv::Scalar(230, 220, 210));
+        return bgr;
+    };
+    // One object for two frames (the sums are reused) and a grey one; the rows are summed
+    // lazily from the bottom up, so the queries go from low to high rows and back.
+    ColumnGreySums sums;
+    cv::Mat grey;
+    cv::cvtColor(frame(7, 70), grey, cv::COLOR_BGR2GRAY);
+    for (const cv::Mat& image : {frame(5, 20), frame(6, 30), grey}) {
+        sums.prepare(image);
+        int bars = 0;
+        for (const int max_width : {1, 3, 8}) {
+            for (int x = 0; x < 90; ++x) {
+                for (const int top : {45, 17, 40, 0, -5}) {
+                    const double slow = thin_bar_contrast(image, x, top, 20, max_width);
+                    ASSERT_EQ(sums.thin_bar_contrast(x, top, 20, max_width), slow)
+                        << x << " " << top << " " << max_width;
+                    bars += slow > 30.0;
+                }
+            }
+        }
+        EXPECT_GT(bars, 10);  // the bars were seen
+    }
     EXPECT_THROW(sums.prepare(cv::Mat(4, 4, CV_32F)), std::invalid_argument);
 }
 
