@@ -146,7 +146,9 @@ void BM_PixelLaser_ScanAllColumnsInterpolated_640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_PixelLaser_ScanAllColumnsInterpolated_640x480)->Unit(benchmark::kMillisecond);
 
-// The per-frame part of thin bars: the grey image's running sums down each column.
+// The per-frame part of thin bars: the grey image's running sums down each column, made lazily
+// from the bottom up to the rows asked for (here row 200, as a search whose boundaries all lie
+// below row 200 needs them).
 void BM_PixelLaser_ColumnGreySums_640x480(benchmark::State& state) {
     cv::setNumThreads(1);
     const cv::Mat frame = testing::make_scene(kWidth, kHeight, 250.0, 40.0, 7).bgr;
