@@ -4,8 +4,8 @@ monoscan_add_module(features
 # GCC vectorises at -O2 too, but with its "very cheap" cost model, which refuses any loop whose
 # trip count is not known to be a multiple of the vector width: the running column sums of every
 # column's patches (add_power) then run one value at a time. The -O3 cost model vectorises them:
-# 16 % fewer instructions in an every-column scan at -O2, the same integers (docs/pixellaser.md,
-# "Speed"). At -O3 this is its default. (Clang has no such option.)
+# 17 % fewer instructions in an every-column scan at -O2, the same integers (docs/pixellaser.md,
+# "Measured"). At -O3 this is its default. (Clang has no such option.)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(monoscan_features PRIVATE -fvect-cost-model=dynamic)
 endif()

@@ -57,7 +57,7 @@ class PatchFeatureExtractor {
     void compute(int x, int y, int size, float* out) const;
     bool patch_fits(int x, int y, int size) const;
     /// compute() for any patch inside the image and the prepared rows, whatever the mode, by
-    /// summing its pixels' values directly (size^2 per feature; the same exact integer sums, so
+    /// summing its pixels' values directly (size^2 per plane; the same exact integer sums, so
     /// the same vector): for the occasional patch that the strips do not hold. Throws
     /// std::invalid_argument when the patch is outside the image or the prepared rows.
     void compute_direct(int x, int y, int size, float* out) const;
