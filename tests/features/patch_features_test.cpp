@@ -240,6 +240,27 @@ TEST(PatchFeatures, DirectSumsEqualTheIntegrals) {
     }
 }
 
+// compute_direct makes a row's values in blocks of 64 columns: patches wider than a block (and
+// touching the image's borders, where the Laws filters reflect) sum the same integers too.
+TEST(PatchFeatures, DirectSumsOfWidePatchesEqualTheIntegrals) {
+    const cv::Mat img = random_image(150, 100, 9);
+    const FeatureSet set = FeatureSet::all();
+    PatchFeatureExtractor full(set);
+    full.prepare(img);
+    std::vector<float> a(static_cast<std::size_t>(set.dims())), b(a.size());
+    for (const int size : {63, 64, 65, 100}) {
+        for (const int x : {0, 150 - size, (150 - size) / 2}) {
+            for (const int y : {0, 100 - size}) {
+                full.compute(x, y, size, a.data());
+                full.compute_direct(x, y, size, b.data());
+                for (std::size_t i = 0; i < a.size(); ++i)
+                    ASSERT_EQ(a[i], b[i]) << "size " << size << " x " << x << " y " << y << " "
+                                          << feature_name(set.features[i]);
+            }
+        }
+    }
+}
+
 TEST(PatchFeatures, StripModeRejectsBadLayouts) {
     const cv::Mat img = random_image(40, 30, 2);
     PatchFeatureExtractor ex(FeatureSet::paper_default());
