@@ -19,6 +19,7 @@
 #include "io/images.hpp"
 #include "io/plots.hpp"
 #include "io/progress.hpp"
+#include "io/scan_sequence.hpp"
 #include "io/scans_jsonl.hpp"
 #include "io/text.hpp"
 #include "segment/mask_boundary.hpp"
@@ -549,6 +550,8 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
             throw Error(scans_path.string(), s.line, where + "not in the dataset");
         check_beams_fit_the_images(s.columns, cam, scans_path.string(), s.line, where);
         const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
+        io::check_scan_is_of_frame(s, rec, scans_path.string(),
+                                   (o.dataset / "frames.csv").string());
         const FrameTruth truth = load_frame_truth(dataset, rec);
         if (!truth.known) {
             progress.tick();

@@ -1,11 +1,24 @@
 #include "io/scan_sequence.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "core/error.hpp"
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
 #include "io/scans_jsonl.hpp"
 
 namespace monoscan::io {
+
+namespace {
+// A stamp as the text files hold it (shortest form, up to 10 significant digits).
+std::string format_seconds(double t) {
+    std::ostringstream out;
+    out.precision(10);
+    out << t;
+    return out.str();
+}
+}  // namespace
 
 ScanSequence read_carmen_sequence(const std::filesystem::path& log, double max_range_override_m) {
     CarmenReadOptions options;
@@ -36,10 +49,11 @@ ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
     seq.source = jsonl.string();
     for (const ScanRecord& r : records) {
         if (r.frame < 0 || r.frame >= static_cast<int>(dataset.frames.size()))
-            throw Error(jsonl.string(), 0,
+            throw Error(jsonl.string(), r.line,
                         "scan of frame " + std::to_string(r.frame) + " is not in " +
                             (dataset_dir / "frames.csv").string());
         const FrameRecord& f = dataset.frames[static_cast<std::size_t>(r.frame)];
+        check_scan_is_of_frame(r, f, jsonl.string(), (dataset_dir / "frames.csv").string());
         PosedScan s;
         s.index = r.frame;
         s.scan = r.scan;
@@ -49,6 +63,17 @@ ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
     }
     if (seq.scans.empty()) throw Error(jsonl.string(), 0, "no scans");
     return seq;
+}
+
+void check_scan_is_of_frame(const ScanRecord& scan, const FrameRecord& frame,
+                            const std::string& scans_file, const std::string& frames_file) {
+    if (std::abs(scan.scan.stamp - frame.stamp) <= 1e-6) return;
+    throw Error(scans_file, scan.line,
+                "the scan of frame " + std::to_string(scan.frame) + " is stamped " +
+                    format_seconds(scan.scan.stamp) + " s, but frame " +
+                    std::to_string(frame.index) + " of " + frames_file + " is at " +
+                    format_seconds(frame.stamp) +
+                    " s (scanned from another dataset, or the dataset was made again since?)");
 }
 
 }  // namespace monoscan::io

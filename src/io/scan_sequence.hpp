@@ -31,8 +31,18 @@ struct ScanSequence {
 ScanSequence read_carmen_sequence(const std::filesystem::path& log, double max_range_override_m);
 
 /// `scans_dir`/scans.jsonl matched to `dataset_dir`'s frame table by frame index. Throws
-/// monoscan::Error naming the file when a scan's frame is not in the table.
+/// monoscan::Error naming the file and line when a scan's frame is not in the table or is not
+/// that frame (check_scan_is_of_frame).
 ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
                                    const std::filesystem::path& scans_dir);
+
+struct FrameRecord;
+struct ScanRecord;
+/// `monoscan scan` stamps each scan with its frame's stamp, so a scan whose stamp differs from
+/// the frame of its index was made from another dataset (or the dataset was made again since):
+/// scoring or mapping it against these frames would be silently wrong. Throws monoscan::Error
+/// naming `scans_file` and the record's line (tolerance 1 microsecond).
+void check_scan_is_of_frame(const ScanRecord& scan, const FrameRecord& frame,
+                            const std::string& scans_file, const std::string& frames_file);
 
 }  // namespace monoscan::io

@@ -56,6 +56,21 @@ class Cli : public ::testing::Test {
         EXPECT_EQ(r.code, 0) << r.err;
         return slurp(out / file);
     }
+    /// `monoscan scan` of the fixture's frames 0:2 at 16 columns into work_dir() / name, and a
+    /// second simulated lab dataset of 2 frames (`sim_args`: its size and rate) in
+    /// work_dir() / other: scans and a dataset they are not of.
+    static fs::path scans_and_another_dataset(const std::string& name, const std::string& other,
+                                              const std::string& sim_args) {
+        const fs::path scans = work_dir() / name;
+        const CmdResult scan =
+            run("scan --model '" + model().string() + "' --dataset '" + data().string() +
+                "' --frames 0:2 --columns 16 --out '" + scans.string() + "'");
+        EXPECT_EQ(scan.code, 0) << scan.err;
+        const CmdResult sim = run("sim --world lab --out '" + (work_dir() / other).string() +
+                                  "' --frames 2 " + sim_args + " --no-sweep --sheet-frames 0");
+        EXPECT_EQ(sim.code, 0) << sim.err;
+        return scans;
+    }
     /// `monoscan train` on the fixture's frames 0:3 with `args` into work_dir() / name; checks
     /// that it succeeds and that the file records `setting` (a "key: value" line).
     struct Trained {
@@ -413,15 +428,9 @@ TEST_F(Cli, TrainingDataWithOneClassEmpty) {
 TEST_F(Cli, EvalRefusesScansOfImagesOfAnotherSize) {
     // Scans of the 320-pixel-wide fixture scored against a 160-pixel-wide dataset would index
     // the wrong truth columns: eval must say so, naming the file and the record's line.
-    const fs::path scans = work_dir() / "scans-320";
-    const CmdResult scan =
-        run("scan --model '" + model().string() + "' --dataset '" + data().string() +
-            "' --frames 0:2 --columns 16 --out '" + scans.string() + "'");
-    ASSERT_EQ(scan.code, 0) << scan.err;
+    const fs::path scans =
+        scans_and_another_dataset("scans-320", "lab-160", "--size 160x120 --rate 1");
     const fs::path narrow = work_dir() / "lab-160";
-    const CmdResult sim = run("sim --world lab --out '" + narrow.string() +
-                              "' --frames 2 --size 160x120 --rate 1 --no-sweep --sheet-frames 0");
-    ASSERT_EQ(sim.code, 0) << sim.err;
     const CmdResult wrong =
         run("eval --dataset '" + narrow.string() + "' --scans '" + scans.string() + "'");
     EXPECT_EQ(wrong.code, 1) << wrong.err;
@@ -434,6 +443,38 @@ TEST_F(Cli, EvalRefusesScansOfImagesOfAnotherSize) {
     const CmdResult right = run("eval --dataset '" + data().string() + "' --scans '" +
                                 scans.string() + "' --no-pictures");
     EXPECT_EQ(right.code, 0) << right.err;
+}
+
+TEST_F(Cli, EvalAndMapRefuseScansOfAnotherDataset) {
+    // Scans of the fixture (one frame a second) against another dataset of the same image size
+    // (two frames a second): frame 0 is at 0 s in both, frame 1 is not, so the record on line 2
+    // is of another frame than the one it would be scored or mapped against.
+    const fs::path scans =
+        scans_and_another_dataset("scans-rate-1", "lab-rate-2", "--size 320x240 --rate 2");
+    const fs::path other = work_dir() / "lab-rate-2";
+    const std::string expected =
+        "scans.jsonl:2: the scan of frame 1 is stamped 1 s, but frame 1 of ";
+    for (const std::string& command :
+         {"eval --dataset '" + other.string() + "' --scans '" + scans.string() + "'",
+          "map --dataset '" + other.string() + "' --scans '" + scans.string() + "' --out '" +
+              (work_dir() / "other-map").string() + "'"}) {
+        const CmdResult wrong = run(command);
+        EXPECT_EQ(wrong.code, 1) << command << "\n" << wrong.err;
+        EXPECT_EQ(lines(wrong.err), 1) << wrong.err;
+        EXPECT_NE(wrong.err.find(expected), std::string::npos) << wrong.err;
+        EXPECT_NE(wrong.err.find("is at 0.5 s (scanned from another dataset"), std::string::npos)
+            << wrong.err;
+    }
+    EXPECT_FALSE(fs::exists(work_dir() / "other-map.yaml"));
+    // Against their own dataset both run.
+    EXPECT_EQ(run("eval --dataset '" + data().string() + "' --scans '" + scans.string() +
+                  "' --no-pictures")
+                  .code,
+              0);
+    EXPECT_EQ(run("map --dataset '" + data().string() + "' --scans '" + scans.string() +
+                  "' --out '" + (work_dir() / "own-map").string() + "'")
+                  .code,
+              0);
 }
 
 TEST_F(Cli, MaskOfTheWrongSize) {
