@@ -41,7 +41,9 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
         "kitti", "KITTI road frames with um_road_* labels and the calib file (P2, Tr_cam_to_road)");
     k->add_option("--images", kitti->images, "glob of colour images")->required();
     k->add_option("--labels", kitti->labels, "glob of road label images (same count)")->required();
-    k->add_option("--calib", kitti->calib, "KITTI calibration file")->required();
+    k->add_option("--calib", kitti->calib,
+                  "KITTI calibration file, or a glob of one per image (sorted as the images)")
+        ->required();
     k->add_option("--out", kitti->out, "dataset folder to write")->required();
     k->add_option("--range-max", kitti->range_max_m, "metres, the dataset's range_max")
         ->capture_default_str();

@@ -36,6 +36,21 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The per-field median of the frames' height, pitch and roll; the other fields from `base`.
+CameraMounting median_mounting(const std::vector<CameraMounting>& mountings,
+                               CameraMounting base = {}) {
+    std::vector<double> h, p, r;
+    for (const auto& m : mountings) {
+        h.push_back(m.height_m);
+        p.push_back(m.pitch_rad);
+        r.push_back(m.roll_rad);
+    }
+    base.height_m = median(h);
+    base.pitch_rad = median(p);
+    base.roll_rad = median(r);
+    return base;
+}
+
 // Pairs two globs' matches in sorted order; their counts must agree.
 std::pair<std::vector<fs::path>, std::vector<fs::path>> paired(const std::string& a,
                                                                const std::string& b) {
@@ -161,15 +176,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     }
     progress.finish();
     // One camera for the dataset: the median mounting over the frames.
-    std::vector<double> h, p, r;
-    for (const auto& m : mountings) {
-        h.push_back(m.height_m);
-        p.push_back(m.pitch_rad);
-        r.push_back(m.roll_rad);
-    }
-    d.info.camera.mounting.height_m = median(h);
-    d.info.camera.mounting.pitch_rad = median(p);
-    d.info.camera.mounting.roll_rad = median(r);
+    d.info.camera.mounting = median_mounting(mountings, d.info.camera.mounting);
     io::write_dataset(d);
     report.frames = static_cast<int>(d.frames.size());
     report.camera = d.info.camera;
@@ -196,6 +203,31 @@ std::vector<double> calib_row(const fs::path& path, const std::string& key, std:
         return v;
     }
     throw Error(path.string(), 0, "no '" + key + "' line");
+}
+
+// The camera of a KITTI calib file: P2's intrinsics (rectified, so no distortion) and the
+// mounting from Tr_cam_to_road, for images of width x height.
+CameraModel kitti_camera(const fs::path& calib, int width, int height) {
+    CameraModel cam;
+    cam.width = width;
+    cam.height = height;
+    const auto p2 = calib_row(calib, "P2", 12);  // K [R | t], rectified: K is the left 3x3
+    cam.fx = p2[0];
+    cam.cx = p2[2];
+    cam.fy = p2[5];
+    cam.cy = p2[6];
+    // Tr_cam_to_road maps camera points into the road frame (x right, y down, z forward; road
+    // at y = 0): the road plane in the camera frame is -R_row1 . p - t_y = 0, normal up.
+    const auto tr = calib_row(calib, "Tr_cam_to_road", 12);
+    Eigen::Vector3d normal(-tr[4], -tr[5], -tr[6]);
+    const double norm = normal.norm();
+    cam.mounting = camera::mounting_from_floor_plane(normal / norm, -tr[7] / norm);
+    try {
+        cam.validate();
+    } catch (const std::invalid_argument& e) {
+        throw Error(calib.string(), 0, e.what());
+    }
+    return cam;
 }
 
 // KITTI road labels: magenta (255,0,255) road -> 255, red (255,0,0) -> 0, anything else 128.
@@ -229,48 +261,60 @@ Mask kitti_mask(const fs::path& path, int width, int height) {
 
 ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
     const auto [images, labels] = paired(o.images, o.labels);
+    // KITTI road ships one calibration per frame: its Tr_cam_to_road is that frame's road
+    // plane, fitted to its own laser scan, so the mounting moves with the car's pitch and the
+    // road's slope. One file for every frame is also accepted.
+    std::vector<fs::path> calibs =
+        fs::is_regular_file(o.calib) ? std::vector<fs::path>{o.calib} : expand_glob(o.calib);
+    if (calibs.size() != 1 && calibs.size() != images.size())
+        throw Error(o.calib, 0,
+                    "matches " + std::to_string(calibs.size()) +
+                        " files; give one calibration for every frame or one per image (" +
+                        std::to_string(images.size()) + ")");
     const cv::Mat first = io::read_color_image(images.front());
-    CameraModel cam;
-    cam.width = first.cols;
-    cam.height = first.rows;
-    const auto p2 = calib_row(o.calib, "P2", 12);  // K [R | t], rectified: K is the left 3x3
-    cam.fx = p2[0];
-    cam.cx = p2[2];
-    cam.fy = p2[5];
-    cam.cy = p2[6];
-    // Tr_cam_to_road maps camera points into the road frame (x right, y down, z forward; road
-    // at y = 0): the road plane in the camera frame is -R_row1 . p - t_y = 0, normal up.
-    const auto tr = calib_row(o.calib, "Tr_cam_to_road", 12);
-    Eigen::Vector3d normal(-tr[4], -tr[5], -tr[6]);
-    const double norm = normal.norm();
-    cam.mounting = camera::mounting_from_floor_plane(normal / norm, -tr[7] / norm);
-    try {
-        cam.validate();
-    } catch (const std::invalid_argument& e) {
-        throw Error(o.calib.string(), 0, e.what());
-    }
+    const CameraModel cam = kitti_camera(calibs.front(), first.cols, first.rows);
     io::Dataset d = new_dataset(o.out, "kitti-road", cam, o.range_max_m);
+    // Every calibration is read before anything is written.
+    std::vector<CameraModel> frame_cams;
+    std::vector<CameraMounting> mountings;
+    for (const fs::path& calib : calibs) {
+        frame_cams.push_back(kitti_camera(calib, cam.width, cam.height));
+        const CameraModel& c = frame_cams.back();
+        // One dataset has one camera: the frames must share the intrinsics (one drive).
+        if (c.fx != cam.fx || c.fy != cam.fy || c.cx != cam.cx || c.cy != cam.cy)
+            throw Error(calib.string(), 0,
+                        "P2 differs from that of " + calibs.front().string() +
+                            "; import the frames of each drive into a dataset of their own");
+        mountings.push_back(c.mounting);
+    }
     ImportReport report;
     io::Progress progress("import", images.size(), quiet);
     for (std::size_t k = 0; k < images.size(); ++k) {
         const int i = static_cast<int>(k);
+        const CameraModel& frame_cam = frame_cams[calibs.size() == 1 ? 0 : k];
         io::FrameRecord rec =
             write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
         Mask mask = kitti_mask(labels[k], cam.width, cam.height);
         fill_unknown_bottom_rim(mask);
-        write_labels(d, rec, mask, cam, i);
-        report.notes.push_back(images[k].filename().string() + ": road " +
-                               share(mask, Mask::kTraversable) + ", not road " +
-                               share(mask, Mask::kObstacle) + ", unlabelled " +
-                               share(mask, Mask::kUnknown));
+        // Labels with this frame's own road plane: its true geometry.
+        write_labels(d, rec, mask, frame_cam, i);
+        std::string note = images[k].filename().string() + ": road " +
+                           share(mask, Mask::kTraversable) + ", not road " +
+                           share(mask, Mask::kObstacle) + ", unlabelled " +
+                           share(mask, Mask::kUnknown);
+        if (calibs.size() > 1) note += "; " + mounting_text(frame_cam.mounting);
+        report.notes.push_back(note);
         d.frames.push_back(rec);
         progress.tick();
     }
     progress.finish();
+    d.info.camera.mounting = median_mounting(mountings, cam.mounting);
     io::write_dataset(d);
     report.frames = static_cast<int>(d.frames.size());
-    report.camera = cam;
-    report.notes.push_back("mounting from Tr_cam_to_road: " + mounting_text(cam.mounting));
+    report.camera = d.info.camera;
+    report.notes.push_back(std::string(calibs.size() > 1 ? "dataset mounting (median): "
+                                                         : "mounting from Tr_cam_to_road: ") +
+                           mounting_text(d.info.camera.mounting));
     return report;
 }
 

@@ -6,8 +6,9 @@
 //    frame's mounting; the dataset's mounting is the per-field median over frames. The truth
 //    CSV is derived from the mask with the frame's own mounting (its true geometry).
 //  - kitti: KITTI road frames with their um_road_* label images (magenta road = traversable,
-//    red = not road, black = unknown) and calib file (P2 intrinsics; Tr_cam_to_road gives the
-//    road plane in the camera frame, hence height and pitch).
+//    red = not road, black = unknown) and calib files (P2 intrinsics; Tr_cam_to_road gives the
+//    road plane in the camera frame, hence height, pitch and roll): one for all frames, or one
+//    per frame, whose truth is then derived with its own mounting (as rgbd does).
 //  - images: plain images, unlabelled (for scanning only).
 
 #include <filesystem>
@@ -42,7 +43,9 @@ ImportReport import_rgbd(const RgbdImportOptions& options, bool quiet);
 struct KittiImportOptions {
     std::string images;  ///< glob, e.g. ".../um_0000*.png"
     std::string labels;  ///< glob of um_road_* images, same count (sorted order)
-    std::filesystem::path calib;
+    /// One calib file for every frame, or a glob of one per image (KITTI road ships one per
+    /// frame; each frame's truth then uses its own road plane, the dataset the median mounting).
+    std::string calib;
     std::filesystem::path out;
     double range_max_m = 30.0;
 };

@@ -1,0 +1,201 @@
+// `monoscan import rgbd` and `monoscan import kitti` end to end on the real frames of
+// ../shared/data (skipped when they are absent): the floor or road the labels give, the mounting
+// the dataset gets, each frame's truth derived with that frame's own geometry, and one-line
+// errors for inputs that do not fit together.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cli_harness.hpp"
+#include "io/dataset.hpp"
+#include "io/images.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace monoscan::cli_test;  // CmdResult, run(), work_dir(), slurp(), lines()
+
+const fs::path kShared = MONOSCAN_SHARED_DATA;
+const fs::path kTum = kShared / "rgbd" / "tum-desk";
+const fs::path kKitti = kShared / "road" / "kitti-um";
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+double degrees(double rad) { return rad * 180.0 / M_PI; }
+
+// Share of a mask's pixels with the given value.
+double share(const monoscan::io::Dataset& d, int frame, std::uint8_t value) {
+    const auto mask = monoscan::io::read_mask(d.resolve(d.frames.at(frame).mask));
+    return static_cast<double>(std::count(mask.data.begin(), mask.data.end(), value)) /
+           static_cast<double>(mask.data.size());
+}
+
+// Columns of a frame's truth with a finite range.
+int finite_ranges(const monoscan::io::Dataset& d, int frame) {
+    const auto truth =
+        monoscan::io::read_column_truth(d.resolve(d.frames.at(frame).truth), d.info.camera.width);
+    return static_cast<int>(std::count_if(truth.floor_range_m.begin(), truth.floor_range_m.end(),
+                                          [](float r) { return std::isfinite(r); }));
+}
+
+// A copy of KITTI's calib_um_000000.txt with `from` replaced by `to` in it.
+fs::path edited_calib(const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = slurp(kKitti / "calib_um_000000.txt");
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    const fs::path out = work_dir() / name;
+    std::ofstream(out, std::ios::binary) << text;
+    return out;
+}
+
+std::string import_kitti(const std::string& calib, const fs::path& out) {
+    return "import kitti --images " + quoted(kKitti / "um_00000[01].png") + " --labels " +
+           quoted(kKitti / "um_road_*.png") + " --calib " + calib + " --out " + quoted(out);
+}
+
+// The failing command's one-line error names `file` and says `what`.
+void expect_one_line_error(const CmdResult& r, const std::string& file, const std::string& what) {
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+}
+
+TEST(ImportRgbd, TumDeskFloorGivesTheMountingAndTheLabels) {
+    if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
+    const fs::path out = work_dir() / "tum";
+    const CmdResult r = run("import rgbd --color " + quoted(kTum / "[12].png") + " --depth " +
+                            quoted(kTum / "[12]_depth.png") + " --depth-scale 0.0002 --camera " +
+                            quoted(fs::path(MONOSCAN_SOURCE_DIR) / "data/cameras/tum-fr2.yaml") +
+                            " --out " + quoted(out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), 2u);
+    // The floor fits of the two frames (docs/results.md): 1.585 and 1.595 m, pitch 30.7 and
+    // 29.2 deg; the dataset takes their median.
+    EXPECT_NEAR(d.info.camera.mounting.height_m, 1.590, 0.005);
+    EXPECT_NEAR(degrees(d.info.camera.mounting.pitch_rad), 29.95, 0.1);
+    EXPECT_DOUBLE_EQ(d.info.depth_scale_m, 0.0002);
+    for (int f = 0; f < 2; ++f) {
+        SCOPED_TRACE(f);
+        EXPECT_TRUE(fs::exists(d.resolve(d.frames[f].depth)));
+        EXPECT_GT(share(d, f, 255), 0.10);  // floor 14-15 %
+        EXPECT_LT(share(d, f, 255), 0.20);
+        EXPECT_GT(share(d, f, 0), 0.40);  // obstacle 50-52 %
+        EXPECT_GT(finite_ranges(d, f), 300);
+    }
+    EXPECT_NE(r.out.find("1.png: floor"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("dataset mounting (median)"), std::string::npos) << r.out;
+}
+
+TEST(ImportRgbd, ColourAndDepthCountsMustAgree) {
+    if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
+    const CmdResult r = run("import rgbd --color " + quoted(kTum / "[12].png") + " --depth " +
+                            quoted(kTum / "1_depth.png") + " --depth-scale 0.0002 --camera " +
+                            quoted(fs::path(MONOSCAN_SOURCE_DIR) / "data/cameras/tum-fr2.yaml") +
+                            " --out " + quoted(work_dir() / "tum-bad"));
+    expect_one_line_error(r, "1_depth.png", "matches 1 files but");
+    EXPECT_FALSE(fs::exists(work_dir() / "tum-bad" / "dataset.yaml"));
+}
+
+TEST(ImportKitti, OneCalibrationForEveryFrame) {
+    if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
+    const fs::path out = work_dir() / "kitti-one";
+    const CmdResult r = run(import_kitti(quoted(kKitti / "calib_um_000000.txt"), out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), 2u);
+    const auto& cam = d.info.camera;
+    EXPECT_EQ(cam.width, 1242);
+    EXPECT_EQ(cam.height, 375);
+    EXPECT_DOUBLE_EQ(cam.fx, 721.5377);
+    EXPECT_DOUBLE_EQ(cam.cy, 172.854);
+    // Tr_cam_to_road: the road 1.597 m below the camera, pitched up 0.64 deg, rolled 0.31 deg.
+    EXPECT_NEAR(cam.mounting.height_m, 1.5971, 0.0005);
+    EXPECT_NEAR(degrees(cam.mounting.pitch_rad), -0.637, 0.005);
+    EXPECT_NEAR(degrees(cam.mounting.roll_rad), 0.311, 0.005);
+    for (int f = 0; f < 2; ++f) {
+        SCOPED_TRACE(f);
+        EXPECT_GT(share(d, f, 255), 0.12);  // road 13-15 %
+        EXPECT_LT(share(d, f, 255), 0.16);
+        EXPECT_GT(finite_ranges(d, f), 100);  // the road's left edge within 30 m
+    }
+}
+
+TEST(ImportKitti, EachFramesTruthUsesItsOwnCalibration) {
+    if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
+    // Frame 1's road plane 1.70 m below the camera instead of 1.597 m, the rest unchanged: its
+    // floor ranges grow by exactly the ratio of the heights, frame 0's stay as they were.
+    const std::string height = "-1.597134401910e+00";
+    fs::create_directories(work_dir() / "calibs");
+    fs::copy_file(kKitti / "calib_um_000000.txt", work_dir() / "calibs" / "c0.txt",
+                  fs::copy_options::overwrite_existing);
+    fs::rename(edited_calib("c1.txt", height, "-1.700000000000e+00"),
+               work_dir() / "calibs" / "c1.txt");
+    const fs::path one = work_dir() / "kitti-same", each = work_dir() / "kitti-each";
+    ASSERT_EQ(run(import_kitti(quoted(kKitti / "calib_um_000000.txt"), one)).code, 0);
+    const CmdResult r = run(import_kitti(quoted(work_dir() / "calibs" / "c?.txt"), each));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("um_000001.png: road"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("height 1.700 m"), std::string::npos) << r.out;
+
+    const auto a = monoscan::io::read_dataset(one), b = monoscan::io::read_dataset(each);
+    // The dataset's camera: the median of the two mountings.
+    EXPECT_NEAR(b.info.camera.mounting.height_m, 0.5 * (a.info.camera.mounting.height_m + 1.70),
+                1e-6);
+    const int w = a.info.camera.width;
+    const auto read = [w](const monoscan::io::Dataset& d, int f) {
+        return monoscan::io::read_column_truth(d.resolve(d.frames[f].truth), w);
+    };
+    const auto a0 = read(a, 0), b0 = read(b, 0), a1 = read(a, 1), b1 = read(b, 1);
+    const double ratio = 1.70 / 1.597134401910;
+    int compared = 0;
+    for (int c = 0; c < w; ++c) {
+        ASSERT_EQ(std::isnan(a0.boundary_row[c]), std::isnan(b0.boundary_row[c])) << c;
+        if (!std::isnan(a0.boundary_row[c])) {
+            EXPECT_EQ(a0.boundary_row[c], b0.boundary_row[c]) << c;
+        }
+        if (std::isfinite(a0.floor_range_m[c])) {
+            EXPECT_EQ(a0.floor_range_m[c], b0.floor_range_m[c]) << c;
+        }
+        ASSERT_EQ(std::isnan(a1.boundary_row[c]), std::isnan(b1.boundary_row[c])) << c;
+        if (!std::isfinite(a1.floor_range_m[c]) || !std::isfinite(b1.floor_range_m[c])) continue;
+        EXPECT_NEAR(b1.floor_range_m[c] / a1.floor_range_m[c], ratio, 1e-5) << c;
+        ++compared;
+    }
+    EXPECT_GT(compared, 100);
+}
+
+TEST(ImportKitti, CalibrationsThatDoNotFitAreOneLineErrors) {
+    if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
+    const fs::path dir = work_dir() / "bad-calibs";
+    fs::create_directories(dir);
+    for (const char* name : {"a.txt", "b.txt", "c.txt"})
+        fs::copy_file(kKitti / "calib_um_000000.txt", dir / name,
+                      fs::copy_options::overwrite_existing);
+    // Three calibrations for two images.
+    expect_one_line_error(run(import_kitti(quoted(dir / "*.txt"), work_dir() / "k1")), "*.txt",
+                          "matches 3 files");
+    // A second frame of another camera (another drive's intrinsics).
+    fs::remove(dir / "c.txt");
+    fs::rename(edited_calib("p2.txt", "P2: 7.215377000000e+02", "P2: 7.188560000000e+02"),
+               dir / "b.txt");
+    expect_one_line_error(run(import_kitti(quoted(dir / "?.txt"), work_dir() / "k2")), "b.txt",
+                          "P2 differs from that of");
+    EXPECT_FALSE(fs::exists(work_dir() / "k2" / "dataset.yaml"));
+    // A file without the road plane, and a road plane with a number missing (line 8).
+    const fs::path no_road = edited_calib("no-road.txt", "Tr_cam_to_road:", "Tr_cam_to_rood:");
+    expect_one_line_error(run(import_kitti(quoted(no_road), work_dir() / "k3")), "no-road.txt",
+                          "no 'Tr_cam_to_road' line");
+    const fs::path short_row = edited_calib("short.txt", " 2.788606298060e-01", "");
+    expect_one_line_error(run(import_kitti(quoted(short_row), work_dir() / "k4")), "short.txt:8",
+                          "expected 12 numbers, got 11");
+}
+
+}  // namespace
