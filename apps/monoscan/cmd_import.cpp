@@ -24,7 +24,13 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
         "rgbd",
         "colour + 16-bit depth pairs (TUM RGB-D, PGM/PNG): floor plane -> labels, mounting");
     r->add_option("--color", rgbd->color, "glob of colour images")->required();
-    r->add_option("--depth", rgbd->depth, "glob of 16-bit depth images (same count)")->required();
+    r->add_option("--depth", rgbd->depth,
+                  "glob of 16-bit depth images: paired by the times in the file names (TUM), "
+                  "else in sorted order (same count)")
+        ->required();
+    r->add_option("--max-time-difference", rgbd->max_time_difference_s,
+                  "seconds between a colour image and its depth image, when paired by time")
+        ->capture_default_str();
     r->add_option("--depth-scale", rgbd->depth_scale_m, "metres per depth unit (TUM: 0.0002)")
         ->required();
     r->add_option("--camera", rgbd->camera, "camera YAML (intrinsics)")->required();

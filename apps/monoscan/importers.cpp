@@ -3,9 +3,12 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -61,6 +64,76 @@ std::pair<std::vector<fs::path>, std::vector<fs::path>> paired(const std::string
                     "matches " + std::to_string(second.size()) + " files but '" + a + "' matches " +
                         std::to_string(first.size()));
     return {std::move(first), std::move(second)};
+}
+
+// The time in a file name such as TUM's "1305031102.175304.png" (the whole stem a number).
+std::optional<double> stamp_of(const fs::path& file) {
+    const std::string stem = file.stem().string();
+    double t = 0;
+    const auto [end, ec] = std::from_chars(stem.data(), stem.data() + stem.size(), t);
+    if (stem.empty() || ec != std::errc() || end != stem.data() + stem.size() || !std::isfinite(t))
+        return std::nullopt;
+    return t;
+}
+
+struct RgbdPair {
+    fs::path color, depth;
+    std::optional<double> stamp;  ///< the colour image's time, when its name gives one
+};
+
+// Colour and depth images that belong together. When every name is a time (TUM RGB-D: the two
+// cameras run unsynchronised, with different frame counts), each colour image takes the depth
+// image nearest in time within max_dt, as TUM's associate.py does: candidate pairs in order of
+// their time difference, each image used once; colour images without one are left out.
+// Otherwise the two globs pair in sorted order and their counts must agree.
+std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::string& depth_glob,
+                                 double max_dt) {
+    const auto colors = expand_glob(color_glob), depths = expand_glob(depth_glob);
+    std::vector<std::optional<double>> tc, td;
+    for (const auto& f : colors) tc.push_back(stamp_of(f));
+    for (const auto& f : depths) td.push_back(stamp_of(f));
+    const auto timed = [](const auto& v) {
+        return std::all_of(v.begin(), v.end(), [](const auto& t) { return t.has_value(); });
+    };
+    std::vector<RgbdPair> pairs;
+    if (!timed(tc) || !timed(td)) {
+        const auto [a, b] = paired(color_glob, depth_glob);
+        for (std::size_t k = 0; k < a.size(); ++k) pairs.push_back({a[k], b[k], std::nullopt});
+        return pairs;
+    }
+    std::vector<std::size_t> by_time(depths.size());
+    for (std::size_t j = 0; j < by_time.size(); ++j) by_time[j] = j;
+    std::sort(by_time.begin(), by_time.end(), [&](auto x, auto y) { return *td[x] < *td[y]; });
+    struct Candidate {
+        double dt;
+        std::size_t color, depth;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t i = 0; i < colors.size(); ++i) {
+        auto j = std::lower_bound(by_time.begin(), by_time.end(), *tc[i] - max_dt,
+                                  [&](std::size_t k, double t) { return *td[k] < t; });
+        for (; j != by_time.end() && *td[*j] <= *tc[i] + max_dt; ++j) {
+            const double dt = std::abs(*tc[i] - *td[*j]);
+            if (dt < max_dt) candidates.push_back({dt, i, *j});
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        return std::tie(x.dt, x.color, x.depth) < std::tie(y.dt, y.color, y.depth);
+    });
+    std::vector<char> color_used(colors.size(), 0), depth_used(depths.size(), 0);
+    std::vector<std::size_t> depth_of(colors.size(), depths.size());
+    for (const Candidate& c : candidates)
+        if (!color_used[c.color] && !depth_used[c.depth]) {
+            color_used[c.color] = depth_used[c.depth] = 1;
+            depth_of[c.color] = c.depth;
+        }
+    for (std::size_t i = 0; i < colors.size(); ++i)  // colour order: sorted names, so by time
+        if (depth_of[i] < depths.size()) pairs.push_back({colors[i], depths[depth_of[i]], tc[i]});
+    if (pairs.empty())
+        throw Error(depth_glob, 0,
+                    "no depth image within " + io::format_number(max_dt) +
+                        " s of any colour image (times from the file names)");
+    return pairs;
 }
 
 // A new dataset folder with the frame table filled in by the caller.
@@ -139,22 +212,30 @@ std::vector<fs::path> expand_glob(const std::string& pattern) {
 
 ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!(o.depth_scale_m > 0)) throw Error("--depth-scale must be > 0");
-    const auto [colors, depths] = paired(o.color, o.depth);
+    if (!(o.max_time_difference_s > 0)) throw Error("--max-time-difference must be > 0");
+    const std::vector<RgbdPair> pairs = rgbd_pairs(o.color, o.depth, o.max_time_difference_s);
     CameraModel cam = io::read_camera_yaml(o.camera);
     io::Dataset d = new_dataset(o.out, "rgbd", cam, o.range_max_m);
     d.info.depth_scale_m = o.depth_scale_m;
     ImportReport report;
     std::vector<CameraMounting> mountings;
-    std::vector<cv::Mat> depth_images;
-    io::Progress progress("import", colors.size(), quiet);
-    for (std::size_t k = 0; k < colors.size(); ++k) {
-        const int i = static_cast<int>(k);
-        const cv::Mat bgr = io::read_color_image(colors[k], cam.width, cam.height);
-        const cv::Mat depth = io::read_depth(depths[k], cam.width, cam.height);
+    std::vector<std::string> without_floor;  // "file: why"
+    io::Progress progress("import", pairs.size(), quiet);
+    for (const RgbdPair& pair : pairs) {
+        const int i = static_cast<int>(d.frames.size());
+        const cv::Mat bgr = io::read_color_image(pair.color, cam.width, cam.height);
+        const cv::Mat depth = io::read_depth(pair.depth, cam.width, cam.height);
         const camera::FloorPlaneFit fit = camera::fit_floor_plane(depth, o.depth_scale_m, cam);
-        if (!fit.ok()) throw Error(depths[k].string(), 0, "no floor plane: " + fit.reason);
+        progress.tick();
+        // A frame that sees no floor (a wall close up, a view of the ceiling) has no labels to
+        // give; a sequence keeps its other frames, and the report says which were left out.
+        if (!fit.ok()) {
+            without_floor.push_back(pair.depth.filename().string() + ": " + fit.reason);
+            continue;
+        }
         mountings.push_back(fit.mounting);
         io::FrameRecord rec = write_frame_image(d, bgr, i);
+        if (pair.stamp) rec.stamp = *pair.stamp;
         rec.depth = "depth/" + frame_name(i, ".png");
         io::write_depth(d.resolve(rec.depth), depth);
         // Labels with this frame's own floor: its true geometry.
@@ -165,21 +246,31 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
         fill_unknown_bottom_rim(mask);
         write_labels(d, rec, mask, frame_cam, i);
         std::ostringstream note;
-        note << colors[k].filename().string() << ": floor " << fit.inliers << " inliers, rms "
+        note << pair.color.filename().string() << ": floor " << fit.inliers << " inliers, rms "
              << std::fixed << std::setprecision(3) << fit.rms_m << " m; "
              << mounting_text(fit.mounting) << "; mask floor " << share(mask, Mask::kTraversable)
              << ", obstacle " << share(mask, Mask::kObstacle) << ", unknown "
              << share(mask, Mask::kUnknown);
         report.notes.push_back(note.str());
         d.frames.push_back(rec);
-        progress.tick();
     }
     progress.finish();
+    if (d.frames.empty())
+        throw Error(pairs.front().depth.string(), 0,
+                    "no floor plane in any depth image (" + without_floor.front() + ")");
     // One camera for the dataset: the median mounting over the frames.
     d.info.camera.mounting = median_mounting(mountings, d.info.camera.mounting);
     io::write_dataset(d);
     report.frames = static_cast<int>(d.frames.size());
     report.camera = d.info.camera;
+    if (!without_floor.empty())
+        report.notes.push_back("left out, no floor plane: " + std::to_string(without_floor.size()) +
+                               " frames (first " + without_floor.front() + ")");
+    const std::size_t unmatched = expand_glob(o.color).size() - pairs.size();
+    if (unmatched > 0)
+        report.notes.push_back("left out, no depth image within " +
+                               io::format_number(o.max_time_difference_s) +
+                               " s: " + std::to_string(unmatched) + " colour images");
     report.notes.push_back("dataset mounting (median): " + mounting_text(d.info.camera.mounting));
     return report;
 }

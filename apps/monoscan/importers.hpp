@@ -4,7 +4,8 @@
 //  - rgbd: colour + 16-bit depth pairs (TUM RGB-D, Kinect PGM/PNG). The floor plane fitted in
 //    each depth image (camera/floor_from_depth.hpp) labels floor pixels (mask) and gives that
 //    frame's mounting; the dataset's mounting is the per-field median over frames. The truth
-//    CSV is derived from the mask with the frame's own mounting (its true geometry).
+//    CSV is derived from the mask with the frame's own mounting (its true geometry). Frames in
+//    which no floor plane is found are left out (and reported).
 //  - kitti: KITTI road frames with their um_road_* label images (magenta road = traversable,
 //    red = not road, black = unknown) and calib files (P2 intrinsics; Tr_cam_to_road gives the
 //    road plane in the camera frame, hence height, pitch and roll): one for all frames, or one
@@ -31,7 +32,11 @@ struct ImportReport {
 
 struct RgbdImportOptions {
     std::string color;  ///< glob
-    std::string depth;  ///< glob, same count as color (paired in sorted order)
+    /// Glob. When every colour and depth file name is a time (TUM RGB-D), each colour image
+    /// takes the depth image nearest in time within max_time_difference_s; otherwise the two
+    /// pair in sorted order and their counts must agree.
+    std::string depth;
+    double max_time_difference_s = 0.02;  ///< TUM's associate.py default
     double depth_scale_m = 0.001;
     std::filesystem::path camera;  ///< OpenCV camera YAML (intrinsics)
     std::filesystem::path out;

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "cli_harness.hpp"
 #include "io/dataset.hpp"
@@ -102,6 +104,83 @@ TEST(ImportRgbd, ColourAndDepthCountsMustAgree) {
                             " --out " + quoted(work_dir() / "tum-bad"));
     expect_one_line_error(r, "1_depth.png", "matches 1 files but");
     EXPECT_FALSE(fs::exists(work_dir() / "tum-bad" / "dataset.yaml"));
+}
+
+fs::path tum_camera() { return fs::path(MONOSCAN_SOURCE_DIR) / "data/cameras/tum-fr2.yaml"; }
+
+std::string import_rgbd(const fs::path& color_glob, const fs::path& depth_glob,
+                        const fs::path& out) {
+    return "import rgbd --color " + quoted(color_glob) + " --depth " + quoted(depth_glob) +
+           " --depth-scale 0.0002 --camera " + quoted(tum_camera()) + " --out " + quoted(out);
+}
+
+bool same_pixels(const fs::path& a, const fs::path& b) {
+    const cv::Mat x = cv::imread(a.string(), cv::IMREAD_UNCHANGED),
+                  y = cv::imread(b.string(), cv::IMREAD_UNCHANGED);
+    return !x.empty() && x.size() == y.size() && x.type() == y.type() &&
+           cv::norm(x, y, cv::NORM_INF) == 0;
+}
+
+TEST(ImportRgbd, TumFileNamesArePairedByTime) {
+    if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
+    // A TUM-like sequence: the names are times, the two cameras run unsynchronised, and a
+    // colour image may have no depth image within 0.02 s (100.5) or lose its nearest one to a
+    // nearer colour image (200.000 loses 200.010 to 200.012).
+    const fs::path rgb = work_dir() / "tum-seq" / "rgb", depth = work_dir() / "tum-seq" / "depth";
+    fs::create_directories(rgb);
+    fs::create_directories(depth);
+    const auto put = [](const fs::path& from, const fs::path& to) {
+        fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    };
+    put(kTum / "1.png", rgb / "100.000000.png");
+    put(kTum / "2.png", rgb / "100.050000.png");
+    put(kTum / "1.png", rgb / "100.500000.png");
+    put(kTum / "1.png", rgb / "200.000000.png");
+    put(kTum / "2.png", rgb / "200.012000.png");
+    put(kTum / "1_depth.png", depth / "99.990000.png");
+    put(kTum / "2_depth.png", depth / "100.045000.png");
+    put(kTum / "1_depth.png", depth / "100.700000.png");
+    put(kTum / "2_depth.png", depth / "200.010000.png");
+    const fs::path out = work_dir() / "tum-seq-out";
+    const CmdResult r = run(import_rgbd(rgb / "*.png", depth / "*.png", out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), 3u);
+    const std::vector<double> stamps = {100.0, 100.05, 200.012};
+    const std::vector<fs::path> colors = {kTum / "1.png", kTum / "2.png", kTum / "2.png"};
+    const std::vector<fs::path> depths = {kTum / "1_depth.png", kTum / "2_depth.png",
+                                          kTum / "2_depth.png"};
+    for (int f = 0; f < 3; ++f) {
+        SCOPED_TRACE(f);
+        EXPECT_DOUBLE_EQ(d.frames[f].stamp, stamps[f]);
+        EXPECT_TRUE(same_pixels(d.resolve(d.frames[f].image), colors[f]));
+        EXPECT_TRUE(same_pixels(d.resolve(d.frames[f].depth), depths[f]));
+    }
+    EXPECT_NE(r.out.find("no depth image within 0.02 s: 2 colour images"), std::string::npos)
+        << r.out;
+    // A tighter window keeps only the pairs 2-5 ms apart.
+    const CmdResult tight = run(import_rgbd(rgb / "*.png", depth / "*.png", out.string() + "-5ms") +
+                                " --max-time-difference 0.006");
+    ASSERT_EQ(tight.code, 0) << tight.err;
+    EXPECT_EQ(monoscan::io::read_dataset(out.string() + "-5ms").frames.size(), 2u);
+}
+
+TEST(ImportRgbd, FramesWithoutAFloorAreLeftOutAndReported) {
+    if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
+    // b.png: a depth image without a reading (the sensor saw nothing in range).
+    const fs::path dir = work_dir() / "no-floor";
+    fs::create_directories(dir);
+    fs::copy_file(kTum / "1_depth.png", dir / "a.png", fs::copy_options::overwrite_existing);
+    ASSERT_TRUE(cv::imwrite((dir / "b.png").string(), cv::Mat(480, 640, CV_16UC1, cv::Scalar(0))));
+    const CmdResult r = run(import_rgbd(kTum / "[12].png", dir / "[ab].png", dir / "out"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(monoscan::io::read_dataset(dir / "out").frames.size(), 1u);
+    EXPECT_NE(r.out.find("left out, no floor plane: 1 frames (first b.png: "), std::string::npos)
+        << r.out;
+    // With no floor in any frame there is nothing to import: one line, and no dataset.
+    const CmdResult none = run(import_rgbd(kTum / "2.png", dir / "b.png", dir / "none"));
+    expect_one_line_error(none, "b.png", "no floor plane in any depth image");
+    EXPECT_FALSE(fs::exists(dir / "none" / "dataset.yaml"));
 }
 
 TEST(ImportKitti, OneCalibrationForEveryFrame) {
