@@ -20,7 +20,7 @@ include(cmake/monoscan.cmake)
 
 # Dependencies: every one is a Debian package installed by scripts/install-deps.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)   # linear algebra for poses, planes, PCA
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)  # images, calibration
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d videoio)  # images, calibration, video import
 find_package(yaml-cpp REQUIRED)                # dataset.yaml, world files, configs
 find_package(nlohmann_json 3 REQUIRED)         # scans.jsonl, eval metrics
 find_package(CLI11 REQUIRED)                   # the command-line interface

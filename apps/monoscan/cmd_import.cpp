@@ -64,6 +64,23 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
     i->add_option("--range-max", images->range_max_m, "metres, the dataset's range_max")
         ->capture_default_str();
     i->callback([images, &global] { print(import_images(*images, global.quiet), images->out); });
+
+    auto video = std::make_shared<VideoImportOptions>();
+    auto* v =
+        cmd->add_subcommand("video", "the frames of a video file, without labels (for scanning)");
+    v->add_option("--video", video->video, "video file (any format OpenCV reads: AVI, MP4, ...)")
+        ->required();
+    v->add_option("--camera", video->camera, "camera YAML with intrinsics and mounting")
+        ->required();
+    v->add_option("--out", video->out, "dataset folder to write")->required();
+    v->add_option("--every", video->every, "keep one frame in N")->capture_default_str();
+    v->add_option("--start", video->start_s, "seconds into the video of the first frame")
+        ->capture_default_str();
+    v->add_option("--max-frames", video->max_frames, "stop after N frames (0: all)")
+        ->capture_default_str();
+    v->add_option("--range-max", video->range_max_m, "metres, the dataset's range_max")
+        ->capture_default_str();
+    v->callback([video, &global] { print(import_video(*video, global.quiet), video->out); });
 }
 
 }  // namespace monoscan::cli

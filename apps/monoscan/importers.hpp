@@ -11,6 +11,7 @@
 //    road plane in the camera frame, hence height, pitch and roll): one for all frames, or one
 //    per frame, whose truth is then derived with its own mounting (as rgbd does).
 //  - images: plain images, unlabelled (for scanning only).
+//  - video: the frames of a video file, unlabelled (for scanning only).
 
 #include <filesystem>
 #include <string>
@@ -63,5 +64,18 @@ struct ImagesImportOptions {
     double range_max_m = 5.0;
 };
 ImportReport import_images(const ImagesImportOptions& options, bool quiet);
+
+struct VideoImportOptions {
+    std::filesystem::path video;   ///< any file OpenCV's video backends read (AVI, MP4, ...)
+    std::filesystem::path camera;  ///< camera YAML with intrinsics and mounting
+    std::filesystem::path out;
+    int every = 1;         ///< keep one frame in `every`
+    double start_s = 0.0;  ///< skip the frames before this time
+    int max_frames = 0;    ///< stop after this many kept frames (0: to the end)
+    double range_max_m = 5.0;
+};
+/// Unlabelled frames of a video, for scanning; each frame's stamp is its time in the video
+/// (index / frame rate).
+ImportReport import_video(const VideoImportOptions& options, bool quiet);
 
 }  // namespace monoscan::cli

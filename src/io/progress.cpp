@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -31,6 +32,7 @@ void Progress::finish() {
 
 std::string Progress::render(const std::string& label, std::size_t done, std::size_t total,
                              double seconds, int width) {
+    total = std::max(total, done);  // a total that was only an estimate (a video's frame count)
     const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
     const int filled = static_cast<int>(fraction * width + 0.5);
     std::string bar(static_cast<std::size_t>(filled), '#');

@@ -31,7 +31,8 @@ gtest_discover_tests(test_apps_sim DISCOVERY_TIMEOUT 60)
 
 # `monoscan import rgbd` and `import kitti` end to end on the real frames of ../shared/data.
 add_executable(test_apps_import import_cli_test.cpp)
-target_link_libraries(test_apps_import PRIVATE monoscan::io ${OpenCV_LIBS} GTest::gtest GTest::gtest_main)
+target_link_libraries(test_apps_import PRIVATE monoscan::io nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+                      GTest::gtest GTest::gtest_main)
 target_include_directories(test_apps_import PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
     MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "cli_harness.hpp"
 #include "io/dataset.hpp"
@@ -275,6 +277,156 @@ TEST(ImportKitti, CalibrationsThatDoNotFitAreOneLineErrors) {
     const fs::path short_row = edited_calib("short.txt", " 2.788606298060e-01", "");
     expect_one_line_error(run(import_kitti(quoted(short_row), work_dir() / "k4")), "short.txt:8",
                           "expected 12 numbers, got 11");
+}
+
+// A 320x240 MJPEG video at 10 frames/s whose frame k is a flat grey of 20 k + 10.
+fs::path grey_ramp_video(int frames) {
+    const fs::path file = work_dir() / "ramp.avi";
+    cv::VideoWriter writer(file.string(), cv::CAP_OPENCV_MJPEG,
+                           cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(320, 240));
+    EXPECT_TRUE(writer.isOpened());
+    for (int k = 0; k < frames; ++k)
+        writer.write(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(20 * k + 10)));
+    return file;
+}
+
+fs::path camera_yaml(int width, int height) {
+    const fs::path file = work_dir() / ("camera-" + std::to_string(width) + ".yaml");
+    std::ofstream(file) << "%YAML:1.0\n---\nimage_width: " << width << "\nimage_height: " << height
+                        << "\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                           "   data: [ 260., 0., 159.5, 0., 260., 119.5, 0., 0., 1. ]\n"
+                           "mount_height_m: 0.3\nmount_pitch_deg: 10\n";
+    return file;
+}
+
+std::string import_video(const fs::path& video, const fs::path& camera, const fs::path& out) {
+    return "import video --video " + quoted(video) + " --camera " + quoted(camera) + " --out " +
+           quoted(out);
+}
+
+TEST(ImportVideo, FramesBecomeADatasetWithTheirTimes) {
+    const fs::path video = grey_ramp_video(12), out = work_dir() / "video";
+    // From 0.25 s on (frame 3), one frame in three: frames 3, 6 and 9.
+    const CmdResult r =
+        run(import_video(video, camera_yaml(320, 240), out) + " --start 0.25 --every 3");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("12 frames read at 10 frames/s, kept 3"), std::string::npos) << r.out;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), 3u);
+    EXPECT_EQ(d.info.camera.width, 320);
+    EXPECT_NEAR(d.info.camera.mounting.pitch_rad * 180 / M_PI, 10.0, 1e-9);
+    for (int f = 0; f < 3; ++f) {
+        SCOPED_TRACE(f);
+        const int k = 3 + 3 * f;
+        EXPECT_DOUBLE_EQ(d.frames[f].stamp, k / 10.0);
+        const cv::Mat image = cv::imread(d.resolve(d.frames[f].image).string());
+        ASSERT_EQ(image.size(), cv::Size(320, 240));
+        EXPECT_NEAR(cv::mean(image)[1], 20 * k + 10, 3.0);  // JPEG keeps a flat grey
+        EXPECT_TRUE(d.frames[f].mask.empty());
+    }
+    const CmdResult two =
+        run(import_video(video, camera_yaml(320, 240), out.string() + "-2") + " --max-frames 2");
+    ASSERT_EQ(two.code, 0) << two.err;
+    EXPECT_EQ(monoscan::io::read_dataset(out.string() + "-2").frames.size(), 2u);
+}
+
+// Ranges of each line of a scans.jsonl ("inf" for no obstacle), and its stamps.
+struct Scans {
+    std::vector<double> stamps;
+    std::vector<std::vector<double>> ranges;
+};
+Scans read_scans(const fs::path& file) {
+    Scans s;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+        const auto j = nlohmann::json::parse(line);
+        s.stamps.push_back(j.at("stamp").get<double>());
+        std::vector<double> r;
+        for (const auto& v : j.at("ranges"))
+            r.push_back(v.is_string() ? HUGE_VAL : v.is_null() ? NAN : v.get<double>());
+        s.ranges.push_back(r);
+    }
+    return s;
+}
+
+TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
+    // Simulated frames recorded as an MJPEG video at 5 frames/s, imported and scanned: the
+    // scans carry the video's times, and most ranges are those of the frames' own scans (on
+    // these frames 83 of 96 beams within 10 cm: JPEG moves the features of a few patches).
+    const fs::path sim = work_dir() / "video-sim", model = work_dir() / "video-model.yaml";
+    ASSERT_EQ(run("sim --world lab --out " + quoted(sim) +
+                  " --frames 6 --size 320x240 --rate 1 --no-sweep --sheet-frames 0")
+                  .code,
+              0);
+    ASSERT_EQ(run("train --dataset " + quoted(sim) + " --frames 0:3 --out " + quoted(model)).code,
+              0);
+    const auto frames = monoscan::io::read_dataset(sim);
+    const fs::path video = work_dir() / "sim.avi";
+    {
+        cv::VideoWriter writer(video.string(), cv::CAP_OPENCV_MJPEG,
+                               cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 5.0,
+                               cv::Size(320, 240));
+        ASSERT_TRUE(writer.isOpened());
+        writer.set(cv::VIDEOWRITER_PROP_QUALITY, 100);
+        for (const auto& f : frames.frames) writer.write(cv::imread(frames.resolve(f.image)));
+    }
+    const fs::path camera = work_dir() / "sim-camera.yaml", imported = work_dir() / "video-ds";
+    {
+        // The simulated camera, as dataset.yaml has it.
+        std::ofstream out(camera);
+        const auto& c = frames.info.camera;
+        out << "%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\ncamera_matrix: "
+               "!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ "
+            << c.fx << ", 0., " << c.cx << ", 0., " << c.fy << ", " << c.cy
+            << ", 0., 0., 1. ]\nmount_height_m: " << c.mounting.height_m
+            << "\nmount_pitch_deg: " << c.mounting.pitch_rad * 180 / M_PI << "\n";
+    }
+    ASSERT_EQ(run(import_video(video, camera, imported) + " --range-max " +
+                  std::to_string(frames.info.range_max_m))
+                  .code,
+              0);
+    const fs::path from_video = work_dir() / "scans-video", from_frames = work_dir() / "scans-sim";
+    ASSERT_EQ(run("scan --model " + quoted(model) + " --dataset " + quoted(imported) +
+                  " --frames 3: --out " + quoted(from_video))
+                  .code,
+              0);
+    ASSERT_EQ(run("scan --model " + quoted(model) + " --dataset " + quoted(sim) +
+                  " --frames 3: --out " + quoted(from_frames))
+                  .code,
+              0);
+    const Scans v = read_scans(from_video / "scans.jsonl"),
+                f = read_scans(from_frames / "scans.jsonl");
+    ASSERT_EQ(v.stamps.size(), 3u);
+    ASSERT_EQ(f.stamps.size(), 3u);
+    int beams = 0, agree = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_DOUBLE_EQ(v.stamps[k], (3.0 + static_cast<double>(k)) / 5.0);
+        ASSERT_EQ(v.ranges[k].size(), f.ranges[k].size());
+        for (std::size_t b = 0; b < v.ranges[k].size(); ++b) {
+            const double x = v.ranges[k][b], y = f.ranges[k][b];
+            ++beams;
+            agree += (std::isinf(x) && std::isinf(y)) || std::abs(x - y) <= 0.1;
+        }
+    }
+    EXPECT_GE(agree, beams * 3 / 4) << agree << " of " << beams;
+}
+
+TEST(ImportVideo, BadInputIsOneLineAndWritesNothing) {
+    const fs::path video = grey_ramp_video(4);
+    const CmdResult size = run(import_video(video, camera_yaml(640, 480), work_dir() / "v1"));
+    expect_one_line_error(size, "ramp.avi", "frames are 320x240 but");
+    EXPECT_FALSE(fs::exists(work_dir() / "v1" / "dataset.yaml"));
+    const fs::path text = work_dir() / "not-a-video.avi";
+    std::ofstream(text) << "hello\n";
+    expect_one_line_error(run(import_video(text, camera_yaml(320, 240), work_dir() / "v2")),
+                          "not-a-video.avi", "cannot be read as a video (tried FFmpeg and MJPEG)");
+    expect_one_line_error(
+        run(import_video(video, camera_yaml(320, 240), work_dir() / "v3") + " --start 5"),
+        "ramp.avi", "no frame at or after 5 s (the video has 4 frames)");
+    const CmdResult every =
+        run(import_video(video, camera_yaml(320, 240), work_dir() / "v4") + " --every 0");
+    EXPECT_EQ(every.code, 1);
+    EXPECT_EQ(lines(every.err), 1) << every.err;
 }
 
 }  // namespace
