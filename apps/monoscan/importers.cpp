@@ -78,6 +78,25 @@ std::optional<double> stamp_of(const fs::path& file) {
     return t;
 }
 
+// When every file's name is a time: sorts the files by it (names of different widths, such as
+// 9.5 and 10.0, do not sort by time) and returns the times in that order.
+std::optional<std::vector<double>> times_of(std::vector<fs::path>& files) {
+    std::vector<std::pair<double, fs::path>> timed;
+    for (const auto& f : files) {
+        const auto t = stamp_of(f);
+        if (!t) return std::nullopt;
+        timed.emplace_back(*t, f);
+    }
+    std::stable_sort(timed.begin(), timed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<double> times;
+    for (std::size_t k = 0; k < timed.size(); ++k) {
+        times.push_back(timed[k].first);
+        files[k] = timed[k].second;
+    }
+    return times;
+}
+
 struct RgbdPair {
     fs::path color, depth;
     std::optional<double> stamp;  ///< the colour image's time, when its name gives one
@@ -90,35 +109,28 @@ struct RgbdPair {
 // Otherwise the two globs pair in sorted order and their counts must agree.
 std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::string& depth_glob,
                                  double max_dt) {
-    const auto colors = expand_glob(color_glob), depths = expand_glob(depth_glob);
-    std::vector<std::optional<double>> tc, td;
-    for (const auto& f : colors) tc.push_back(stamp_of(f));
-    for (const auto& f : depths) td.push_back(stamp_of(f));
-    const auto timed = [](const auto& v) {
-        return std::all_of(v.begin(), v.end(), [](const auto& t) { return t.has_value(); });
-    };
+    auto colors = expand_glob(color_glob), depths = expand_glob(depth_glob);
+    const auto color_times = times_of(colors), depth_times = times_of(depths);
     std::vector<RgbdPair> pairs;
-    if (!timed(tc) || !timed(td)) {
+    if (!color_times || !depth_times) {
         const auto [a, b] = paired(color_glob, depth_glob);
         for (std::size_t k = 0; k < a.size(); ++k) pairs.push_back({a[k], b[k], std::nullopt});
         return pairs;
     }
-    std::vector<std::size_t> by_time(depths.size());
-    for (std::size_t j = 0; j < by_time.size(); ++j) by_time[j] = j;
-    std::sort(by_time.begin(), by_time.end(), [&](auto x, auto y) { return *td[x] < *td[y]; });
+    const std::vector<double>& tc = *color_times;  // in time order, as colors now are
+    const std::vector<double>& td = *depth_times;
     struct Candidate {
         double dt;
         std::size_t color, depth;
     };
     std::vector<Candidate> candidates;
-    for (std::size_t i = 0; i < colors.size(); ++i) {
-        auto j = std::lower_bound(by_time.begin(), by_time.end(), *tc[i] - max_dt,
-                                  [&](std::size_t k, double t) { return *td[k] < t; });
-        for (; j != by_time.end() && *td[*j] <= *tc[i] + max_dt; ++j) {
-            const double dt = std::abs(*tc[i] - *td[*j]);
-            if (dt < max_dt) candidates.push_back({dt, i, *j});
+    for (std::size_t i = 0; i < colors.size(); ++i)
+        for (auto j = static_cast<std::size_t>(
+                 std::lower_bound(td.begin(), td.end(), tc[i] - max_dt) - td.begin());
+             j < td.size() && td[j] <= tc[i] + max_dt; ++j) {
+            const double dt = std::abs(tc[i] - td[j]);
+            if (dt < max_dt) candidates.push_back({dt, i, j});
         }
-    }
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
         return std::tie(x.dt, x.color, x.depth) < std::tie(y.dt, y.color, y.depth);
     });
@@ -129,7 +141,7 @@ std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::strin
             color_used[c.color] = depth_used[c.depth] = 1;
             depth_of[c.color] = c.depth;
         }
-    for (std::size_t i = 0; i < colors.size(); ++i)  // colour order: sorted names, so by time
+    for (std::size_t i = 0; i < colors.size(); ++i)  // in time order
         if (depth_of[i] < depths.size()) pairs.push_back({colors[i], depths[depth_of[i]], tc[i]});
     if (pairs.empty())
         throw Error(depth_glob, 0,
@@ -412,7 +424,8 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
 }
 
 ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
-    const auto images = expand_glob(o.images);
+    auto images = expand_glob(o.images);
+    const auto times = times_of(images);  // names such as TUM's 1305031102.175304.png
     const CameraModel cam = io::read_camera_yaml(o.camera);
     io::Dataset d = new_dataset(o.out, "images", cam, o.range_max_m);
     io::Progress progress("import", images.size(), quiet);
@@ -420,6 +433,7 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
         const int i = static_cast<int>(k);
         io::FrameRecord rec =
             write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
+        if (times) rec.stamp = (*times)[k];
         d.frames.push_back(rec);
         progress.tick();
     }

@@ -185,6 +185,35 @@ TEST(ImportRgbd, FramesWithoutAFloorAreLeftOutAndReported) {
     EXPECT_FALSE(fs::exists(dir / "none" / "dataset.yaml"));
 }
 
+TEST(ImportImages, NamesThatAreTimesGiveTheStampsAndTheOrder) {
+    if (!fs::exists(kTum / "1.png")) GTEST_SKIP() << "no " << kTum;
+    // 10.0 sorts before 9.5 by name; the frames go by time. Other names keep the frame index.
+    const fs::path dir = work_dir() / "timed-images";
+    fs::create_directories(dir);
+    fs::copy_file(kTum / "1.png", dir / "9.5.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(kTum / "2.png", dir / "10.0.png", fs::copy_options::overwrite_existing);
+    const std::string camera = " --camera " + quoted(tum_camera());
+    ASSERT_EQ(run("import images --images " + quoted(dir / "*.png") + camera + " --out " +
+                  quoted(dir / "out"))
+                  .code,
+              0);
+    const auto d = monoscan::io::read_dataset(dir / "out");
+    ASSERT_EQ(d.frames.size(), 2u);
+    EXPECT_DOUBLE_EQ(d.frames[0].stamp, 9.5);
+    EXPECT_DOUBLE_EQ(d.frames[1].stamp, 10.0);
+    EXPECT_TRUE(same_pixels(d.resolve(d.frames[0].image), kTum / "1.png"));
+    EXPECT_TRUE(same_pixels(d.resolve(d.frames[1].image), kTum / "2.png"));
+    fs::copy_file(kTum / "1.png", dir / "a.jpeg.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(kTum / "2.png", dir / "b.jpeg.png", fs::copy_options::overwrite_existing);
+    ASSERT_EQ(run("import images --images " + quoted(dir / "?.jpeg.png") + camera + " --out " +
+                  quoted(dir / "plain"))
+                  .code,
+              0);
+    const auto plain = monoscan::io::read_dataset(dir / "plain");
+    ASSERT_EQ(plain.frames.size(), 2u);
+    EXPECT_DOUBLE_EQ(plain.frames[1].stamp, 1.0);
+}
+
 TEST(ImportKitti, OneCalibrationForEveryFrame) {
     if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
     const fs::path out = work_dir() / "kitti-one";
