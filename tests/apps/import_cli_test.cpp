@@ -190,27 +190,27 @@ TEST(ImportImages, NamesThatAreTimesGiveTheStampsAndTheOrder) {
     // 10.0 sorts before 9.5 by name; the frames go by time. Other names keep the frame index.
     const fs::path dir = work_dir() / "timed-images";
     fs::create_directories(dir);
-    fs::copy_file(kTum / "1.png", dir / "9.5.png", fs::copy_options::overwrite_existing);
-    fs::copy_file(kTum / "2.png", dir / "10.0.png", fs::copy_options::overwrite_existing);
-    const std::string camera = " --camera " + quoted(tum_camera());
-    ASSERT_EQ(run("import images --images " + quoted(dir / "*.png") + camera + " --out " +
-                  quoted(dir / "out"))
-                  .code,
-              0);
-    const auto d = monoscan::io::read_dataset(dir / "out");
+    // Imports copies of 1.png and 2.png named `first` and `second`.
+    const auto import_pair = [&](const std::string& first, const std::string& second) {
+        const fs::path in = dir / (first + "-in"), out = dir / (first + "-out");
+        fs::create_directories(in);
+        fs::copy_file(kTum / "1.png", in / first, fs::copy_options::overwrite_existing);
+        fs::copy_file(kTum / "2.png", in / second, fs::copy_options::overwrite_existing);
+        EXPECT_EQ(run("import images --images " + quoted(in / "*.png") + " --camera " +
+                      quoted(tum_camera()) + " --out " + quoted(out))
+                      .code,
+                  0);
+        return monoscan::io::read_dataset(out);
+    };
+    const auto d = import_pair("9.5.png", "10.0.png");
     ASSERT_EQ(d.frames.size(), 2u);
     EXPECT_DOUBLE_EQ(d.frames[0].stamp, 9.5);
     EXPECT_DOUBLE_EQ(d.frames[1].stamp, 10.0);
     EXPECT_TRUE(same_pixels(d.resolve(d.frames[0].image), kTum / "1.png"));
     EXPECT_TRUE(same_pixels(d.resolve(d.frames[1].image), kTum / "2.png"));
-    fs::copy_file(kTum / "1.png", dir / "a.jpeg.png", fs::copy_options::overwrite_existing);
-    fs::copy_file(kTum / "2.png", dir / "b.jpeg.png", fs::copy_options::overwrite_existing);
-    ASSERT_EQ(run("import images --images " + quoted(dir / "?.jpeg.png") + camera + " --out " +
-                  quoted(dir / "plain"))
-                  .code,
-              0);
-    const auto plain = monoscan::io::read_dataset(dir / "plain");
+    const auto plain = import_pair("a.png", "b.png");
     ASSERT_EQ(plain.frames.size(), 2u);
+    EXPECT_DOUBLE_EQ(plain.frames[0].stamp, 0.0);
     EXPECT_DOUBLE_EQ(plain.frames[1].stamp, 1.0);
 }
 
