@@ -56,8 +56,12 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
     k->callback([kitti, &global] { print(import_kitti(*kitti, global.quiet), kitti->out); });
 
     auto images = std::make_shared<ImagesImportOptions>();
-    auto* i = cmd->add_subcommand("images", "plain images without labels (for scanning)");
+    auto* i = cmd->add_subcommand(
+        "images", "plain images (for scanning), or with hand-made masks (for training)");
     i->add_option("--images", images->images, "glob of colour images")->required();
+    i->add_option("--masks", images->masks,
+                  "glob of hand-made masks, one per image in name order (255 floor, 0 obstacle, "
+                  "128 unknown)");
     i->add_option("--camera", images->camera, "camera YAML with intrinsics and mounting")
         ->required();
     i->add_option("--out", images->out, "dataset folder to write")->required();

@@ -424,22 +424,45 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
 }
 
 ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
-    auto images = expand_glob(o.images);
-    const auto times = times_of(images);  // names such as TUM's 1305031102.175304.png
+    // Hand-made masks pair with the images in name order, as the other importers pair files.
+    std::vector<fs::path> images, masks;
+    if (o.masks.empty())
+        images = expand_glob(o.images);
+    else
+        std::tie(images, masks) = paired(o.images, o.masks);
+    std::vector<std::optional<double>> stamps;
+    for (const auto& f : images) stamps.push_back(stamp_of(f));
+    // Names that are all times (a TUM sequence's rgb/ folder) order the frames by time.
+    std::vector<std::size_t> order(images.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const bool timed =
+        std::all_of(stamps.begin(), stamps.end(), [](const auto& t) { return t.has_value(); });
+    if (timed)
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return *stamps[a] < *stamps[b]; });
     const CameraModel cam = io::read_camera_yaml(o.camera);
-    io::Dataset d = new_dataset(o.out, "images", cam, o.range_max_m);
+    io::Dataset d =
+        new_dataset(o.out, o.masks.empty() ? "images" : "images + masks", cam, o.range_max_m);
+    ImportReport report;
     io::Progress progress("import", images.size(), quiet);
-    for (std::size_t k = 0; k < images.size(); ++k) {
-        const int i = static_cast<int>(k);
+    for (const std::size_t k : order) {
+        const int i = static_cast<int>(d.frames.size());
         io::FrameRecord rec =
             write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
-        if (times) rec.stamp = (*times)[k];
+        if (timed) rec.stamp = *stamps[k];
+        if (!masks.empty()) {
+            const Mask mask = io::read_mask(masks[k], cam.width, cam.height);
+            write_labels(d, rec, mask, cam, i);
+            report.notes.push_back(
+                images[k].filename().string() + " + " + masks[k].filename().string() + ": floor " +
+                share(mask, Mask::kTraversable) + ", obstacle " + share(mask, Mask::kObstacle) +
+                ", unknown " + share(mask, Mask::kUnknown));
+        }
         d.frames.push_back(rec);
         progress.tick();
     }
     progress.finish();
     io::write_dataset(d);
-    ImportReport report;
     report.frames = static_cast<int>(d.frames.size());
     report.camera = cam;
     return report;

@@ -10,7 +10,8 @@
 //    red = not road, black = unknown) and calib files (P2 intrinsics; Tr_cam_to_road gives the
 //    road plane in the camera frame, hence height, pitch and roll): one for all frames, or one
 //    per frame, whose truth is then derived with its own mounting (as rgbd does).
-//  - images: plain images, unlabelled (for scanning only).
+//  - images: plain images, unlabelled (for scanning), or with hand-made masks (for training and
+//    evaluation).
 //  - video: the frames of a video file, unlabelled (for scanning only).
 
 #include <filesystem>
@@ -59,6 +60,9 @@ ImportReport import_kitti(const KittiImportOptions& options, bool quiet);
 
 struct ImagesImportOptions {
     std::string images;  ///< glob
+    /// Optional glob of hand-made masks (255 floor, 0 obstacle, 128 unknown), one per image,
+    /// paired in sorted name order; each frame's truth is derived from its mask and the camera.
+    std::string masks;
     std::filesystem::path camera;
     std::filesystem::path out;
     double range_max_m = 5.0;

@@ -378,18 +378,100 @@ Scans read_scans(const fs::path& file) {
     return s;
 }
 
+// A camera YAML with a dataset's intrinsics, distortion and mounting.
+fs::path camera_yaml_of(const monoscan::io::Dataset& d) {
+    const fs::path file = work_dir() / (d.info.name + "-camera.yaml");
+    const auto& c = d.info.camera;
+    std::ofstream out(file);
+    out.precision(17);
+    out << "%YAML:1.0\n---\nimage_width: " << c.width << "\nimage_height: " << c.height
+        << "\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ " << c.fx
+        << ", 0., " << c.cx << ", 0., " << c.fy << ", " << c.cy
+        << ", 0., 0., 1. ]\ndistortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n"
+           "   dt: d\n   data: [ "
+        << c.distortion[0] << ", " << c.distortion[1] << ", " << c.distortion[2] << ", "
+        << c.distortion[3] << ", " << c.distortion[4]
+        << " ]\nmount_height_m: " << c.mounting.height_m
+        << "\nmount_pitch_deg: " << c.mounting.pitch_rad * 180 / M_PI << "\n";
+    return file;
+}
+
+// A small simulated lab dataset (6 frames, 320x240), made once per test process.
+const monoscan::io::Dataset& small_sim() {
+    static const monoscan::io::Dataset d = [] {
+        const fs::path dir = work_dir() / "small-sim";
+        EXPECT_EQ(run("sim --world lab --out " + quoted(dir) +
+                      " --frames 6 --size 320x240 --rate 1 --no-sweep --sheet-frames 0")
+                      .code,
+                  0);
+        return monoscan::io::read_dataset(dir);
+    }();
+    return d;
+}
+
+TEST(ImportImages, HandMadeMasksGiveTheLabelsAndTheTruth) {
+    // The simulator's images and masks, brought in as a user brings photos and masks painted by
+    // hand: the masks are kept, and each column's truth is the one the simulator derives.
+    const auto& sim = small_sim();
+    const fs::path out = work_dir() / "hand-masks";
+    const CmdResult r =
+        run("import images --images " + quoted(sim.root / "images/*.png") + " --masks " +
+            quoted(sim.root / "masks/*.png") + " --camera " + quoted(camera_yaml_of(sim)) +
+            " --out " + quoted(out) + " --range-max " + std::to_string(sim.info.range_max_m));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("000000.png + 000000.png: floor "), std::string::npos) << r.out;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), sim.frames.size());
+    const int w = sim.info.camera.width;
+    int columns = 0, same_row = 0, same_range = 0;
+    for (std::size_t f = 0; f < d.frames.size(); ++f) {
+        EXPECT_TRUE(same_pixels(d.resolve(d.frames[f].mask), sim.resolve(sim.frames[f].mask)));
+        const auto a = monoscan::io::read_column_truth(d.resolve(d.frames[f].truth), w);
+        const auto b = monoscan::io::read_column_truth(sim.resolve(sim.frames[f].truth), w);
+        for (int c = 0; c < w; ++c) {
+            ++columns;
+            same_row += a.boundary_row[c] == b.boundary_row[c] ||
+                        (std::isnan(a.boundary_row[c]) && std::isnan(b.boundary_row[c]));
+            const double x = a.floor_range_m[c], y = b.floor_range_m[c];
+            same_range += (std::isinf(x) && std::isinf(y)) || (std::isnan(x) && std::isnan(y)) ||
+                          std::abs(x - y) <= 0.05 * y;
+        }
+    }
+    // The simulator's truth comes from its geometry, a mask's from its pixels: they agree on
+    // all but a few columns (a boundary inside a pixel, a far foot beyond range_max).
+    EXPECT_GE(same_row, columns * 95 / 100) << same_row << " of " << columns;
+    EXPECT_GE(same_range, columns * 95 / 100) << same_range << " of " << columns;
+}
+
+TEST(ImportImages, MasksThatDoNotFitAreOneLineErrors) {
+    const auto& sim = small_sim();
+    const std::string images = " --images " + quoted(sim.root / "images/*.png");
+    const std::string camera = " --camera " + quoted(camera_yaml_of(sim));
+    // One mask for six images.
+    expect_one_line_error(
+        run("import images" + images + " --masks " + quoted(sim.root / "masks/000000.png") +
+            camera + " --out " + quoted(work_dir() / "m1")),
+        "000000.png", "matches 1 files but");
+    // A mask of another size.
+    const fs::path masks = work_dir() / "small-masks";
+    fs::create_directories(masks);
+    for (const auto& f : sim.frames)
+        cv::imwrite((masks / fs::path(f.mask).filename()).string(),
+                    cv::Mat(120, 160, CV_8UC1, cv::Scalar(255)));
+    expect_one_line_error(run("import images" + images + " --masks " + quoted(masks / "*.png") +
+                              camera + " --out " + quoted(work_dir() / "m2")),
+                          "000000.png", "320x240");
+    EXPECT_FALSE(fs::exists(work_dir() / "m2" / "dataset.yaml"));
+}
+
 TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
     // Simulated frames recorded as an MJPEG video at 5 frames/s, imported and scanned: the
     // scans carry the video's times, and most ranges are those of the frames' own scans (on
-    // these frames 83 of 96 beams within 10 cm: JPEG moves the features of a few patches).
-    const fs::path sim = work_dir() / "video-sim", model = work_dir() / "video-model.yaml";
-    ASSERT_EQ(run("sim --world lab --out " + quoted(sim) +
-                  " --frames 6 --size 320x240 --rate 1 --no-sweep --sheet-frames 0")
-                  .code,
-              0);
+    // these frames 93 of 96 beams within 10 cm: JPEG moves the features of a few patches).
+    const auto& frames = small_sim();
+    const fs::path sim = frames.root, model = work_dir() / "video-model.yaml";
     ASSERT_EQ(run("train --dataset " + quoted(sim) + " --frames 0:3 --out " + quoted(model)).code,
               0);
-    const auto frames = monoscan::io::read_dataset(sim);
     const fs::path video = work_dir() / "sim.avi";
     {
         cv::VideoWriter writer(video.string(), cv::CAP_OPENCV_MJPEG,
@@ -399,17 +481,7 @@ TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
         writer.set(cv::VIDEOWRITER_PROP_QUALITY, 100);
         for (const auto& f : frames.frames) writer.write(cv::imread(frames.resolve(f.image)));
     }
-    const fs::path camera = work_dir() / "sim-camera.yaml", imported = work_dir() / "video-ds";
-    {
-        // The simulated camera, as dataset.yaml has it.
-        std::ofstream out(camera);
-        const auto& c = frames.info.camera;
-        out << "%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\ncamera_matrix: "
-               "!!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ "
-            << c.fx << ", 0., " << c.cx << ", 0., " << c.fy << ", " << c.cy
-            << ", 0., 0., 1. ]\nmount_height_m: " << c.mounting.height_m
-            << "\nmount_pitch_deg: " << c.mounting.pitch_rad * 180 / M_PI << "\n";
-    }
+    const fs::path camera = camera_yaml_of(frames), imported = work_dir() / "video-ds";
     ASSERT_EQ(run(import_video(video, camera, imported) + " --range-max " +
                   std::to_string(frames.info.range_max_m))
                   .code,
@@ -437,7 +509,7 @@ TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
             agree += (std::isinf(x) && std::isinf(y)) || std::abs(x - y) <= 0.1;
         }
     }
-    EXPECT_GE(agree, beams * 3 / 4) << agree << " of " << beams;
+    EXPECT_GE(agree, beams * 9 / 10) << agree << " of " << beams;
 }
 
 TEST(ImportVideo, BadInputIsOneLineAndWritesNothing) {
