@@ -18,6 +18,9 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
         ->capture_default_str();
     cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->add_flag("--pictures", o->pictures,
+                  "also write pictures/<frame>.png: the boundary over the image and the scan "
+                  "from above");
     cmd->callback([o, &global] {
         const ScanReport r = run_scan(*o, global.quiet);
         std::cout << "scanned " << r.frames << " frames, " << r.beams << " beams each, median "

@@ -366,6 +366,12 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         }
         fp.raw_boundary = result.boundary.raw_rows;
         patch_records.push_back(std::move(fp));
+        if (o.pictures) {
+            std::ostringstream name;
+            name << std::setw(6) << std::setfill('0') << i << ".png";
+            io::write_image_atomic(o.out / "pictures" / name.str(),
+                                   io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan));
+        }
         progress.tick();
     }
     progress.finish();

@@ -72,6 +72,7 @@ struct ScanOptions {
     std::string frames;
     std::string columns = "32";  ///< N or "all"
     std::filesystem::path out;
+    bool pictures = false;  ///< also <out>/pictures/<frame>.png: boundary over image + scan plot
 };
 struct ScanReport {
     int frames = 0;

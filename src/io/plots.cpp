@@ -192,4 +192,80 @@ cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns
     return out;
 }
 
+ScanPlotFrame scan_plot_frame(int size_px, double range_max_m) {
+    const double margin = 0.06 * size_px;
+    ScanPlotFrame f;
+    f.robot = {0.5 * size_px, size_px - margin};
+    f.pixels_per_m = (size_px - 2 * margin) / range_max_m;
+    return f;
+}
+
+cv::Mat draw_scan(const RangeScan& scan, int size_px) {
+    if (size_px < 64) throw std::invalid_argument("draw_scan: size below 64 pixels");
+    if (!(scan.range_max > 0) || !std::isfinite(scan.range_max))
+        throw std::invalid_argument("draw_scan: range_max must be positive and finite");
+    cv::Mat img(size_px, size_px, CV_8UC3, cv::Scalar(255, 255, 255));
+    const ScanPlotFrame f = scan_plot_frame(size_px, scan.range_max);
+    const auto px = [&](double r, double a) {
+        const cv::Point2d p = f.to_pixel(r * std::cos(a), r * std::sin(a));
+        return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    };
+    const cv::Point robot(static_cast<int>(std::lround(f.robot.x)),
+                          static_cast<int>(std::lround(f.robot.y)));
+    // Range rings every metre (every 5 m past 10 m), labelled along the forward axis.
+    const double step = scan.range_max > 10 ? 5.0 : 1.0;
+    for (double r = step; r <= scan.range_max + 1e-9; r += step) {
+        const int radius = static_cast<int>(std::lround(r * f.pixels_per_m));
+        cv::circle(img, robot, radius, cv::Scalar(225, 225, 225), 1, cv::LINE_AA);
+        char label[16];
+        std::snprintf(label, sizeof label, "%g m", r);
+        text(img, label, {robot.x + 4, robot.y - radius - 3}, 0.4, kGrey);
+    }
+    if (scan.size() > 0) {
+        // The field of view's edges, then free beams, then hits on top.
+        for (const double a : {scan.angle(0), scan.angle_max()})
+            cv::line(img, robot, px(scan.range_max, a), cv::Scalar(200, 200, 200), 1, cv::LINE_AA);
+        for (std::size_t i = 0; i < scan.size(); ++i)
+            if (scan.is_free(i))
+                cv::line(img, robot, px(scan.range_max, scan.angle(i)), cv::Scalar(170, 230, 170),
+                         1, cv::LINE_AA);
+        std::vector<cv::Point> run;
+        const cv::Scalar red(0, 0, 255);
+        const auto flush = [&] {
+            if (run.size() > 1) cv::polylines(img, run, false, red, 1, cv::LINE_AA);
+            for (const auto& p : run) cv::circle(img, p, 2, red, cv::FILLED, cv::LINE_AA);
+            run.clear();
+        };
+        // Neighbouring hits are joined only where their ranges are close (one surface); a jump
+        // from a leg to the wall behind it stays a gap, as a laser scan plot shows it.
+        for (std::size_t i = 0; i < scan.size(); ++i) {
+            if (!scan.is_hit(i)) {
+                flush();
+                continue;
+            }
+            if (!run.empty() && std::abs(scan.ranges[i] - scan.ranges[i - 1]) >
+                                    0.1 + 0.05 * std::min(scan.ranges[i], scan.ranges[i - 1]))
+                flush();
+            run.push_back(px(scan.ranges[i], scan.angle(i)));
+        }
+        flush();
+    }
+    cv::circle(img, robot, 4, kBlack, cv::FILLED, cv::LINE_AA);
+    draw_legend(img, {{cv::Scalar(0, 0, 255), "obstacle"}, {cv::Scalar(170, 230, 170), "free"}});
+    return img;
+}
+
+cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
+                     std::span<const float> rows, const RangeScan& scan) {
+    cv::Mat left = to_bgr(image);
+    draw_polyline(left, columns, rows, cv::Scalar(0, 0, 255), 2);
+    draw_legend(left, {{cv::Scalar(0, 0, 255), "found boundary"}});
+    if (left.rows < 64)  // a thumbnail: white below it, as high as the smallest plot
+        cv::copyMakeBorder(left, left, 0, 64 - left.rows, 0, 0, cv::BORDER_CONSTANT,
+                           cv::Scalar(255, 255, 255));
+    cv::Mat out;
+    cv::hconcat(left, draw_scan(scan, left.rows), out);
+    return out;
+}
+
 }  // namespace monoscan::io

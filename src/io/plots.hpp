@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/range_scan.hpp"
+
 namespace monoscan::io {
 
 struct HistogramStyle {
@@ -50,5 +52,29 @@ void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::stri
 cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns,
                          std::span<const float> true_rows, std::span<const int> found_columns,
                          std::span<const float> found_rows);
+
+/// Where draw_scan puts the robot and how many pixels a metre is (for tests and annotations).
+struct ScanPlotFrame {
+    cv::Point2d robot;  ///< pixel of the robot's origin (bottom centre)
+    double pixels_per_m = 0.0;
+    /// Pixel of a point (x forward, y left, metres): forward is up, left is left.
+    cv::Point2d to_pixel(double x_m, double y_m) const {
+        return {robot.x - y_m * pixels_per_m, robot.y - x_m * pixels_per_m};
+    }
+};
+/// The frame of a size x size scan plot that shows ranges up to range_max.
+ScanPlotFrame scan_plot_frame(int size_px, double range_max_m);
+
+/// A top-down plot of a scan (the robot at the bottom centre, forward up, ROS bearings counter-
+/// clockwise from forward): range rings every metre, the field of view, free beams (+inf) as
+/// light green rays to range_max, hits as red points joined where neighbours hit, NaN beams
+/// left out. size_px x size_px, BGR. Throws std::invalid_argument when size_px < 64 or the
+/// scan's range_max is not positive and finite.
+cv::Mat draw_scan(const RangeScan& scan, int size_px);
+
+/// What `monoscan scan --pictures` writes per frame: the image with the found boundary (red),
+/// and beside it the scan from above (draw_scan, as high as the image).
+cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
+                     std::span<const float> rows, const RangeScan& scan);
 
 }  // namespace monoscan::io

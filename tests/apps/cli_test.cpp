@@ -173,6 +173,22 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     EXPECT_TRUE(fs::exists(json.parent_path() / "overlays" / "000003.png"));
 }
 
+TEST_F(Cli, ScanPicturesShowTheBoundaryAndTheScan) {
+    const fs::path plain = work_dir() / "scans-plain", pictured = work_dir() / "scans-pictures";
+    const std::string args = "scan --model '" + model().string() + "' --dataset '" +
+                             data().string() + "' --frames 4:6 --columns 16 --out ";
+    ASSERT_EQ(run(args + "'" + plain.string() + "'").code, 0);
+    ASSERT_EQ(run(args + "'" + pictured.string() + "' --pictures").code, 0);
+    EXPECT_FALSE(fs::exists(plain / "pictures"));
+    // Pictures are extra: the scans are the same with or without them.
+    EXPECT_EQ(slurp(plain / "scans.jsonl"), slurp(pictured / "scans.jsonl"));
+    for (const char* name : {"000004.png", "000005.png"}) {
+        const cv::Mat pic = cv::imread((pictured / "pictures" / name).string());
+        ASSERT_FALSE(pic.empty()) << name;
+        EXPECT_EQ(pic.size(), cv::Size(320 + 240, 240)) << name;  // the image, then the plot
+    }
+}
+
 TEST_F(Cli, FeatureStudyPrintsATable) {
     // With a smoothing and an augmentation other than the defaults, which the suggestion must
     // then carry.

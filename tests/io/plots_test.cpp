@@ -63,5 +63,78 @@ TEST(TintRect, BlendsAndClips) {
     EXPECT_EQ(img.at<cv::Vec3b>(2, 2), cv::Vec3b(0, 0, 0));
 }
 
+RangeScan three_beams() {
+    RangeScan scan;
+    scan.angle_min = 0.3;  // left, straight ahead, right
+    scan.angle_increment = -0.3;
+    scan.range_max = 4.0;
+    scan.ranges = {2.0f, std::numeric_limits<float>::infinity(),
+                   std::numeric_limits<float>::quiet_NaN()};
+    return scan;
+}
+
+// The pixel (rounded) of the point at range r, bearing a, in a draw_scan of this size.
+cv::Vec3b pixel_at(const cv::Mat& img, double r, double a, double range_max) {
+    const cv::Point2d p =
+        scan_plot_frame(img.cols, range_max).to_pixel(r * std::cos(a), r * std::sin(a));
+    return img.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)),
+                             static_cast<int>(std::lround(p.x)));
+}
+
+TEST(DrawScan, HitsAreRedFreeBeamsGreenAndInvalidBeamsLeftOut) {
+    const RangeScan scan = three_beams();
+    const cv::Mat img = draw_scan(scan, 300);
+    ASSERT_EQ(img.type(), CV_8UC3);
+    ASSERT_EQ(img.size(), cv::Size(300, 300));
+    // The hit: red, 2 m out and to the left (forward is up, left is left).
+    const cv::Vec3b hit = pixel_at(img, 2.0, 0.3, 4.0);
+    EXPECT_GT(hit[2], 200);
+    EXPECT_LT(hit[0], 80);
+    const ScanPlotFrame frame = scan_plot_frame(300, 4.0);
+    const cv::Point2d p = frame.to_pixel(2.0 * std::cos(0.3), 2.0 * std::sin(0.3));
+    EXPECT_NEAR(p.x, frame.robot.x - 2.0 * std::sin(0.3) * frame.pixels_per_m, 1e-9);
+    EXPECT_LT(p.x, frame.robot.x);
+    EXPECT_NEAR(p.y, frame.robot.y - 2.0 * std::cos(0.3) * frame.pixels_per_m, 1e-9);
+    // 4 m (range_max) fits between the robot and the top edge.
+    EXPECT_GT(frame.robot.y - 4.0 * frame.pixels_per_m, 0.0);
+    // The free beam: light green along the forward axis, beyond the hit's range as well.
+    for (const double r : {1.5, 3.3}) {
+        const cv::Vec3b free = pixel_at(img, r, 0.0, 4.0);
+        EXPECT_GT(free[1], free[2] + 30) << r;
+        EXPECT_GT(free[1], free[0] + 30) << r;
+    }
+    // The NaN beam (along the field of view's right edge, a grey line): neither red nor green.
+    const cv::Vec3b none = pixel_at(img, 2.5, -0.3, 4.0);
+    EXPECT_EQ(none[0], none[1]);
+    EXPECT_EQ(none[1], none[2]);
+}
+
+TEST(DrawScan, RefusesWhatItCannotDraw) {
+    RangeScan scan = three_beams();
+    EXPECT_THROW(draw_scan(scan, 32), std::invalid_argument);
+    scan.range_max = std::numeric_limits<double>::infinity();
+    EXPECT_THROW(draw_scan(scan, 200), std::invalid_argument);
+}
+
+TEST(ScanPicture, TheImageWithItsBoundaryBesideTheScan) {
+    const cv::Mat image(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+    const std::vector<int> columns = {10, 160, 310};
+    const std::vector<float> rows = {100.f, 120.f, std::numeric_limits<float>::quiet_NaN()};
+    const cv::Mat pic = scan_picture(image, columns, rows, three_beams());
+    ASSERT_EQ(pic.size(), cv::Size(320 + 240, 240));
+    // The boundary is drawn in red over the image, and the right part is the scan plot.
+    const cv::Vec3b on_line = pic.at<cv::Vec3b>(110, 85);
+    EXPECT_GT(on_line[2], 200);
+    EXPECT_LT(on_line[1], 80);
+    EXPECT_EQ(pic.at<cv::Vec3b>(200, 20), cv::Vec3b(90, 90, 90));
+    const cv::Mat right = pic(cv::Rect(320, 0, 240, 240));
+    cv::Mat diff;
+    cv::absdiff(right, draw_scan(three_beams(), 240), diff);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
+    // A thumbnail lower than the smallest plot is padded below.
+    EXPECT_EQ(scan_picture(cv::Mat(40, 60, CV_8UC3), {}, {}, three_beams()).size(),
+              cv::Size(60 + 64, 64));
+}
+
 }  // namespace
 }  // namespace monoscan::io
