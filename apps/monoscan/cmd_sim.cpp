@@ -22,6 +22,7 @@
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
 #include "io/progress.hpp"
+#include "io/staged_dataset.hpp"
 #include "io/world_yaml.hpp"
 #include "sim/builtin_worlds.hpp"
 #include "sim/contact_sheet.hpp"
@@ -152,8 +153,10 @@ void run_sim(const SimOptions& o, bool quiet) {
         throw Error(source, 0, std::string("start/waypoints: ") + e.what());
     }
 
+    io::StagedDataset staged(o.out);  // the files go into place only when all are written
+    const std::filesystem::path& out = staged.path();
     io::Dataset dataset;
-    dataset.root = o.out;
+    dataset.root = out;
     dataset.info.name = world.name;
     dataset.info.source = "sim:" + world.name + " seed " + std::to_string(o.seed) + " " + kind;
     dataset.info.camera = cam;
@@ -190,16 +193,16 @@ void run_sim(const SimOptions& o, bool quiet) {
         rec.mask = "masks/" + frame_name(i, ".png");
         rec.depth = "depth/" + frame_name(i, ".png");
         rec.truth = "truth/" + frame_name(i, ".csv");
-        io::write_image_atomic(o.out / rec.image, frame.image);
+        io::write_image_atomic(out / rec.image, frame.image);
         const cv::Mat mask(frame.mask.height, frame.mask.width, CV_8UC1, frame.mask.data.data());
-        io::write_image_atomic(o.out / rec.mask, mask);
-        io::write_image_atomic(o.out / rec.depth, frame.depth_mm);
-        io::write_column_truth(o.out / rec.truth,
+        io::write_image_atomic(out / rec.mask, mask);
+        io::write_image_atomic(out / rec.depth, frame.depth_mm);
+        io::write_column_truth(out / rec.truth,
                                {frame.boundary_row, frame.floor_range_m, frame.thin_leg});
         if (!o.no_sweep) {
             sim::Rng sweep_rng(frame_seed ^ 3u);
             io::write_file_atomic(
-                o.out / "sweeps" / frame_name(i, ".ply"),
+                out / "sweeps" / frame_name(i, ".ply"),
                 ply_bytes(sim::simulate_sweep(renderer.scene(), pose, sweep, sweep_rng)));
         }
         const Pose2 odom = odometry.update(pose, odom_rng);
@@ -227,10 +230,10 @@ void run_sim(const SimOptions& o, bool quiet) {
             sheet.push_back(std::move(frame));
         progress.tick();
     }
-    io::write_carmen(o.out / "laser.carmen", log);
+    io::write_carmen(out / "laser.carmen", log);
     io::write_dataset(dataset);
     if (!sheet.empty()) {
-        const auto path = o.contact_sheet.empty() ? o.out / "contact_sheet.png" : o.contact_sheet;
+        const auto path = o.contact_sheet.empty() ? out / "contact_sheet.png" : o.contact_sheet;
         // Maximum PNG compression: contact sheets go into docs, where size matters.
         const cv::Mat image =
             sim::contact_sheet(sheet, 2, o.sheet_scale, true, renderer.omni_ring());
@@ -240,6 +243,7 @@ void run_sim(const SimOptions& o, bool quiet) {
         });
     }
     progress.finish();
+    staged.commit();
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "io/dataset.hpp"
 #include "io/images.hpp"
 #include "io/progress.hpp"
+#include "io/staged_dataset.hpp"
 #include "io/text.hpp"
 #include "pipeline/evaluation.hpp"
 
@@ -150,12 +151,13 @@ std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::strin
     return pairs;
 }
 
-// A new dataset folder with the frame table filled in by the caller.
-io::Dataset new_dataset(const fs::path& out, const std::string& source, const CameraModel& cam,
-                        double range_max_m) {
+// A new dataset, written into `staged` (which the caller commits when every file is written),
+// with the frame table filled in by the caller.
+io::Dataset new_dataset(const io::StagedDataset& staged, const std::string& source,
+                        const CameraModel& cam, double range_max_m) {
     io::Dataset d;
-    d.root = out;
-    d.info.name = out.filename().string();
+    d.root = staged.path();
+    d.info.name = staged.target().filename().string();
     d.info.source = source;
     d.info.camera = cam;
     d.info.range_max_m = range_max_m;
@@ -229,7 +231,8 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!(o.max_time_difference_s > 0)) throw Error("--max-time-difference must be > 0");
     const std::vector<RgbdPair> pairs = rgbd_pairs(o.color, o.depth, o.max_time_difference_s);
     CameraModel cam = io::read_camera_yaml(o.camera);
-    io::Dataset d = new_dataset(o.out, "rgbd", cam, o.range_max_m);
+    io::StagedDataset staged(o.out);  // the files go into place only when all are written
+    io::Dataset d = new_dataset(staged, "rgbd", cam, o.range_max_m);
     d.info.depth_scale_m = o.depth_scale_m;
     ImportReport report;
     std::vector<CameraMounting> mountings;
@@ -275,6 +278,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     // One camera for the dataset: the median mounting over the frames.
     d.info.camera.mounting = median_mounting(mountings, d.info.camera.mounting);
     io::write_dataset(d);
+    staged.commit();
     report.frames = static_cast<int>(d.frames.size());
     report.camera = d.info.camera;
     if (!without_floor.empty())
@@ -378,7 +382,8 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
                         std::to_string(images.size()) + ")");
     const cv::Mat first = io::read_color_image(images.front());
     const CameraModel cam = kitti_camera(calibs.front(), first.cols, first.rows);
-    io::Dataset d = new_dataset(o.out, "kitti-road", cam, o.range_max_m);
+    io::StagedDataset staged(o.out);
+    io::Dataset d = new_dataset(staged, "kitti-road", cam, o.range_max_m);
     // Every calibration is read before anything is written.
     std::vector<CameraModel> frame_cams;
     std::vector<CameraMounting> mountings;
@@ -415,6 +420,7 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
     progress.finish();
     d.info.camera.mounting = median_mounting(mountings, cam.mounting);
     io::write_dataset(d);
+    staged.commit();
     report.frames = static_cast<int>(d.frames.size());
     report.camera = d.info.camera;
     report.notes.push_back(std::string(calibs.size() > 1 ? "dataset mounting (median): "
@@ -441,8 +447,9 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
         std::stable_sort(order.begin(), order.end(),
                          [&](std::size_t a, std::size_t b) { return *stamps[a] < *stamps[b]; });
     const CameraModel cam = io::read_camera_yaml(o.camera);
+    io::StagedDataset staged(o.out);
     io::Dataset d =
-        new_dataset(o.out, o.masks.empty() ? "images" : "images + masks", cam, o.range_max_m);
+        new_dataset(staged, o.masks.empty() ? "images" : "images + masks", cam, o.range_max_m);
     ImportReport report;
     io::Progress progress("import", images.size(), quiet);
     for (const std::size_t k : order) {
@@ -463,6 +470,7 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
     }
     progress.finish();
     io::write_dataset(d);
+    staged.commit();
     report.frames = static_cast<int>(d.frames.size());
     report.camera = cam;
     return report;
@@ -504,7 +512,8 @@ ImportReport import_video(const VideoImportOptions& o, bool quiet) {
     const double count = video.get(cv::CAP_PROP_FRAME_COUNT);  // an estimate, may be 0
     std::size_t expected = count > 0 ? static_cast<std::size_t>(count) / o.every : 0;
     if (o.max_frames > 0) expected = std::min<std::size_t>(expected, o.max_frames);
-    io::Dataset d = new_dataset(o.out, "video " + o.video.filename().string(), cam, o.range_max_m);
+    io::StagedDataset staged(o.out);
+    io::Dataset d = new_dataset(staged, "video " + o.video.filename().string(), cam, o.range_max_m);
     io::Progress progress("import", expected, quiet);
     cv::Mat frame;
     long long index = 0, since_start = 0;  // frames read; of them, at or after --start
@@ -540,6 +549,7 @@ ImportReport import_video(const VideoImportOptions& o, bool quiet) {
                                : "no frame at or after " + io::format_number(o.start_s) +
                                      " s (the video has " + std::to_string(index) + " frames)");
     io::write_dataset(d);
+    staged.commit();
     ImportReport report;
     report.frames = static_cast<int>(d.frames.size());
     report.camera = cam;

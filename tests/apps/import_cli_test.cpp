@@ -461,7 +461,24 @@ TEST(ImportImages, MasksThatDoNotFitAreOneLineErrors) {
     expect_one_line_error(run("import images" + images + " --masks " + quoted(masks / "*.png") +
                               camera + " --out " + quoted(work_dir() / "m2")),
                           "000000.png", "320x240");
-    EXPECT_FALSE(fs::exists(work_dir() / "m2" / "dataset.yaml"));
+    EXPECT_FALSE(fs::exists(work_dir() / "m2"));
+    // The same failure over an earlier import leaves that dataset as it was.
+    const std::string good = "import images" + images + " --masks " +
+                             quoted(sim.root / "masks/*.png") + camera + " --out " +
+                             quoted(work_dir() / "m3");
+    ASSERT_EQ(run(good).code, 0);
+    expect_one_line_error(run("import images" + images + " --masks " + quoted(masks / "*.png") +
+                              camera + " --out " + quoted(work_dir() / "m3")),
+                          "000000.png", "320x240");
+    const auto kept = monoscan::io::read_dataset(work_dir() / "m3");
+    ASSERT_EQ(kept.frames.size(), sim.frames.size());
+    EXPECT_TRUE(same_pixels(kept.resolve(kept.frames[0].mask), sim.resolve(sim.frames[0].mask)));
+    // A folder that is not a dataset is not written into.
+    fs::create_directories(work_dir() / "photos");
+    std::ofstream(work_dir() / "photos" / "holiday.jpg") << "a photo";
+    expect_one_line_error(
+        run("import images" + images + camera + " --out " + quoted(work_dir() / "photos")),
+        "photos", "is not a dataset");
 }
 
 TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {

@@ -1,0 +1,77 @@
+#include "io/staged_dataset.hpp"
+
+#include <unistd.h>
+
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace monoscan::io {
+namespace fs = std::filesystem;
+
+namespace {
+// A sibling of `target` named after it, the process and `what` (hidden: a leading dot).
+fs::path sibling(const fs::path& target, const char* what) {
+    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    return parent /
+           ("." + target.filename().string() + "." + what + "-" + std::to_string(getpid()));
+}
+}  // namespace
+
+StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
+    while (!target_.empty() && target_.filename().empty()) target_ = target_.parent_path();
+    std::error_code ec;
+    if (fs::exists(target_, ec)) {
+        if (!fs::is_directory(target_, ec))
+            throw Error(target_.string(), 0, "exists and is not a folder");
+        if (!fs::is_empty(target_, ec) && !fs::exists(target_ / "dataset.yaml", ec))
+            throw Error(target_.string(), 0,
+                        "exists and is not a dataset (no dataset.yaml); give a new or empty "
+                        "folder, or a dataset to replace");
+    }
+    staging_ = sibling(target_, "partial");
+    fs::remove_all(staging_, ec);
+    if (!fs::create_directories(staging_, ec) || ec)
+        throw Error(staging_.string(), 0, "cannot create the folder: " + ec.message());
+}
+
+StagedDataset::~StagedDataset() {
+    if (committed_) return;
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+}
+
+void StagedDataset::commit() {
+    std::error_code ec;
+    fs::create_directories(target_, ec);
+    if (ec) throw Error(target_.string(), 0, "cannot create the folder: " + ec.message());
+    const auto fail = [&](const fs::path& what) {
+        throw Error(what.string(), 0, "cannot move into place: " + ec.message());
+    };
+    // The old dataset stops being one before any of its parts is replaced.
+    fs::remove(target_ / "dataset.yaml", ec);
+    if (ec) fail(target_ / "dataset.yaml");
+    std::vector<fs::path> entries;
+    for (const auto& e : fs::directory_iterator(staging_)) entries.push_back(e.path().filename());
+    const fs::path old = sibling(target_, "old");
+    fs::remove_all(old, ec);
+    fs::create_directories(old, ec);
+    for (const fs::path& name : entries) {
+        if (name == "dataset.yaml") continue;
+        if (fs::exists(target_ / name)) fs::rename(target_ / name, old / name, ec);
+        if (ec) fail(target_ / name);
+        fs::rename(staging_ / name, target_ / name, ec);
+        if (ec) fail(target_ / name);
+    }
+    if (fs::exists(staging_ / "dataset.yaml")) {
+        fs::rename(staging_ / "dataset.yaml", target_ / "dataset.yaml", ec);
+        if (ec) fail(target_ / "dataset.yaml");
+    }
+    committed_ = true;
+    fs::remove_all(old, ec);
+    fs::remove_all(staging_, ec);
+}
+
+}  // namespace monoscan::io

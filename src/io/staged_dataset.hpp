@@ -1,0 +1,37 @@
+#pragma once
+// A dataset folder written as a whole. Commands that write a dataset (sim, import) write every
+// file into a hidden sibling folder and move the result into place at the end, so a run that
+// fails or is interrupted leaves the target as it was: an earlier dataset there stays whole and
+// readable instead of pointing at images half replaced by the new run's.
+
+#include <filesystem>
+
+namespace monoscan::io {
+
+class StagedDataset {
+  public:
+    /// Creates the staging folder beside `target`. Throws monoscan::Error naming `target` when
+    /// it exists and is neither an empty folder nor a dataset (no dataset.yaml): a dataset
+    /// command does not write into folders it did not make.
+    explicit StagedDataset(std::filesystem::path target);
+    /// Removes the staging folder unless commit() ran.
+    ~StagedDataset();
+    StagedDataset(const StagedDataset&) = delete;
+    StagedDataset& operator=(const StagedDataset&) = delete;
+
+    /// The folder to write into (the dataset's root while it is being made).
+    const std::filesystem::path& path() const { return staging_; }
+    const std::filesystem::path& target() const { return target_; }
+
+    /// Moves every entry of the staging folder into the target, replacing entries of the same
+    /// name (an earlier dataset's images/, masks/, ...), and leaves the target's other entries
+    /// alone (scans the user keeps inside it). dataset.yaml is removed first and put back last,
+    /// so even an interruption of these renames leaves no dataset that mixes two runs.
+    void commit();
+
+  private:
+    std::filesystem::path target_, staging_;
+    bool committed_ = false;
+};
+
+}  // namespace monoscan::io
