@@ -1,4 +1,5 @@
-// `monoscan import`: bring RGB-D frames, KITTI road frames or plain images into a dataset folder
+// `monoscan import`: bring RGB-D frames, KITTI road frames, plain images or a video into a dataset
+// folder
 
 #include <iostream>
 #include <memory>
@@ -10,13 +11,15 @@ namespace monoscan::cli {
 namespace {
 void print(const ImportReport& r, const std::filesystem::path& out) {
     for (const auto& n : r.notes) std::cout << "  " << n << "\n";
+    for (const auto& w : r.warnings) std::cerr << "monoscan: warning: " << w << "\n";
     std::cout << "imported " << r.frames << " frames -> " << out.string() << "\n";
 }
 }  // namespace
 
 void register_import(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
-        "import", "bring RGB-D frames, KITTI road frames or plain images into a dataset folder");
+        "import",
+        "bring RGB-D frames, KITTI road frames, plain images or a video into a dataset folder");
     cmd->require_subcommand(1);
 
     auto rgbd = std::make_shared<RgbdImportOptions>();

@@ -226,6 +226,9 @@ std::vector<fs::path> expand_glob(const std::string& pattern) {
     return out;
 }
 
+// Above this the fitted floor is more likely a wrong depth scale than a real mounting.
+constexpr double kPlausibleHeightM = 3.0;
+
 ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!(o.depth_scale_m > 0)) throw Error("--depth-scale must be > 0");
     if (!(o.max_time_difference_s > 0)) throw Error("--max-time-difference must be > 0");
@@ -272,9 +275,23 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
         d.frames.push_back(rec);
     }
     progress.finish();
-    if (d.frames.empty())
-        throw Error(pairs.front().depth.string(), 0,
-                    "no floor plane in any depth image (" + without_floor.front() + ")");
+    if (d.frames.empty()) {
+        // Most often the depth scale is wrong (TUM's 1/5000 m against a Kinect driver's mm):
+        // say what distances the readings become with it.
+        const cv::Mat depth = io::read_depth(pairs.front().depth, cam.width, cam.height);
+        std::vector<double> metres;
+        for (int r = 0; r < depth.rows; ++r)
+            for (int c = 0; c < depth.cols; ++c)
+                if (const auto v = depth.at<std::uint16_t>(r, c); v > 0)
+                    metres.push_back(v * o.depth_scale_m);
+        std::ostringstream why;
+        why << "no floor plane in any depth image (" << without_floor.front() << ")";
+        if (!metres.empty())
+            why << "; its median reading is " << std::setprecision(3) << median(metres)
+                << " m at --depth-scale " << o.depth_scale_m
+                << ": is the scale right? (TUM RGB-D: 0.0002, millimetres: 0.001)";
+        throw Error(pairs.front().depth.string(), 0, why.str());
+    }
     // One camera for the dataset: the median mounting over the frames.
     d.info.camera.mounting = median_mounting(mountings, d.info.camera.mounting);
     io::write_dataset(d);
@@ -290,6 +307,16 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
                                io::format_number(o.max_time_difference_s) +
                                " s: " + std::to_string(unmatched) + " colour images");
     report.notes.push_back("dataset mounting (median): " + mounting_text(d.info.camera.mounting));
+    // A wrong depth scale still finds a plane, at the wrong distance: a camera on a robot or in
+    // a hand is not this high.
+    if (d.info.camera.mounting.height_m > kPlausibleHeightM) {
+        std::ostringstream w;
+        w << "the camera is " << std::fixed << std::setprecision(2)
+          << d.info.camera.mounting.height_m << " m above the floor: is --depth-scale "
+          << io::format_number(o.depth_scale_m)
+          << " right? (TUM RGB-D: 0.0002, millimetres: 0.001)";
+        report.warnings.push_back(w.str());
+    }
     return report;
 }
 

@@ -28,8 +28,9 @@ std::vector<std::filesystem::path> expand_glob(const std::string& pattern);
 
 struct ImportReport {
     int frames = 0;
-    CameraModel camera;              ///< as written to dataset.yaml
-    std::vector<std::string> notes;  ///< one line per frame (fit quality, labelled share)
+    CameraModel camera;                 ///< as written to dataset.yaml
+    std::vector<std::string> notes;     ///< one line per frame (fit quality, labelled share)
+    std::vector<std::string> warnings;  ///< what looks wrong but does not stop the import
 };
 
 struct RgbdImportOptions {

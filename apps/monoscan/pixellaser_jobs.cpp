@@ -610,7 +610,9 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     progress.finish();
     report.result = evaluator.result();
     if (report.result.frames == 0)
-        throw Error(scans_path.string(), 0, "no scanned frame in the selection has ground truth");
+        throw Error(scans_path.string(), 0,
+                    "no scanned frame in the selection has ground truth (for frames "
+                    "without it, scan --pictures shows what was found)");
     report.metrics = metrics_json(report.result, config, dataset, o.scans);
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
     if (o.pictures) write_pictures(report.result, report.picture_dir);

@@ -183,6 +183,19 @@ TEST(ImportRgbd, FramesWithoutAFloorAreLeftOutAndReported) {
     const CmdResult none = run(import_rgbd(kTum / "2.png", dir / "b.png", dir / "none"));
     expect_one_line_error(none, "b.png", "no floor plane in any depth image");
     EXPECT_FALSE(fs::exists(dir / "none" / "dataset.yaml"));
+    // With a depth scale 40 times too small every reading is nearer than the fit looks (0.2 m):
+    // the error says what the readings became.
+    const std::string tum_frame = "import rgbd --color " + quoted(kTum / "1.png") + " --depth " +
+                                  quoted(kTum / "1_depth.png") + " --camera " +
+                                  quoted(tum_camera()) + " --out ";
+    expect_one_line_error(run(tum_frame + quoted(dir / "small") + " --depth-scale 0.000005"),
+                          "1_depth.png", "m at --depth-scale 5e-06: is the scale right?");
+    // Millimetres for TUM's fifths of a millimetre still find a plane, 4.3 m below the camera:
+    // imported, with a warning.
+    const CmdResult mm = run(tum_frame + quoted(dir / "mm") + " --depth-scale 0.001");
+    EXPECT_EQ(mm.code, 0) << mm.err;
+    EXPECT_NE(mm.err.find("warning: the camera is 4."), std::string::npos) << mm.err;
+    EXPECT_NE(mm.err.find("is --depth-scale 0.001 right?"), std::string::npos) << mm.err;
 }
 
 TEST(ImportImages, NamesThatAreTimesGiveTheStampsAndTheOrder) {
