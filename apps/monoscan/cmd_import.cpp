@@ -31,6 +31,8 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
                   "glob of 16-bit depth images: paired by the times in the file names (TUM), "
                   "else in sorted order (same count)")
         ->required();
+    r->add_option("--groundtruth", rgbd->groundtruth,
+                  "TUM trajectory (groundtruth.txt): each frame's robot pose on the floor");
     r->add_option("--max-time-difference", rgbd->max_time_difference_s,
                   "seconds between a colour image and its depth image, when paired by time")
         ->capture_default_str();

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "camera/floor_frame.hpp"
 #include "camera/floor_from_depth.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -24,6 +25,7 @@
 #include "io/progress.hpp"
 #include "io/staged_dataset.hpp"
 #include "io/text.hpp"
+#include "io/tum_trajectory.hpp"
 #include "pipeline/evaluation.hpp"
 
 namespace monoscan::cli {
@@ -228,18 +230,55 @@ std::vector<fs::path> expand_glob(const std::string& pattern) {
 
 // Above this the fitted floor is more likely a wrong depth scale than a real mounting.
 constexpr double kPlausibleHeightM = 3.0;
+// TUM's motion capture runs at 100 Hz; poses farther apart than this mean lost tracking.
+constexpr double kMaxTrackingGapS = 0.1;
+
+namespace {
+// gt_pose of each frame with a camera pose: the robot below the camera on the floor whose up
+// direction the frames' floor normals give in the trajectory's world. Returns the report line.
+std::string set_ground_truth_poses(io::Dataset& d,
+                                   const std::vector<std::optional<Eigen::Isometry3d>>& poses,
+                                   const std::vector<Eigen::Vector3d>& normals) {
+    std::vector<Eigen::Isometry3d> with_pose;
+    std::vector<Eigen::Vector3d> their_normals;
+    for (std::size_t k = 0; k < poses.size(); ++k)
+        if (poses[k]) {
+            with_pose.push_back(*poses[k]);
+            their_normals.push_back(normals[k]);
+        }
+    if (with_pose.empty()) return "ground truth: no frame lies within the trajectory's times";
+    const camera::FloorFrame floor(camera::world_up(with_pose, their_normals));
+    for (std::size_t k = 0; k < poses.size(); ++k)
+        if (poses[k]) d.frames[k].gt_pose = floor.robot_pose(*poses[k]);
+    std::ostringstream note;
+    note << "ground truth: robot poses for " << with_pose.size() << " of " << poses.size()
+         << " frames; the trajectory's up is (" << std::fixed << std::setprecision(3)
+         << floor.up.x() << ", " << floor.up.y() << ", " << floor.up.z() << ")";
+    return note.str();
+}
+}  // namespace
 
 ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!(o.depth_scale_m > 0)) throw Error("--depth-scale must be > 0");
     if (!(o.max_time_difference_s > 0)) throw Error("--max-time-difference must be > 0");
     const std::vector<RgbdPair> pairs = rgbd_pairs(o.color, o.depth, o.max_time_difference_s);
+    std::vector<camera::StampedPose3> trajectory;
+    if (!o.groundtruth.empty()) {
+        trajectory = io::read_tum_trajectory(o.groundtruth);
+        if (!pairs.front().stamp)
+            throw Error(o.groundtruth.string(), 0,
+                        "a trajectory needs the frames' times: colour images named by them "
+                        "(TUM: 1305031102.175304.png)");
+    }
     CameraModel cam = io::read_camera_yaml(o.camera);
     io::StagedDataset staged(o.out);  // the files go into place only when all are written
     io::Dataset d = new_dataset(staged, "rgbd", cam, o.range_max_m);
     d.info.depth_scale_m = o.depth_scale_m;
     ImportReport report;
     std::vector<CameraMounting> mountings;
-    std::vector<std::string> without_floor;  // "file: why"
+    std::vector<std::string> without_floor;                      // "file: why"
+    std::vector<std::optional<Eigen::Isometry3d>> camera_poses;  // per frame, with a trajectory
+    std::vector<Eigen::Vector3d> floor_normals;
     io::Progress progress("import", pairs.size(), quiet);
     for (const RgbdPair& pair : pairs) {
         const int i = static_cast<int>(d.frames.size());
@@ -254,6 +293,10 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
             continue;
         }
         mountings.push_back(fit.mounting);
+        if (!trajectory.empty()) {
+            camera_poses.push_back(camera::pose_at(trajectory, *pair.stamp, kMaxTrackingGapS));
+            floor_normals.push_back(fit.normal_camera);
+        }
         io::FrameRecord rec = write_frame_image(d, bgr, i);
         if (pair.stamp) rec.stamp = *pair.stamp;
         rec.depth = "depth/" + frame_name(i, ".png");
@@ -292,6 +335,8 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
                 << ": is the scale right? (TUM RGB-D: 0.0002, millimetres: 0.001)";
         throw Error(pairs.front().depth.string(), 0, why.str());
     }
+    if (!trajectory.empty())
+        report.notes.push_back(set_ground_truth_poses(d, camera_poses, floor_normals));
     // One camera for the dataset: the median mounting over the frames.
     d.info.camera.mounting = median_mounting(mountings, d.info.camera.mounting);
     io::write_dataset(d);

@@ -40,6 +40,9 @@ struct RgbdImportOptions {
     /// pair in sorted order and their counts must agree.
     std::string depth;
     double max_time_difference_s = 0.02;  ///< TUM's associate.py default
+    /// Optional TUM trajectory (groundtruth.txt): each frame's camera pose at its time, turned
+    /// into the pose of the robot below it on the floor (camera/floor_frame.hpp) as gt_pose.
+    std::filesystem::path groundtruth;
     double depth_scale_m = 0.001;
     std::filesystem::path camera;  ///< OpenCV camera YAML (intrinsics)
     std::filesystem::path out;

@@ -3,6 +3,7 @@ monoscan_add_module(camera
     brightness.cpp
     calibration.cpp
     floor_from_depth.cpp
+    floor_frame.cpp
     floor_projection.cpp
     ipm.cpp
     mount.cpp

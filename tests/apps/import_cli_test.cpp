@@ -167,6 +167,69 @@ TEST(ImportRgbd, TumFileNamesArePairedByTime) {
     EXPECT_EQ(monoscan::io::read_dataset(out.string() + "-5ms").frames.size(), 2u);
 }
 
+TEST(ImportRgbd, GroundTruthTrajectoryGivesTheRobotPoses) {
+    if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
+    // The two frames as a TUM sequence, and a groundtruth.txt of their camera poses in a y-up
+    // motion-capture world, made from chosen robot poses and the mounting the floor gives.
+    const fs::path seq = work_dir() / "tum-gt", rgb = seq / "rgb", depth = seq / "depth";
+    fs::create_directories(rgb);
+    fs::create_directories(depth);
+    const auto put = [](const fs::path& from, const fs::path& to) {
+        fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    };
+    put(kTum / "1.png", rgb / "100.000000.png");
+    put(kTum / "2.png", rgb / "100.050000.png");
+    put(kTum / "1_depth.png", depth / "99.990000.png");
+    put(kTum / "2_depth.png", depth / "100.045000.png");
+    const std::string args = "import rgbd --color " + quoted(rgb / "*.png") + " --depth " +
+                             quoted(depth / "*.png") + " --depth-scale 0.0002 --camera " +
+                             quoted(tum_camera());
+    ASSERT_EQ(run(args + " --out " + quoted(seq / "plain")).code, 0);
+    const auto plain = monoscan::io::read_dataset(seq / "plain");
+    EXPECT_FALSE(plain.frames[0].gt_pose);
+
+    const std::vector<monoscan::Pose2> robots = {{1.0, 2.0, 0.3}, {1.5, 2.2, 0.5}};
+    const Eigen::Isometry3d y_up(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
+    const auto camera_pose = [&](const monoscan::Pose2& r) {
+        Eigen::Isometry3d T_robot(Eigen::AngleAxisd(r.theta, Eigen::Vector3d::UnitZ()));
+        T_robot.translation() = Eigen::Vector3d(r.x, r.y, 0);
+        return Eigen::Isometry3d(y_up * T_robot * plain.info.camera.T_robot_camera());
+    };
+    std::ofstream gt(seq / "groundtruth.txt");
+    gt << "# ground truth trajectory\n# timestamp tx ty tz qx qy qz qw\n";
+    gt.precision(17);
+    for (const auto& [t, r] : std::vector<std::pair<double, monoscan::Pose2>>{
+             {99.95, robots[0]}, {100.0, robots[0]}, {100.02, robots[1]}, {100.06, robots[1]}}) {
+        const Eigen::Isometry3d T = camera_pose(r);
+        const Eigen::Quaterniond q(T.linear());
+        gt << t << " " << T.translation().x() << " " << T.translation().y() << " "
+           << T.translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
+           << "\n";
+    }
+    gt.close();
+    const CmdResult r = run(args + " --groundtruth " + quoted(seq / "groundtruth.txt") + " --out " +
+                            quoted(seq / "posed"));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("ground truth: robot poses for 2 of 2 frames"), std::string::npos)
+        << r.out;
+    const auto posed = monoscan::io::read_dataset(seq / "posed");
+    ASSERT_EQ(posed.frames.size(), 2u);
+    // The world's up comes from each frame's own floor, which differs from the median mounting
+    // the poses were made with by about a degree either way: here 0.6 mm and 0.04 deg.
+    for (std::size_t f = 0; f < 2; ++f) {
+        SCOPED_TRACE(f);
+        ASSERT_TRUE(posed.frames[f].gt_pose);
+        EXPECT_NEAR(posed.frames[f].gt_pose->x, robots[f].x, 0.01);
+        EXPECT_NEAR(posed.frames[f].gt_pose->y, robots[f].y, 0.01);
+        EXPECT_NEAR(posed.frames[f].gt_pose->theta, robots[f].theta, 0.005);
+    }
+    // A trajectory line with a number missing is a one-line error naming its line.
+    std::ofstream(seq / "short.txt") << "# timestamp tx ty tz qx qy qz qw\n100 1 2 3 0 0 0\n";
+    expect_one_line_error(
+        run(args + " --groundtruth " + quoted(seq / "short.txt") + " --out " + quoted(seq / "bad")),
+        "short.txt:2", "expected 8 numbers");
+}
+
 TEST(ImportRgbd, FramesWithoutAFloorAreLeftOutAndReported) {
     if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
     // b.png: a depth image without a reading (the sensor saw nothing in range).
