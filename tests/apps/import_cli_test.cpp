@@ -123,24 +123,32 @@ bool same_pixels(const fs::path& a, const fs::path& b) {
            cv::norm(x, y, cv::NORM_INF) == 0;
 }
 
+void put(const fs::path& from, const fs::path& to) {
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+// The two TUM frames as a TUM sequence in dir: rgb/ and depth/ with times as names (colour at
+// 100.000 and 100.050 s, depth at 99.990 and 100.045 s). Returns the two folders.
+std::pair<fs::path, fs::path> tum_sequence(const fs::path& dir) {
+    const fs::path rgb = dir / "rgb", depth = dir / "depth";
+    fs::create_directories(rgb);
+    fs::create_directories(depth);
+    put(kTum / "1.png", rgb / "100.000000.png");
+    put(kTum / "2.png", rgb / "100.050000.png");
+    put(kTum / "1_depth.png", depth / "99.990000.png");
+    put(kTum / "2_depth.png", depth / "100.045000.png");
+    return {rgb, depth};
+}
+
 TEST(ImportRgbd, TumFileNamesArePairedByTime) {
     if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
     // A TUM-like sequence: the names are times, the two cameras run unsynchronised, and a
     // colour image may have no depth image within 0.02 s (100.5) or lose its nearest one to a
     // nearer colour image (200.000 loses 200.010 to 200.012).
-    const fs::path rgb = work_dir() / "tum-seq" / "rgb", depth = work_dir() / "tum-seq" / "depth";
-    fs::create_directories(rgb);
-    fs::create_directories(depth);
-    const auto put = [](const fs::path& from, const fs::path& to) {
-        fs::copy_file(from, to, fs::copy_options::overwrite_existing);
-    };
-    put(kTum / "1.png", rgb / "100.000000.png");
-    put(kTum / "2.png", rgb / "100.050000.png");
+    const auto [rgb, depth] = tum_sequence(work_dir() / "tum-seq");
     put(kTum / "1.png", rgb / "100.500000.png");
     put(kTum / "1.png", rgb / "200.000000.png");
     put(kTum / "2.png", rgb / "200.012000.png");
-    put(kTum / "1_depth.png", depth / "99.990000.png");
-    put(kTum / "2_depth.png", depth / "100.045000.png");
     put(kTum / "1_depth.png", depth / "100.700000.png");
     put(kTum / "2_depth.png", depth / "200.010000.png");
     const fs::path out = work_dir() / "tum-seq-out";
@@ -171,16 +179,8 @@ TEST(ImportRgbd, GroundTruthTrajectoryGivesTheRobotPoses) {
     if (!fs::exists(kTum / "1_depth.png")) GTEST_SKIP() << "no " << kTum;
     // The two frames as a TUM sequence, and a groundtruth.txt of their camera poses in a y-up
     // motion-capture world, made from chosen robot poses and the mounting the floor gives.
-    const fs::path seq = work_dir() / "tum-gt", rgb = seq / "rgb", depth = seq / "depth";
-    fs::create_directories(rgb);
-    fs::create_directories(depth);
-    const auto put = [](const fs::path& from, const fs::path& to) {
-        fs::copy_file(from, to, fs::copy_options::overwrite_existing);
-    };
-    put(kTum / "1.png", rgb / "100.000000.png");
-    put(kTum / "2.png", rgb / "100.050000.png");
-    put(kTum / "1_depth.png", depth / "99.990000.png");
-    put(kTum / "2_depth.png", depth / "100.045000.png");
+    const fs::path seq = work_dir() / "tum-gt";
+    const auto [rgb, depth] = tum_sequence(seq);
     const std::string args = "import rgbd --color " + quoted(rgb / "*.png") + " --depth " +
                              quoted(depth / "*.png") + " --depth-scale 0.0002 --camera " +
                              quoted(tum_camera());
@@ -235,7 +235,7 @@ TEST(ImportRgbd, FramesWithoutAFloorAreLeftOutAndReported) {
     // b.png: a depth image without a reading (the sensor saw nothing in range).
     const fs::path dir = work_dir() / "no-floor";
     fs::create_directories(dir);
-    fs::copy_file(kTum / "1_depth.png", dir / "a.png", fs::copy_options::overwrite_existing);
+    put(kTum / "1_depth.png", dir / "a.png");
     ASSERT_TRUE(cv::imwrite((dir / "b.png").string(), cv::Mat(480, 640, CV_16UC1, cv::Scalar(0))));
     const CmdResult r = run(import_rgbd(kTum / "[12].png", dir / "[ab].png", dir / "out"));
     ASSERT_EQ(r.code, 0) << r.err;
@@ -270,8 +270,8 @@ TEST(ImportImages, NamesThatAreTimesGiveTheStampsAndTheOrder) {
     const auto import_pair = [&](const std::string& first, const std::string& second) {
         const fs::path in = dir / (first + "-in"), out = dir / (first + "-out");
         fs::create_directories(in);
-        fs::copy_file(kTum / "1.png", in / first, fs::copy_options::overwrite_existing);
-        fs::copy_file(kTum / "2.png", in / second, fs::copy_options::overwrite_existing);
+        put(kTum / "1.png", in / first);
+        put(kTum / "2.png", in / second);
         EXPECT_EQ(run("import images --images " + quoted(in / "*.png") + " --camera " +
                       quoted(tum_camera()) + " --out " + quoted(out))
                       .code,
