@@ -246,7 +246,9 @@ std::string set_ground_truth_poses(io::Dataset& d,
             with_pose.push_back(*poses[k]);
             their_normals.push_back(normals[k]);
         }
-    if (with_pose.empty()) return "ground truth: no frame lies within the trajectory's times";
+    if (with_pose.empty())
+        return "ground truth: no frame has a pose (each lies outside the trajectory's times or in "
+               "a gap of more than 0.1 s between its poses)";
     const camera::FloorFrame floor(camera::world_up(with_pose, their_normals));
     for (std::size_t k = 0; k < poses.size(); ++k)
         if (poses[k]) d.frames[k].gt_pose = floor.robot_pose(*poses[k]);
