@@ -51,7 +51,8 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
     auto* k = cmd->add_subcommand(
         "kitti", "KITTI road frames with um_road_* labels and the calib file (P2, Tr_cam_to_road)");
     k->add_option("--images", kitti->images, "glob of colour images")->required();
-    k->add_option("--labels", kitti->labels, "glob of road label images (same count)")->required();
+    k->add_option("--labels", kitti->labels,
+                  "glob of road label images (same count); without: unlabelled, for scanning");
     k->add_option("--calib", kitti->calib,
                   "KITTI calibration file, or a glob of one per image (sorted as the images)")
         ->required();

@@ -443,7 +443,12 @@ Mask kitti_mask(const fs::path& path, int width, int height) {
 }  // namespace
 
 ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
-    const auto [images, labels] = paired(o.images, o.labels);
+    // Without labels (KITTI's testing frames) the frames are imported for scanning only.
+    std::vector<fs::path> images, labels;
+    if (o.labels.empty())
+        images = expand_glob(o.images);
+    else
+        std::tie(images, labels) = paired(o.images, o.labels);
     // KITTI road ships one calibration per frame: its Tr_cam_to_road is that frame's road
     // plane, fitted to its own laser scan, so the mounting moves with the car's pitch and the
     // road's slope. One file for every frame is also accepted.
@@ -478,15 +483,17 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
         const CameraModel& frame_cam = frame_cams[calibs.size() == 1 ? 0 : k];
         io::FrameRecord rec =
             write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
-        Mask mask = kitti_mask(labels[k], cam.width, cam.height);
-        fill_unknown_bottom_rim(mask);
-        // Labels with this frame's own road plane: its true geometry.
-        write_labels(d, rec, mask, frame_cam, i);
-        std::string note = images[k].filename().string() + ": road " +
-                           share(mask, Mask::kTraversable) + ", not road " +
-                           share(mask, Mask::kObstacle) + ", unlabelled " +
-                           share(mask, Mask::kUnknown);
-        if (calibs.size() > 1) note += "; " + mounting_text(frame_cam.mounting);
+        std::string note = images[k].filename().string(), sep = ": ";
+        if (!labels.empty()) {
+            Mask mask = kitti_mask(labels[k], cam.width, cam.height);
+            fill_unknown_bottom_rim(mask);
+            // Labels with this frame's own road plane: its true geometry.
+            write_labels(d, rec, mask, frame_cam, i);
+            note += sep + "road " + share(mask, Mask::kTraversable) + ", not road " +
+                    share(mask, Mask::kObstacle) + ", unlabelled " + share(mask, Mask::kUnknown);
+            sep = "; ";
+        }
+        if (calibs.size() > 1) note += sep + mounting_text(frame_cam.mounting);
         report.notes.push_back(note);
         d.frames.push_back(rec);
         progress.tick();

@@ -53,7 +53,7 @@ ImportReport import_rgbd(const RgbdImportOptions& options, bool quiet);
 
 struct KittiImportOptions {
     std::string images;  ///< glob, e.g. ".../um_0000*.png"
-    std::string labels;  ///< glob of um_road_* images, same count (sorted order)
+    std::string labels;  ///< glob of um_road_* images, same count (sorted order); "" = none
     /// One calib file for every frame, or a glob of one per image (KITTI road ships one per
     /// frame; each frame's truth then uses its own road plane, the dataset the median mounting).
     std::string calib;

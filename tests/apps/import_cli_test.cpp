@@ -314,6 +314,21 @@ TEST(ImportKitti, OneCalibrationForEveryFrame) {
     }
 }
 
+TEST(ImportKitti, WithoutLabelsTheFramesAreForScanning) {
+    if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
+    const fs::path out = work_dir() / "kitti-unlabelled";
+    const CmdResult r =
+        run("import kitti --images " + quoted(kKitti / "um_00000[01].png") + " --calib " +
+            quoted(kKitti / "calib_um_000000.txt") + " --out " + quoted(out));
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto d = monoscan::io::read_dataset(out);
+    ASSERT_EQ(d.frames.size(), 2u);
+    EXPECT_TRUE(d.frames[0].mask.empty());
+    EXPECT_TRUE(d.frames[0].truth.empty());
+    EXPECT_NEAR(d.info.camera.mounting.height_m, 1.5971, 0.0005);  // the camera from the calib
+    EXPECT_NE(r.out.find("  um_000000.png\n"), std::string::npos) << r.out;
+}
+
 TEST(ImportKitti, EachFramesTruthUsesItsOwnCalibration) {
     if (!fs::exists(kKitti / "calib_um_000000.txt")) GTEST_SKIP() << "no " << kKitti;
     // Frame 1's road plane 1.70 m below the camera instead of 1.597 m, the rest unchanged: its
