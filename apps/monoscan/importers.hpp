@@ -1,6 +1,8 @@
 #pragma once
 // Importers: bring real frames into a dataset folder (docs/dataset-format.md) so that train,
-// scan and eval run on them as on simulated data.
+// scan and eval run on them as on simulated data. One file each (import_rgbd.cpp,
+// import_kitti.cpp, import_images.cpp for images and video); what they share is in
+// import_common.hpp.
 //  - rgbd: colour + 16-bit depth pairs (TUM RGB-D, Kinect PGM/PNG). The floor plane fitted in
 //    each depth image (camera/floor_from_depth.hpp) labels floor pixels (mask) and gives that
 //    frame's mounting; the dataset's mounting is the per-field median over frames. The truth

@@ -1,0 +1,154 @@
+// `monoscan import images` and `import video`: photos (with hand-made masks or none) and the
+// frames of a video file.
+#include "importers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.hpp"
+#include "import_common.hpp"
+#include "io/camera_yaml.hpp"
+#include "io/images.hpp"
+#include "io/progress.hpp"
+#include "io/text.hpp"
+
+namespace monoscan::cli {
+namespace fs = std::filesystem;
+using namespace import_detail;
+
+ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
+    // Hand-made masks pair with the images in name order, as the other importers pair files.
+    const auto [images, masks] = paired_if_given(o.images, o.masks);
+    std::vector<std::optional<double>> stamps;
+    for (const auto& f : images) stamps.push_back(stamp_of(f));
+    // Names that are all times (a TUM sequence's rgb/ folder) order the frames by time.
+    std::vector<std::size_t> order(images.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    const bool timed =
+        std::all_of(stamps.begin(), stamps.end(), [](const auto& t) { return t.has_value(); });
+    if (timed)
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return *stamps[a] < *stamps[b]; });
+    const CameraModel cam = io::read_camera_yaml(o.camera);
+    io::StagedDataset staged(o.out);
+    io::Dataset d =
+        new_dataset(staged, o.masks.empty() ? "images" : "images + masks", cam, o.range_max_m);
+    ImportReport report;
+    io::Progress progress("import", images.size(), quiet);
+    for (const std::size_t k : order) {
+        const int i = static_cast<int>(d.frames.size());
+        io::FrameRecord rec =
+            write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
+        if (timed) rec.stamp = *stamps[k];
+        if (!masks.empty()) {
+            const Mask mask = io::read_mask(masks[k], cam.width, cam.height);
+            write_labels(d, rec, mask, cam, i);
+            report.notes.push_back(
+                images[k].filename().string() + " + " + masks[k].filename().string() + ": floor " +
+                share(mask, Mask::kTraversable) + ", obstacle " + share(mask, Mask::kObstacle) +
+                ", unknown " + share(mask, Mask::kUnknown));
+        }
+        d.frames.push_back(rec);
+        progress.tick();
+    }
+    progress.finish();
+    io::write_dataset(d);
+    staged.commit();
+    report.frames = static_cast<int>(d.frames.size());
+    report.camera = cam;
+    return report;
+}
+
+namespace {
+// FFmpeg reads nearly every container and codec; OpenCV's own MJPEG reader is the fallback
+// where FFmpeg is missing. The backends' log lines are silenced: a file that cannot be read
+// gives the one-line error below, not a page of backend messages.
+cv::VideoCapture open_video(const fs::path& file) {
+    const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    cv::VideoCapture video;
+    for (const int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+        try {
+            if (video.open(file.string(), api)) break;
+        } catch (const cv::Exception&) {  // a backend that rejects the file by throwing
+        }
+    }
+    cv::utils::logging::setLogLevel(level);
+    if (!video.isOpened())
+        throw Error(file.string(), 0, "cannot be read as a video (tried FFmpeg and MJPEG)");
+    return video;
+}
+}  // namespace
+
+ImportReport import_video(const VideoImportOptions& o, bool quiet) {
+    if (o.every < 1) throw Error("--every must be >= 1");
+    if (o.max_frames < 0) throw Error("--max-frames must be >= 0");
+    if (!(o.start_s >= 0)) throw Error("--start must be >= 0");
+    if (!fs::is_regular_file(o.video)) throw Error(o.video.string(), 0, "no such file");
+    const CameraModel cam = io::read_camera_yaml(o.camera);
+    cv::VideoCapture video = open_video(o.video);
+    // The stamps come from the frame rate: a robot's camera records at a constant rate, and
+    // the backends' per-frame times are not reliable for every container.
+    const double fps = video.get(cv::CAP_PROP_FPS);
+    const auto stamp_of_index = [fps](long long index) {
+        return fps > 0 ? static_cast<double>(index) / fps : static_cast<double>(index);
+    };
+    const double count = video.get(cv::CAP_PROP_FRAME_COUNT);  // an estimate, may be 0
+    std::size_t expected = count > 0 ? static_cast<std::size_t>(count) / o.every : 0;
+    if (o.max_frames > 0) expected = std::min<std::size_t>(expected, o.max_frames);
+    io::StagedDataset staged(o.out);
+    io::Dataset d = new_dataset(staged, "video " + o.video.filename().string(), cam, o.range_max_m);
+    io::Progress progress("import", expected, quiet);
+    cv::Mat frame;
+    long long index = 0, since_start = 0;  // frames read; of them, at or after --start
+    for (; video.grab(); ++index) {
+        const double stamp = stamp_of_index(index);
+        if (stamp < o.start_s || since_start++ % o.every != 0) continue;
+        if (!video.retrieve(frame) || frame.empty())
+            throw Error(o.video.string(), 0,
+                        "frame " + std::to_string(index) + " cannot be decoded");
+        if (frame.cols != cam.width || frame.rows != cam.height)
+            throw Error(o.video.string(), 0,
+                        "frames are " + std::to_string(frame.cols) + "x" +
+                            std::to_string(frame.rows) + " but " + o.camera.string() + " is for " +
+                            std::to_string(cam.width) + "x" + std::to_string(cam.height));
+        if (frame.type() != CV_8UC3) {
+            cv::Mat bgr;
+            if (frame.channels() == 1)
+                cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
+            else
+                frame.convertTo(bgr, CV_8UC3);
+            frame = bgr;
+        }
+        io::FrameRecord rec = write_frame_image(d, frame, static_cast<int>(d.frames.size()));
+        rec.stamp = stamp;
+        d.frames.push_back(rec);
+        progress.tick();
+        if (o.max_frames > 0 && static_cast<int>(d.frames.size()) >= o.max_frames) break;
+    }
+    progress.finish();
+    if (d.frames.empty())
+        throw Error(o.video.string(), 0,
+                    index == 0 ? "no frame can be read"
+                               : "no frame at or after " + io::format_number(o.start_s) +
+                                     " s (the video has " + std::to_string(index) + " frames)");
+    io::write_dataset(d);
+    staged.commit();
+    ImportReport report;
+    report.frames = static_cast<int>(d.frames.size());
+    report.camera = cam;
+    std::ostringstream note;
+    note << o.video.filename().string() << ": " << index << " frames read at "
+         << io::format_number(fps) << " frames/s, kept " << d.frames.size() << " (one in "
+         << o.every << ")";
+    report.notes.push_back(note.str());
+    return report;
+}
+
+}  // namespace monoscan::cli
