@@ -98,14 +98,11 @@ std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::strin
     return pairs;
 }
 
-}  // namespace
-
 // Above this the fitted floor is more likely a wrong depth scale than a real mounting.
 constexpr double kPlausibleHeightM = 3.0;
 // TUM's motion capture runs at 100 Hz; poses farther apart than this mean lost tracking.
 constexpr double kMaxTrackingGapS = 0.1;
 
-namespace {
 // gt_pose of each frame with a camera pose: the robot below the camera on the floor whose up
 // direction the frames' floor normals give in the trajectory's world. Returns the report line.
 std::string set_ground_truth_poses(io::Dataset& d,
@@ -120,7 +117,8 @@ std::string set_ground_truth_poses(io::Dataset& d,
         }
     if (with_pose.empty())
         return "ground truth: no frame has a pose (each lies outside the trajectory's times or in "
-               "a gap of more than 0.1 s between its poses)";
+               "a gap of more than " +
+               io::format_number(kMaxTrackingGapS) + " s between its poses)";
     const camera::FloorFrame floor(camera::world_up(with_pose, their_normals));
     for (std::size_t k = 0; k < poses.size(); ++k)
         if (poses[k]) d.frames[k].gt_pose = floor.robot_pose(*poses[k]);
