@@ -26,10 +26,17 @@ StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
     if (fs::exists(target_, ec)) {
         if (!fs::is_directory(target_, ec))
             throw Error(target_.string(), 0, "exists and is not a folder");
-        if (!fs::is_empty(target_, ec) && !fs::exists(target_ / "dataset.yaml", ec))
-            throw Error(target_.string(), 0,
-                        "exists and is not a dataset (no dataset.yaml); give a new or empty "
-                        "folder, or a dataset to replace");
+        // commit() replaces the entries a dataset is made of; in a folder that is not a
+        // dataset they are someone else's.
+        if (!fs::exists(target_ / "dataset.yaml", ec))
+            for (const char* entry : {"images", "masks", "depth", "truth", "sweeps", "frames.csv",
+                                      "laser.carmen", "contact_sheet.png"})
+                if (fs::exists(target_ / entry, ec))
+                    throw Error(target_.string(), 0,
+                                std::string("is not a dataset (no dataset.yaml) but holds '") +
+                                    entry +
+                                    "', which a dataset written there would replace; give a new "
+                                    "folder");
     }
     staging_ = sibling(target_, "partial");
     fs::remove_all(staging_, ec);

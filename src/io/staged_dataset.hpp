@@ -11,8 +11,8 @@ namespace monoscan::io {
 class StagedDataset {
   public:
     /// Creates the staging folder beside `target`. Throws monoscan::Error naming `target` when
-    /// it exists and is neither an empty folder nor a dataset (no dataset.yaml): a dataset
-    /// command does not write into folders it did not make.
+    /// it is a file, or a folder without dataset.yaml that holds an entry a dataset has
+    /// (images/, masks/, frames.csv, ...): commit() would replace what is not a dataset's.
     explicit StagedDataset(std::filesystem::path target);
     /// Removes the staging folder unless commit() ran.
     ~StagedDataset();

@@ -564,12 +564,13 @@ TEST(ImportImages, MasksThatDoNotFitAreOneLineErrors) {
     const auto kept = monoscan::io::read_dataset(work_dir() / "m3");
     ASSERT_EQ(kept.frames.size(), sim.frames.size());
     EXPECT_TRUE(same_pixels(kept.resolve(kept.frames[0].mask), sim.resolve(sim.frames[0].mask)));
-    // A folder that is not a dataset is not written into.
-    fs::create_directories(work_dir() / "photos");
-    std::ofstream(work_dir() / "photos" / "holiday.jpg") << "a photo";
+    // A folder that is not a dataset keeps what a dataset would replace.
+    fs::create_directories(work_dir() / "photos" / "images");
+    std::ofstream(work_dir() / "photos" / "images" / "holiday.jpg") << "a photo";
     expect_one_line_error(
         run("import images" + images + camera + " --out " + quoted(work_dir() / "photos")),
-        "photos", "is not a dataset");
+        "photos", "is not a dataset (no dataset.yaml) but holds 'images'");
+    EXPECT_TRUE(fs::exists(work_dir() / "photos" / "images" / "holiday.jpg"));
 }
 
 TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {

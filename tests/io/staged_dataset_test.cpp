@@ -82,17 +82,30 @@ TEST(StagedDataset, CommitReplacesTheDatasetAndKeepsTheUsersOtherFiles) {
     EXPECT_EQ(hidden_entries(dir), 0);
 }
 
-TEST(StagedDataset, RefusesToWriteIntoAFolderThatIsNotADataset) {
+TEST(StagedDataset, RefusesToReplaceEntriesOfAFolderThatIsNotADataset) {
     const fs::path dir = testing::scratch_dir();
-    put(dir / "photos" / "holiday.jpg", "a photo");
+    put(dir / "photos" / "images" / "holiday.jpg", "a photo");
     try {
         StagedDataset staged(dir / "photos");
         ADD_FAILURE() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.file(), (dir / "photos").string());
-        EXPECT_NE(std::string(e.what()).find("is not a dataset"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("is not a dataset (no dataset.yaml) but holds "
+                                             "'images'"),
+                  std::string::npos)
+            << e.what();
     }
-    EXPECT_EQ(testing::read_text(dir / "photos" / "holiday.jpg"), "a photo");
+    EXPECT_EQ(testing::read_text(dir / "photos" / "images" / "holiday.jpg"), "a photo");
+    // A folder with other things in it (scans written before the dataset) takes a dataset
+    // beside them.
+    put(dir / "work" / "scans.jsonl", "scans");
+    {
+        StagedDataset staged(dir / "work");
+        put(staged.path() / "dataset.yaml", "new yaml");
+        staged.commit();
+    }
+    EXPECT_EQ(testing::read_text(dir / "work" / "scans.jsonl"), "scans");
+    EXPECT_EQ(testing::read_text(dir / "work" / "dataset.yaml"), "new yaml");
     put(dir / "a-file", "x");
     EXPECT_THROW(StagedDataset{dir / "a-file"}, Error);
     fs::create_directories(dir / "empty");
