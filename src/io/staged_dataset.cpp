@@ -18,6 +18,11 @@ fs::path sibling(const fs::path& target, const char* what) {
     return parent /
            ("." + target.filename().string() + "." + what + "-" + std::to_string(getpid()));
 }
+
+// What a dataset folder is made of (the dataset format's files and folders).
+constexpr const char* kDatasetEntries[] = {
+    "images", "masks",      "depth",        "truth",
+    "sweeps", "frames.csv", "laser.carmen", "contact_sheet.png"};
 }  // namespace
 
 StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
@@ -28,9 +33,9 @@ StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
             throw Error(target_.string(), 0, "exists and is not a folder");
         // commit() replaces the entries a dataset is made of; in a folder that is not a
         // dataset they are someone else's.
-        if (!fs::exists(target_ / "dataset.yaml", ec))
-            for (const char* entry : {"images", "masks", "depth", "truth", "sweeps", "frames.csv",
-                                      "laser.carmen", "contact_sheet.png"})
+        replaces_dataset_ = fs::exists(target_ / "dataset.yaml", ec);
+        if (!replaces_dataset_)
+            for (const char* entry : kDatasetEntries)
                 if (fs::exists(target_ / entry, ec))
                     throw Error(target_.string(), 0,
                                 std::string("is not a dataset (no dataset.yaml) but holds '") +
@@ -54,21 +59,34 @@ void StagedDataset::commit() {
     std::error_code ec;
     fs::create_directories(target_, ec);
     if (ec) throw Error(target_.string(), 0, "cannot create the folder: " + ec.message());
+    const fs::path old = sibling(target_, "old");
     const auto fail = [&](const fs::path& what) {
-        throw Error(what.string(), 0, "cannot move into place: " + ec.message());
+        committed_ = true;  // the staging folder now holds the only copy: keep it
+        throw Error(what.string(), 0,
+                    "cannot move into place: " + ec.message() + " (the new dataset is in " +
+                        staging_.string() + ", what it replaced in " + old.string() + ")");
     };
     // The old dataset stops being one before any of its parts is replaced.
     fs::remove(target_ / "dataset.yaml", ec);
     if (ec) fail(target_ / "dataset.yaml");
     std::vector<fs::path> entries;
     for (const auto& e : fs::directory_iterator(staging_)) entries.push_back(e.path().filename());
-    const fs::path old = sibling(target_, "old");
     fs::remove_all(old, ec);
     fs::create_directories(old, ec);
+    // An earlier dataset's parts the new one lacks (depth images of an RGB-D import under a
+    // dataset of plain images) go too: nothing would name them.
+    if (replaces_dataset_)
+        for (const char* entry : kDatasetEntries)
+            if (fs::exists(target_ / entry, ec) && !fs::exists(staging_ / entry, ec)) {
+                fs::rename(target_ / entry, old / entry, ec);
+                if (ec) fail(target_ / entry);
+            }
     for (const fs::path& name : entries) {
         if (name == "dataset.yaml") continue;
-        if (fs::exists(target_ / name)) fs::rename(target_ / name, old / name, ec);
-        if (ec) fail(target_ / name);
+        if (fs::exists(target_ / name)) {
+            fs::rename(target_ / name, old / name, ec);
+            if (ec) fail(target_ / name);
+        }
         fs::rename(staging_ / name, target_ / name, ec);
         if (ec) fail(target_ / name);
     }

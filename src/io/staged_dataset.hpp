@@ -23,14 +23,16 @@ class StagedDataset {
     const std::filesystem::path& path() const { return staging_; }
     const std::filesystem::path& target() const { return target_; }
 
-    /// Moves every entry of the staging folder into the target, replacing entries of the same
-    /// name (an earlier dataset's images/, masks/, ...), and leaves the target's other entries
-    /// alone (scans the user keeps inside it). dataset.yaml is removed first and put back last,
-    /// so even an interruption of these renames leaves no dataset that mixes two runs.
+    /// Moves every entry of the staging folder into the target, replacing an earlier dataset's
+    /// (its images/, masks/, depth/, ..., also those the new dataset lacks), and leaves the
+    /// target's other entries alone (scans the user keeps inside it). dataset.yaml is removed first
+    /// and put back last, so even an interruption of these renames leaves no dataset that mixes two
+    /// runs.
     void commit();
 
   private:
     std::filesystem::path target_, staging_;
+    bool replaces_dataset_ = false;  ///< the target held a dataset when this was made
     bool committed_ = false;
 };
 

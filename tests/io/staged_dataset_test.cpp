@@ -80,6 +80,16 @@ TEST(StagedDataset, CommitReplacesTheDatasetAndKeepsTheUsersOtherFiles) {
     EXPECT_FALSE(fs::exists(run / "images" / "000001.png"));  // the old run's second frame
     EXPECT_EQ(testing::read_text(run / "scans" / "scans.jsonl"), "the user's scans");
     EXPECT_EQ(hidden_entries(dir), 0);
+    // A dataset without depth images over one with them: the old depth images go too.
+    put(run / "depth" / "000000.png", "old depth");
+    {
+        StagedDataset staged(run);
+        put(staged.path() / "dataset.yaml", "plain yaml");
+        staged.commit();
+    }
+    EXPECT_FALSE(fs::exists(run / "depth"));
+    EXPECT_FALSE(fs::exists(run / "images"));
+    EXPECT_TRUE(fs::exists(run / "scans" / "scans.jsonl"));
 }
 
 TEST(StagedDataset, RefusesToReplaceEntriesOfAFolderThatIsNotADataset) {
