@@ -528,9 +528,10 @@ TEST(ImportImages, HandMadeMasksGiveTheLabelsAndTheTruth) {
                           std::abs(x - y) <= 0.05 * y;
         }
     }
-    // The simulator's truth comes from its geometry, a mask's from its pixels: they agree on
-    // all but a few columns (a boundary inside a pixel, a far foot beyond range_max).
-    EXPECT_GE(same_row, columns * 95 / 100) << same_row << " of " << columns;
+    // The boundary rows are the simulator's on every column. Its ranges come from the scene's
+    // geometry, a mask's from the boundary row through the camera (one row spans up to 15 cm at
+    // 4 m in 320x240): within 5 % on 1849 of these 1920 columns.
+    EXPECT_EQ(same_row, columns);
     EXPECT_GE(same_range, columns * 95 / 100) << same_range << " of " << columns;
 }
 
