@@ -529,8 +529,8 @@ TEST(ImportImages, HandMadeMasksGiveTheLabelsAndTheTruth) {
         }
     }
     // The boundary rows are the simulator's on every column. Its ranges come from the scene's
-    // geometry, a mask's from the boundary row through the camera (one row spans up to 15 cm at
-    // 4 m in 320x240): within 5 % on 1849 of these 1920 columns.
+    // geometry, a mask's from the boundary row through the camera (one row spans 25 cm at 4 m
+    // in 320x240): within 5 % on 1849 of these 1920 columns.
     EXPECT_EQ(same_row, columns);
     EXPECT_GE(same_range, columns * 95 / 100) << same_range << " of " << columns;
 }
