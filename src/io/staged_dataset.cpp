@@ -26,8 +26,14 @@ constexpr const char* kDatasetEntries[] = {
 }  // namespace
 
 StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
-    while (!target_.empty() && target_.filename().empty()) target_ = target_.parent_path();
+    // "run/" names the folder "run" (its filename is empty); "." and ".." name folders too.
+    while (target_.has_relative_path() && target_.filename().empty())
+        target_ = target_.parent_path();
     std::error_code ec;
+    if (target_.filename() == "." || target_.filename() == "..")
+        target_ = fs::weakly_canonical(target_, ec);
+    if (target_.filename().empty())
+        throw Error(target_.string(), 0, "a dataset needs a folder of its own, not this one");
     if (fs::exists(target_, ec)) {
         if (!fs::is_directory(target_, ec))
             throw Error(target_.string(), 0, "exists and is not a folder");

@@ -120,6 +120,17 @@ TEST(StagedDataset, RefusesToReplaceEntriesOfAFolderThatIsNotADataset) {
     EXPECT_THROW(StagedDataset{dir / "a-file"}, Error);
     fs::create_directories(dir / "empty");
     EXPECT_NO_THROW(StagedDataset{dir / "empty"});
+    // The root folder is its own parent: refused, without looping.
+    EXPECT_THROW(StagedDataset{"/"}, Error);
+    // "." is the folder it names: its staging folder lies beside it, not inside.
+    const fs::path cwd = fs::current_path();
+    fs::current_path(dir / "empty");
+    {
+        StagedDataset here(".");
+        EXPECT_EQ(here.target(), fs::weakly_canonical(dir / "empty"));
+        EXPECT_EQ(here.path().parent_path(), fs::weakly_canonical(dir));
+    }
+    fs::current_path(cwd);
     EXPECT_EQ(hidden_entries(dir), 0);
 }
 
