@@ -15,6 +15,18 @@
 namespace monoscan::cli::import_detail {
 namespace fs = std::filesystem;
 
+namespace {
+// The time in a file name: its whole stem a number.
+std::optional<double> stamp_of(const fs::path& file) {
+    const std::string stem = file.stem().string();
+    double t = 0;
+    const auto [end, ec] = std::from_chars(stem.data(), stem.data() + stem.size(), t);
+    if (stem.empty() || ec != std::errc() || end != stem.data() + stem.size() || !std::isfinite(t))
+        return std::nullopt;
+    return t;
+}
+}  // namespace
+
 std::string frame_name(int i, const char* ext) {
     std::ostringstream s;
     s << std::setw(6) << std::setfill('0') << i << ext;
@@ -57,13 +69,18 @@ std::pair<std::vector<fs::path>, std::vector<fs::path>> paired_if_given(const st
     return paired(a, b);
 }
 
-std::optional<double> stamp_of(const fs::path& file) {
-    const std::string stem = file.stem().string();
-    double t = 0;
-    const auto [end, ec] = std::from_chars(stem.data(), stem.data() + stem.size(), t);
-    if (stem.empty() || ec != std::errc() || end != stem.data() + stem.size() || !std::isfinite(t))
-        return std::nullopt;
-    return t;
+std::optional<NamedTimes> named_times(const std::vector<fs::path>& files) {
+    NamedTimes n;
+    for (const auto& f : files) {
+        const auto t = stamp_of(f);
+        if (!t) return std::nullopt;
+        n.times.push_back(*t);
+    }
+    n.order.resize(files.size());
+    for (std::size_t k = 0; k < n.order.size(); ++k) n.order[k] = k;
+    std::stable_sort(n.order.begin(), n.order.end(),
+                     [&](std::size_t a, std::size_t b) { return n.times[a] < n.times[b]; });
+    return n;
 }
 
 io::Dataset new_dataset(const io::StagedDataset& staged, const std::string& source,

@@ -29,8 +29,14 @@ std::pair<std::vector<std::filesystem::path>, std::vector<std::filesystem::path>
 /// As paired(), or the first glob's matches and no second list when `b` is empty.
 std::pair<std::vector<std::filesystem::path>, std::vector<std::filesystem::path>> paired_if_given(
     const std::string& a, const std::string& b);
-/// The time in a file name such as TUM's "1305031102.175304.png" (the whole stem a number).
-std::optional<double> stamp_of(const std::filesystem::path& file);
+/// When every file's name is a time (the whole stem a number, as TUM's
+/// "1305031102.175304.png"): the times, and the order that sorts the files by them
+/// (stable; names of different widths, such as 9.5 and 10.0, do not sort by time).
+struct NamedTimes {
+    std::vector<double> times;       ///< per file, in the order given
+    std::vector<std::size_t> order;  ///< indices into the files, earliest first
+};
+std::optional<NamedTimes> named_times(const std::vector<std::filesystem::path>& files);
 
 /// A new dataset, written into `staged` (which the caller commits when every file is
 /// written), with the frame table filled in by the caller.

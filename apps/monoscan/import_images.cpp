@@ -26,16 +26,11 @@ using namespace import_detail;
 ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
     // Hand-made masks pair with the images in name order, as the other importers pair files.
     const auto [images, masks] = paired_if_given(o.images, o.masks);
-    std::vector<std::optional<double>> stamps;
-    for (const auto& f : images) stamps.push_back(stamp_of(f));
     // Names that are all times (a TUM sequence's rgb/ folder) order the frames by time.
+    const auto timed = named_times(images);
     std::vector<std::size_t> order(images.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    const bool timed =
-        std::all_of(stamps.begin(), stamps.end(), [](const auto& t) { return t.has_value(); });
-    if (timed)
-        std::stable_sort(order.begin(), order.end(),
-                         [&](std::size_t a, std::size_t b) { return *stamps[a] < *stamps[b]; });
+    if (timed) order = timed->order;
     const CameraModel cam = io::read_camera_yaml(o.camera);
     io::StagedDataset staged(o.out);
     io::Dataset d =
@@ -46,7 +41,7 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
         const int i = static_cast<int>(d.frames.size());
         io::FrameRecord rec =
             write_frame_image(d, io::read_color_image(images[k], cam.width, cam.height), i);
-        if (timed) rec.stamp = *stamps[k];
+        if (timed) rec.stamp = timed->times[k];
         if (!masks.empty()) {
             const Mask mask = io::read_mask(masks[k], cam.width, cam.height);
             write_labels(d, rec, mask, cam, i);

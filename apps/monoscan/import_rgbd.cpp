@@ -26,22 +26,17 @@ namespace fs = std::filesystem;
 using namespace import_detail;
 
 namespace {
-// When every file's name is a time: sorts the files by it (names of different widths, such as
-// 9.5 and 10.0, do not sort by time) and returns the times in that order.
+// When every file's name is a time: sorts the files by it and returns the times in that order.
 std::optional<std::vector<double>> times_of(std::vector<fs::path>& files) {
-    std::vector<std::pair<double, fs::path>> timed;
-    for (const auto& f : files) {
-        const auto t = stamp_of(f);
-        if (!t) return std::nullopt;
-        timed.emplace_back(*t, f);
-    }
-    std::stable_sort(timed.begin(), timed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const auto named = named_times(files);
+    if (!named) return std::nullopt;
+    std::vector<fs::path> sorted;
     std::vector<double> times;
-    for (std::size_t k = 0; k < timed.size(); ++k) {
-        times.push_back(timed[k].first);
-        files[k] = timed[k].second;
+    for (const std::size_t k : named->order) {
+        sorted.push_back(files[k]);
+        times.push_back(named->times[k]);
     }
+    files = std::move(sorted);
     return times;
 }
 
@@ -49,21 +44,25 @@ struct RgbdPair {
     fs::path color, depth;
     std::optional<double> stamp;  ///< the colour image's time, when its name gives one
 };
+struct RgbdPairs {
+    std::vector<RgbdPair> pairs;
+    std::size_t unmatched_colors = 0;  ///< colour images without a depth image near in time
+};
 
 // Colour and depth images that belong together. When every name is a time (TUM RGB-D: the two
 // cameras run unsynchronised, with different frame counts), each colour image takes the depth
 // image nearest in time within max_dt, as TUM's associate.py does: candidate pairs in order of
 // their time difference, each image used once; colour images without one are left out.
 // Otherwise the two globs pair in sorted order and their counts must agree.
-std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::string& depth_glob,
-                                 double max_dt) {
+RgbdPairs rgbd_pairs(const std::string& color_glob, const std::string& depth_glob, double max_dt) {
     auto colors = expand_glob(color_glob), depths = expand_glob(depth_glob);
     const auto color_times = times_of(colors), depth_times = times_of(depths);
-    std::vector<RgbdPair> pairs;
+    RgbdPairs result;
+    std::vector<RgbdPair>& pairs = result.pairs;
     if (!color_times || !depth_times) {
         const auto [a, b] = paired(color_glob, depth_glob);
         for (std::size_t k = 0; k < a.size(); ++k) pairs.push_back({a[k], b[k], std::nullopt});
-        return pairs;
+        return result;
     }
     const std::vector<double>& tc = *color_times;  // in time order, as colors now are
     const std::vector<double>& td = *depth_times;
@@ -95,7 +94,8 @@ std::vector<RgbdPair> rgbd_pairs(const std::string& color_glob, const std::strin
         throw Error(depth_glob, 0,
                     "no depth image within " + io::format_number(max_dt) +
                         " s of any colour image (times from the file names)");
-    return pairs;
+    result.unmatched_colors = colors.size() - pairs.size();
+    return result;
 }
 
 // Above this the fitted floor is more likely a wrong depth scale than a real mounting.
@@ -133,7 +133,8 @@ std::string set_ground_truth_poses(io::Dataset& d,
 ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!(o.depth_scale_m > 0)) throw Error("--depth-scale must be > 0");
     if (!(o.max_time_difference_s > 0)) throw Error("--max-time-difference must be > 0");
-    const std::vector<RgbdPair> pairs = rgbd_pairs(o.color, o.depth, o.max_time_difference_s);
+    const RgbdPairs paired_files = rgbd_pairs(o.color, o.depth, o.max_time_difference_s);
+    const std::vector<RgbdPair>& pairs = paired_files.pairs;
     std::vector<camera::StampedPose3> trajectory;
     if (!o.groundtruth.empty()) {
         trajectory = io::read_tum_trajectory(o.groundtruth);
@@ -218,8 +219,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
     if (!without_floor.empty())
         report.notes.push_back("left out, no floor plane: " + std::to_string(without_floor.size()) +
                                " frames (first " + without_floor.front() + ")");
-    const std::size_t unmatched = expand_glob(o.color).size() - pairs.size();
-    if (unmatched > 0)
+    if (const std::size_t unmatched = paired_files.unmatched_colors; unmatched > 0)
         report.notes.push_back("left out, no depth image within " +
                                io::format_number(o.max_time_difference_s) +
                                " s: " + std::to_string(unmatched) + " colour images");
