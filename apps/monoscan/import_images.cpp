@@ -9,13 +9,13 @@
 #include <sstream>
 
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "core/error.hpp"
 #include "import_common.hpp"
 #include "io/camera_yaml.hpp"
 #include "io/images.hpp"
+#include "io/plots.hpp"
 #include "io/progress.hpp"
 #include "io/text.hpp"
 
@@ -113,14 +113,7 @@ ImportReport import_video(const VideoImportOptions& o, bool quiet) {
                         "frames are " + std::to_string(frame.cols) + "x" +
                             std::to_string(frame.rows) + " but " + o.camera.string() + " is for " +
                             std::to_string(cam.width) + "x" + std::to_string(cam.height));
-        if (frame.type() != CV_8UC3) {
-            cv::Mat bgr;
-            if (frame.channels() == 1)
-                cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
-            else
-                frame.convertTo(bgr, CV_8UC3);
-            frame = bgr;
-        }
+        if (frame.type() != CV_8UC3) frame = io::to_bgr(frame);  // grey or BGRA video
         io::FrameRecord rec = write_frame_image(d, frame, static_cast<int>(d.frames.size()));
         rec.stamp = stamp;
         d.frames.push_back(rec);
