@@ -57,12 +57,6 @@ struct SimOptions {
     double sheet_scale = 0.5;
 };
 
-std::string frame_name(int i, const char* ext) {
-    std::ostringstream s;
-    s << std::setw(6) << std::setfill('0') << i << ext;
-    return s.str();
-}
-
 /// Binary little-endian PLY with float x, y, z (robot frame, metres): docs/sim.md.
 std::string ply_bytes(const std::vector<Eigen::Vector3f>& points) {
     std::string out =
@@ -189,10 +183,10 @@ void run_sim(const SimOptions& o, bool quiet) {
         io::FrameRecord rec;
         rec.index = i;
         rec.stamp = stamp;
-        rec.image = "images/" + frame_name(i, ".png");
-        rec.mask = "masks/" + frame_name(i, ".png");
-        rec.depth = "depth/" + frame_name(i, ".png");
-        rec.truth = "truth/" + frame_name(i, ".csv");
+        rec.image = "images/" + io::frame_file_name(i, ".png");
+        rec.mask = "masks/" + io::frame_file_name(i, ".png");
+        rec.depth = "depth/" + io::frame_file_name(i, ".png");
+        rec.truth = "truth/" + io::frame_file_name(i, ".csv");
         io::write_image_atomic(out / rec.image, frame.image);
         const cv::Mat mask(frame.mask.height, frame.mask.width, CV_8UC1, frame.mask.data.data());
         io::write_image_atomic(out / rec.mask, mask);
@@ -202,7 +196,7 @@ void run_sim(const SimOptions& o, bool quiet) {
         if (!o.no_sweep) {
             sim::Rng sweep_rng(frame_seed ^ 3u);
             io::write_file_atomic(
-                out / "sweeps" / frame_name(i, ".ply"),
+                out / "sweeps" / io::frame_file_name(i, ".ply"),
                 ply_bytes(sim::simulate_sweep(renderer.scene(), pose, sweep, sweep_rng)));
         }
         const Pose2 odom = odometry.update(pose, odom_rng);

@@ -27,12 +27,6 @@ std::optional<double> stamp_of(const fs::path& file) {
 }
 }  // namespace
 
-std::string frame_name(int i, const char* ext) {
-    std::ostringstream s;
-    s << std::setw(6) << std::setfill('0') << i << ext;
-    return s.str();
-}
-
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -107,18 +101,18 @@ io::FrameRecord write_frame_image(io::Dataset& d, const cv::Mat& bgr, int i) {
     io::FrameRecord rec;
     rec.index = i;
     rec.stamp = i;
-    rec.image = "images/" + frame_name(i, ".png");
+    rec.image = "images/" + io::frame_file_name(i, ".png");
     io::write_image_atomic(d.resolve(rec.image), bgr);
     return rec;
 }
 
 void write_labels(io::Dataset& d, io::FrameRecord& rec, const Mask& mask, const CameraModel& cam,
                   int i) {
-    rec.mask = "masks/" + frame_name(i, ".png");
+    rec.mask = "masks/" + io::frame_file_name(i, ".png");
     io::write_mask(d.resolve(rec.mask), mask);
     const pipeline::ColumnReference ref =
         pipeline::reference_from_mask(mask, cam, d.info.range_max_m);
-    rec.truth = "truth/" + frame_name(i, ".csv");
+    rec.truth = "truth/" + io::frame_file_name(i, ".csv");
     io::write_column_truth(d.resolve(rec.truth), {ref.boundary_row, ref.floor_range_m});
 }
 

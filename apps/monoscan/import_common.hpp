@@ -17,8 +17,6 @@
 
 namespace monoscan::cli::import_detail {
 
-/// "000012.png" for frame 12 and ".png".
-std::string frame_name(int i, const char* ext);
 double median(std::vector<double> v);
 /// The per-field median of the frames' height, pitch and roll; the other fields from `base`.
 CameraMounting median_mounting(const std::vector<CameraMounting>& mountings,

@@ -172,7 +172,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
         }
         io::FrameRecord rec = write_frame_image(d, bgr, i);
         if (pair.stamp) rec.stamp = *pair.stamp;
-        rec.depth = "depth/" + frame_name(i, ".png");
+        rec.depth = "depth/" + io::frame_file_name(i, ".png");
         io::write_depth(d.resolve(rec.depth), depth);
         // Labels with this frame's own floor: its true geometry.
         CameraModel frame_cam = cam;

@@ -367,9 +367,7 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         fp.raw_boundary = result.boundary.raw_rows;
         patch_records.push_back(std::move(fp));
         if (o.pictures) {
-            std::ostringstream name;
-            name << std::setw(6) << std::setfill('0') << i << ".png";
-            io::write_image_atomic(o.out / "pictures" / name.str(),
+            io::write_image_atomic(o.out / "pictures" / io::frame_file_name(i, ".png"),
                                    io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan));
         }
         progress.tick();
@@ -601,9 +599,8 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
                 io::draw_legend(overlay, {{cv::Scalar(0, 200, 0), "true boundary"},
                                           {cv::Scalar(0, 0, 255), "found boundary"},
                                           {cv::Scalar(255, 0, 255), "misclassified patch"}});
-            std::ostringstream name;
-            name << std::setw(6) << std::setfill('0') << s.frame << ".png";
-            io::write_image_atomic(report.picture_dir / "overlays" / name.str(), overlay);
+            io::write_image_atomic(
+                report.picture_dir / "overlays" / io::frame_file_name(s.frame, ".png"), overlay);
         }
         progress.tick();
     }

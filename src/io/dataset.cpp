@@ -1,6 +1,7 @@
 #include "io/dataset.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -489,6 +490,12 @@ std::pair<int, int> parse_frame_range(const std::string& text, int frame_count) 
     if (first >= last)
         throw fail("selects no frames (the dataset has " + std::to_string(frame_count) + ")");
     return {first, last};
+}
+
+std::string frame_file_name(int index, const std::string& extension) {
+    std::ostringstream s;
+    s << std::setw(6) << std::setfill('0') << index << extension;
+    return s.str();
 }
 
 }  // namespace monoscan::io

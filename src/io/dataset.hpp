@@ -85,6 +85,10 @@ ColumnTruth read_column_truth(const std::filesystem::path& csv, int expected_col
 /// a thin flag is not 0 or 1.
 void write_column_truth(const std::filesystem::path& csv, const ColumnTruth& truth);
 
+/// The file name of frame i in a dataset's folders and in the pictures commands write:
+/// "000012.png" for 12 and ".png".
+std::string frame_file_name(int index, const std::string& extension);
+
 /// Parses a frame range "A:B", "A:", ":B" or "" (all) into [first, last) clamped to
 /// `frame_count`, like a Python slice (negative numbers count from the end). Throws
 /// monoscan::Error on malformed text or an empty selection.
