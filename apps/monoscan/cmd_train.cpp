@@ -28,6 +28,10 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "and darker, as auto-exposure and shadows make them (1 = off, as the paper)")
         ->capture_default_str()
         ->check(in_range(1.0, 4.0));
+    cmd->add_option("--augment-keep-noise", o->augment_keep_noise,
+                    "the darker copies keep the frame's pixel noise, as a frame taken darker does "
+                    "(false: it is scaled down with the pixel values)")
+        ->default_str(o->augment_keep_noise ? "true" : "false");
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str();
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")

@@ -72,6 +72,7 @@ inline const std::vector<SettingField>& setting_fields() {
         int_field("image_height", [](M& m) -> int& { return m.image_height; }),
         int_field("patches_per_group", [](M& m) -> int& { return m.config.patches_per_group; }),
         double_field("augment_gain", [](M& m) -> double& { return m.config.augment_gain; }),
+        bool_field("augment_keep_noise", [](M& m) -> bool& { return m.config.augment_keep_noise; }),
         int_field("features.hsv_smoothing",
                   [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),
@@ -165,6 +166,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     m.config.features.hsv_smoothing = 1;
     // ... and snapped to grey-level edges.
     m.config.search.snap_edge = segment::SnapEdge::grey;
+    // ... and, with augment_gain, scaled their darker copies' noise down with the values.
+    m.config.augment_keep_noise = false;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

@@ -263,6 +263,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.thin_min_contrast = o.thin_contrast;
     config.search.side_min_contrast = o.side_contrast;
     config.augment_gain = o.augment_gain;
+    config.augment_keep_noise = o.augment_keep_noise;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {

@@ -57,6 +57,7 @@ struct TrainOptions {
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
     double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;  ///< 0 = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
+    bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
     std::uint64_t seed = 1;
 };
 struct TrainReport {

@@ -7,6 +7,7 @@ monoscan_add_module(camera
     floor_projection.cpp
     ipm.cpp
     mount.cpp
+    noise.cpp
     omni.cpp
     range_model.cpp
     undistort.cpp

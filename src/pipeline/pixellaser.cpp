@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
 
+#include "camera/noise.hpp"
 #include "classify/roc_auc.hpp"
 
 namespace monoscan::pipeline {
@@ -33,6 +35,8 @@ std::uint64_t frame_seed(std::uint64_t seed, std::size_t index) {
     return z ^ (z >> 31);
 }
 
+constexpr std::uint64_t kNoiseStream = 0x6e6f697365ull;  // "noise": the added noise's seeds
+
 struct Samples {
     std::vector<float> trav, untrav;
 };
@@ -50,13 +54,17 @@ std::vector<double> augment_gains(double augment_gain) {
 // frame is sampled again for each gain, scaled, as a further frame would be: copy k of frame i
 // samples its own patches as frame k * n + i of a longer list (n frames), so the copies add
 // patches at other places too. The unscaled frames come first and sample exactly as without.
+// With keep_noise, the darker copies get back the noise that scaling took out of them
+// (camera::darken_keeping_noise, at the frame's own estimated noise).
 Samples sample_features(const std::vector<LabelledFrame>& frames, const features::FeatureSet& set,
-                        int patch_size, int per_group, double augment_gain, std::uint64_t seed) {
+                        int patch_size, int per_group, double augment_gain, bool keep_noise,
+                        std::uint64_t seed) {
     if (frames.empty()) throw std::invalid_argument("training data: no frames");
     for (std::size_t i = 0; i < frames.size(); ++i) check_frame(frames[i], i);
     features::PatchFeatureExtractor extractor(set);
     std::vector<float> f(static_cast<std::size_t>(set.dims()));
     const std::vector<double> gains = augment_gains(augment_gain);
+    std::vector<std::optional<cv::Scalar>> noise(frames.size());  // estimated when first needed
     cv::Mat scaled;
     Samples out;
     for (std::size_t k = 0; k < gains.size(); ++k) {
@@ -68,6 +76,12 @@ Samples sample_features(const std::vector<LabelledFrame>& frames, const features
             if (patches.empty()) continue;
             if (gains[k] == 1.0) {
                 extractor.prepare(frame.bgr);
+            } else if (keep_noise && gains[k] < 1.0) {
+                if (!noise[i]) noise[i] = camera::estimate_noise_sigma(frame.bgr);
+                camera::darken_keeping_noise(frame.bgr, gains[k], *noise[i],
+                                             frame_seed(seed ^ kNoiseStream, k * frames.size() + i),
+                                             scaled);
+                extractor.prepare(scaled);
             } else {
                 frame.bgr.convertTo(scaled, -1, gains[k]);  // rounds and saturates at 0 and 255
                 extractor.prepare(scaled);
@@ -238,8 +252,9 @@ PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
             throw std::invalid_argument("training data: frames differ in size");
         }
     }
-    Samples s = sample_features(frames, config.features, config.search.patch_size,
-                                config.patches_per_group, config.augment_gain, seed);
+    Samples s =
+        sample_features(frames, config.features, config.search.patch_size, config.patches_per_group,
+                        config.augment_gain, config.augment_keep_noise, seed);
     check_classes(s);
     PixelLaserModel model;
     model.config = config;
@@ -379,9 +394,10 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     all.hsv_smoothing = config.features.hsv_smoothing;
     const int s = config.search.patch_size;
     // The test patches are the frames as they are: augmentation is part of the training.
-    const Samples tr =
-        sample_features(train, all, s, config.patches_per_group, config.augment_gain, seed);
-    const Samples te = sample_features(test, all, s, config.patches_per_group, 1.0, seed + 1);
+    const Samples tr = sample_features(train, all, s, config.patches_per_group, config.augment_gain,
+                                       config.augment_keep_noise, seed);
+    const Samples te =
+        sample_features(test, all, s, config.patches_per_group, 1.0, false, seed + 1);
     check_classes(tr);
     if (te.trav.empty() || te.untrav.empty()) {
         throw std::invalid_argument(std::string("the test frames give no ") +

@@ -42,6 +42,11 @@ struct PixelLaserConfig {
     /// simulated lab and hall, hurts the corridors: docs/results.md.
     double augment_gain = 1.0;
     static constexpr std::array<double, 4> kAugmentSteps = {-1.0, -0.5, 0.5, 1.0};
+    /// With augment_gain: the darker copies keep the frame's pixel noise (its estimate,
+    /// camera::darken_keeping_noise), as a frame taken darker has about the same noise after the
+    /// camera's tone curve; false scales the noise down with the values (models from before this
+    /// setting). The brighter copies' noise is scaled up either way: noise cannot be taken out.
+    bool augment_keep_noise = true;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 

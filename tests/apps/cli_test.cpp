@@ -362,6 +362,18 @@ TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
     };
     EXPECT_GT(patches(plain.out), 0) << plain.out;
     EXPECT_EQ(patches(augmented.out), 5 * patches(plain.out)) << augmented.out;
+    // The darker copies keep the frames' noise unless told otherwise, and it shows in the
+    // samples: the two files differ in more than the key.
+    EXPECT_NE(slurp(augmented.file).find("augment_keep_noise: true\n"), std::string::npos);
+    const Trained scaled =
+        train_recording("scaled.yaml", "--augment-gain 1.4 --augment-keep-noise false",
+                        "augment_keep_noise: false");
+    std::string scaled_text = slurp(scaled.file);
+    const auto key = scaled_text.find("augment_keep_noise: false");
+    ASSERT_NE(key, std::string::npos);
+    scaled_text.replace(key, std::string("augment_keep_noise: false").size(),
+                        "augment_keep_noise: true");
+    EXPECT_NE(scaled_text, slurp(augmented.file));
     // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
 }
 

@@ -6,6 +6,7 @@ monoscan_add_tests(camera SOURCES
   floor_projection_test.cpp
   ipm_test.cpp
   mount_test.cpp
+  noise_test.cpp
   omni_test.cpp
   range_model_test.cpp
   undistort_test.cpp)

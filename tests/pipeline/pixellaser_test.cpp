@@ -74,6 +74,7 @@ TEST(PixelLaser, AugmentGainTrainsOnBrightnessScaledCopiesOfTheFrames) {
     config.features = features::FeatureSet::parse("red_mean,green_var");
     const PixelLaserModel plain = train_pixellaser(f, config, 3);
     config.augment_gain = 1.5;
+    config.augment_keep_noise = false;  // the copies' values scaled, nothing added
     const PixelLaserModel augmented = train_pixellaser(f, config, 3);
     // Reference: a plain model of the frames followed by their copies scaled by hand by 1.5^-1,
     // 1.5^-1/2, 1.5^1/2 and 1.5, each copy sampled as the frame at its place in that list.
@@ -107,6 +108,47 @@ TEST(PixelLaser, AugmentGainTrainsOnBrightnessScaledCopiesOfTheFrames) {
     EXPECT_THROW(config.validate(), std::invalid_argument);
     config.augment_gain = 4.5;
     EXPECT_THROW(config.validate(), std::invalid_argument);
+}
+
+TEST(PixelLaser, DarkerCopiesKeepTheFramesNoise) {
+    // Frames of flat floor and flat wall with white noise of 6 levels: a patch's green variance
+    // is then about 36 at any brightness, as in a frame taken darker.
+    std::vector<LabelledFrame> f;
+    for (unsigned seed = 1; seed <= 2; ++seed) {
+        cv::Mat values(120, 160, CV_32FC3);
+        values.rowRange(0, 50).setTo(cv::Scalar(150, 170, 190));
+        values.rowRange(50, 120).setTo(cv::Scalar(90, 100, 110));
+        cv::Mat noise(values.size(), values.type());
+        cv::RNG rng(seed);
+        rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0.0), cv::Scalar::all(6.0));
+        cv::Mat bgr;
+        cv::Mat(values + noise).convertTo(bgr, CV_8UC3);
+        f.push_back({bgr, std::vector<float>(160, 49.0f)});
+    }
+    PixelLaserConfig config;
+    config.features = features::FeatureSet::parse("green_mean,green_var");
+    config.augment_gain = 2.0;
+    const PixelLaserModel kept = train_pixellaser(f, config, 3);
+    config.augment_keep_noise = false;
+    const PixelLaserModel scaled = train_pixellaser(f, config, 3);
+    // Copies in order: the frames, then gains 1/2, 1/sqrt(2), sqrt(2), 2 (kAugmentSteps).
+    const std::size_t n = kept.traversable.size() / 5;  // floats per copy
+    ASSERT_EQ(kept.traversable.size(), scaled.traversable.size());
+    const auto mean_var = [&](const std::vector<float>& s, std::size_t copy) {
+        double sum = 0;
+        for (std::size_t i = copy * n + 1; i < (copy + 1) * n; i += 2) sum += s[i];
+        return sum / static_cast<double>(n / 2);
+    };
+    EXPECT_NEAR(mean_var(kept.traversable, 0), 36.0, 4.0);
+    EXPECT_NEAR(mean_var(kept.traversable, 1), 36.0, 4.0);        // gain 1/2, noise kept
+    EXPECT_NEAR(mean_var(scaled.traversable, 1), 36.0 / 4, 1.5);  // scaled down with the values
+    EXPECT_NEAR(mean_var(kept.untraversable, 2), 36.0, 4.0);      // the obstacle too
+    // The darker copies are as dark either way, and the frames and the brighter copies equal.
+    EXPECT_NEAR(kept.traversable[n], scaled.traversable[n], 1.0);
+    EXPECT_TRUE(std::equal(kept.traversable.begin(), kept.traversable.begin() + n,
+                           scaled.traversable.begin()));
+    EXPECT_TRUE(std::equal(kept.traversable.begin() + 3 * n, kept.traversable.end(),
+                           scaled.traversable.begin() + 3 * n));
 }
 
 TEST(PixelLaser, EndToEndOnSyntheticFrames) {
