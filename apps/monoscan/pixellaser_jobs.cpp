@@ -411,6 +411,9 @@ json metrics_json(const pipeline::EvaluationResult& r, const pipeline::Evaluatio
     j["boundary_px_median"] = number_or_null(r.boundary_px.median);
     j["boundary_px_raw_mean"] = number_or_null(r.boundary_px_raw.mean);
     j["boundary_px_raw_median"] = number_or_null(r.boundary_px_raw.median);
+    j["boundary_px_with_missed_mean"] = number_or_null(r.boundary_px_with_missed.mean);
+    j["boundary_px_with_missed_median"] = number_or_null(r.boundary_px_with_missed.median);
+    j["missed_row_px"] = config.missed_row_px;
     j["range_m_mean"] = number_or_null(r.range_m.mean);
     j["range_m_median"] = number_or_null(r.range_m.median);
     j["range_beams"] = r.range_m.count;
@@ -523,6 +526,16 @@ void check_beams_fit_the_images(const std::vector<int>& columns, const CameraMod
                         " (scanned from another dataset or image size?)");
     }
 }
+
+// Where a scan's search for a boundary ends, so where a ray without one claims floor up to:
+// the scanner searches from the bottom up to the horizon (PixelLaserScanner's search region).
+double missed_boundary_row(const CameraModel& camera) {
+    try {
+        return std::max(0, scan::beam_columns(camera, 0, 0).horizon_row);
+    } catch (const std::invalid_argument&) {
+        return 0.0;  // no horizon in the image: the search runs to the top row
+    }
+}
 }  // namespace
 
 EvalReport run_eval(const EvalOptions& o, bool quiet) {
@@ -543,6 +556,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     const CameraModel& cam = dataset.info.camera;
     pipeline::EvaluationConfig config;
     config.range_max_m = dataset.info.range_max_m;
+    config.missed_row_px = missed_boundary_row(cam);
     pipeline::ScanEvaluator evaluator(config);
 
     std::size_t selected = 0;
@@ -655,8 +669,13 @@ void print_metrics(std::ostream& out, const json& m) {
         << "boundary error px      mean " << num("boundary_px_mean", 1, 2) << "  median "
         << num("boundary_px_median", 1, 2) << "  (before snapping: mean "
         << num("boundary_px_raw_mean", 1, 2) << ", median " << num("boundary_px_raw_median", 1, 2)
-        << ")\n"
-        << "range error cm         mean " << num("range_m_mean", 100, 1) << "  median "
+        << ")\n";
+    if (m.contains("boundary_px_with_missed_mean"))
+        out << "  with missed rays     mean " << num("boundary_px_with_missed_mean", 1, 2)
+            << "  median " << num("boundary_px_with_missed_median", 1, 2)
+            << "  (a missed boundary scored at the horizon, row "
+            << fixed(m.at("missed_row_px").get<double>(), 0) << ")\n";
+    out << "range error cm         mean " << num("range_m_mean", 100, 1) << "  median "
         << num("range_m_median", 100, 1) << "  over " << m.at("range_beams")
         << " beams within range_max " << m.at("range_max_m") << " m\n"
         << "patch accuracy         " << num("patch_accuracy", 100, 1) << " % of " << m.at("patches")

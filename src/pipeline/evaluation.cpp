@@ -34,6 +34,7 @@ void EvaluationConfig::validate() const {
         throw std::invalid_argument("EvaluationConfig.thin_tolerance_m < 0");
     if (!(near_px >= 0.0 && far_px >= near_px))
         throw std::invalid_argument("EvaluationConfig: needs 0 <= near_px <= far_px");
+    if (!(missed_row_px >= 0.0)) throw std::invalid_argument("EvaluationConfig.missed_row_px < 0");
 }
 
 ColumnReference reference_from_mask(const Mask& mask, const CameraModel& camera,
@@ -132,9 +133,12 @@ void ScanEvaluator::add_frame(const FrameScanEval& f) {
             if (std::isfinite(found_row)) {
                 const float error = found_row - true_row;
                 acc_.boundary_errors_px.push_back(error);
+                with_missed_errors_px_.push_back(error);
                 group->boundary_px_sum += std::abs(static_cast<double>(error));
             } else {
                 ++acc_.boundary_missed;
+                with_missed_errors_px_.push_back(static_cast<float>(config_.missed_row_px) -
+                                                 true_row);
             }
             if (!f.found_row_raw.empty() && std::isfinite(f.found_row_raw[i]))
                 raw_errors_px_.push_back(f.found_row_raw[i] - true_row);
@@ -174,6 +178,7 @@ EvaluationResult ScanEvaluator::result() const {
     EvaluationResult r = acc_;
     r.boundary_px = summarize_abs(r.boundary_errors_px);
     r.boundary_px_raw = summarize_abs(raw_errors_px_);
+    r.boundary_px_with_missed = summarize_abs(with_missed_errors_px_);
     r.range_m = summarize_abs(r.range_errors_m);
     if (r.patches > 0)
         r.patch_accuracy = static_cast<double>(r.confusion[0][0] + r.confusion[1][1]) /

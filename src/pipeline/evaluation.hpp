@@ -9,7 +9,9 @@
 //
 // Conventions (documented in docs/cli.md, `monoscan eval`):
 //  - boundary error: over rays whose true boundary row is finite; a ray that found no boundary
-//    there counts in `boundary_missed`, not in the error statistics;
+//    there counts in `boundary_missed`, not in the error statistics (the paper's measure);
+//    `boundary_px_with_missed` scores it at EvaluationConfig::missed_row_px instead, so that
+//    a setting that misses more cannot look better;
 //  - range error: over rays whose true range is finite and within range_max; a found +inf (or a
 //    finite range beyond range_max) is clamped to range_max, since the scan only claims "nothing
 //    before range_max"; a found NaN counts in `range_invalid`;
@@ -33,7 +35,10 @@ struct EvaluationConfig {
     double thin_tolerance_m = 0.10;  ///< a thin-leg ray is "found" within this range error
     double near_px = 3.0;            ///< RayGroup::kWithin: |boundary error| up to this
     double far_px = 20.0;            ///< short stop / run past: off by more (one patch)
-    void validate() const;           ///< throws std::invalid_argument naming the field
+    /// The row a ray that found no boundary claims floor up to, for boundary_px_with_missed:
+    /// the top of the scanner's search, the horizon row (0 when it is above the image).
+    double missed_row_px = 0.0;
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// Ground truth per image column (index = column), as in the dataset's truth CSV.
@@ -105,10 +110,13 @@ struct RayGroupTotals {
 };
 
 struct EvaluationResult {
-    int frames = 0;                         ///< frames with a scan
-    std::size_t rays = 0;                   ///< beams seen, all frames
-    ErrorSummary boundary_px;               ///< |found - true| row, PixelLaser 3.2
-    ErrorSummary boundary_px_raw;           ///< the same before edge snapping (count 0 if unknown)
+    int frames = 0;                ///< frames with a scan
+    std::size_t rays = 0;          ///< beams seen, all frames
+    ErrorSummary boundary_px;      ///< |found - true| row, PixelLaser 3.2
+    ErrorSummary boundary_px_raw;  ///< the same before edge snapping (count 0 if unknown)
+    /// |found - true| row over every ray with a true boundary, a missed one scored at
+    /// EvaluationConfig::missed_row_px.
+    ErrorSummary boundary_px_with_missed;
     ErrorSummary range_m;                   ///< |found - true| range, PixelLaser 3.3
     std::vector<float> boundary_errors_px;  ///< signed found - true, for Fig. 5 (left)
     std::vector<float> range_errors_m;      ///< signed found - true, for Fig. 5 (right)
@@ -138,6 +146,7 @@ class ScanEvaluator {
     EvaluationConfig config_;
     EvaluationResult acc_;
     std::vector<float> raw_errors_px_;
+    std::vector<float> with_missed_errors_px_;
 };
 
 }  // namespace monoscan::pipeline

@@ -160,6 +160,14 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
         EXPECT_TRUE(m.contains(key)) << key;
     EXPECT_EQ(m.at("frames").get<int>(), 3);
     EXPECT_EQ(m.at("confusion").size(), 2u);
+    // The mean with missed rays scored at the horizon, equal to the paper's (which leaves them
+    // out) when nothing was missed.
+    EXPECT_NE(eval.out.find("  with missed rays     mean "), std::string::npos) << eval.out;
+    const double with_missed = m.at("boundary_px_with_missed_mean").get<double>();
+    if (m.at("boundary_missed").get<std::size_t>() == 0) {
+        EXPECT_DOUBLE_EQ(with_missed, m.at("boundary_px_mean").get<double>());
+    }
+    EXPECT_GT(m.at("missed_row_px").get<double>(), 0.0);  // the test camera's horizon row
     EXPECT_GT(m.at("patch_accuracy").get<double>(), 0.5);
     // Every ray with a true boundary is in one group of the error breakdown.
     EXPECT_NE(eval.out.find("error by ray group"), std::string::npos) << eval.out;

@@ -38,6 +38,7 @@ TEST(ScanEvaluator, BoundaryAndRangeErrorsByHand) {
     const std::vector<float> found_range{1.2f, 2.05f, kInf, 3.0f};
     EvaluationConfig cfg;
     cfg.range_max_m = 5.0;
+    cfg.missed_row_px = 60.0;
     ScanEvaluator ev(cfg);
     ev.add_frame({columns, found_row, found_raw, found_range, true_row, true_range, thin});
     const EvaluationResult r = ev.result();
@@ -48,6 +49,10 @@ TEST(ScanEvaluator, BoundaryAndRangeErrorsByHand) {
     EXPECT_DOUBLE_EQ(r.boundary_px.mean, 2.0);
     EXPECT_DOUBLE_EQ(r.boundary_px.median, 2.0);
     EXPECT_EQ(r.boundary_missed, 1u);
+    // With the missed ray scored at the horizon row 60: 3, 2, |60-104| = 44, 1.
+    EXPECT_EQ(r.boundary_px_with_missed.count, 4u);
+    EXPECT_DOUBLE_EQ(r.boundary_px_with_missed.mean, 12.5);
+    EXPECT_DOUBLE_EQ(r.boundary_px_with_missed.median, 2.5);
     ASSERT_EQ(r.boundary_errors_px.size(), 3u);
     EXPECT_FLOAT_EQ(r.boundary_errors_px[0], 3.f);  // signed found - true
     EXPECT_FLOAT_EQ(r.boundary_errors_px[1], -2.f);
@@ -159,6 +164,9 @@ TEST(ScanEvaluator, RejectsInconsistentInput) {
     EvaluationConfig crossed;
     crossed.near_px = 30.0;  // above far_px
     EXPECT_THROW(ScanEvaluator{crossed}, std::invalid_argument);
+    EvaluationConfig above;
+    above.missed_row_px = -1.0;
+    EXPECT_THROW(ScanEvaluator{above}, std::invalid_argument);
 }
 
 TEST(ReferenceFromMask, BoundaryAndRangeFollowTheMask) {
