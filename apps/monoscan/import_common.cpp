@@ -4,9 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <iomanip>
+#include <numeric>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "importers.hpp"
 #include "io/atomic_file.hpp"
 #include "io/images.hpp"
@@ -26,12 +28,6 @@ std::optional<double> stamp_of(const fs::path& file) {
     return t;
 }
 }  // namespace
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 CameraMounting median_mounting(const std::vector<CameraMounting>& mountings, CameraMounting base) {
     std::vector<double> h, p, r;
@@ -71,7 +67,7 @@ std::optional<NamedTimes> named_times(const std::vector<fs::path>& files) {
         n.times.push_back(*t);
     }
     n.order.resize(files.size());
-    for (std::size_t k = 0; k < n.order.size(); ++k) n.order[k] = k;
+    std::iota(n.order.begin(), n.order.end(), std::size_t{0});
     std::stable_sort(n.order.begin(), n.order.end(),
                      [&](std::size_t a, std::size_t b) { return n.times[a] < n.times[b]; });
     return n;
@@ -116,19 +112,27 @@ void write_labels(io::Dataset& d, io::FrameRecord& rec, const Mask& mask, const 
     io::write_column_truth(d.resolve(rec.truth), {ref.boundary_row, ref.floor_range_m});
 }
 
-std::string share(const Mask& m, std::uint8_t value) {
-    const auto n = std::count(m.data.begin(), m.data.end(), value);
+std::string mask_shares(const Mask& m, const char* floor, const char* obstacle,
+                        const char* unknown) {
     std::ostringstream s;
-    s << std::fixed << std::setprecision(1)
-      << 100.0 * static_cast<double>(n) / static_cast<double>(m.data.size()) << "%";
+    s << std::fixed << std::setprecision(1);
+    const auto share = [&](const char* name, std::uint8_t value) {
+        const auto n = std::count(m.data.begin(), m.data.end(), value);
+        s << name << " " << 100.0 * static_cast<double>(n) / static_cast<double>(m.data.size())
+          << "%";
+    };
+    share(floor, Mask::kTraversable);
+    s << ", ";
+    share(obstacle, Mask::kObstacle);
+    s << ", ";
+    share(unknown, Mask::kUnknown);
     return s.str();
 }
 
 std::string mounting_text(const CameraMounting& m) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << "height " << m.height_m << " m, pitch "
-      << std::setprecision(2) << m.pitch_rad * 180 / M_PI << " deg, roll "
-      << m.roll_rad * 180 / M_PI << " deg";
+      << std::setprecision(2) << m.pitch_rad / kDeg << " deg, roll " << m.roll_rad / kDeg << " deg";
     return s.str();
 }
 }  // namespace monoscan::cli::import_detail

@@ -12,12 +12,12 @@
 
 #include "core/camera_model.hpp"
 #include "core/mask.hpp"
+#include "core/statistics.hpp"
 #include "io/dataset.hpp"
 #include "io/staged_dataset.hpp"
 
 namespace monoscan::cli::import_detail {
 
-double median(std::vector<double> v);
 /// The per-field median of the frames' height, pitch and roll; the other fields from `base`.
 CameraMounting median_mounting(const std::vector<CameraMounting>& mountings,
                                CameraMounting base = {});
@@ -51,8 +51,10 @@ io::FrameRecord write_frame_image(io::Dataset& d, const cv::Mat& bgr, int i);
 void write_labels(io::Dataset& d, io::FrameRecord& rec, const Mask& mask, const CameraModel& cam,
                   int i);
 
-/// "14.9%": the share of the mask's pixels with `value`.
-std::string share(const Mask& m, std::uint8_t value);
+/// "floor 61.2%, obstacle 24.0%, unknown 14.9%": the shares of the mask's pixels with each
+/// label, under the given names.
+std::string mask_shares(const Mask& m, const char* floor = "floor",
+                        const char* obstacle = "obstacle", const char* unknown = "unknown");
 /// "height 1.585 m, pitch 30.69 deg, roll 3.35 deg".
 std::string mounting_text(const CameraMounting& m);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -29,7 +30,7 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
     // Names that are all times (a TUM sequence's rgb/ folder) order the frames by time.
     const auto timed = named_times(images);
     std::vector<std::size_t> order(images.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::iota(order.begin(), order.end(), std::size_t{0});
     if (timed) order = timed->order;
     const CameraModel cam = io::read_camera_yaml(o.camera);
     io::StagedDataset staged(o.out);
@@ -45,10 +46,8 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
         if (!masks.empty()) {
             const Mask mask = io::read_mask(masks[k], cam.width, cam.height);
             write_labels(d, rec, mask, cam, i);
-            report.notes.push_back(
-                images[k].filename().string() + " + " + masks[k].filename().string() + ": floor " +
-                share(mask, Mask::kTraversable) + ", obstacle " + share(mask, Mask::kObstacle) +
-                ", unknown " + share(mask, Mask::kUnknown));
+            report.notes.push_back(images[k].filename().string() + " + " +
+                                   masks[k].filename().string() + ": " + mask_shares(mask));
         }
         d.frames.push_back(rec);
         progress.tick();

@@ -108,22 +108,22 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
                         " files; give one calibration for every frame or one per image (" +
                         std::to_string(images.size()) + ")");
     const cv::Mat first = io::read_color_image(images.front());
-    const CameraModel cam = kitti_camera(calibs.front(), first.cols, first.rows);
-    io::StagedDataset staged(o.out);
-    io::Dataset d = new_dataset(staged, "kitti-road", cam, o.range_max_m);
     // Every calibration is read before anything is written.
     std::vector<CameraModel> frame_cams;
     std::vector<CameraMounting> mountings;
     for (const fs::path& calib : calibs) {
-        frame_cams.push_back(kitti_camera(calib, cam.width, cam.height));
-        const CameraModel& c = frame_cams.back();
+        frame_cams.push_back(kitti_camera(calib, first.cols, first.rows));
+        const CameraModel &c = frame_cams.back(), &f = frame_cams.front();
         // One dataset has one camera: the frames must share the intrinsics (one drive).
-        if (c.fx != cam.fx || c.fy != cam.fy || c.cx != cam.cx || c.cy != cam.cy)
+        if (c.fx != f.fx || c.fy != f.fy || c.cx != f.cx || c.cy != f.cy)
             throw Error(calib.string(), 0,
                         "P2 differs from that of " + calibs.front().string() +
                             "; import the frames of each drive into a dataset of their own");
         mountings.push_back(c.mounting);
     }
+    const CameraModel& cam = frame_cams.front();
+    io::StagedDataset staged(o.out);
+    io::Dataset d = new_dataset(staged, "kitti-road", cam, o.range_max_m);
     ImportReport report;
     io::Progress progress("import", images.size(), quiet);
     for (std::size_t k = 0; k < images.size(); ++k) {
@@ -137,8 +137,7 @@ ImportReport import_kitti(const KittiImportOptions& o, bool quiet) {
             fill_unknown_bottom_rim(mask);
             // Labels with this frame's own road plane: its true geometry.
             write_labels(d, rec, mask, frame_cam, i);
-            note += sep + "road " + share(mask, Mask::kTraversable) + ", not road " +
-                    share(mask, Mask::kObstacle) + ", unlabelled " + share(mask, Mask::kUnknown);
+            note += sep + mask_shares(mask, "road", "not road", "unlabelled");
             sep = "; ";
         }
         if (calibs.size() > 1) note += sep + mounting_text(frame_cam.mounting);

@@ -184,9 +184,7 @@ ImportReport import_rgbd(const RgbdImportOptions& o, bool quiet) {
         std::ostringstream note;
         note << pair.color.filename().string() << ": floor " << fit.inliers << " inliers, rms "
              << std::fixed << std::setprecision(3) << fit.rms_m << " m; "
-             << mounting_text(fit.mounting) << "; mask floor " << share(mask, Mask::kTraversable)
-             << ", obstacle " << share(mask, Mask::kObstacle) << ", unknown "
-             << share(mask, Mask::kUnknown);
+             << mounting_text(fit.mounting) << "; mask " << mask_shares(mask);
         report.notes.push_back(note.str());
         d.frames.push_back(rec);
     }

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/carmen.hpp"
 #include "io/images.hpp"
@@ -41,13 +42,6 @@ features::FeatureSet parse_features_option(const std::string& text) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(std::string("--features: ") + e.what());
     }
-}
-
-double median_of(std::vector<double> v) {
-    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // JSON has no NaN/inf: write them as null.
@@ -384,7 +378,7 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
     ScanReport r;
     r.frames = last - first;
     r.beams = records.empty() ? 0 : records.front().scan.size();
-    r.median_ms_per_frame = median_of(times_ms);
+    r.median_ms_per_frame = median(times_ms);
     return r;
 }
 
