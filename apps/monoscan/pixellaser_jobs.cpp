@@ -742,6 +742,21 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
         "Forward selection from the best pair (each row adds the feature that raises the AUC "
         "most)",
         study.forward);
+    if (!study.candidates.empty()) {
+        out << "The sets chosen between: where the forward selection from each of the "
+            << pipeline::FeatureStudy::kForwardStarts
+            << " best pairs ends,\nscored by their best search setting's error on the test "
+               "frames and back (two-fold, px;\nthe table below); * = suggested\n";
+        for (std::size_t c = 0; c < study.candidates.size(); ++c) {
+            const auto& r = study.candidates[c];
+            out << (c == study.chosen_candidate ? "  * " : "    ") << std::setw(6)
+                << fixed(r.search_error_px, 2) << "  ";
+            for (std::size_t i = 0; i < r.features.size(); ++i)
+                out << (i ? " + " : "") << features::feature_name(r.features[i]);
+            out << "\n";
+        }
+        out << "\n";
+    }
     const std::string suggestion = suggested_features(study);
     if (!study.search.empty()) {
         out << "Where a column's search stops and how far it snaps (train --confirm, --threshold,\n"
@@ -778,7 +793,7 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
             << "\n\n";
     }
     if (!suggestion.empty()) {
-        out << (study.given.empty() ? "To train on the last set" : "To train on the given set")
+        out << (study.given.empty() ? "To train on the suggested set" : "To train on the given set")
             << ": monoscan train --features " << suggestion;
         if (!study.search.empty()) {
             const auto& best = study.search.front();

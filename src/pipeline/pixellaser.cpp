@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <tbb/parallel_for.h>
+
 #include "camera/noise.hpp"
 #include "classify/roc_auc.hpp"
 
@@ -443,31 +445,70 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     };
     std::stable_sort(study.singles.begin(), study.singles.end(), best_first);
     std::stable_sort(study.pairs.begin(), study.pairs.end(), best_first);
-    // Forward selection from the best pair while the AUC rises (ties keep the lower feature
-    // index: deterministic).
+    // Forward selection from a pair while the AUC rises (ties keep the lower feature index:
+    // deterministic). The path from the best pair is FeatureStudy::forward.
     const auto index_of = [&](features::Feature f) {
         return static_cast<int>(std::find(all.features.begin(), all.features.end(), f) -
                                 all.features.begin());
     };
-    std::vector<int> chosen = {index_of(study.pairs.front().features[0]),
-                               index_of(study.pairs.front().features[1])};
-    FeatureScore best = study.pairs.front();
-    while (static_cast<int>(chosen.size()) < std::min(d, FeatureStudy::kMaxForwardFeatures)) {
-        int add = -1;
-        for (int i = 0; i < d; ++i) {
-            if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
-            std::vector<int> trial = chosen;
-            trial.push_back(i);
-            FeatureScore score = score_set(trial);
-            if (score.auc > best.auc) best = std::move(score), add = i;
+    const auto grow = [&](const FeatureScore& pair) {
+        std::vector<int> chosen = {index_of(pair.features[0]), index_of(pair.features[1])};
+        FeatureScore best = pair;
+        std::vector<FeatureScore> path;
+        while (static_cast<int>(chosen.size()) < std::min(d, FeatureStudy::kMaxForwardFeatures)) {
+            int add = -1;
+            for (int i = 0; i < d; ++i) {
+                if (std::find(chosen.begin(), chosen.end(), i) != chosen.end()) continue;
+                std::vector<int> trial = chosen;
+                trial.push_back(i);
+                FeatureScore score = score_set(trial);
+                if (score.auc > best.auc) best = std::move(score), add = i;
+            }
+            if (add < 0) break;
+            chosen.push_back(add);
+            path.push_back(best);
         }
-        if (add < 0) break;
-        chosen.push_back(add);
-        study.forward.push_back(best);
+        return path;
+    };
+    study.forward = grow(study.pairs.front());
+    // The candidates: where the forward selection from each of the best pairs ends, each set
+    // once. Near the top the patch AUCs differ by less than their noise (the study's test
+    // patches are mostly easy), so the AUC alone picks among near-tied paths; the whole search
+    // on the frames both ways round decides between them (FeatureStudy::candidates).
+    std::vector<std::vector<features::Feature>> candidates;
+    if (search_set.empty()) {
+        const std::size_t starts = std::min(study.pairs.size(), FeatureStudy::kForwardStarts);
+        for (std::size_t p = 0; p < starts; ++p) {
+            const std::vector<FeatureScore> path = p == 0 ? study.forward : grow(study.pairs[p]);
+            std::vector<features::Feature> set =
+                path.empty() ? study.pairs[p].features : path.back().features;
+            const auto same_set = [&](const std::vector<features::Feature>& other) {
+                return std::is_permutation(set.begin(), set.end(), other.begin(), other.end());
+            };
+            if (std::none_of(candidates.begin(), candidates.end(), same_set))
+                candidates.push_back(std::move(set));
+        }
+    } else {
+        candidates.push_back(search_set);
     }
-    PixelLaserConfig with_chosen = config;
-    with_chosen.features.features = study.suggested_features();
-    study.search = search_setting_study(train, test, with_chosen, seed);
+    // Each candidate's search study, best first within it; the lowest best error wins, the
+    // earlier candidate (from the better pair) on ties. Independent of each other, so run in
+    // parallel.
+    std::vector<std::vector<SearchSettingScore>> searches(candidates.size());
+    tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
+        PixelLaserConfig with_set = config;
+        with_set.features.features = candidates[c];
+        searches[c] = search_setting_study(train, test, with_set, seed);
+    });
+    std::size_t winner = 0;
+    std::vector<double> errors;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+        errors.push_back(searches[c].empty() ? HUGE_VAL : searches[c].front().mean_error_px);
+        if (errors[c] < errors[winner]) winner = c;
+        if (search_set.empty()) study.candidates.push_back({candidates[c], errors[c]});
+    }
+    study.chosen_candidate = winner;
+    study.search = std::move(searches[winner]);
     return study;
 }
 
@@ -494,6 +535,7 @@ FeatureStudy feature_study_choosing_augmentation(const std::vector<LabelledFrame
 
 std::vector<features::Feature> FeatureStudy::suggested_features() const {
     if (!given.empty()) return given;
+    if (chosen_candidate < candidates.size()) return candidates[chosen_candidate].features;
     if (!forward.empty()) return forward.back().features;
     if (!pairs.empty()) return pairs.front().features;
     return {};

@@ -172,6 +172,18 @@ struct FeatureStudy {
     /// Forward selection from the best pair: entry k has k + 2 features, up to
     /// kMaxForwardFeatures; it stops early when no feature raises the AUC.
     std::vector<FeatureScore> forward;
+    /// The sets the study chose between (empty when the caller gave one): where the forward
+    /// selection from each of the kForwardStarts best pairs ends (the pair itself when no
+    /// feature raised its AUC), each set once, the best pair's first. Each is scored by the
+    /// two-fold error of its best search setting (SearchSettingScore::mean_error_px), and the
+    /// lowest is suggested (the earlier on ties). The top pairs' AUCs differ by less than their
+    /// noise, and a path the AUC prefers can search worse by pixels (docs/results.md).
+    struct CandidateScore {
+        std::vector<features::Feature> features;
+        double search_error_px = 0.0;
+    };
+    std::vector<CandidateScore> candidates;
+    std::size_t chosen_candidate = 0;  ///< index into candidates of the suggested set
     /// The search settings of kConfirmGrid x kThresholdGrid x kThinContrastGrid x
     /// kSideContrastGrid x kSnapRadiusGrid with the suggested features, best first (the
     /// defaults, confirm 1, threshold 0.8, no thin bars, no side edges and snap radius 10, win
@@ -188,6 +200,8 @@ struct FeatureStudy {
     };
     std::vector<AugmentScore> augment_scores;
     static constexpr int kMaxForwardFeatures = 8;
+    /// Forward selections grown, from the best pairs, for the candidates.
+    static constexpr std::size_t kForwardStarts = 4;
     /// The brightness augmentation `monoscan features` tries besides none
     /// (feature_study_choosing_augmentation): the best of three ranges tried on the lab
     /// (docs/results.md).
@@ -211,8 +225,9 @@ struct FeatureStudy {
     /// The set the caller gave for the search settings (feature_study's `search_set`); empty
     /// when the study chose it.
     std::vector<features::Feature> given;
-    /// The set the search settings go with: `given`, else the last forward-selection set (the
-    /// largest that still helped), else the best pair; empty when there are no pairs.
+    /// The set the search settings go with: `given`, else the chosen candidate, else the last
+    /// forward-selection set (the largest that still helped), else the best pair; empty when
+    /// there are no pairs.
     std::vector<features::Feature> suggested_features() const;
 };
 /// `search_set` (optional): study the search settings for this set instead of the suggested

@@ -208,11 +208,15 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(r.out.find("Pairs"), std::string::npos);
     // Both measures head the tables: the AUC that ranks the sets and the paper's accuracy.
     EXPECT_NE(r.out.find("    AUC   accuracy  feature(s)\n"), std::string::npos);
+    // The candidate sets, one of them suggested.
+    const std::size_t sets = r.out.find("The sets chosen between");
+    ASSERT_NE(sets, std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\n  * ", sets), std::string::npos) << r.out;
     // The stopping-rule table, and a suggestion that `train` accepts as it is.
     EXPECT_NE(r.out.find("Where a column's search stops"), std::string::npos);
-    const std::size_t at = r.out.find("To train on the last set: monoscan train ");
+    const std::size_t at = r.out.find("To train on the suggested set: monoscan train ");
     ASSERT_NE(at, std::string::npos) << r.out;
-    const std::size_t from = at + std::string("To train on the last set: monoscan ").size();
+    const std::size_t from = at + std::string("To train on the suggested set: monoscan ").size();
     const std::string args = r.out.substr(from, r.out.find(" ...", from) - from);
     EXPECT_NE(args.find(" --confirm "), std::string::npos) << args;
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -231,11 +232,70 @@ TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
         previous = study.forward[k].auc;
     }
     EXPECT_LE(study.forward.size(), FeatureStudy::kMaxForwardFeatures - 2u);
+    // The candidates: the first is where the best pair's forward selection ends; each set
+    // once; the suggestion is the one whose best search setting scores lowest.
+    ASSERT_FALSE(study.candidates.empty());
+    EXPECT_LE(study.candidates.size(), FeatureStudy::kForwardStarts);
+    EXPECT_EQ(study.candidates.front().features,
+              study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
+    ASSERT_LT(study.chosen_candidate, study.candidates.size());
+    for (std::size_t c = 0; c < study.candidates.size(); ++c) {
+        const auto& set = study.candidates[c].features;
+        EXPECT_GE(set.size(), 2u);
+        EXPECT_LE(set.size(), static_cast<std::size_t>(FeatureStudy::kMaxForwardFeatures));
+        EXPECT_GE(study.candidates[c].search_error_px,
+                  study.candidates[study.chosen_candidate].search_error_px);
+        for (std::size_t o = 0; o < c; ++o) {
+            const auto& other = study.candidates[o].features;
+            EXPECT_FALSE(std::is_permutation(set.begin(), set.end(), other.begin(), other.end()))
+                << c << " repeats " << o;
+        }
+    }
     // The search settings are studied with the suggested set.
     EXPECT_EQ(study.search.size(), FeatureStudy::kSearchSettings);
-    const auto suggested = study.suggested_features();
-    EXPECT_EQ(suggested,
-              study.forward.empty() ? study.pairs.front().features : study.forward.back().features);
+    EXPECT_EQ(study.suggested_features(), study.candidates[study.chosen_candidate].features);
+    EXPECT_EQ(study.search.front().mean_error_px,
+              study.candidates[study.chosen_candidate].search_error_px);
+}
+
+// Frames whose wall has the carpet's mean colour, a little darker in the right half: only
+// texture and (in part) brightness tell the two apart, so feature sets differ in the search.
+std::vector<LabelledFrame> texture_frames(unsigned first_seed, int count) {
+    std::vector<LabelledFrame> out = frames(first_seed, count);
+    for (LabelledFrame& f : out) {
+        std::mt19937 rng(first_seed);
+        std::uniform_int_distribution<int> fleck(-6, 6);
+        for (int r = 0; r < f.bgr.rows; ++r) {
+            for (int c = 0; c < f.bgr.cols; ++c) {
+                if (static_cast<float>(r) > f.boundary_row[static_cast<std::size_t>(c)]) continue;
+                const int n = fleck(rng) - (c > f.bgr.cols / 2 ? 12 : 0);
+                f.bgr.at<cv::Vec3b>(r, c) =
+                    cv::Vec3b(static_cast<std::uint8_t>(70 + n), static_cast<std::uint8_t>(90 + n),
+                              static_cast<std::uint8_t>(120 + n));
+            }
+        }
+    }
+    return out;
+}
+
+TEST(PixelLaser, FeatureStudyChoosesTheCandidateWhoseSearchDoesBest) {
+    // Each candidate's score is its own search study's best error: recomputed here for each.
+    const auto train = texture_frames(7, 3), test = texture_frames(9, 3);
+    const FeatureStudy study = feature_study(train, test, PixelLaserConfig{}, 1);
+    ASSERT_GE(study.candidates.size(), 2u);
+    // On these frames the best pair's path is not the one that searches best, so the choice
+    // matters; the suggestion is the lowest.
+    EXPECT_NE(study.chosen_candidate, 0u);
+    for (const auto& candidate : study.candidates)
+        EXPECT_GE(candidate.search_error_px,
+                  study.candidates[study.chosen_candidate].search_error_px);
+    EXPECT_EQ(study.suggested_features(), study.candidates[study.chosen_candidate].features);
+    for (const auto& candidate : study.candidates) {
+        PixelLaserConfig with_set;
+        with_set.features.features = candidate.features;
+        EXPECT_DOUBLE_EQ(search_setting_study(train, test, with_set, 1).front().mean_error_px,
+                         candidate.search_error_px);
+    }
 }
 
 TEST(PixelLaser, FeatureStudyNeedsBothClassesInItsTestFrames) {
@@ -290,6 +350,7 @@ TEST(PixelLaser, FeatureStudyScoresTheSearchSettingsOfAGivenSet) {
     const FeatureStudy chosen = feature_study(train, test, PixelLaserConfig{}, 1);
     const FeatureStudy study = feature_study(train, test, PixelLaserConfig{}, 1, given);
     EXPECT_EQ(study.suggested_features(), given);
+    EXPECT_TRUE(study.candidates.empty());  // nothing to choose between
     EXPECT_EQ(study.pairs.front().features, chosen.pairs.front().features);
     EXPECT_EQ(study.forward.size(), chosen.forward.size());
     PixelLaserConfig with_given;
