@@ -708,9 +708,14 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     const auto test_frames = load_labelled_frames(dataset, test.first, test.second, quiet);
     pipeline::PixelLaserConfig config;
     config.features.hsv_smoothing = o.hsv_smoothing;
+    // One tick per candidate set's search study, on each side of the augmentation choice.
+    io::Progress progress("feature study",
+                          (o.augment_gain == 1.0 ? 1 : 2) * pipeline::FeatureStudy::kForwardStarts,
+                          quiet);
     try {
         return pipeline::feature_study_choosing_augmentation(train_frames, test_frames, config,
-                                                             o.augment_gain, o.seed, given);
+                                                             o.augment_gain, o.seed, given,
+                                                             [&progress] { progress.tick(); });
     } catch (const std::invalid_argument& e) {
         throw Error(frames_csv(dataset), 0, std::string("feature study: ") + e.what());
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -390,7 +391,8 @@ std::size_t PixelLaserScanner::classified_patches() const {
 
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
-                           std::uint64_t seed, const std::vector<features::Feature>& search_set) {
+                           std::uint64_t seed, const std::vector<features::Feature>& search_set,
+                           const StudyProgress& progress) {
     config.validate();
     features::FeatureSet all = features::FeatureSet::all();
     all.hsv_smoothing = config.features.hsv_smoothing;
@@ -494,11 +496,20 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     // Each candidate's search study, best first within it; the lowest best error wins, the
     // earlier candidate (from the better pair) on ties. Independent of each other, so run in
     // parallel.
+    std::mutex progress_mutex;
+    const auto report = [&](std::size_t slots) {
+        if (!progress) return;
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        for (std::size_t k = 0; k < slots; ++k) progress();
+    };
+    report(FeatureStudy::kForwardStarts -
+           std::min(FeatureStudy::kForwardStarts, candidates.size()));
     std::vector<std::vector<SearchSettingScore>> searches(candidates.size());
     tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
         PixelLaserConfig with_set = config;
         with_set.features.features = candidates[c];
         searches[c] = search_setting_study(train, test, with_set, seed);
+        report(1);
     });
     std::size_t winner = 0;
     std::vector<double> errors;
@@ -516,14 +527,15 @@ FeatureStudy feature_study_choosing_augmentation(const std::vector<LabelledFrame
                                                  const std::vector<LabelledFrame>& test,
                                                  const PixelLaserConfig& config, double gain,
                                                  std::uint64_t seed,
-                                                 const std::vector<features::Feature>& search_set) {
+                                                 const std::vector<features::Feature>& search_set,
+                                                 const StudyProgress& progress) {
     PixelLaserConfig off = config;
     off.augment_gain = 1.0;
-    FeatureStudy best = feature_study(train, test, off, seed, search_set);
+    FeatureStudy best = feature_study(train, test, off, seed, search_set, progress);
     if (gain == 1.0) return best;
     PixelLaserConfig on = config;
     on.augment_gain = gain;
-    FeatureStudy augmented = feature_study(train, test, on, seed, search_set);
+    FeatureStudy augmented = feature_study(train, test, on, seed, search_set, progress);
     const auto error = [](const FeatureStudy& s) {
         return s.search.empty() ? HUGE_VAL : s.search.front().mean_error_px;
     };

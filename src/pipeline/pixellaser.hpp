@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -230,6 +231,11 @@ struct FeatureStudy {
     /// there are no pairs.
     std::vector<features::Feature> suggested_features() const;
 };
+/// Progress of a study: called once per candidate slot (FeatureStudy::kForwardStarts per study
+/// run) when its search study ends, or at once for a slot without its own set (a repeated set,
+/// a given set's other slots). From any thread, never two calls at a time.
+using StudyProgress = std::function<void()>;
+
 /// `search_set` (optional): study the search settings for this set instead of the suggested
 /// one (singles, pairs and forward selection are computed all the same). Throws
 /// std::invalid_argument as train_pixellaser does, or when the test frames give no patches of
@@ -237,7 +243,8 @@ struct FeatureStudy {
 FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed,
-                           const std::vector<features::Feature>& search_set = {});
+                           const std::vector<features::Feature>& search_set = {},
+                           const StudyProgress& progress = {});
 
 /// Beyond the paper: brightness augmentation (PixelLaserConfig::augment_gain) chosen per
 /// environment, as the thin bars are. Runs feature_study without augmentation and with
@@ -249,7 +256,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
 FeatureStudy feature_study_choosing_augmentation(
     const std::vector<LabelledFrame>& train, const std::vector<LabelledFrame>& test,
     const PixelLaserConfig& config, double gain, std::uint64_t seed,
-    const std::vector<features::Feature>& search_set = {});
+    const std::vector<features::Feature>& search_set = {}, const StudyProgress& progress = {});
 
 /// Beyond the paper: the stopping rule's three settings and the snap radius chosen per
 /// environment, as the features are. A model with `config`'s features is trained on `train`

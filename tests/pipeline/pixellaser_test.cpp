@@ -281,7 +281,10 @@ std::vector<LabelledFrame> texture_frames(unsigned first_seed, int count) {
 TEST(PixelLaser, FeatureStudyChoosesTheCandidateWhoseSearchDoesBest) {
     // Each candidate's score is its own search study's best error: recomputed here for each.
     const auto train = texture_frames(7, 3), test = texture_frames(9, 3);
-    const FeatureStudy study = feature_study(train, test, PixelLaserConfig{}, 1);
+    std::size_t ticks = 0;
+    const FeatureStudy study =
+        feature_study(train, test, PixelLaserConfig{}, 1, {}, [&ticks] { ++ticks; });
+    EXPECT_EQ(ticks, FeatureStudy::kForwardStarts);  // one per candidate slot
     ASSERT_GE(study.candidates.size(), 2u);
     // On these frames the best pair's path is not the one that searches best, so the choice
     // matters; the suggestion is the lowest.
@@ -322,7 +325,10 @@ TEST(PixelLaser, FeatureStudyKeepsTheAugmentationWhoseSearchDoesBetter) {
     EXPECT_EQ(augmented.augment_gain, 1.4);
     EXPECT_EQ(augmented.train_patches, 5 * plain.train_patches);
     EXPECT_EQ(augmented.test_patches, plain.test_patches);  // the test patches stay as they are
-    const FeatureStudy chosen = feature_study_choosing_augmentation(train, test, on, 1.4, 1, set);
+    std::size_t ticks = 0;
+    const FeatureStudy chosen =
+        feature_study_choosing_augmentation(train, test, on, 1.4, 1, set, [&ticks] { ++ticks; });
+    EXPECT_EQ(ticks, 2 * FeatureStudy::kForwardStarts);  // two studies, a given set's slots too
     ASSERT_EQ(chosen.augment_scores.size(), 2u);
     EXPECT_EQ(chosen.augment_scores[0].gain, 1.0);
     EXPECT_EQ(chosen.augment_scores[0].search_error_px, plain.search.front().mean_error_px);
