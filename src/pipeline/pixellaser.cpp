@@ -40,6 +40,12 @@ std::uint64_t frame_seed(std::uint64_t seed, std::size_t index) {
 
 constexpr std::uint64_t kNoiseStream = 0x6e6f697365ull;  // "noise": the added noise's seeds
 
+// The two-fold error of a search study's best setting (its first; HUGE_VAL when it has none):
+// what the study's choices of feature set and augmentation compare.
+double best_error(const std::vector<SearchSettingScore>& search) {
+    return search.empty() ? HUGE_VAL : search.front().mean_error_px;
+}
+
 struct Samples {
     std::vector<float> trav, untrav;
 };
@@ -512,11 +518,10 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
         report(1);
     });
     std::size_t winner = 0;
-    std::vector<double> errors;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-        errors.push_back(searches[c].empty() ? HUGE_VAL : searches[c].front().mean_error_px);
-        if (errors[c] < errors[winner]) winner = c;
-        if (search_set.empty()) study.candidates.push_back({candidates[c], errors[c]});
+        if (best_error(searches[c]) < best_error(searches[winner])) winner = c;
+        if (search_set.empty())
+            study.candidates.push_back({candidates[c], best_error(searches[c])});
     }
     study.chosen_candidate = winner;
     study.search = std::move(searches[winner]);
@@ -536,9 +541,7 @@ FeatureStudy feature_study_choosing_augmentation(const std::vector<LabelledFrame
     PixelLaserConfig on = config;
     on.augment_gain = gain;
     FeatureStudy augmented = feature_study(train, test, on, seed, search_set, progress);
-    const auto error = [](const FeatureStudy& s) {
-        return s.search.empty() ? HUGE_VAL : s.search.front().mean_error_px;
-    };
+    const auto error = [](const FeatureStudy& s) { return best_error(s.search); };
     std::vector<FeatureStudy::AugmentScore> scores = {{1.0, error(best)}, {gain, error(augmented)}};
     if (error(augmented) < error(best)) best = std::move(augmented);
     best.augment_scores = std::move(scores);
