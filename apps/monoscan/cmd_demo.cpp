@@ -78,6 +78,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
             to.snap_radius_px = study.search.front().snap_radius_px;
             to.thin_contrast = study.search.front().thin_min_contrast;
             to.side_contrast = study.search.front().side_min_contrast;
+            to.floor_rows = study.floor_reference_rows;
         }
     }
     char threshold[32];
@@ -85,7 +86,8 @@ void run_demo(const DemoOptions& o, bool quiet) {
     step("train on " + to.features + ", confirm " + std::to_string(to.confirm_patches) +
          ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px) +
          (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : "") +
-         (to.side_contrast > 0.0 ? ", side edges " + io::format_number(to.side_contrast) : ""));
+         (to.side_contrast > 0.0 ? ", side edges " + io::format_number(to.side_contrast) : "") +
+         (to.floor_rows > 0 ? ", floor references " + std::to_string(to.floor_rows) : ""));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

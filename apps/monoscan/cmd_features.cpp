@@ -29,6 +29,12 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
                     "and keep it where its best search setting does better (1 = never)")
         ->capture_default_str()
         ->check(in_range(1.0, 4.0));
+    cmd->add_option("--floor-rows", o->floor_rows,
+                    "the suggestion passes this to train --floor-rows: the patch rows at the "
+                    "bottom of each scanned frame that join its floor samples (0 = none, as the "
+                    "paper; the study's own searches run without them)")
+        ->capture_default_str()
+        ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback(
         [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });

@@ -68,6 +68,13 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "box; 0 = off, as the paper)")
         ->capture_default_str()
         ->check(at_least(0));
+    cmd->add_option("--floor-rows", o->floor_rows,
+                    "the patches of this many patch rows at the bottom of each scanned frame "
+                    "join the floor samples for that frame (the floor in front of the robot, in "
+                    "this frame's light; a confident obstacle there is left out, and at most a "
+                    "tenth of the training floor samples' count join; 0 = off, as the paper)")
+        ->capture_default_str()
+        ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback([o, &global] {
         const TrainReport r = run_train(*o, global.quiet);

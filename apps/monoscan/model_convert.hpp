@@ -106,6 +106,8 @@ inline const std::vector<SettingField>& setting_fields() {
                   [](M& m) -> int& { return m.config.search.thin_max_width_px; }),
         double_field("search.side_min_contrast",
                      [](M& m) -> double& { return m.config.search.side_min_contrast; }),
+        int_field("search.floor_reference_rows",
+                  [](M& m) -> int& { return m.config.search.floor_reference_rows; }),
         double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),
         double_field("scan.range_max_m", [](M& m) -> double& { return m.config.scan.range_max_m; }),
         double_field("scan.boundary_sigma_px",
@@ -168,6 +170,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     m.config.search.snap_edge = segment::SnapEdge::grey;
     // ... and, with augment_gain, scaled their darker copies' noise down with the values.
     m.config.augment_keep_noise = false;
+    // ... and searched without floor references.
+    m.config.search.floor_reference_rows = 0;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

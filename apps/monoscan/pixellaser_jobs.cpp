@@ -256,6 +256,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.snap_edge = segment::parse_snap_edge(o.snap_edge);  // CLI11 checked it
     config.search.thin_min_contrast = o.thin_contrast;
     config.search.side_min_contrast = o.side_contrast;
+    config.search.floor_reference_rows = o.floor_rows;
     config.augment_gain = o.augment_gain;
     config.augment_keep_noise = o.augment_keep_noise;
     config.scan.range_min_m = dataset.info.range_min_m;
@@ -713,9 +714,11 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
                           (o.augment_gain == 1.0 ? 1 : 2) * pipeline::FeatureStudy::kForwardStarts,
                           quiet);
     try {
-        return pipeline::feature_study_choosing_augmentation(train_frames, test_frames, config,
-                                                             o.augment_gain, o.seed, given,
-                                                             [&progress] { progress.tick(); });
+        pipeline::FeatureStudy study = pipeline::feature_study_choosing_augmentation(
+            train_frames, test_frames, config, o.augment_gain, o.seed, given,
+            [&progress] { progress.tick(); });
+        study.floor_reference_rows = o.floor_rows;
+        return study;
     } catch (const std::invalid_argument& e) {
         throw Error(frames_csv(dataset), 0, std::string("feature study: ") + e.what());
     }
@@ -808,6 +811,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
                 out << " --thin-contrast " << io::format_number(best.thin_min_contrast);
             if (best.side_min_contrast > 0.0)
                 out << " --side-contrast " << io::format_number(best.side_min_contrast);
+            if (study.floor_reference_rows > 0)
+                out << " --floor-rows " << study.floor_reference_rows;
         }
         if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
             out << " --hsv-smoothing " << study.hsv_smoothing;

@@ -56,6 +56,7 @@ struct TrainOptions {
     std::string snap_edge = segment::snap_edge_name(segment::ColumnSearchConfig{}.snap_edge);
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
     double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;  ///< 0 = off
+    int floor_rows = segment::ColumnSearchConfig{}.floor_reference_rows;     ///< 0 = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
     bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
     std::uint64_t seed = 1;
@@ -107,6 +108,9 @@ struct FeatureStudyOptions {
     int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     /// The brightness augmentation tried besides none (1 = only none).
     double augment_gain = pipeline::FeatureStudy::kAugmentGainTried;
+    /// The floor references the suggestion passes to train (0 = none; the study's searches run
+    /// without them, see FeatureStudy::kFloorReferenceRows).
+    int floor_rows = pipeline::FeatureStudy::kFloorReferenceRows;
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

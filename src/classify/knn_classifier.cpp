@@ -48,6 +48,70 @@ struct Samples {
     }
 };
 
+// A query point, with each coordinate in every lane of an SSE2 vector for the block scans.
+struct Query {
+    Query(const float* point, int dims) : x(point) {
+#if defined(__SSE2__)
+        for (int d = 0; d < dims; ++d) b[d] = _mm_set1_ps(point[d]);
+#else
+        (void)dims;
+#endif
+    }
+    const float* x = nullptr;
+    mutable int leaves_left = -1;  // leaf budget of a tree search; < 0: none
+#if defined(__SSE2__)
+    __m128 b[kMaxDims];  // x[d] in every lane
+#endif
+};
+
+// Offers result the points of a dimension-major block (`lanes` values per dimension, padded
+// with +inf, which is never nearer than anything) closer than its worst distance, 4 squared
+// distances per SIMD step, each summed over the dimensions in order in float as nanoflann's
+// L2_Simple_Adaptor does. Dim > 0: the dimension as a constant (== dims), 0: dims at run time.
+// Returns false when result.addPoint ends the search.
+template <int Dim, class Result>
+#if defined(__GNUC__)
+__attribute__((noinline))  // inlined into the tree's recursion, it makes the descent slower
+#endif
+bool scan_block(const float* v, std::size_t lanes, int dims_at_run_time, const Query& query,
+                Result& result) {
+    const int dims = Dim > 0 ? Dim : dims_at_run_time;
+    alignas(16) float d2[4];
+    for (std::size_t i = 0; i < lanes; i += 4) {
+#if defined(__SSE2__)
+        __m128 diff = _mm_sub_ps(query.b[0], _mm_loadu_ps(v + i));
+        __m128 acc = _mm_mul_ps(diff, diff);
+        for (int d = 1; d < dims; ++d) {
+            diff =
+                _mm_sub_ps(query.b[d], _mm_loadu_ps(v + static_cast<std::size_t>(d) * lanes + i));
+            acc = _mm_add_ps(acc, _mm_mul_ps(diff, diff));
+        }
+        const int hits = _mm_movemask_ps(_mm_cmplt_ps(acc, _mm_set1_ps(result.worstDist())));
+        if (hits == 0) continue;
+        _mm_store_ps(d2, acc);
+#else
+        int hits = 0;
+        for (int l = 0; l < 4; ++l) {
+            float sum = 0.0f;
+            for (int d = 0; d < dims; ++d) {
+                const float diff =
+                    query.x[d] -
+                    v[static_cast<std::size_t>(d) * lanes + i + static_cast<std::size_t>(l)];
+                sum += diff * diff;
+            }
+            d2[l] = sum;
+            if (sum < result.worstDist()) hits |= 1 << l;
+        }
+        if (hits == 0) continue;
+#endif
+        for (int l = 0; l < 4; ++l) {
+            if ((hits >> l & 1) && d2[l] < result.worstDist() && !result.addPoint(d2[l]))
+                return false;
+        }
+    }
+    return true;
+}
+
 // An exact k-d tree over the standardised samples: nanoflann's tree (built by nanoflann), searched
 // by nanoflann's algorithm (nearer child first, the other only when its incrementally updated
 // box distance is <= the result's worst distance), but with leaves that keep their points
@@ -92,12 +156,8 @@ class KdTree {
                 mindist += dists[d];
             }
         }
-        Query q;
-        q.x = query;
+        Query q(query, dims_);
         q.leaves_left = leaf_budget > 0 ? leaf_budget : -1;
-#if defined(__SSE2__)
-        for (int d = 0; d < dims_; ++d) q.b[d] = _mm_set1_ps(query[d]);
-#endif
         // The paper's 6 features get a compile-time dimension (unrolled distance loops).
         if (dims_ == 6)
             level<6>(q, 0, mindist, dists.data(), result);
@@ -112,14 +172,6 @@ class KdTree {
         int child1 = -1, child2 = -1;
         std::size_t block = 0;  // leaf: first value in values_ (dims_ rows of `lanes`)
         int lanes = 0;          // leaf: points rounded up to a multiple of 4
-    };
-
-    struct Query {
-        const float* x = nullptr;
-        mutable int leaves_left = -1;  // leaf budget; < 0: none
-#if defined(__SSE2__)
-        __m128 b[kMaxDims];  // x[d] in every lane
-#endif
     };
 
     using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Samples>,
@@ -183,50 +235,10 @@ class KdTree {
         return true;
     }
 
-    // Dim > 0: the dimension as a constant (== dims_), 0: dims_ at run time.
     template <int Dim, class Result>
-#if defined(__GNUC__)
-    __attribute__((noinline))  // inlined into the recursion, it makes the descent slower
-#endif
-    bool
-    scan_leaf(const Node& leaf, const Query& query, Result& result) const {
-        const int dims = Dim > 0 ? Dim : dims_;
-        const float* v = values_.data() + leaf.block;
-        const auto lanes = static_cast<std::size_t>(leaf.lanes);
-        alignas(16) float d2[4];
-        for (std::size_t i = 0; i < lanes; i += 4) {
-#if defined(__SSE2__)
-            __m128 diff = _mm_sub_ps(query.b[0], _mm_loadu_ps(v + i));
-            __m128 acc = _mm_mul_ps(diff, diff);
-            for (int d = 1; d < dims; ++d) {
-                diff = _mm_sub_ps(query.b[d],
-                                  _mm_loadu_ps(v + static_cast<std::size_t>(d) * lanes + i));
-                acc = _mm_add_ps(acc, _mm_mul_ps(diff, diff));
-            }
-            const int hits = _mm_movemask_ps(_mm_cmplt_ps(acc, _mm_set1_ps(result.worstDist())));
-            if (hits == 0) continue;
-            _mm_store_ps(d2, acc);
-#else
-            int hits = 0;
-            for (int l = 0; l < 4; ++l) {
-                float sum = 0.0f;
-                for (int d = 0; d < dims; ++d) {
-                    const float diff =
-                        query.x[d] -
-                        v[static_cast<std::size_t>(d) * lanes + i + static_cast<std::size_t>(l)];
-                    sum += diff * diff;
-                }
-                d2[l] = sum;
-                if (sum < result.worstDist()) hits |= 1 << l;
-            }
-            if (hits == 0) continue;
-#endif
-            for (int l = 0; l < 4; ++l) {
-                if ((hits >> l & 1) && d2[l] < result.worstDist() && !result.addPoint(d2[l]))
-                    return false;
-            }
-        }
-        return true;
+    bool scan_leaf(const Node& leaf, const Query& query, Result& result) const {
+        return scan_block<Dim>(values_.data() + leaf.block, static_cast<std::size_t>(leaf.lanes),
+                               dims_, query, result);
     }
 
     int dims_;
@@ -460,26 +472,95 @@ KnnRatioClassifier::~KnnRatioClassifier() = default;
 KnnRatioClassifier::KnnRatioClassifier(KnnRatioClassifier&&) noexcept = default;
 KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept = default;
 
+namespace {
+const FloorReferences kNoReferences;
+
+// Offers `result` the frame's floor references (before the floor tree is searched, so that
+// they tighten its pruning); false when the result's stop rule ended the search.
+template <class Result>
+bool offer_references(const FloorReferences& refs, const std::vector<float>& values,
+                      std::size_t lanes, int dims, const Query& query, Result& result) {
+    if (refs.empty()) return true;
+    return dims == 6 ? scan_block<6>(values.data(), lanes, dims, query, result)
+                     : scan_block<0>(values.data(), lanes, dims, query, result);
+}
+}  // namespace
+
 KnnScore KnnRatioClassifier::score_details(const float* features) const {
-    std::array<float, kMaxDims> q;  // the first dims() are set
-    impl_->standardization.apply(features, q.data());
-    const double d_trav = mean_knn_distance(*impl_->trav_tree, q.data(), impl_->trav_neighbors);
-    const double d_untrav =
-        mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
-    return make_score(d_trav, d_untrav);
+    return score_details(features, kNoReferences);
 }
 
 double KnnRatioClassifier::score(const float* features) const {
-    return score_details(features).score;
+    return score_details(features, kNoReferences).score;
 }
 
 bool KnnRatioClassifier::traversable(const float* features) const {
+    return traversable(features, kNoReferences);
+}
+
+double KnnRatioClassifier::score(const float* features, const FloorReferences& references) const {
+    return score_details(features, references).score;
+}
+
+void KnnRatioClassifier::set_floor_references(const float* raw, std::size_t rows,
+                                              FloorReferences& out) const {
+    const auto dims = static_cast<std::size_t>(impl_->dims);
+    for (std::size_t i = 0; i < rows * dims; ++i) {
+        if (!std::isfinite(raw[i]))
+            throw std::invalid_argument("knn classifier: non-finite floor reference");
+    }
+    out.count_ = rows;
+    out.lanes_ = (rows + 3) / 4 * 4;
+    out.values_.assign(out.lanes_ * dims, std::numeric_limits<float>::infinity());
+    std::array<float, kMaxDims> z;
+    for (std::size_t i = 0; i < rows; ++i) {
+        impl_->standardization.apply(raw + i * dims, z.data());
+        for (std::size_t d = 0; d < dims; ++d) out.values_[d * out.lanes_ + i] = z[d];
+    }
+}
+
+KnnScore KnnRatioClassifier::score_details(const float* features,
+                                           const FloorReferences& references) const {
     std::array<float, kMaxDims> q;  // the first dims() are set
     impl_->standardization.apply(features, q.data());
-    const double threshold = impl_->config.threshold;
+    const Query query(q.data(), impl_->dims);
+    NearestSet trav(
+        std::min<std::size_t>(static_cast<std::size_t>(impl_->config.neighbors),
+                              impl_->trav.kdtree_get_point_count() + references.size()));
+    offer_references(references, references.values_, references.lanes_, impl_->dims, query, trav);
+    find_nearest(*impl_->trav_tree, q.data(), trav);
+    const double d_untrav =
+        mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
+    return make_score(trav.mean_distance(), d_untrav);
+}
+
+bool KnnRatioClassifier::traversable(const float* features,
+                                     const FloorReferences& references) const {
+    return decide(features, references, impl_->config.threshold);
+}
+
+bool KnnRatioClassifier::score_at_least(const float* features, double threshold) const {
+    if (!(threshold > 0.0)) return true;  // every score is >= 0
+    return decide(features, kNoReferences, threshold);
+}
+
+bool KnnRatioClassifier::decide(const float* features, const FloorReferences& references,
+                                double threshold) const {
+    std::array<float, kMaxDims> q;  // the first dims() are set
+    impl_->standardization.apply(features, q.data());
     // PixelLaser 2.3: scores below the threshold are untraversable.
     const auto floor_for = [threshold](double d_trav, double d_untrav) {
         return make_score(d_trav, d_untrav).score >= threshold;
+    };
+    // The frame's floor references join the floor samples: every floor query is offered them
+    // first (a no-op without references).
+    const Query query(q.data(), impl_->dims);
+    const std::size_t trav_neighbors =
+        std::min<std::size_t>(static_cast<std::size_t>(impl_->config.neighbors),
+                              impl_->trav.kdtree_get_point_count() + references.size());
+    const auto offer = [&](NearestSet& set) {
+        return offer_references(references, references.values_, references.lanes_, impl_->dims,
+                                query, set);
     };
     // Most patches of a bottom-up search are floor, far from every obstacle sample, where a full
     // obstacle query is the expensive part. So first a probe: an upper bound of d_trav from the
@@ -488,8 +569,9 @@ bool KnnRatioClassifier::traversable(const float* features) const {
     // bound of d_untrav they give (see NearestSet) proves floor. (Exact: the score falls as
     // d_trav grows and rises with d_untrav.) When it does not, all N inside make d_untrav exact.
     double d_untrav = -1.0;  // < 0: not known yet
-    NearestSet probe(impl_->trav_neighbors);
+    NearestSet probe(trav_neighbors);
     find_nearest(*impl_->trav_tree, q.data(), probe, kProbeLeaves);
+    offer(probe);  // after the leaf: its points make most references no nearer (fewer inserts)
     if (probe.full()) {
         const double upper_trav = probe.mean_distance();
         const double radius = kProbeRadius * threshold * upper_trav;
@@ -510,18 +592,21 @@ bool KnnRatioClassifier::traversable(const float* features) const {
         d_untrav = mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
     }
     const auto upper_decides = [&](double upper) { return floor_for(upper, d_untrav); };
-    NearestSet trav(impl_->trav_neighbors);
+    NearestSet trav(trav_neighbors);
     trav.set_stop(upper_decides);
     // Search only within kCapFactor times the d_trav at which the decision flips.
     const double cap = kCapFactor * d_untrav / threshold;
     trav.set_cap(
         static_cast<float>(std::min(cap * cap, double{std::numeric_limits<float>::max()})));
+    if (!offer(trav)) return true;  // the references alone decided: stopped on an upper bound
     find_nearest(*impl_->trav_tree, q.data(), trav);
     if (trav.stopped()) return true;
     if (trav.full()) return floor_for(trav.mean_distance(), d_untrav);  // exact
     if (!floor_for(trav.lower_bound(), d_untrav)) return false;
-    return floor_for(mean_knn_distance(*impl_->trav_tree, q.data(), impl_->trav_neighbors),
-                     d_untrav);
+    NearestSet exact(trav_neighbors);
+    offer(exact);
+    find_nearest(*impl_->trav_tree, q.data(), exact);
+    return floor_for(exact.mean_distance(), d_untrav);
 }
 
 int KnnRatioClassifier::dims() const { return impl_->dims; }

@@ -22,6 +22,7 @@
 //
 // Thread-safety: const methods may run concurrently.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -53,6 +54,24 @@ struct KnnScore {
     double score = 0.0;  ///< d_untrav / d_trav (+inf when d_trav = 0 < d_untrav; 1 when both 0)
 };
 
+class KnnRatioClassifier;
+
+/// Floor samples of the frame being searched, beyond the paper (docs/pixellaser.md, "Floor
+/// references"): traversable() and score() given them take d_trav over the training floor
+/// samples and these together, exactly as if they were in the floor tree. Made by
+/// KnnRatioClassifier::set_floor_references, standardised as its training samples; the buffer
+/// is reused from frame to frame.
+class FloorReferences {
+  public:
+    std::size_t size() const { return count_; }
+    bool empty() const { return count_ == 0; }
+
+  private:
+    friend class KnnRatioClassifier;
+    std::vector<float> values_;  // dimension-major: lanes_ values per dimension, +inf padding
+    std::size_t count_ = 0, lanes_ = 0;
+};
+
 class KnnRatioClassifier {
   public:
     /// `traversable` and `untraversable` are row-major samples with `dims` floats per row, in
@@ -80,6 +99,18 @@ class KnnRatioClassifier {
     /// decision flips, stopping as soon as its partial result decides.
     bool traversable(const float* features) const;
 
+    /// The same three with the frame's floor references joining the floor samples (with none,
+    /// the same as without).
+    double score(const float* features, const FloorReferences& references) const;
+    KnnScore score_details(const float* features, const FloorReferences& references) const;
+    bool traversable(const float* features, const FloorReferences& references) const;
+    /// score(features) >= threshold, decided as traversable() decides (exact, from bounds):
+    /// the floor references' admission test, far cheaper than the exact score.
+    bool score_at_least(const float* features, double threshold) const;
+    /// Standardises `rows` raw feature vectors (dims() floats each) into `out`, replacing what
+    /// it held. Throws std::invalid_argument on a non-finite value.
+    void set_floor_references(const float* raw, std::size_t rows, FloorReferences& out) const;
+
     int dims() const;
     const KnnConfig& config() const;
     const Standardization& standardization() const;
@@ -87,6 +118,8 @@ class KnnRatioClassifier {
     std::size_t untraversable_count() const;
 
   private:
+    // traversable() at any threshold.
+    bool decide(const float* features, const FloorReferences& references, double threshold) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -193,6 +193,10 @@ struct FeatureStudy {
     std::size_t train_patches = 0, test_patches = 0;
     int hsv_smoothing = 5;      ///< features::FeatureSet::hsv_smoothing the study ran with
     double augment_gain = 1.0;  ///< PixelLaserConfig::augment_gain of its training patches
+    /// The floor references (segment::ColumnSearchConfig::floor_reference_rows) the suggestion
+    /// passes to train; set by the caller. The study's own searches run without them (see
+    /// kFloorReferenceRows).
+    int floor_reference_rows = 0;
     /// feature_study_choosing_augmentation: each gain it tried, in order, with the two-fold
     /// error of that study's best search setting (empty when the study ran with one gain).
     struct AugmentScore {
@@ -207,6 +211,12 @@ struct FeatureStudy {
     /// (feature_study_choosing_augmentation): the best of three ranges tried on the lab
     /// (docs/results.md).
     static constexpr double kAugmentGainTried = 1.4;
+    /// The floor references `monoscan features` suggests (3 patch rows, the bottom 60 rows of a
+    /// 480-row frame; docs/results.md has 2, 3 and 5). Suggested, not chosen: the two halves of
+    /// the training trajectory share their light, so the study's two-fold searches cannot see
+    /// what the references are for, and searching with them they chose worse settings for the
+    /// test frames (less augmentation, confirm 1; docs/results.md, "Floor references").
+    static constexpr int kFloorReferenceRows = 3;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
     /// Snap radii (PixelLaser 3.2 "a few pixels"): the default (half a patch) first, a tighter

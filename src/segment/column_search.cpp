@@ -83,6 +83,9 @@ void ColumnSearchConfig::validate() const {
     require(side_min_contrast >= 0.0, "side_min_contrast", "must be >= 0 (0 = off)");
     require(thin_max_width_px >= 1 && thin_max_width_px <= kMaxThinWidthPx, "thin_max_width_px",
             "must be in [1, " + std::to_string(kMaxThinWidthPx) + "]");
+    require(floor_reference_rows >= 0 && floor_reference_rows <= kMaxReferenceRows,
+            "floor_reference_rows",
+            "must be in [0, " + std::to_string(kMaxReferenceRows) + "] (0 = off)");
 }
 
 std::vector<int> evenly_spaced_columns(int width, int count) {
@@ -325,6 +328,46 @@ std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int pat
 
 ColumnSearcher::ColumnSearcher(ColumnSearchConfig config) : config_(config) { config_.validate(); }
 
+void ColumnSearcher::collect_floor_references(const std::vector<int>& columns) {
+    reference_rows_.clear();
+    const int s = config_.patch_size;
+    const int rows = std::min(config_.floor_reference_rows, (height_ - top_) / s);
+    const std::size_t n = columns.size();
+    const std::size_t per_row =
+        std::min(n, static_cast<std::size_t>(ColumnSearchConfig::kReferenceColumns));
+    if (rows > 0 && per_row > 0) {
+        const int lowest = height_ - rows * s;
+        if (lowest < extractor_->prepared_top()) extractor_->extend_up(lowest);
+        const double min_score =
+            ColumnSearchConfig::kReferenceMinScore * classifier_->config().threshold;
+        for (int k = 1; k <= rows; ++k) {
+            for (std::size_t j = 0; j < per_row; ++j) {
+                const int x = columns[j * n / per_row];  // evenly spread over the columns
+                extractor_->compute(patch_left(x, width_, s), height_ - k * s, s, feature_.data());
+                // Not a confident obstacle (a box at the robot's feet is no floor reference).
+                if (!classifier_->score_at_least(feature_.data(), min_score)) continue;
+                reference_rows_.insert(reference_rows_.end(), feature_.begin(), feature_.end());
+            }
+        }
+    }
+    // At most kReferenceShare of the training floor samples, evenly spread over those found.
+    const std::size_t dims = feature_.size();
+    const std::size_t found = reference_rows_.size() / dims;
+    const auto cap =
+        static_cast<std::size_t>(ColumnSearchConfig::kReferenceShare *
+                                 static_cast<double>(classifier_->traversable_count()));
+    std::size_t kept = found;
+    if (found > cap) {
+        for (std::size_t i = 0; i < cap; ++i) {
+            const std::size_t from = i * found / cap;  // >= i: copying forward is safe
+            std::copy_n(reference_rows_.begin() + static_cast<std::ptrdiff_t>(from * dims), dims,
+                        reference_rows_.begin() + static_cast<std::ptrdiff_t>(i * dims));
+        }
+        kept = cap;
+    }
+    classifier_->set_floor_references(reference_rows_.data(), kept, references_);
+}
+
 bool ColumnSearcher::traversable_at(int x, int y) {
     const int s = config_.patch_size;
     const int left = patch_left(x, width_, s);
@@ -344,7 +387,7 @@ bool ColumnSearcher::traversable_at(int x, int y) {
         if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
         extractor_->compute(left, y, s, feature_.data());
         ++classified_;
-        traversable = classifier_->traversable(feature_.data());
+        traversable = classifier_->traversable(feature_.data(), references_);
         if (!traversable && config_.side_min_contrast > 0.0)
             traversable = floor_beside_side_edge(left, y);
     }
@@ -403,7 +446,7 @@ bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
     ++classified_;
     // Clearly floor: a second chance at another patch must not let the classifier's noise on a
     // textured wall (a score near the threshold) through.
-    return classifier_->score(feature_.data()) >=
+    return classifier_->score(feature_.data(), references_) >=
            kSideFloorMargin * classifier_->config().threshold;
 }
 
@@ -515,6 +558,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     for (std::size_t i = 0; i < n; i += stride) coarse.push_back(i);
     if (!coarse.empty() && coarse.back() != n - 1 && n > 0) coarse.push_back(n - 1);
 
+    collect_floor_references(columns);
     const int bottom = height_ - config_.patch_size;
     for (const std::size_t i : coarse) {
         out.raw_rows[i] = search_from(columns[i], bottom, config_.coarse_step_px);

@@ -85,6 +85,19 @@ struct ColumnSearchConfig {
     /// true boundary (docs/pixellaser.md, 2.4). The moved patch's features come from
     /// compute_direct when the extractor's strips do not hold it.
     double side_min_contrast = 0.0;
+    /// Beyond the paper (floor references, after Ulrich and Nourbakhsh's reference area in
+    /// front of the robot): the patches of this many patch rows at the bottom of the frame, at
+    /// up to kReferenceColumns of the searched columns, join the floor samples for this frame
+    /// only, so that the floor of this frame's light (a floor darkened beside a bright wall,
+    /// in a shadow) is nearer to floor than to obstacle. 0 = off (the paper). A patch the
+    /// classifier calls obstacle with a score below kReferenceMinScore x threshold (a box at
+    /// the robot's feet) is left out, and at most kReferenceShare of the training floor
+    /// samples' count join, so that a frame cannot outweigh the training frames.
+    int floor_reference_rows = 0;
+    static constexpr int kReferenceColumns = 32;
+    static constexpr double kReferenceMinScore = 0.5;
+    static constexpr double kReferenceShare = 0.1;
+    static constexpr int kMaxReferenceRows = 8;
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
@@ -170,6 +183,9 @@ class ColumnSearcher {
     // called untraversable, has a strong vertical edge beside its middle column and the patch
     // on the middle column's side of that edge is floor.
     bool floor_beside_side_edge(int left, int y);
+    // Floor references (ColumnSearchConfig::floor_reference_rows) of the frame, from the
+    // bottom patch rows at up to kReferenceColumns of `columns`.
+    void collect_floor_references(const std::vector<int>& columns);
 
     ColumnSearchConfig config_;
     std::size_t classified_ = 0;
@@ -180,10 +196,12 @@ class ColumnSearcher {
     std::vector<float> feature_;                            // scratch feature vector
     features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
     const classify::KnnRatioClassifier* classifier_ = nullptr;
-    ColumnGreySums grey_sums_;             // of the frame, when thin bars are on
-    const cv::Mat* bgr_ = nullptr;         // during search()
-    std::vector<std::int32_t> side_sums_;  // scratch: B, G, R sums of each patch column
-    std::vector<double> side_strength_;    // scratch: each edge's contrast across the patch
+    ColumnGreySums grey_sums_;              // of the frame, when thin bars are on
+    const cv::Mat* bgr_ = nullptr;          // during search()
+    std::vector<std::int32_t> side_sums_;   // scratch: B, G, R sums of each patch column
+    std::vector<double> side_strength_;     // scratch: each edge's contrast across the patch
+    std::vector<float> reference_rows_;     // scratch: the floor references' raw features
+    classify::FloorReferences references_;  // of the frame being searched (empty when off)
     int width_ = 0, height_ = 0, top_ = 0;
 };
 

@@ -112,6 +112,16 @@ class Cli : public ::testing::Test {
             << r.err;
     }
 
+    /// A model file without the setting `key` (written before it existed) reads it as 0: cut
+    /// from `file` (where it is `key: value`), it scans as `file` with `key: 0` does.
+    static void expect_missing_setting_reads_as_zero(const fs::path& file, const std::string& key,
+                                                     const std::string& value) {
+        const std::string line = key + ": " + value;
+        const fs::path old_file = edit_setting(file, "  " + line + "\n", "", "old.yaml").first;
+        const fs::path zero = edit_setting(file, line, key + ": 0", "zero.yaml").first;
+        EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(zero, "scans.jsonl")) << key;
+    }
+
   private:
     static void make_fixture(const std::string& stamp) {
         fs::remove(root() / "stamp");
@@ -222,6 +232,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
+    EXPECT_NE(args.find(" --floor-rows 3"), std::string::npos) << args;  // the default suggestion
     // The study ran without and with --augment-gain 1.2 and says which it kept; the
     // suggestion carries the gain exactly when it kept it.
     EXPECT_NE(r.out.find("Brightness augmentation (train --augment-gain"), std::string::npos);
@@ -233,12 +244,15 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
                             suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find("search.floor_reference_rows: 3\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find(kept ? "augment_gain: 1.2\n" : "augment_gain: 1\n"),
               std::string::npos);
     // A given set: the search settings are chosen for it, and the suggestion says so.
-    const CmdResult g = run("features --dataset '" + data().string() +
-                            "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var");
+    const CmdResult g =
+        run("features --dataset '" + data().string() +
+            "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var --floor-rows 0");
     ASSERT_EQ(g.code, 0) << g.err;
+    EXPECT_EQ(g.out.find("--floor-rows"), std::string::npos) << g.out;  // none asked for
     EXPECT_NE(g.out.find("To train on the given set: monoscan train --features red_mean,green_var "
                          "--confirm "),
               std::string::npos)
@@ -301,6 +315,7 @@ TEST_F(Cli, NumbersOutOfRangeSayWhatIsAllowed) {
           std::pair{"--snap-radius -1", "--snap-radius: must be >= 0, got -1"},
           std::pair{"--thin-contrast -1", "--thin-contrast: must be >= 0, got -1"},
           std::pair{"--side-contrast -1", "--side-contrast: must be >= 0, got -1"},
+          std::pair{"--floor-rows 9", "--floor-rows: must be in [0, 8], got 9"},
           std::pair{"--augment-gain 0.5", "--augment-gain: must be in [1, 4], got 0.5"},
           std::pair{"--augment-gain 5", "--augment-gain: must be in [1, 4], got 5"}}) {
         const CmdResult r = run(train + arg);
@@ -341,26 +356,23 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     EXPECT_LT(bad.err.size(), 200u) << bad.err;
 }
 
-TEST_F(Cli, ThinContrastIsRecordedInTheModel) {
-    train_recording("thin.yaml", "--thin-contrast 6", "search.thin_min_contrast: 6");
-    const fs::path off = train_recording("nothin.yaml", "", "search.thin_min_contrast: 0").file;
-    // A file without the key (written before it existed) reads as off: it scans as `off` does.
-    const fs::path old_file =
-        edit_setting(off, "  search.thin_min_contrast: 0\n", "", "thin-old.yaml").first;
-    EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
-    // Out-of-range values: NumbersOutOfRangeSayWhatIsAllowed.
-}
-
-TEST_F(Cli, SideContrastIsRecordedInTheModel) {
-    const fs::path on =
-        train_recording("side.yaml", "--side-contrast 6", "search.side_min_contrast: 6").file;
-    const fs::path off = train_recording("noside.yaml", "", "search.side_min_contrast: 0").file;
-    // A file without the key (written before it existed) reads as off: it scans as `off` does.
-    const fs::path old_file =
-        edit_setting(off, "  search.side_min_contrast: 0\n", "", "side-old.yaml").first;
-    EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(off, "scans.jsonl"));
-    // And the scanner's strips hold the moved patches (a scan with side edges runs).
-    EXPECT_FALSE(scan_output(on, "scans.jsonl").empty());
+TEST_F(Cli, SearchRulesAreRecordedInTheModel) {
+    // Each rule beyond the paper: train records its option (0 when not given), a file without
+    // the setting (written before it existed) reads it as off, and a scan with the rule runs
+    // (for side edges: the scanner's strips hold the moved patches). Out-of-range values:
+    // NumbersOutOfRangeSayWhatIsAllowed.
+    for (const auto& [option, key, value] :
+         {std::tuple{"--thin-contrast", "search.thin_min_contrast", "6"},
+          std::tuple{"--side-contrast", "search.side_min_contrast", "6"},
+          std::tuple{"--floor-rows", "search.floor_reference_rows", "3"}}) {
+        const std::string name = std::string(key).substr(7);
+        const fs::path on = train_recording(name + ".yaml", std::string(option) + " " + value,
+                                            std::string(key) + ": " + value)
+                                .file;
+        train_recording(name + "-off.yaml", "", std::string(key) + ": 0");
+        expect_missing_setting_reads_as_zero(on, key, value);
+        EXPECT_FALSE(scan_output(on, "scans.jsonl").empty()) << option;
+    }
 }
 
 TEST_F(Cli, AugmentGainIsRecordedInTheModel) {

@@ -214,6 +214,61 @@ TEST(KnnRatioClassifier, FewerSamplesThanNeighboursUsesAll) {
     EXPECT_NEAR(s.d_untrav, 10.0, 1e-6);
 }
 
+// A frame's floor references act exactly as further floor samples: with them, score() and
+// traversable() give the same floats and decisions as a classifier whose floor tree holds
+// them (same standardisation), across queries deep in either class and in between, neighbour
+// counts above the references' count, dimensions the tree specialises or not, a reference
+// lying on a query and a class smaller than N. With none, the answers are those without.
+TEST(KnnRatioClassifier, FloorReferencesActAsFloorSamples) {
+    for (const int dims : {3, 6}) {
+        const auto trav = gaussian_samples(500, dims, 0.0, 41);
+        const auto untrav = gaussian_samples(500, dims, 1.5, 42);
+        const auto few = gaussian_samples(5, dims, 1.5, 43);
+        auto refs = gaussian_samples(37, dims, 1.2, 44);  // a darker floor, nearer the obstacles
+        for (const int k : {1, 10, 50}) {
+            for (const auto* obstacles : {&untrav, &few}) {
+                const KnnConfig config{.neighbors = k, .threshold = 1.0};
+                const KnnRatioClassifier plain(trav, *obstacles, dims, config);
+                std::vector<float> joined = trav;
+                joined.insert(joined.end(), refs.begin(), refs.end());
+                const KnnRatioClassifier merged(joined, *obstacles, dims, config,
+                                                plain.standardization());
+                FloorReferences references, none;
+                plain.set_floor_references(refs.data(), refs.size() / dims, references);
+                plain.set_floor_references(refs.data(), 0, none);
+                ASSERT_EQ(references.size(), refs.size() / dims);
+                EXPECT_TRUE(none.empty());
+                int changed = 0;
+                for (const double offset : {-1.0, 0.0, 1.0, 1.2, 1.5, 3.0}) {
+                    auto queries = gaussian_samples(30, dims, offset, 45);
+                    queries.insert(queries.end(), refs.begin(), refs.begin() + dims);
+                    for (std::size_t i = 0; i < queries.size(); i += dims) {
+                        const float* q = queries.data() + i;
+                        const KnnScore with = plain.score_details(q, references);
+                        const KnnScore want = merged.score_details(q);
+                        EXPECT_EQ(with.d_trav, want.d_trav) << dims << " k " << k;
+                        EXPECT_EQ(with.d_untrav, want.d_untrav);
+                        EXPECT_EQ(plain.score(q, references), want.score);
+                        EXPECT_EQ(plain.traversable(q, references), merged.traversable(q));
+                        EXPECT_EQ(plain.traversable(q, references), want.score >= 1.0);
+                        EXPECT_EQ(plain.score(q, none), plain.score(q));
+                        EXPECT_EQ(plain.traversable(q, none), plain.traversable(q));
+                        changed += plain.traversable(q, references) != plain.traversable(q);
+                    }
+                }
+                // The references turn some obstacle decisions into floor ones.
+                if (k == 10 && obstacles == &untrav) {
+                    EXPECT_GT(changed, 0) << dims;
+                }
+            }
+        }
+        refs[0] = std::nanf("");
+        FloorReferences bad;
+        const KnnRatioClassifier clf(trav, untrav, dims);
+        EXPECT_THROW(clf.set_floor_references(refs.data(), 1, bad), std::invalid_argument);
+    }
+}
+
 TEST(KnnRatioClassifier, BadInputIsRejected) {
     const std::vector<float> some = {1.0f, 2.0f}, none;
     EXPECT_THROW(KnnRatioClassifier(none, some, 1), std::invalid_argument);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,10 +20,11 @@ using features::FeatureSet;
 using features::PatchFeatureExtractor;
 
 // Classifier trained on patches right above and below the scene's true boundary.
-classify::KnnRatioClassifier train_on(const testing::SyntheticScene& scene, int size) {
-    PatchFeatureExtractor ex(FeatureSet::paper_default());
+classify::KnnRatioClassifier train_on(const testing::SyntheticScene& scene, int size,
+                                      const FeatureSet& set = FeatureSet::paper_default()) {
+    PatchFeatureExtractor ex(set);
     ex.prepare(scene.bgr);
-    std::vector<float> trav, untrav, f(6);
+    std::vector<float> trav, untrav, f(static_cast<std::size_t>(set.dims()));
     for (int c = size / 2; c + size / 2 < scene.bgr.cols; c += 3) {
         const int b = static_cast<int>(scene.boundary[c]);
         const int x = c - size / 2;
@@ -33,7 +35,7 @@ classify::KnnRatioClassifier train_on(const testing::SyntheticScene& scene, int 
         ex.compute(x, scene.bgr.rows - size, size, f.data());
         trav.insert(trav.end(), f.begin(), f.end());
     }
-    return classify::KnnRatioClassifier(trav, untrav, 6, {.neighbors = 5});
+    return classify::KnnRatioClassifier(trav, untrav, set.dims(), {.neighbors = 5});
 }
 
 // The search's raw-row offset calibrated on the training scene (as train_pixellaser does).
@@ -556,6 +558,65 @@ TEST(ColumnSearch, SideEdgesMoveToTheObstaclesNearerEdge) {
     EXPECT_GT(without.rows[0], 85.0f);
     EXPECT_LT(without.rows[0], 105.0f);
     EXPECT_NEAR(with.rows[0], 40.0f, 4.0);  // floor up to the wall (the floor's top)
+}
+
+// A floor unlike the training carpet (in colour nearer the wall) makes the search stop at
+// once; with floor references the bottom patch rows of the frame itself join the floor
+// samples, and the search finds the wall. (Colour means only, so that "nearer" is plain.)
+TEST(ColumnSearch, FloorReferencesLearnTheFrameFloor) {
+    const FeatureSet means = FeatureSet::parse("red_mean,green_mean");
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 11);
+    const auto clf = train_on(scene, 20, means);
+    auto test = testing::make_scene(160, 160, 60.0, 0.0, 12);
+    std::mt19937 rng(13);
+    std::uniform_int_distribution<int> noise(-20, 20);
+    for (int r = 61; r < 160; ++r)
+        for (int c = 0; c < 160; ++c) {
+            const int n = noise(rng);
+            test.bgr.at<cv::Vec3b>(r, c) =
+                cv::Vec3b(static_cast<std::uint8_t>(120 + n), static_cast<std::uint8_t>(140 + n),
+                          static_cast<std::uint8_t>(175 + n));
+        }
+    const std::vector<int> columns = evenly_spaced_columns(160, 16);
+    PatchFeatureExtractor ex(means);
+    Boundary without, with;
+    ex.prepare_strips(test.bgr, 140, 20, patch_lefts(columns, 160, 20));
+    ColumnSearcher(ColumnSearchConfig{}).search(test.bgr, ex, clf, columns, without);
+    ex.prepare_strips(test.bgr, 140, 20, patch_lefts(columns, 160, 20));
+    ColumnSearcher(ColumnSearchConfig{.floor_reference_rows = 3})
+        .search(test.bgr, ex, clf, columns, with);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+        EXPECT_GT(without.rows[i], 140.0f) << columns[i];
+        EXPECT_NEAR(with.rows[i], test.boundary[columns[i]], 3.0f) << columns[i];
+    }
+    EXPECT_THROW(ColumnSearcher({.floor_reference_rows = -1}), std::invalid_argument);
+    EXPECT_THROW(
+        ColumnSearcher({.floor_reference_rows = ColumnSearchConfig::kMaxReferenceRows + 1}),
+        std::invalid_argument);
+}
+
+// A box at the robot's feet (wall texture over the bottom 60 rows of columns 0-79) is a
+// confident obstacle: its patches give no floor references, so the columns on it still stop
+// at the bottom, and the others find the wall. (Taken as references, the box's patches would
+// be 6 of the 9 the cap keeps, and the box would count as floor.)
+TEST(ColumnSearch, FloorReferencesLeaveOutABoxAtTheRobotsFeet) {
+    const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 14);
+    const auto clf = train_on(scene, 20);
+    auto test = testing::make_scene(160, 160, 60.0, 0.0, 15);
+    test.bgr(cv::Rect(0, 0, 80, 60)).copyTo(test.bgr(cv::Rect(0, 100, 80, 60)));
+    const std::vector<int> columns = evenly_spaced_columns(160, 8);
+    PatchFeatureExtractor ex(FeatureSet::paper_default());
+    ex.prepare(test.bgr);
+    Boundary with;
+    ColumnSearcher(ColumnSearchConfig{.floor_reference_rows = 3})
+        .search(test.bgr, ex, clf, columns, with);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+        if (columns[i] < 80) {
+            EXPECT_GT(with.rows[i], 140.0f) << columns[i];
+        } else if (columns[i] >= 100) {
+            EXPECT_NEAR(with.rows[i], test.boundary[columns[i]], 3.0f) << columns[i];
+        }
+    }
 }
 
 TEST(ColumnSearch, BadInputIsRejected) {
