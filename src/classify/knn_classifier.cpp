@@ -475,8 +475,10 @@ KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept
 namespace {
 const FloorReferences kNoReferences;
 
-// Offers `result` the frame's floor references (before the floor tree is searched, so that
-// they tighten its pruning); false when the result's stop rule ended the search.
+// Offers `result` the frame's floor references; false when the result's stop rule ended the
+// search. When they are offered does not change a result (the N nearest of the training floor
+// samples and the references together), only the work: before the floor tree they tighten its
+// pruning, after a probe's leaf fewer of them are inserted.
 template <class Result>
 bool offer_references(const FloorReferences& refs, const std::vector<float>& values,
                       std::size_t lanes, int dims, const Query& query, Result& result) {
@@ -553,7 +555,7 @@ bool KnnRatioClassifier::decide(const float* features, const FloorReferences& re
         return make_score(d_trav, d_untrav).score >= threshold;
     };
     // The frame's floor references join the floor samples: every floor query is offered them
-    // first (a no-op without references).
+    // (a no-op without references).
     const Query query(q.data(), impl_->dims);
     const std::size_t trav_neighbors =
         std::min<std::size_t>(static_cast<std::size_t>(impl_->config.neighbors),
