@@ -88,11 +88,11 @@ struct ColumnSearchConfig {
     /// Beyond the paper (floor references, after Ulrich and Nourbakhsh's reference area in
     /// front of the robot): the patches of this many patch rows at the bottom of the frame, at
     /// up to kReferenceColumns of the searched columns, join the floor samples for this frame
-    /// only, so that the floor of this frame's light (a floor darkened beside a bright wall,
-    /// in a shadow) is nearer to floor than to obstacle. 0 = off (the paper). A patch the
-    /// classifier calls obstacle with a score below kReferenceMinScore x threshold (a box at
-    /// the robot's feet) is left out, and at most kReferenceShare of the training floor
-    /// samples' count join, so that a frame cannot outweigh the training frames.
+    /// only, so that this frame's floor in this frame's light (darkened beside a bright wall,
+    /// in a shadow) lies nearer to floor samples than to obstacle ones. 0 = off (the paper).
+    /// A patch the classifier calls obstacle with a score below kReferenceMinScore x threshold
+    /// (a box at the robot's feet) is left out, and at most kReferenceShare of the training
+    /// floor samples' count join, so that a frame cannot outweigh the training frames.
     int floor_reference_rows = 0;
     static constexpr int kReferenceColumns = 32;
     static constexpr double kReferenceMinScore = 0.5;
