@@ -71,10 +71,11 @@ struct Query {
 // Returns false when result.addPoint ends the search.
 template <int Dim, class Result>
 #if defined(__GNUC__)
-__attribute__((noinline))  // inlined into the tree's recursion, it makes the descent slower
+__attribute__((always_inline))  // into scan_leaf and the references' scan (no call per leaf)
 #endif
-bool scan_block(const float* v, std::size_t lanes, int dims_at_run_time, const Query& query,
-                Result& result) {
+inline bool
+scan_block(const float* v, std::size_t lanes, int dims_at_run_time, const Query& query,
+           Result& result) {
     const int dims = Dim > 0 ? Dim : dims_at_run_time;
     alignas(16) float d2[4];
     for (std::size_t i = 0; i < lanes; i += 4) {
@@ -235,8 +236,13 @@ class KdTree {
         return true;
     }
 
+    // Dim > 0: the dimension as a constant (== dims_), 0: dims_ at run time.
     template <int Dim, class Result>
-    bool scan_leaf(const Node& leaf, const Query& query, Result& result) const {
+#if defined(__GNUC__)
+    __attribute__((noinline))  // inlined into the recursion, it makes the descent slower
+#endif
+    bool
+    scan_leaf(const Node& leaf, const Query& query, Result& result) const {
         return scan_block<Dim>(values_.data() + leaf.block, static_cast<std::size_t>(leaf.lanes),
                                dims_, query, result);
     }
