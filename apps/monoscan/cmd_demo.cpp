@@ -79,6 +79,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
             to.thin_contrast = study.search.front().thin_min_contrast;
             to.side_contrast = study.search.front().side_min_contrast;
             to.floor_rows = study.floor_reference_rows;
+            to.beam_edges = study.beam_edges;
         }
     }
     char threshold[32];
@@ -87,7 +88,8 @@ void run_demo(const DemoOptions& o, bool quiet) {
          ", threshold " + threshold + ", snap radius " + std::to_string(to.snap_radius_px) +
          (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : "") +
          (to.side_contrast > 0.0 ? ", side edges " + io::format_number(to.side_contrast) : "") +
-         (to.floor_rows > 0 ? ", floor references " + std::to_string(to.floor_rows) : ""));
+         (to.floor_rows > 0 ? ", floor references " + std::to_string(to.floor_rows) : "") +
+         (to.beam_edges ? ", beam edges" : ""));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

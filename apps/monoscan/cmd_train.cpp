@@ -68,6 +68,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "box; 0 = off, as the paper)")
         ->capture_default_str()
         ->check(at_least(0));
+    cmd->add_flag("--beam-edges,!--no-beam-edges", o->beam_edges,
+                  "a patch called floor counts as obstacle when a vertical edge strong enough to "
+                  "snap to crosses it within a quarter patch of its middle column and the patch "
+                  "moved to the middle column's side of that edge is obstacle (a beam passing "
+                  "just inside a leg or a box; off by default, as the paper)");
     cmd->add_option("--floor-rows", o->floor_rows,
                     "the patches of this many patch rows at the bottom of each scanned frame "
                     "join the floor samples for that frame (the floor in front of the robot, in "

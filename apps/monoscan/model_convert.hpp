@@ -108,6 +108,7 @@ inline const std::vector<SettingField>& setting_fields() {
                      [](M& m) -> double& { return m.config.search.side_min_contrast; }),
         int_field("search.floor_reference_rows",
                   [](M& m) -> int& { return m.config.search.floor_reference_rows; }),
+        bool_field("search.beam_edges", [](M& m) -> bool& { return m.config.search.beam_edges; }),
         double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),
         double_field("scan.range_max_m", [](M& m) -> double& { return m.config.scan.range_max_m; }),
         double_field("scan.boundary_sigma_px",
@@ -172,6 +173,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     m.config.augment_keep_noise = false;
     // ... and searched without floor references.
     m.config.search.floor_reference_rows = 0;
+    // ... and without beam edges.
+    m.config.search.beam_edges = false;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

@@ -57,6 +57,7 @@ struct TrainOptions {
     double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
     double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;  ///< 0 = off
     int floor_rows = segment::ColumnSearchConfig{}.floor_reference_rows;     ///< 0 = off
+    bool beam_edges = segment::ColumnSearchConfig{}.beam_edges;              ///< false = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
     bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
     std::uint64_t seed = 1;
@@ -111,6 +112,8 @@ struct FeatureStudyOptions {
     /// The floor references the suggestion passes to train (0 = none; the study's searches run
     /// without them, see FeatureStudy::kFloorReferenceRows).
     int floor_rows = pipeline::FeatureStudy::kFloorReferenceRows;
+    /// Whether the suggestion turns beam edges on (see FeatureStudy::kBeamEdges).
+    bool beam_edges = pipeline::FeatureStudy::kBeamEdges;
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

@@ -548,8 +548,13 @@ bool KnnRatioClassifier::traversable(const float* features,
 }
 
 bool KnnRatioClassifier::score_at_least(const float* features, double threshold) const {
+    return score_at_least(features, kNoReferences, threshold);
+}
+
+bool KnnRatioClassifier::score_at_least(const float* features, const FloorReferences& references,
+                                        double threshold) const {
     if (!(threshold > 0.0)) return true;  // every score is >= 0
-    return decide(features, kNoReferences, threshold);
+    return decide(features, references, threshold);
 }
 
 bool KnnRatioClassifier::decide(const float* features, const FloorReferences& references,

@@ -107,6 +107,9 @@ class KnnRatioClassifier {
     /// score(features) >= threshold, decided as traversable() decides (exact, from bounds):
     /// the floor references' admission test, far cheaper than the exact score.
     bool score_at_least(const float* features, double threshold) const;
+    /// score(features, references) >= threshold, decided the same way.
+    bool score_at_least(const float* features, const FloorReferences& references,
+                        double threshold) const;
     /// Standardises `rows` raw feature vectors (dims() floats each) into `out`, replacing what
     /// it held. Throws std::invalid_argument on a non-finite value.
     void set_floor_references(const float* raw, std::size_t rows, FloorReferences& out) const;

@@ -197,6 +197,9 @@ struct FeatureStudy {
     /// passes to train; set by the caller. The study's own searches run without them (see
     /// kFloorReferenceRows).
     int floor_reference_rows = 0;
+    /// Whether the suggestion turns beam edges on (segment::ColumnSearchConfig::beam_edges);
+    /// set by the caller. The study's own searches run without them (see kBeamEdges).
+    bool beam_edges = false;
     /// feature_study_choosing_augmentation: each gain it tried, in order, with the two-fold
     /// error of that study's best search setting (empty when the study ran with one gain).
     struct AugmentScore {
@@ -217,6 +220,11 @@ struct FeatureStudy {
     /// what the references are for, and searching with them they chose worse settings for the
     /// test frames (less augmentation, confirm 1; docs/results.md, "Floor references").
     static constexpr int kFloorReferenceRows = 3;
+    /// `monoscan features` suggests beam edges. Suggested, not chosen, so that the study's
+    /// choices stay those it made without them: with the previous suggestion on each of 24
+    /// simulated world-draws they lowered the mean boundary and range errors of all three
+    /// worlds (docs/results.md, "Beam edges").
+    static constexpr bool kBeamEdges = true;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
     /// Snap radii (PixelLaser 3.2 "a few pixels"): the default (half a patch) first, a tighter

@@ -266,38 +266,59 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
     return bar_contrast(m.data(), c0, c1, x, max_width);
 }
 
+void RunningColumnSums::prepare(const cv::Mat& rows) {
+    assert(rows.type() == CV_8UC1 || rows.type() == CV_8UC3);
+    rows_ = rows;
+    values_ = static_cast<std::size_t>(rows.cols) * static_cast<std::size_t>(rows.channels());
+    height_ = rows.rows;
+    top_ = height_;
+    sums_.resize((static_cast<std::size_t>(height_) + 1) * values_);
+    std::fill_n(
+        sums_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height_) * values_),
+        values_, 0);
+}
+
+template <typename BeforeSumming>
+const std::int32_t* RunningColumnSums::sums_from(int row, BeforeSumming&& before_summing) {
+    assert(row >= 0 && row <= height_);
+    if (row < top_) {
+        const int first = std::max(0, std::min(row, top_ - kSumChunkRows));
+        before_summing(first, top_);
+        for (int r = top_ - 1; r >= first; --r) {
+            const auto at = static_cast<std::size_t>(r) * values_;
+            add_bytes(rows_.ptr<std::uint8_t>(r), sums_.data() + at + values_, sums_.data() + at,
+                      values_);
+        }
+        top_ = first;
+    }
+    return sums_.data() + static_cast<std::size_t>(row) * values_;
+}
+
+const std::int32_t* RunningColumnSums::sums_from(int row) {
+    return sums_from(row, [](int, int) {});
+}
+
 void ColumnGreySums::prepare(const cv::Mat& image) {
     if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
         throw std::invalid_argument("thin bars: the image must be 8-bit grey or BGR");
     image_ = image;
     width_ = image.cols;
     height_ = image.rows;
-    top_ = height_;
-    const auto w = static_cast<std::size_t>(width_);
-    sums_.resize((static_cast<std::size_t>(height_) + 1) * w);
-    std::fill_n(sums_.begin() + static_cast<std::ptrdiff_t>(height_ * w), w, 0);
-    if (image.channels() == 3) grey_.create(image.size(), CV_8UC1);
+    if (image.channels() == 3) {
+        grey_.create(image.size(), CV_8UC1);
+        sums_.prepare(grey_);
+    } else {
+        sums_.prepare(image_);
+    }
 }
 
 const std::int32_t* ColumnGreySums::sums_from(int row) {
-    assert(row >= 0 && row <= height_);
-    const auto w = static_cast<std::size_t>(width_);
-    if (row < top_) {
-        const int first = std::max(0, std::min(row, top_ - kSumChunkRows));
-        const cv::Range rows(first, top_);
-        cv::Mat grey = image_;
-        if (image_.channels() == 3) {
-            cv::Mat dst = grey_.rowRange(rows);
-            cv::cvtColor(image_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
-            grey = grey_;
-        }
-        for (int r = top_ - 1; r >= first; --r) {
-            add_bytes(grey.ptr<std::uint8_t>(r), sums_.data() + static_cast<std::size_t>(r + 1) * w,
-                      sums_.data() + static_cast<std::size_t>(r) * w, w);
-        }
-        top_ = first;
-    }
-    return sums_.data() + static_cast<std::size_t>(row) * w;
+    return sums_.sums_from(row, [this](int first, int top) {
+        if (image_.channels() != 3) return;
+        const cv::Range rows(first, top);
+        cv::Mat dst = grey_.rowRange(rows);
+        cv::cvtColor(image_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
+    });
 }
 
 double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) {
@@ -390,64 +411,109 @@ bool ColumnSearcher::traversable_at(int x, int y) {
         traversable = classifier_->traversable(feature_.data(), references_);
         if (!traversable && config_.side_min_contrast > 0.0)
             traversable = floor_beside_side_edge(left, y);
+        else if (traversable && config_.beam_edges)
+            traversable = !obstacle_at_beam_edge(left, y);
     }
     memo_stamp_[key] = generation_;
     memo_value_[key] = traversable ? 1 : 0;
     return traversable;
 }
 
-bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
+int ColumnSearcher::measure_vertical_edges(int left, int y, int first, int last) {
     const int s = config_.patch_size;
-    const int mid = left + s / 2;  // the beam's column (as the thin bars' middle column)
     const int bottom = std::min(y + s, height_);
-    // Sums of B, G and R down each column of the patch.
-    const auto bytes = static_cast<std::size_t>(3 * s);
-    side_sums_.assign(bytes, 0);
-    for (int r = y; r < bottom; ++r)
-        add_bytes(bgr_->ptr<std::uint8_t>(r) + 3 * left, side_sums_.data(), side_sums_.data(),
-                  bytes);
-    // The strongest edge between columns e and e + 1 inside the patch: the difference of
-    // 2-column sums per channel (as the snap's rows), root mean square over B, G and R.
+    // Sums of B, G and R down each column of the patch, columns first - 1 .. last + 2: from the
+    // frame's running sums when beam edges ask for them at every floor patch, else (side edges
+    // alone, a few obstacle patches per column) from the patch's rows. The same integers.
+    const std::int32_t* from_top = nullptr;
+    const std::int32_t* from_bottom = nullptr;
+    if (config_.beam_edges) {
+        from_top = colour_sums_.sums_from(y) + 3 * left;
+        from_bottom = colour_sums_.sums_from(bottom) + 3 * left;
+    } else {
+        const auto values = static_cast<std::size_t>(3 * s);
+        side_sums_.assign(2 * values, 0);  // the patch's sums, then zeros
+        for (int r = y; r < bottom; ++r)
+            add_bytes(bgr_->ptr<std::uint8_t>(r) + 3 * (left + first - 1),
+                      side_sums_.data() + 3 * (first - 1), side_sums_.data() + 3 * (first - 1),
+                      static_cast<std::size_t>(3 * (last - first + 4)));
+        from_top = side_sums_.data();
+        from_bottom = side_sums_.data() + values;
+    }
+    // The edge between columns e and e + 1: the difference of 2-column sums per channel (as
+    // the snap's rows), root mean square over B, G and R, in levels per pixel.
     const auto sum = [&](int c, int k) {
-        return static_cast<double>(side_sums_[static_cast<std::size_t>(3 * c + k)]);
+        const auto i = static_cast<std::size_t>(3 * c + k);
+        return static_cast<double>(from_top[i] - from_bottom[i]);
     };
-    // Levels per pixel of each edge (side_strength_[e]).
     const double per_pixel = 1.0 / (2.0 * (bottom - y));
     side_strength_.assign(static_cast<std::size_t>(s), 0.0);
-    int edge = -1;
+    int strongest_edge = -1;
     double strongest = 0.0;
-    for (int e = 1; e + 2 < s; ++e) {
+    for (int e = first; e <= last; ++e) {
         std::array<double, 3> diff{};
         for (int k = 0; k < 3; ++k)
             diff[static_cast<std::size_t>(k)] =
                 sum(e - 1, k) + sum(e, k) - sum(e + 1, k) - sum(e + 2, k);
         const double strength = channel_rms(diff) * per_pixel;
         side_strength_[static_cast<std::size_t>(e)] = strength;
-        if (strength > strongest) strongest = strength, edge = left + e;
+        if (strength > strongest) strongest = strength, strongest_edge = e;
     }
-    // An edge at the beam (within 2 px) is the beam's own obstacle: no side to move to.
-    const auto at_beam = [&](int e) { return e >= mid - 2 && e <= mid + 1; };
-    if (edge < 0 || strongest < config_.side_min_contrast || at_beam(edge)) return false;
-    // The strongest edge tells the obstacle's side; the patch moves to the edge on that side
-    // nearest to the beam that is strong enough too. A leg has two edges and the far one can be
-    // the stronger (a darker wall behind it): a patch ending there would still hold the leg.
-    const int step = edge > mid ? -1 : 1;  // from the strongest edge towards the beam
-    for (int e = edge + step; !at_beam(e); e += step)
-        if (side_strength_[static_cast<std::size_t>(e - left)] >= config_.side_min_contrast)
-            edge = e;
-    // The patch on the beam's side of the edge, ending (or starting) at it: it holds the beam's
-    // column and none of the columns past the edge.
-    const int moved = std::clamp(edge > mid ? edge - s + 1 : edge + 1, 0, width_ - s);
+    return strongest_edge;
+}
+
+void ColumnSearcher::compute_beside_edge(int left, int y, int edge) {
+    const int s = config_.patch_size;
+    const int mid = left + s / 2;
+    // Ending at the edge when the beam lies on its left, else starting just after it: the
+    // patch holds the beam's column and none of the columns past the edge.
+    const int moved = std::clamp(edge >= mid ? edge - s + 1 : edge + 1, 0, width_ - s);
     // The scanner's strips hold only the columns' own patches: sum this one directly.
     if (extractor_->patch_fits(moved, y, s))
         extractor_->compute(moved, y, s, feature_.data());
     else
         extractor_->compute_direct(moved, y, s, feature_.data());
     ++classified_;
+}
+
+bool ColumnSearcher::floor_beside_side_edge(int left, int y) {
+    const int s = config_.patch_size;
+    const int mid = left + s / 2;  // the beam's column (as the thin bars' middle column)
+    const int strongest = measure_vertical_edges(left, y, 1, s - 3);
+    const auto strength = [&](int e) { return side_strength_[static_cast<std::size_t>(e - left)]; };
+    // An edge at the beam (within 2 px) is the beam's own obstacle: no side to move to.
+    const auto at_beam = [&](int e) { return e >= mid - 2 && e <= mid + 1; };
+    if (strongest < 0) return false;
+    int edge = left + strongest;
+    if (strength(edge) < config_.side_min_contrast || at_beam(edge)) return false;
+    // The strongest edge tells the obstacle's side; the patch moves to the edge on that side
+    // nearest to the beam that is strong enough too. A leg has two edges and the far one can be
+    // the stronger (a darker wall behind it): a patch ending there would still hold the leg.
+    const int step = edge > mid ? -1 : 1;  // from the strongest edge towards the beam
+    for (int e = edge + step; !at_beam(e); e += step)
+        if (strength(e) >= config_.side_min_contrast) edge = e;
+    compute_beside_edge(left, y, edge);
     // Clearly floor: a second chance at another patch must not let the classifier's noise on a
     // textured wall (a score near the threshold) through.
-    return classifier_->score(feature_.data(), references_) >=
-           kSideFloorMargin * classifier_->config().threshold;
+    return classifier_->score_at_least(feature_.data(), references_,
+                                       kSideFloorMargin * classifier_->config().threshold);
+}
+
+bool ColumnSearcher::obstacle_at_beam_edge(int left, int y) {
+    const int s = config_.patch_size;
+    const int beam = s / 2;  // the beam's column in the patch
+    const int reach = s / ColumnSearchConfig::kBeamEdgeReachDivisor;
+    // Edges at most `reach` columns from the beam on either side: one between columns e and
+    // e + 1 is beam - 1 - e columns left of the beam for e < beam, e - beam right of it else.
+    const int strongest = measure_vertical_edges(left, y, std::max(1, beam - 1 - reach),
+                                                 std::min(s - 3, beam + reach));
+    if (strongest < 0 ||
+        side_strength_[static_cast<std::size_t>(strongest)] < config_.snap_min_gradient)
+        return false;
+    // A patch half floor and half obstacle reads as floor; the beam's own column sees one of
+    // the two, and the patch on its side of the edge tells which.
+    compute_beside_edge(left, y, left + strongest);
+    return !classifier_->traversable(feature_.data(), references_);
 }
 
 bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {
@@ -524,6 +590,9 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     classifier_ = &classifier;
     bgr_ = &bgr;
     if (config_.thin_min_contrast > 0.0) grey_sums_.prepare(bgr);
+    if ((config_.side_min_contrast > 0.0 || config_.beam_edges) && bgr.type() != CV_8UC3)
+        throw std::invalid_argument("column search: side and beam edges need a BGR frame");
+    if (config_.beam_edges) colour_sums_.prepare(bgr);
     width_ = extractor.width();
     height_ = extractor.height();
     top_ = std::min(config_.top_row, height_ - config_.patch_size);

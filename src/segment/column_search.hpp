@@ -5,9 +5,11 @@
 // step where the classification changed, then snapped to the strongest vertical intensity edge
 // within a few pixels (Fig. 4's red contour), when that edge is strong enough. Beyond the
 // paper, a thin vertical bar through a patch's middle column can make it untraversable too
-// (ColumnSearchConfig::thin_min_contrast, off by default): the paper's thin-leg failure; and a
+// (ColumnSearchConfig::thin_min_contrast, off by default): the paper's thin-leg failure; a
 // patch beside an obstacle's side edge can count as floor when the beam's side of it is floor
-// (ColumnSearchConfig::side_min_contrast, off by default).
+// (ColumnSearchConfig::side_min_contrast, off by default); and a floor patch whose beam passes
+// just inside an obstacle's side edge can count as obstacle when the beam's side of the edge is
+// one (ColumnSearchConfig::beam_edges, off by default).
 //
 // Row step: the paper steps by whole patches. We classify upward in steps of `row_step_px`
 // (default 5 = patch/4): a finer step localises the change to +-2.5 px before snapping instead
@@ -85,6 +87,17 @@ struct ColumnSearchConfig {
     /// true boundary (docs/pixellaser.md, 2.4). The moved patch's features come from
     /// compute_direct when the extractor's strips do not hold it.
     double side_min_contrast = 0.0;
+    /// Beyond the paper (beam edges, the other half of side edges): a patch the classifier
+    /// calls floor is untraversable when a vertical edge that reaches snap_min_gradient (the
+    /// side edges' contrast of column means over the patch's rows) crosses it within
+    /// patch_size / kBeamEdgeReachDivisor columns of the beam's column, and the patch moved to the
+    /// beam's side of the strongest such edge (ending or starting at it, still holding the
+    /// beam's column) is untraversable. false = off (the paper). Where the beam passes an
+    /// obstacle's side a pixel or two inside it, the centred patch holds as much floor as
+    /// obstacle, is called floor, and the ray runs on past the obstacle (docs/pixellaser.md,
+    /// 2.4).
+    bool beam_edges = false;
+    static constexpr int kBeamEdgeReachDivisor = 4;  ///< reach = patch_size / 4 (5 px of 20)
     /// Beyond the paper (floor references, after Ulrich and Nourbakhsh's reference area in
     /// front of the robot): the patches of this many patch rows at the bottom of the frame, at
     /// up to kReferenceColumns of the searched columns, join the floor samples for this frame
@@ -130,6 +143,28 @@ std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int pat
 /// over the rows per call (the reference for ColumnGreySums).
 double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int max_width);
 
+/// Running sums of an 8-bit image's values down each column (every channel of every pixel:
+/// cols x channels values per row), from the bottom row up, so that the sum of a column over
+/// any rows is one difference. Rows are summed lazily, 32 at a time, as queries
+/// reach higher rows: a search that stays low in the frame pays only for the rows it reaches.
+class RunningColumnSums {
+  public:
+    /// The rows to be summed come from `rows` (CV_8UC1 or CV_8UC3, kept as a header: it must
+    /// stay alive and unchanged while the sums are used).
+    void prepare(const cv::Mat& rows);
+    /// Sums of rows [row, height) of each value; `before_summing(first, top)` is called before
+    /// rows [first, top) are summed (to fill them in `rows`), when a query needs them.
+    template <typename BeforeSumming>
+    const std::int32_t* sums_from(int row, BeforeSumming&& before_summing);
+    const std::int32_t* sums_from(int row);  ///< when `rows` holds every row already
+
+  private:
+    cv::Mat rows_;
+    std::size_t values_ = 0;          // per row
+    int height_ = 0, top_ = 0;        // rows [top_, height_) are summed
+    std::vector<std::int32_t> sums_;  // (height + 1) x values_: rows [r, height) of each value
+};
+
 /// The grey image's running sums down each column, from the bottom row up, so that
 /// thin_bar_contrast takes one difference per column instead of a pass over the rows (what the
 /// search uses; same grey values, so the same contrasts as the free function). The rows are
@@ -143,14 +178,14 @@ class ColumnGreySums {
     double thin_bar_contrast(int x, int top, int height, int max_width);
 
   private:
-    // Sums of rows [row, height) of each column; sums the rows up to `row` first when needed.
+    // Sums of rows [row, height) of each column; converts and sums the rows up to `row` first
+    // when needed.
     const std::int32_t* sums_from(int row);
 
     cv::Mat image_;  // the frame (a header: the caller keeps the pixels)
     int width_ = 0, height_ = 0;
-    int top_ = 0;                     // rows [top_, height_) are summed
-    cv::Mat grey_;                    // the grey rows of a BGR frame (reused between frames)
-    std::vector<std::int32_t> sums_;  // (height + 1) x width: rows [r, height) of each column
+    cv::Mat grey_;  // the grey rows of a BGR frame (reused between frames)
+    RunningColumnSums sums_;
 };
 
 /// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).
@@ -183,6 +218,18 @@ class ColumnSearcher {
     // called untraversable, has a strong vertical edge beside its middle column and the patch
     // on the middle column's side of that edge is floor.
     bool floor_beside_side_edge(int left, int y);
+    // Beam edges (ColumnSearchConfig::beam_edges): true when the patch at (left, y), called
+    // traversable, has a strong vertical edge near its middle column and the patch on the
+    // middle column's side of that edge is untraversable.
+    bool obstacle_at_beam_edge(int left, int y);
+    // Contrast of each vertical edge e in [first, last] (between columns left + e and
+    // left + e + 1) across the patch at (left, y), into side_strength_[e] (0 elsewhere);
+    // returns the strongest e (-1 when none is above 0).
+    int measure_vertical_edges(int left, int y, int first, int last);
+    // The patch on the beam's side of the edge between columns edge and edge + 1 (the beam,
+    // column left + size / 2, lies on the left of it when edge >= the beam column), ending or
+    // starting at it, into feature_; counts it as classified.
+    void compute_beside_edge(int left, int y, int edge);
     // Floor references (ColumnSearchConfig::floor_reference_rows) of the frame, from the
     // bottom patch rows at up to kReferenceColumns of `columns`.
     void collect_floor_references(const std::vector<int>& columns);
@@ -198,7 +245,8 @@ class ColumnSearcher {
     const classify::KnnRatioClassifier* classifier_ = nullptr;
     ColumnGreySums grey_sums_;              // of the frame, when thin bars are on
     const cv::Mat* bgr_ = nullptr;          // during search()
-    std::vector<std::int32_t> side_sums_;   // scratch: B, G, R sums of each patch column
+    RunningColumnSums colour_sums_;         // of the frame's B, G, R, when beam edges are on
+    std::vector<std::int32_t> side_sums_;   // scratch: B, G, R sums of a patch's columns
     std::vector<double> side_strength_;     // scratch: each edge's contrast across the patch
     std::vector<float> reference_rows_;     // scratch: the floor references' raw features
     classify::FloorReferences references_;  // of the frame being searched (empty when off)

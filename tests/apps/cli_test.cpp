@@ -114,11 +114,12 @@ class Cli : public ::testing::Test {
 
     /// A model file without the setting `key` (written before it existed) reads it as 0: cut
     /// from `file` (where it is `key: value`), it scans as `file` with `key: 0` does.
-    static void expect_missing_setting_reads_as_zero(const fs::path& file, const std::string& key,
-                                                     const std::string& value) {
+    /// A file without the setting (written before it existed) scans as with `off`.
+    static void expect_missing_setting_reads_as(const fs::path& file, const std::string& key,
+                                                const std::string& value, const std::string& off) {
         const std::string line = key + ": " + value;
         const fs::path old_file = edit_setting(file, "  " + line + "\n", "", "old.yaml").first;
-        const fs::path zero = edit_setting(file, line, key + ": 0", "zero.yaml").first;
+        const fs::path zero = edit_setting(file, line, key + ": " + off, "zero.yaml").first;
         EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(zero, "scans.jsonl")) << key;
     }
 
@@ -233,6 +234,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
     EXPECT_NE(args.find(" --floor-rows 3"), std::string::npos) << args;  // the default suggestion
+    EXPECT_NE(args.find(" --beam-edges"), std::string::npos) << args;    // also suggested
     // The study ran without and with --augment-gain 1.2 and says which it kept; the
     // suggestion carries the gain exactly when it kept it.
     EXPECT_NE(r.out.find("Brightness augmentation (train --augment-gain"), std::string::npos);
@@ -245,14 +247,17 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find("search.floor_reference_rows: 3\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find("search.beam_edges: true\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find(kept ? "augment_gain: 1.2\n" : "augment_gain: 1\n"),
               std::string::npos);
     // A given set: the search settings are chosen for it, and the suggestion says so.
     const CmdResult g =
         run("features --dataset '" + data().string() +
-            "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var --floor-rows 0");
+            "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var --floor-rows 0 "
+            "--no-beam-edges");
     ASSERT_EQ(g.code, 0) << g.err;
     EXPECT_EQ(g.out.find("--floor-rows"), std::string::npos) << g.out;  // none asked for
+    EXPECT_EQ(g.out.find("--beam-edges"), std::string::npos) << g.out;
     EXPECT_NE(g.out.find("To train on the given set: monoscan train --features red_mean,green_var "
                          "--confirm "),
               std::string::npos)
@@ -357,20 +362,20 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
 }
 
 TEST_F(Cli, SearchRulesAreRecordedInTheModel) {
-    // Each rule beyond the paper: train records its option (0 when not given), a file without
-    // the setting (written before it existed) reads it as off, and a scan with the rule runs
-    // (for side edges: the scanner's strips hold the moved patches). Out-of-range values:
-    // NumbersOutOfRangeSayWhatIsAllowed.
-    for (const auto& [option, key, value] :
-         {std::tuple{"--thin-contrast", "search.thin_min_contrast", "6"},
-          std::tuple{"--side-contrast", "search.side_min_contrast", "6"},
-          std::tuple{"--floor-rows", "search.floor_reference_rows", "3"}}) {
+    // Each rule beyond the paper: train records its option (off when not given), a file
+    // without the setting (written before it existed) reads it as off, and a scan with the rule
+    // runs (for side and beam edges: the scanner's strips hold the moved patches). Out-of-range
+    // values: NumbersOutOfRangeSayWhatIsAllowed.
+    for (const auto& [option, key, value, off] :
+         {std::tuple{"--thin-contrast 6", "search.thin_min_contrast", "6", "0"},
+          std::tuple{"--side-contrast 6", "search.side_min_contrast", "6", "0"},
+          std::tuple{"--floor-rows 3", "search.floor_reference_rows", "3", "0"},
+          std::tuple{"--beam-edges", "search.beam_edges", "true", "false"}}) {
         const std::string name = std::string(key).substr(7);
-        const fs::path on = train_recording(name + ".yaml", std::string(option) + " " + value,
-                                            std::string(key) + ": " + value)
-                                .file;
-        train_recording(name + "-off.yaml", "", std::string(key) + ": 0");
-        expect_missing_setting_reads_as_zero(on, key, value);
+        const fs::path on =
+            train_recording(name + ".yaml", option, std::string(key) + ": " + value).file;
+        train_recording(name + "-off.yaml", "", std::string(key) + ": " + off);
+        expect_missing_setting_reads_as(on, key, value, off);
         EXPECT_FALSE(scan_output(on, "scans.jsonl").empty()) << option;
     }
 }

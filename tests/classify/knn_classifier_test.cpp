@@ -251,6 +251,9 @@ TEST(KnnRatioClassifier, FloorReferencesActAsFloorSamples) {
                         EXPECT_EQ(plain.score(q, references), want.score);
                         EXPECT_EQ(plain.traversable(q, references), merged.traversable(q));
                         EXPECT_EQ(plain.traversable(q, references), want.score >= 1.0);
+                        // At other thresholds too (side edges ask for twice the threshold).
+                        for (const double t : {0.5, 2.0})
+                            EXPECT_EQ(plain.score_at_least(q, references, t), want.score >= t);
                         EXPECT_EQ(plain.score(q, none), plain.score(q));
                         EXPECT_EQ(plain.traversable(q, none), plain.traversable(q));
                         changed += plain.traversable(q, references) != plain.traversable(q);

@@ -483,6 +483,27 @@ struct RgbMeanSamples {
     }
 };
 
+// The box scene of another seed searched at `columns` with the default config and with `on`
+// (a rule beyond the paper on). The scanner's strips hold only the columns' own patches, so
+// patches moved beside an edge are summed directly (compute_direct): the same rows.
+struct BoxSearches {
+    testing::SyntheticScene test = scene_with_box(2);
+    Boundary without, with;
+    BoxSearches(const RgbMeanSamples& samples, const ColumnSearchConfig& on,
+                const std::vector<int>& columns) {
+        const classify::KnnRatioClassifier clf = samples.classifier();
+        PatchFeatureExtractor ex(samples.set);
+        ex.prepare(test.bgr);
+        ColumnSearcher(ColumnSearchConfig{}).search(test.bgr, ex, clf, columns, without);
+        ColumnSearcher(on).search(test.bgr, ex, clf, columns, with);
+        PatchFeatureExtractor strips(samples.set);
+        strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
+        Boundary from_strips;
+        ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips);
+        EXPECT_EQ(from_strips.rows, with.rows);
+    }
+};
+
 TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
     // Trained as PixelLaser 2.1 samples: patches centred on each column just above and below
     // its true boundary. Centred on the box's first columns, the obstacle patches hold the
@@ -494,32 +515,39 @@ TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
         samples.add(c - 10, b - 19, false);
         samples.add(c - 10, 100, true);  // the floor at the bottom of the frame
     }
-    const classify::KnnRatioClassifier clf = samples.classifier();
-    const auto test = scene_with_box(2);
-    PatchFeatureExtractor ex(samples.set);
-    ex.prepare(test.bgr);
-    const ColumnSearchConfig off{};
-    ColumnSearchConfig on = off;
-    on.side_min_contrast = 30.0;
     // Beams: on the floor far from the box, 3 px beside its side, 1 px beside it (the edge
     // is at the beam: left alone), on the box.
-    const std::vector<int> columns = {40, 83, 84, 106};
-    Boundary without, with;
-    ColumnSearcher(off).search(test.bgr, ex, clf, columns, without);
-    ColumnSearcher(on).search(test.bgr, ex, clf, columns, with);
-    EXPECT_NEAR(without.rows[1], 89.0f, 4.0);  // stopped at the box's foot, short of the wall
-    EXPECT_NEAR(with.rows[1], 40.0f, 1.0);     // the beam's own column: floor up to the wall
-    EXPECT_EQ(with.rows[2], without.rows[2]);
-    EXPECT_NEAR(with.rows[3], 89.0f, 1.0);  // on the box it still stops at its foot
-    EXPECT_EQ(with.rows[0], without.rows[0]);
-    EXPECT_NEAR(with.rows[0], 40.0f, 1.0);
-    // The scanner's strips hold only the columns' own patches; the moved ones are summed
-    // directly (compute_direct), to the same rows.
-    PatchFeatureExtractor strips(samples.set);
-    strips.prepare_strips(test.bgr, 100, 20, patch_lefts(columns, 160, 20));
-    Boundary from_strips;
-    ColumnSearcher(on).search(test.bgr, strips, clf, columns, from_strips);
-    EXPECT_EQ(from_strips.rows, with.rows);
+    const BoxSearches b(samples, {.side_min_contrast = 30.0}, {40, 83, 84, 106});
+    EXPECT_NEAR(b.without.rows[1], 89.0f, 4.0);  // stopped at the box's foot, short of the wall
+    EXPECT_NEAR(b.with.rows[1], 40.0f, 1.0);     // the beam's own column: floor up to the wall
+    EXPECT_EQ(b.with.rows[2], b.without.rows[2]);
+    EXPECT_NEAR(b.with.rows[3], 89.0f, 1.0);  // on the box it still stops at its foot
+    EXPECT_EQ(b.with.rows[0], b.without.rows[0]);
+    EXPECT_NEAR(b.with.rows[0], 40.0f, 1.0);
+}
+
+TEST(ColumnSearch, BeamEdgesStopABeamJustInsideABox) {
+    // Trained so that a patch holding at most half a patch of the box's side reads as floor
+    // (as a straddling patch's mixed colours do): every patch position along the box's rows.
+    RgbMeanSamples samples(scene_with_box(1).bgr);
+    for (int x = 0; x + 20 <= 160; ++x) {
+        const int box_columns = std::max(0, std::min(x + 19, 125) - std::max(x, 86) + 1);
+        samples.add(x, 70, box_columns <= 10);
+        samples.add(x, 21, false);  // the wall above the floor
+    }
+    // Beams: on the box's first column (its centred patch holds 10 box columns), on the floor
+    // just beside it, on the floor far from it, on the box's last column.
+    const std::vector<int> columns = {86, 85, 40, 125};
+    const BoxSearches b(samples, {.beam_edges = true}, columns);
+    EXPECT_NEAR(b.without.rows[0], 40.0f, 4.0);  // ran past the box to the wall
+    EXPECT_NEAR(b.with.rows[0], 89.0f, 1.0);     // the box's foot: the beam's own column
+    EXPECT_NEAR(b.with.rows[1], 40.0f, 1.0);     // beside it the floor reaches the wall
+    EXPECT_EQ(b.with.rows[1], b.without.rows[1]);
+    EXPECT_EQ(b.with.rows[2], b.without.rows[2]);
+    EXPECT_NEAR(b.with.rows[3], 89.0f, 1.0);  // the last column: the edge on the other side
+    // An edge weaker than the snap's threshold is no edge.
+    const BoxSearches weak(samples, {.snap_min_gradient = 1000.0, .beam_edges = true}, columns);
+    EXPECT_EQ(weak.with.raw_rows, b.without.raw_rows);
 }
 
 // The floor scene with a leg of wall texture at columns 86..89 standing on the floor (foot at
@@ -638,6 +666,14 @@ TEST(ColumnSearch, BadInputIsRejected) {
     PatchFeatureExtractor ex(FeatureSet::paper_default());
     ex.prepare(scene.bgr);
     EXPECT_THROW(searcher.search(scene.bgr, ex, clf, {64}, b), std::invalid_argument);
+    // Side and beam edges measure colour edges: a grey frame is refused, not misread.
+    cv::Mat grey;
+    cv::cvtColor(scene.bgr, grey, cv::COLOR_BGR2GRAY);
+    EXPECT_NO_THROW(searcher.search(grey, ex, clf, {10}, b));  // the grey snap is defined
+    EXPECT_THROW(ColumnSearcher({.beam_edges = true}).search(grey, ex, clf, {10}, b),
+                 std::invalid_argument);
+    EXPECT_THROW(ColumnSearcher({.side_min_contrast = 6.0}).search(grey, ex, clf, {10}, b),
+                 std::invalid_argument);
 }
 
 }  // namespace
