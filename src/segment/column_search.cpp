@@ -267,7 +267,8 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
 }
 
 void RunningColumnSums::prepare(const cv::Mat& rows) {
-    assert(rows.type() == CV_8UC1 || rows.type() == CV_8UC3);
+    if (rows.type() != CV_8UC1 && rows.type() != CV_8UC3)
+        throw std::invalid_argument("running column sums: the image must be 8-bit grey or BGR");
     rows_ = rows;
     values_ = static_cast<std::size_t>(rows.cols) * static_cast<std::size_t>(rows.channels());
     height_ = rows.rows;

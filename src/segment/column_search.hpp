@@ -150,7 +150,7 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
 class RunningColumnSums {
   public:
     /// The rows to be summed come from `rows` (CV_8UC1 or CV_8UC3, kept as a header: it must
-    /// stay alive and unchanged while the sums are used).
+    /// stay alive and unchanged while the sums are used; std::invalid_argument otherwise).
     void prepare(const cv::Mat& rows);
     /// Sums of rows [row, height) of each value; `before_summing(first, top)` is called before
     /// rows [first, top) are summed (to fill them in `rows`), when a query needs them.

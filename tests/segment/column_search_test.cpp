@@ -432,6 +432,24 @@ TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
     EXPECT_THROW(sums.prepare(cv::Mat(4, 4, CV_32F)), std::invalid_argument);
 }
 
+TEST(ColumnSearch, RunningColumnSumsArePlainSumsOverTheRows) {
+    cv::Mat bgr(50, 30, CV_8UC3);
+    cv::RNG(9).fill(bgr, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
+    RunningColumnSums sums;
+    sums.prepare(bgr);
+    // Lazily summed from the bottom up, so the queries go low, high, low again; each value of
+    // each row (3 channels per column) against a plain loop over the rows [row, 50).
+    for (const int row : {50, 45, 30, 0, 12, 49}) {
+        const std::int32_t* got = sums.sums_from(row);
+        for (int v = 0; v < 30 * 3; ++v) {
+            std::int32_t want = 0;
+            for (int r = row; r < 50; ++r) want += bgr.ptr<std::uint8_t>(r)[v];
+            ASSERT_EQ(got[v], want) << row << " " << v;
+        }
+    }
+    EXPECT_THROW(sums.prepare(cv::Mat(4, 4, CV_32F)), std::invalid_argument);
+}
+
 TEST(ColumnSearch, ThinBarsStopTheSearchAtALeg) {
     const auto scene = testing::make_scene(160, 120, 50.0, 10.0, 1);
     auto test = testing::make_scene(160, 120, 40.0, 0.0, 2);
