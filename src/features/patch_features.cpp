@@ -9,6 +9,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "features/binomial_rows.hpp"
 #include "features/strip_sums.hpp"
 
 namespace monoscan::features {
@@ -405,16 +406,9 @@ void PatchFeatureExtractor::split_channels(int row_begin, int row_end) {
 cv::Mat PatchFeatureExtractor::smoothed_rows(int row_begin, int row_end) {
     const int k = set_.hsv_smoothing;
     if (k <= 1) return bgr_.rowRange(row_begin, row_end);
-    // Smooths the rows and k / 2 more on each side (inside the frame), isolated from whatever
-    // lies around the frame in memory, so the rows asked for get the whole frame's smoothing
-    // (reflect-101 at its border) whichever rows are prepared. The margin rows of smoothed_
-    // are scratch: their values here are not the frame's, and only the rows returned are read.
-    // OpenCV's 8-bit Gaussian of size 3 or 5 with sigma 0 is the binomial kernel in exact fixed
-    // point (binomial_smoothing, the reference, checks it).
-    const int lo = std::max(0, row_begin - k / 2), hi = std::min(height_, row_end + k / 2);
-    cv::Mat dst = smoothed_.rowRange(lo, hi);
-    cv::GaussianBlur(bgr_.rowRange(lo, hi), dst, cv::Size(k, k), 0.0, 0.0,
-                     cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+    // Only the rows asked for, each the whole frame's smoothing (reflect-101 at its border):
+    // the same bytes as OpenCV's 8-bit Gaussian of size 3 or 5 with sigma 0 (binomial_rows.hpp).
+    binomial_smooth_rows(bgr_, k, row_begin, row_end, smoothed_, smoothing_scratch_);
     return smoothed_.rowRange(row_begin, row_end);
 }
 

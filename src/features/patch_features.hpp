@@ -89,7 +89,8 @@ class PatchFeatureExtractor {
     cv::Mat bgr_;  // header of the current frame (shares its data)
     bool need_hsv_ = false, need_grey_ = false;
     bool need_vertical_[3] = {false, false, false};  // vertical Laws factors L3, E3, S3 used
-    cv::Mat smoothed_;    // full-size: the frame after FeatureSet::hsv_smoothing, for HSV only
+    cv::Mat smoothed_;  // full-size: the frame after FeatureSet::hsv_smoothing, for HSV only
+    std::vector<std::uint16_t> smoothing_scratch_;  // binomial_smooth_rows' horizontal sums
     cv::Mat hsv_, grey_;  // full-size buffers, filled for prepared rows (+1 row margin for grey)
     int grey_top_ = 0;
     std::vector<int> channel_of_plane_;    // source per plane: 0..5 = R G B H S V, 6..14 = Laws

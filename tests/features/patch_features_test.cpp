@@ -9,6 +9,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "features/binomial_rows.hpp"
+
 namespace monoscan::features {
 namespace {
 
@@ -283,8 +285,8 @@ TEST(PatchFeatures, ReusesBuffersAcrossFramesOfTheSameSize) {
 }
 
 TEST(PatchFeatures, HsvSmoothingIsTheBinomialKernel) {
-    // The extractor smooths with OpenCV's 8-bit Gaussian (sigma 0); for sizes 3 and 5 that is
-    // the binomial kernel in exact fixed point, which the slow reference computes directly.
+    // OpenCV's 8-bit Gaussian (sigma 0) of sizes 3 and 5 is the binomial kernel in exact fixed
+    // point, which the slow reference computes directly (the extractor's own rows: below).
     const cv::Mat img = random_image(37, 29, 5);
     for (const int k : {3, 5}) {
         cv::Mat fast;
@@ -294,6 +296,79 @@ TEST(PatchFeatures, HsvSmoothingIsTheBinomialKernel) {
     }
     EXPECT_EQ(cv::norm(binomial_smoothing(img, 1), img, cv::NORM_INF), 0.0);
     EXPECT_THROW(binomial_smoothing(img, 7), std::invalid_argument);
+}
+
+// The rows of `bgr`'s smoothing, made in bottom-up chunks of `chunk` rows as the extractor asks
+// for them; rows never asked for stay 7.
+cv::Mat smooth_in_chunks(const cv::Mat& bgr, int size, int top, int chunk) {
+    cv::Mat out(bgr.size(), CV_8UC3, cv::Scalar::all(7));
+    std::vector<std::uint16_t> scratch;
+    for (int end = bgr.rows; end > top; end -= chunk)
+        binomial_smooth_rows(bgr, size, std::max(top, end - chunk), end, out, scratch);
+    return out;
+}
+
+TEST(BinomialRows, AreTheSlowReferenceAndOpenCvGaussian) {
+    // Widths around the SIMD block (16 bytes) and the borders; the narrowest image the
+    // extractor takes (3 x 3, where the 5x5 kernel reflects twice); extreme values (all 255:
+    // the largest sum, 256 x 255 + 128, must not wrap).
+    cv::Mat white(9, 23, CV_8UC3, cv::Scalar::all(255));
+    std::vector<cv::Mat> images = {white,
+                                   random_image(3, 3, 1),
+                                   random_image(5, 4, 2),
+                                   random_image(6, 7, 3),
+                                   random_image(11, 9, 4),
+                                   random_image(640, 21, 5)};
+    for (unsigned seed = 10; seed < 16; ++seed)
+        images.push_back(random_image(3 + static_cast<int>(seed * 7 % 40), 12, seed));
+    for (const cv::Mat& img : images) {
+        for (const int k : {3, 5}) {
+            const cv::Mat slow = binomial_smoothing(img, k);
+            const cv::Mat whole = smooth_in_chunks(img, k, 0, img.rows);
+            EXPECT_EQ(cv::norm(whole, slow, cv::NORM_INF), 0.0)
+                << img.cols << "x" << img.rows << " size " << k;
+            cv::Mat opencv;
+            cv::GaussianBlur(img, opencv, cv::Size(k, k), 0.0, 0.0, cv::BORDER_REFLECT_101);
+            EXPECT_EQ(cv::norm(whole, opencv, cv::NORM_INF), 0.0)
+                << img.cols << "x" << img.rows << " size " << k;
+        }
+    }
+}
+
+TEST(BinomialRows, WriteOnlyTheRowsAskedForWhateverTheChunks) {
+    const cv::Mat img = random_image(37, 29, 8);
+    for (const int k : {3, 5}) {
+        const cv::Mat slow = binomial_smoothing(img, k);
+        for (const int chunk : {1, 2, 5, 24}) {
+            const int top = 6;
+            const cv::Mat rows = smooth_in_chunks(img, k, top, chunk);
+            EXPECT_EQ(
+                cv::norm(rows.rowRange(top, img.rows), slow.rowRange(top, img.rows), cv::NORM_INF),
+                0.0)
+                << "size " << k << " chunk " << chunk;
+            EXPECT_EQ(cv::countNonZero(rows.rowRange(0, top).reshape(1) != 7), 0)
+                << "size " << k << " chunk " << chunk;
+        }
+    }
+}
+
+TEST(BinomialRows, RejectBadInput) {
+    const cv::Mat img = random_image(8, 8, 9);
+    cv::Mat out(img.size(), CV_8UC3);
+    std::vector<std::uint16_t> scratch;
+    EXPECT_THROW(binomial_smooth_rows(img, 7, 0, 8, out, scratch), std::invalid_argument);
+    EXPECT_THROW(binomial_smooth_rows(img, 5, 0, 9, out, scratch), std::invalid_argument);
+    EXPECT_THROW(binomial_smooth_rows(img, 5, 5, 4, out, scratch), std::invalid_argument);
+    cv::Mat in_place = img.clone();
+    EXPECT_THROW(binomial_smooth_rows(in_place, 5, 0, 8, in_place, scratch), std::invalid_argument);
+    cv::Mat small(4, 8, CV_8UC3);
+    EXPECT_THROW(binomial_smooth_rows(img, 5, 0, 4, small, scratch), std::invalid_argument);
+    const cv::Mat narrow = random_image(2, 8, 1);
+    cv::Mat narrow_out(narrow.size(), CV_8UC3);
+    EXPECT_THROW(binomial_smooth_rows(narrow, 3, 0, 8, narrow_out, scratch), std::invalid_argument);
+    cv::Mat grey(8, 8, CV_8UC1);
+    EXPECT_THROW(binomial_smooth_rows(grey, 3, 0, 8, out, scratch), std::invalid_argument);
+    binomial_smooth_rows(img, 5, 3, 3, out, scratch);  // an empty range is fine
 }
 
 TEST(PatchFeatures, HsvSmoothingTakesTheNoiseBiasOutOfSaturation) {
