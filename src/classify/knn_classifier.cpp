@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -481,16 +482,52 @@ KnnRatioClassifier& KnnRatioClassifier::operator=(KnnRatioClassifier&&) noexcept
 namespace {
 const FloorReferences kNoReferences;
 
+// Squared distance from the query to a block's box, summed over the dimensions in order in float
+// as scan_block sums a point's: never more than the distance scan_block gives any point inside
+// (each term's difference is no larger, and the rounding is monotone), so a block whose box
+// distance is not below the result's worst distance holds no point the result would take.
+template <int Dim>
+inline float box_distance(const float* low, const float* high, int dims_at_run_time,
+                          const Query& query) {
+    const int dims = Dim > 0 ? Dim : dims_at_run_time;
+    float sum = 0.0f;
+    for (int d = 0; d < dims; ++d) {
+        const float x = query.x[d];
+        const float diff = x < low[d] ? low[d] - x : (x > high[d] ? x - high[d] : 0.0f);
+        sum += diff * diff;
+    }
+    return sum;
+}
+
+}  // namespace
+
 // Offers `result` the frame's floor references; false when the result's stop rule ended the
 // search. When they are offered does not change a result (the N nearest of the training floor
 // samples and the references together), only the work: before the floor tree they tighten its
-// pruning, after a probe's leaf fewer of them are inserted.
+// pruning, after a probe's leaf fewer of them are inserted, and blocks farther than the
+// result's N-th are skipped.
+struct knn_detail::ReferenceScan {
+    template <int Dim, class Result>
+    static bool offer(const FloorReferences& refs, int dims, const Query& query, Result& result) {
+        const auto box_values = 2 * static_cast<std::size_t>(dims);
+        for (std::size_t k = 0; k < refs.block_begin_.size(); ++k) {
+            const float* box = refs.boxes_.data() + k * box_values;
+            if (!(box_distance<Dim>(box, box + dims, dims, query) < result.worstDist())) continue;
+            if (!scan_block<Dim>(refs.values_.data() + refs.block_begin_[k], refs.block_lanes_[k],
+                                 dims, query, result))
+                return false;
+        }
+        return true;
+    }
+};
+
+namespace {
+
 template <class Result>
-bool offer_references(const FloorReferences& refs, const std::vector<float>& values,
-                      std::size_t lanes, int dims, const Query& query, Result& result) {
+bool offer_references(const FloorReferences& refs, int dims, const Query& query, Result& result) {
     if (refs.empty()) return true;
-    return dims == 6 ? scan_block<6>(values.data(), lanes, dims, query, result)
-                     : scan_block<0>(values.data(), lanes, dims, query, result);
+    return dims == 6 ? ReferenceScan::offer<6>(refs, dims, query, result)
+                     : ReferenceScan::offer<0>(refs, dims, query, result);
 }
 }  // namespace
 
@@ -518,13 +555,69 @@ void KnnRatioClassifier::set_floor_references(const float* raw, std::size_t rows
             throw std::invalid_argument("knn classifier: non-finite floor reference");
     }
     out.count_ = rows;
-    out.lanes_ = (rows + 3) / 4 * 4;
-    out.values_.assign(out.lanes_ * dims, std::numeric_limits<float>::infinity());
-    std::array<float, kMaxDims> z;
-    for (std::size_t i = 0; i < rows; ++i) {
-        impl_->standardization.apply(raw + i * dims, z.data());
-        for (std::size_t d = 0; d < dims; ++d) out.values_[d * out.lanes_ + i] = z[d];
-    }
+    std::vector<float>& z = out.standardised_;  // row-major
+    z.resize(rows * dims);
+    for (std::size_t i = 0; i < rows; ++i)
+        impl_->standardization.apply(raw + i * dims, z.data() + i * dims);
+    out.values_.clear();
+    out.boxes_.clear();
+    out.block_begin_.clear();
+    out.block_lanes_.clear();
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    // A block: order_[begin, end) dimension-major, and its box.
+    const auto add_block = [&](std::size_t begin, std::size_t end) {
+        const std::size_t lanes = (end - begin + 3) / 4 * 4, at = out.values_.size();
+        const std::size_t box = out.boxes_.size();
+        out.block_begin_.push_back(at);
+        out.block_lanes_.push_back(lanes);
+        out.values_.resize(at + lanes * dims, kInf);
+        out.boxes_.resize(box + 2 * dims);
+        for (std::size_t d = 0; d < dims; ++d) {
+            float low = kInf, high = -kInf;
+            for (std::size_t i = begin; i < end; ++i) {
+                const float v = z[out.order_[i] * dims + d];
+                out.values_[at + d * lanes + (i - begin)] = v;
+                low = std::min(low, v);
+                high = std::max(high, v);
+            }
+            out.boxes_[box + d] = low;
+            out.boxes_[box + dims + d] = high;
+        }
+    };
+    // Split at the median of the widest dimension until a part fits a block; the left part
+    // takes whole blocks, so only the last block is partial.
+    constexpr std::size_t kBlock = FloorReferences::kBlockLanes;
+    const auto split = [&](auto&& self, std::size_t begin, std::size_t end) -> void {
+        if (end - begin <= kBlock) {
+            if (end > begin) add_block(begin, end);
+            return;
+        }
+        std::size_t widest = 0;
+        float widest_spread = -1.0f;
+        for (std::size_t d = 0; d < dims; ++d) {
+            float low = kInf, high = -kInf;
+            for (std::size_t i = begin; i < end; ++i) {
+                low = std::min(low, z[out.order_[i] * dims + d]);
+                high = std::max(high, z[out.order_[i] * dims + d]);
+            }
+            if (high - low > widest_spread) {
+                widest_spread = high - low;
+                widest = d;
+            }
+        }
+        const std::size_t mid = begin + (end - begin + 2 * kBlock - 1) / (2 * kBlock) * kBlock;
+        const auto at = [&](std::size_t i) {
+            return out.order_.begin() + static_cast<std::ptrdiff_t>(i);
+        };
+        std::nth_element(at(begin), at(mid), at(end), [&](std::size_t a, std::size_t b) {
+            return z[a * dims + widest] < z[b * dims + widest];
+        });
+        self(self, begin, mid);
+        self(self, mid, end);
+    };
+    out.order_.resize(rows);
+    std::iota(out.order_.begin(), out.order_.end(), std::size_t{0});
+    split(split, 0, rows);
 }
 
 KnnScore KnnRatioClassifier::score_details(const float* features,
@@ -535,7 +628,7 @@ KnnScore KnnRatioClassifier::score_details(const float* features,
     NearestSet trav(
         std::min<std::size_t>(static_cast<std::size_t>(impl_->config.neighbors),
                               impl_->trav.kdtree_get_point_count() + references.size()));
-    offer_references(references, references.values_, references.lanes_, impl_->dims, query, trav);
+    offer_references(references, impl_->dims, query, trav);
     find_nearest(*impl_->trav_tree, q.data(), trav);
     const double d_untrav =
         mean_knn_distance(*impl_->untrav_tree, q.data(), impl_->untrav_neighbors);
@@ -572,8 +665,7 @@ bool KnnRatioClassifier::decide(const float* features, const FloorReferences& re
         std::min<std::size_t>(static_cast<std::size_t>(impl_->config.neighbors),
                               impl_->trav.kdtree_get_point_count() + references.size());
     const auto offer = [&](NearestSet& set) {
-        return offer_references(references, references.values_, references.lanes_, impl_->dims,
-                                query, set);
+        return offer_references(references, impl_->dims, query, set);
     };
     // Most patches of a bottom-up search are floor, far from every obstacle sample, where a full
     // obstacle query is the expensive part. So first a probe: an upper bound of d_trav from the

@@ -55,6 +55,9 @@ struct KnnScore {
 };
 
 class KnnRatioClassifier;
+namespace knn_detail {
+struct ReferenceScan;
+}
 
 /// Floor samples of the frame being searched, beyond the paper (docs/pixellaser.md, "Floor
 /// references"): traversable() and score() given them take d_trav over the training floor
@@ -68,8 +71,18 @@ class FloorReferences {
 
   private:
     friend class KnnRatioClassifier;
-    std::vector<float> values_;  // dimension-major: lanes_ values per dimension, +inf padding
-    std::size_t count_ = 0, lanes_ = 0;
+    friend struct knn_detail::ReferenceScan;
+    // Blocks of up to kBlockLanes references near each other (split at the median of the
+    // widest dimension, as a k-d tree's leaves), each with its bounding box, so that a query
+    // skips a block that cannot hold a point nearer than its current N-th; every point that
+    // could enter the result is still offered. (32 took fewer instructions than 8, 16 or 64.)
+    static constexpr std::size_t kBlockLanes = 32;
+    std::vector<float> values_;  // blocks in turn, each dimension-major, +inf padding
+    std::vector<float> boxes_;   // per block: dims lows, then dims highs
+    std::vector<std::size_t> block_begin_, block_lanes_;  // per block: first value, lanes
+    std::vector<float> standardised_;                     // scratch: row-major
+    std::vector<std::size_t> order_;                      // scratch of the split
+    std::size_t count_ = 0;
 };
 
 class KnnRatioClassifier {

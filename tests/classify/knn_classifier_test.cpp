@@ -225,6 +225,10 @@ TEST(KnnRatioClassifier, FloorReferencesActAsFloorSamples) {
         const auto untrav = gaussian_samples(500, dims, 1.5, 42);
         const auto few = gaussian_samples(5, dims, 1.5, 43);
         auto refs = gaussian_samples(37, dims, 1.2, 44);  // a darker floor, nearer the obstacles
+        // and a floor far from both: more than one block of references (kBlockLanes), some of
+        // them beyond a query's N-th nearest, which the scan skips by their box.
+        const auto far_refs = gaussian_samples(60, dims, -2.5, 46);
+        refs.insert(refs.end(), far_refs.begin(), far_refs.end());
         for (const int k : {1, 10, 50}) {
             for (const auto* obstacles : {&untrav, &few}) {
                 const KnnConfig config{.neighbors = k, .threshold = 1.0};
