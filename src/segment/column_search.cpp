@@ -11,9 +11,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "core/cpu_clones.hpp"
 
 namespace monoscan::segment {
 
@@ -30,28 +28,14 @@ constexpr double kSideFloorMargin = 2.0;
 // ColumnGreySums sums this many more rows than a query needs when it reaches above the summed ones.
 constexpr int kSumChunkRows = 32;
 
-// out[i] = sums[i] + bytes[i] for n values (out may be sums; reads no byte past the n), 16 per
-// SSE2 step: a row of ColumnGreySums (the sums of the rows beneath plus this row), and the side
-// edges' column sums.
+// out[i] = sums[i] + bytes[i] for n values (out may be sums; reads no byte past the n): a row of
+// ColumnGreySums (the sums of the rows beneath plus this row), and the side edges' column sums.
+// A plain loop, vectorised (this module's cost model, CMakeLists.txt), with AVX2 where the CPU
+// has it: 0.7 instructions per value against 1.2 for the SSE2 code it replaces.
+MONOSCAN_AVX2_CLONES
 void add_bytes(const std::uint8_t* bytes, const std::int32_t* sums, std::int32_t* out,
                std::size_t n) {
-    std::size_t i = 0;
-#if defined(__SSE2__)
-    const __m128i zero = _mm_setzero_si128();
-    const auto add = [&](std::size_t at, __m128i values) {
-        const __m128i old = _mm_loadu_si128(reinterpret_cast<const __m128i*>(sums + at));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + at), _mm_add_epi32(old, values));
-    };
-    for (; i + 16 <= n; i += 16) {
-        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + i));
-        const __m128i lo = _mm_unpacklo_epi8(v, zero), hi = _mm_unpackhi_epi8(v, zero);
-        add(i, _mm_unpacklo_epi16(lo, zero));
-        add(i + 4, _mm_unpackhi_epi16(lo, zero));
-        add(i + 8, _mm_unpacklo_epi16(hi, zero));
-        add(i + 12, _mm_unpackhi_epi16(hi, zero));
-    }
-#endif
-    for (; i < n; ++i) out[i] = sums[i] + bytes[i];
+    for (std::size_t i = 0; i < n; ++i) out[i] = sums[i] + bytes[i];
 }
 
 // Colour contrast of a step whose B, G and R differ by d[0], d[1], d[2]: their root mean
@@ -207,7 +191,14 @@ std::pair<int, int> bar_columns(int x, int max_width, int width) {
 // lies above (or below) every side column. By left edge a, the bar's extremes are running ones
 // as w grows, so a bar costs a few comparisons (bar_contrast_reference in the tests is the
 // plain loop over all bars; the same extremes, so the same double).
-double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
+//
+// bar_search with threshold 0 returns that contrast. With a threshold > 0 it only answers
+// whether the contrast reaches it: a value >= threshold if so, else one below it. A bound comes
+// first: every bar holds column x, so a brighter bar exceeds its sides by at most m[x] minus
+// the larger of the smallest run maximum on the left and on the right, and likewise for a
+// darker bar; when neither bound reaches the threshold no bar does (most floor patches), else
+// the bars are searched until one does.
+double bar_search(const double* m, int c0, int c1, int x, int max_width, double threshold) {
     // The extremes of every kBarSide consecutive columns [c, c + kBarSide), by c - c0: a bar's
     // side columns are two such runs.
     constexpr int kRuns = kBarColumns - kBarSide + 1;
@@ -219,8 +210,31 @@ double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
         lo = hi = m[i];
         for (int k = 1; k < kBarSide; ++k) lo = std::min(lo, m[i + k]), hi = std::max(hi, m[i + k]);
     }
+    const int first_a = std::max(x - max_width + 1, c0 + kBarSide);
+    if (threshold > 0.0) {
+        // Left runs start at a - kBarSide for a in [first_a, x], right runs at end in
+        // [x + 1, min(x + max_width, c1 - kBarSide)].
+        const int last_end = std::min(x + max_width, c1 - kBarSide);
+        if (first_a > x || last_end <= x) return 0.0;  // no bar fits
+        constexpr double kHuge = std::numeric_limits<double>::max();
+        double left_hi = kHuge, left_lo = -kHuge, right_hi = kHuge, right_lo = -kHuge;
+        for (int a = first_a; a <= x; ++a) {
+            const auto r = static_cast<std::size_t>(a - kBarSide - c0);
+            left_hi = std::min(left_hi, run_hi[r]);
+            left_lo = std::max(left_lo, run_lo[r]);
+        }
+        for (int end = x + 1; end <= last_end; ++end) {
+            const auto r = static_cast<std::size_t>(end - c0);
+            right_hi = std::min(right_hi, run_hi[r]);
+            right_lo = std::max(right_lo, run_lo[r]);
+        }
+        const double mx = m[x - c0];
+        if (mx - std::max(left_hi, right_hi) < threshold &&
+            std::min(left_lo, right_lo) - mx < threshold)
+            return 0.0;
+    }
     double best = 0.0;
-    for (int a = std::max(x - max_width + 1, c0 + kBarSide); a <= x; ++a) {
+    for (int a = first_a; a <= x; ++a) {
         const auto left = static_cast<std::size_t>(a - kBarSide - c0);
         double bar_lo = m[a - c0], bar_hi = bar_lo;
         for (int end = a + 1; end <= a + max_width && end + kBarSide <= c1; ++end) {
@@ -232,9 +246,14 @@ double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
             const double side_lo = std::min(run_lo[left], run_lo[right]);
             const double side_hi = std::max(run_hi[left], run_hi[right]);
             best = std::max(best, std::max(bar_lo - side_hi, side_lo - bar_hi));
+            if (threshold > 0.0 && best >= threshold) return best;
         }
     }
     return best;
+}
+
+double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
+    return bar_search(m, c0, c1, x, max_width, 0.0);
 }
 
 // The image itself when grey, else its cv::COLOR_BGR2GRAY conversion into `buffer` (reused).
@@ -322,7 +341,7 @@ const std::int32_t* ColumnGreySums::sums_from(int row) {
     });
 }
 
-double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) {
+double ColumnGreySums::bar_search(int x, int top, int height, int max_width, double threshold) {
     max_width = std::clamp(max_width, 1, ColumnSearchConfig::kMaxThinWidthPx);
     top = std::max(top, 0);
     const int bottom = std::min(top + height, height_);
@@ -334,7 +353,17 @@ double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_wid
     for (int c = c0; c < c1; ++c)
         m[static_cast<std::size_t>(c - c0)] =
             static_cast<double>(from_top[c] - from_bottom[c]) / (bottom - top);
-    return bar_contrast(m.data(), c0, c1, x, max_width);
+    return segment::bar_search(m.data(), c0, c1, x, max_width, threshold);
+}
+
+double ColumnGreySums::thin_bar_contrast(int x, int top, int height, int max_width) {
+    return bar_search(x, top, height, max_width, 0.0);
+}
+
+bool ColumnGreySums::thin_bar_reaches(int x, int top, int height, int max_width,
+                                      double min_contrast) {
+    if (!(min_contrast > 0.0)) return true;  // every contrast is >= 0
+    return bar_search(x, top, height, max_width, min_contrast) >= min_contrast;
 }
 
 int patch_left(int column, int width, int patch_size) {
@@ -400,10 +429,9 @@ bool ColumnSearcher::traversable_at(int x, int y) {
     if (memo_stamp_[key] == generation_) return memo_value_[key] != 0;
     // Beyond the paper: a thin bar through the patch's middle column ends it as an obstacle
     // does, and saves the classification (and the features' preparation for its rows).
-    const bool thin_bar =
-        config_.thin_min_contrast > 0.0 &&
-        grey_sums_.thin_bar_contrast(left + s / 2, y, s, config_.thin_max_width_px) >=
-            config_.thin_min_contrast;
+    const bool thin_bar = config_.thin_min_contrast > 0.0 &&
+                          grey_sums_.thin_bar_reaches(left + s / 2, y, s, config_.thin_max_width_px,
+                                                      config_.thin_min_contrast);
     bool traversable = false;
     if (!thin_bar) {
         if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);

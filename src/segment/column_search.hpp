@@ -176,8 +176,11 @@ class ColumnGreySums {
     /// and unchanged while the sums are used.
     void prepare(const cv::Mat& image);
     double thin_bar_contrast(int x, int top, int height, int max_width);
+    /// thin_bar_contrast(...) >= min_contrast, usually decided without searching every bar.
+    bool thin_bar_reaches(int x, int top, int height, int max_width, double min_contrast);
 
   private:
+    double bar_search(int x, int top, int height, int max_width, double threshold);
     // Sums of rows [row, height) of each column; converts and sums the rows up to `row` first
     // when needed.
     const std::int32_t* sums_from(int row);

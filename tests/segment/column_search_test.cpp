@@ -424,6 +424,13 @@ TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
                     ASSERT_EQ(sums.thin_bar_contrast(x, top, 20, max_width), slow)
                         << x << " " << top << " " << max_width;
                     bars += slow > 30.0;
+                    // The search's test, decided from bounds and an early stop: at, just
+                    // above and below the contrast itself, and at the thresholds in use.
+                    for (const double t : {slow, std::nextafter(slow, 1e9),
+                                           std::nextafter(slow, -1e9), 0.0, 6.0, 12.0, 40.0}) {
+                        ASSERT_EQ(sums.thin_bar_reaches(x, top, 20, max_width, t), slow >= t)
+                            << x << " " << top << " " << max_width << " " << t;
+                    }
                 }
             }
         }
