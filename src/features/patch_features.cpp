@@ -129,6 +129,19 @@ void PatchFeatureExtractor::begin_frame(const cv::Mat& bgr) {
     grey_top_ = height_;
 }
 
+const cv::Mat& PatchFeatureExtractor::grey_rows_from(int row) {
+    if (bgr_.empty()) throw std::logic_error("patch features: grey rows before a frame");
+    if (grey_.rows != height_ || grey_.cols != width_) grey_.create(height_, width_, CV_8UC1);
+    const int lo = std::clamp(row, 0, height_);
+    if (lo < grey_top_) {
+        const cv::Range rows(lo, grey_top_);
+        cv::Mat dst = grey_.rowRange(rows);
+        cv::cvtColor(bgr_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
+        grey_top_ = lo;
+    }
+    return grey_;
+}
+
 void PatchFeatureExtractor::prepare(const cv::Mat& bgr) { prepare_rows(bgr, 0); }
 
 void PatchFeatureExtractor::prepare_rows(const cv::Mat& bgr, int top_row) {
@@ -418,15 +431,7 @@ void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
         cv::Mat dst = hsv_.rowRange(rows);
         cv::cvtColor(smoothed_rows(row_begin, row_end), dst, cv::COLOR_BGR2HSV);
     }
-    if (need_grey_) {
-        const int lo = std::max(0, row_begin - 1);
-        if (lo < grey_top_) {
-            const cv::Range rows(lo, grey_top_);
-            cv::Mat dst = grey_.rowRange(rows);
-            cv::cvtColor(bgr_.rowRange(rows), dst, cv::COLOR_BGR2GRAY);
-            grey_top_ = lo;
-        }
-    }
+    if (need_grey_) grey_rows_from(row_begin - 1);  // the Laws rows read one row above
     if (strip_size_ > 0 && strip_sparse_) {
         split_channels(row_begin, row_end);
         for (int r = row_end - 1; r >= row_begin; --r) accumulate_sparse_strip_row(r);

@@ -49,6 +49,10 @@ class PatchFeatureExtractor {
     void prepare_strips(const cv::Mat& bgr, int top_row, int size, const std::vector<int>& lefts);
     /// First prepared row (0 after prepare()).
     int prepared_top() const { return top_; }
+    /// The current frame's cv::COLOR_BGR2GRAY, of which rows [row, height) are now converted
+    /// (each row once per frame, whoever asks: the Laws features and the search's thin bars read
+    /// the same rows). The buffer stays the same while the frame size does.
+    const cv::Mat& grey_rows_from(int row);
 
     /// Feature vector (dims() floats, in FeatureSet order) of the size x size patch with
     /// top-left (x, y). The patch must lie inside the image and in the prepared rows (checked

@@ -185,11 +185,11 @@ std::pair<int, int> bar_columns(int x, int max_width, int width) {
     return {std::max(0, x - max_width - kBarSide + 1), std::min(width, x + max_width + kBarSide)};
 }
 
-// thin_bar_contrast from the column means m[c - c0] of the columns [c0, c1) of bar_columns:
-// over the bars [a, a + w) (1 <= w <= max_width) that contain column x and have kBarSide side
-// columns inside [c0, c1) on each side, the largest amount by which every column of the bar
-// lies above (or below) every side column. By left edge a, the bar's extremes are running ones
-// as w grows, so a bar costs a few comparisons (bar_contrast_reference in the tests is the
+// bar_search: thin_bar_contrast from the column means m[c - c0] of the columns [c0, c1) of
+// bar_columns: over the bars [a, a + w) (1 <= w <= max_width) that contain column x and have
+// kBarSide side columns inside [c0, c1) on each side, the largest amount by which every column of
+// the bar lies above (or below) every side column. By left edge a, the bar's extremes are running
+// ones as w grows, so a bar costs a few comparisons (bar_contrast_reference in the tests is the
 // plain loop over all bars; the same extremes, so the same double).
 //
 // bar_search with threshold 0 returns that contrast. With a threshold > 0 it only answers
@@ -252,10 +252,6 @@ double bar_search(const double* m, int c0, int c1, int x, int max_width, double 
     return best;
 }
 
-double bar_contrast(const double* m, int c0, int c1, int x, int max_width) {
-    return bar_search(m, c0, c1, x, max_width, 0.0);
-}
-
 // The image itself when grey, else its cv::COLOR_BGR2GRAY conversion into `buffer` (reused).
 const cv::Mat& grey_into(const cv::Mat& image, cv::Mat& buffer) {
     if (image.type() == CV_8UC1) return image;
@@ -282,7 +278,7 @@ double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int m
         for (int r = 0; r < bottom - top; ++r) sum += grey.at<std::uint8_t>(r, c - c0);
         m[static_cast<std::size_t>(c - c0)] = sum / (bottom - top);
     }
-    return bar_contrast(m.data(), c0, c1, x, max_width);
+    return bar_search(m.data(), c0, c1, x, max_width, 0.0);
 }
 
 void RunningColumnSums::prepare(const cv::Mat& rows) {
@@ -318,9 +314,16 @@ const std::int32_t* RunningColumnSums::sums_from(int row) {
     return sums_from(row, [](int, int) {});
 }
 
+void ColumnGreySums::prepare(features::PatchFeatureExtractor& extractor) {
+    // Allocates the extractor's grey image (converting no row yet) and sums it.
+    prepare(extractor.grey_rows_from(extractor.height()));
+    extractor_ = &extractor;
+}
+
 void ColumnGreySums::prepare(const cv::Mat& image) {
     if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
         throw std::invalid_argument("thin bars: the image must be 8-bit grey or BGR");
+    extractor_ = nullptr;
     image_ = image;
     width_ = image.cols;
     height_ = image.rows;
@@ -334,6 +337,10 @@ void ColumnGreySums::prepare(const cv::Mat& image) {
 
 const std::int32_t* ColumnGreySums::sums_from(int row) {
     return sums_.sums_from(row, [this](int first, int top) {
+        if (extractor_) {
+            extractor_->grey_rows_from(first);
+            return;
+        }
         if (image_.channels() != 3) return;
         const cv::Range rows(first, top);
         cv::Mat dst = grey_.rowRange(rows);
@@ -618,7 +625,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
     extractor_ = &extractor;
     classifier_ = &classifier;
     bgr_ = &bgr;
-    if (config_.thin_min_contrast > 0.0) grey_sums_.prepare(bgr);
+    if (config_.thin_min_contrast > 0.0) grey_sums_.prepare(extractor);
     if ((config_.side_min_contrast > 0.0 || config_.beam_edges) && bgr.type() != CV_8UC3)
         throw std::invalid_argument("column search: side and beam edges need a BGR frame");
     if (config_.beam_edges) colour_sums_.prepare(bgr);

@@ -175,6 +175,9 @@ class ColumnGreySums {
     /// `image` is CV_8UC1 or CV_8UC3 (BGR; std::invalid_argument otherwise). It must stay alive
     /// and unchanged while the sums are used.
     void prepare(const cv::Mat& image);
+    /// The frame `extractor` was last prepared on, through its grey rows (converted once for
+    /// the Laws features and these sums alike).
+    void prepare(features::PatchFeatureExtractor& extractor);
     double thin_bar_contrast(int x, int top, int height, int max_width);
     /// thin_bar_contrast(...) >= min_contrast, usually decided without searching every bar.
     bool thin_bar_reaches(int x, int top, int height, int max_width, double min_contrast);
@@ -188,6 +191,7 @@ class ColumnGreySums {
     cv::Mat image_;  // the frame (a header: the caller keeps the pixels)
     int width_ = 0, height_ = 0;
     cv::Mat grey_;  // the grey rows of a BGR frame (reused between frames)
+    features::PatchFeatureExtractor* extractor_ = nullptr;  // the grey rows' source, if set
     RunningColumnSums sums_;
 };
 

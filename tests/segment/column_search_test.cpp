@@ -411,11 +411,22 @@ TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
     };
     // One object for two frames (the sums are reused) and a grey one; the rows are summed
     // lazily from the bottom up, so the queries go from low to high rows and back.
+    // Two more BGR frames through an extractor's grey rows (the search's way: converted once for
+    // its Laws features and the sums alike), the extractor prepared for the bottom rows only.
     ColumnGreySums sums;
     cv::Mat grey;
     cv::cvtColor(frame(7, 70), grey, cv::COLOR_BGR2GRAY);
-    for (const cv::Mat& image : {frame(5, 20), frame(6, 30), grey}) {
-        sums.prepare(image);
+    features::PatchFeatureExtractor extractor(
+        features::FeatureSet{{features::parse_feature("laws_l3l3_var")}, 1});
+    const cv::Mat frames[] = {frame(5, 20), frame(6, 30), grey, frame(8, 40), frame(9, 60)};
+    for (std::size_t k = 0; k < std::size(frames); ++k) {
+        const cv::Mat& image = frames[k];
+        if (k < 3) {
+            sums.prepare(image);
+        } else {
+            extractor.prepare_rows(image, 50);
+            sums.prepare(extractor);
+        }
         int bars = 0;
         for (const int max_width : {1, 3, 8}) {
             for (int x = 0; x < 90; ++x) {
@@ -435,6 +446,11 @@ TEST(ColumnSearch, ColumnGreySumsGiveTheReferenceContrast) {
             }
         }
         EXPECT_GT(bars, 10);  // the bars were seen
+        if (k >= 3) {
+            cv::Mat want;
+            cv::cvtColor(image, want, cv::COLOR_BGR2GRAY);
+            EXPECT_EQ(cv::norm(extractor.grey_rows_from(0), want, cv::NORM_INF), 0.0);
+        }
     }
     EXPECT_THROW(sums.prepare(cv::Mat(4, 4, CV_32F)), std::invalid_argument);
 }
