@@ -15,6 +15,8 @@ option(MONOSCAN_BUILD_TESTS "Build the GoogleTest suite" ${MONOSCAN_TOP_LEVEL})
 option(MONOSCAN_BUILD_BENCH "Build the Google Benchmark programs" ${MONOSCAN_TOP_LEVEL})
 option(MONOSCAN_WERROR "Treat warnings as errors (CI)" OFF)
 option(MONOSCAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MONOSCAN_TEST_PER_CASE
+       "One CTest entry (and process) per test case instead of per test executable" OFF)
 
 include(cmake/monoscan.cmake)
 

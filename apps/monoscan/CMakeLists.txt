@@ -4,9 +4,20 @@ add_executable(monoscan
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
-  import_images.cpp)
-target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11)
+  import_images.cpp video_reader.cpp)
+target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11
+                      ${CMAKE_DL_LIBS})
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")
 monoscan_set_warnings(monoscan)
 # No precompiled headers (docs/design-notes.md): in unity batches they saved no time and took
 # 1.2 GB of disk per build folder.
+
+# OpenCV's videoio (FFmpeg, GStreamer: about 100 shared libraries) in a module that `import
+# video` loads on first use, beside the binary (video_reader.hpp); building monoscan builds it.
+add_library(monoscan_video MODULE video_module.cpp)
+target_link_libraries(monoscan_video PRIVATE opencv_videoio opencv_core)
+target_include_directories(monoscan_video PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(monoscan_video PROPERTIES PREFIX "" OUTPUT_NAME monoscan_video
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+monoscan_set_warnings(monoscan_video)
+add_dependencies(monoscan monoscan_video)

@@ -9,9 +9,6 @@
 #include <optional>
 #include <sstream>
 
-#include <opencv2/core/utils/logger.hpp>
-#include <opencv2/videoio.hpp>
-
 #include "core/error.hpp"
 #include "import_common.hpp"
 #include "io/camera_yaml.hpp"
@@ -19,6 +16,7 @@
 #include "io/plots.hpp"
 #include "io/progress.hpp"
 #include "io/text.hpp"
+#include "video_reader.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -60,40 +58,20 @@ ImportReport import_images(const ImagesImportOptions& o, bool quiet) {
     return report;
 }
 
-namespace {
-// FFmpeg reads nearly every container and codec; OpenCV's own MJPEG reader is the fallback
-// where FFmpeg is missing. The backends' log lines are silenced: a file that cannot be read
-// gives the one-line error below, not a page of backend messages.
-cv::VideoCapture open_video(const fs::path& file) {
-    const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    cv::VideoCapture video;
-    for (const int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
-        try {
-            if (video.open(file.string(), api)) break;
-        } catch (const cv::Exception&) {  // a backend that rejects the file by throwing
-        }
-    }
-    cv::utils::logging::setLogLevel(level);
-    if (!video.isOpened())
-        throw Error(file.string(), 0, "cannot be read as a video (tried FFmpeg and MJPEG)");
-    return video;
-}
-}  // namespace
-
 ImportReport import_video(const VideoImportOptions& o, bool quiet) {
     if (o.every < 1) throw Error("--every must be >= 1");
     if (o.max_frames < 0) throw Error("--max-frames must be >= 0");
     if (!(o.start_s >= 0)) throw Error("--start must be >= 0");
     if (!fs::is_regular_file(o.video)) throw Error(o.video.string(), 0, "no such file");
     const CameraModel cam = io::read_camera_yaml(o.camera);
-    cv::VideoCapture video = open_video(o.video);
+    VideoReader video(o.video);
     // The stamps come from the frame rate: a robot's camera records at a constant rate, and
     // the backends' per-frame times are not reliable for every container.
-    const double fps = video.get(cv::CAP_PROP_FPS);
+    const double fps = video.fps();
     const auto stamp_of_index = [fps](long long index) {
         return fps > 0 ? static_cast<double>(index) / fps : static_cast<double>(index);
     };
-    const double count = video.get(cv::CAP_PROP_FRAME_COUNT);  // an estimate, may be 0
+    const double count = video.frame_count();  // an estimate, may be 0
     std::size_t expected = count > 0 ? static_cast<std::size_t>(count) / o.every : 0;
     if (o.max_frames > 0) expected = std::min<std::size_t>(expected, o.max_frames);
     io::StagedDataset staged(o.out);

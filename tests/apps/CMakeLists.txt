@@ -10,7 +10,8 @@ target_compile_definitions(test_apps PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monosca
     MONOSCAN_CLI_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_fixture")
 add_dependencies(test_apps monoscan)
 monoscan_set_warnings(test_apps)
-gtest_discover_tests(test_apps DISCOVERY_TIMEOUT 60)
+# The slowest executable (each case runs the binary several times): four shards.
+monoscan_register_tests(test_apps SHARDS 4)
 
 # The spatial commands (map, localize, plan) end to end, on a tiny hand-made CARMEN log.
 add_executable(test_apps_spatial spatial_cli_test.cpp)
@@ -19,7 +20,7 @@ target_include_directories(test_apps_spatial PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(test_apps_spatial PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
 add_dependencies(test_apps_spatial monoscan)
 monoscan_set_warnings(test_apps_spatial)
-gtest_discover_tests(test_apps_spatial DISCOVERY_TIMEOUT 60)
+monoscan_register_tests(test_apps_spatial)
 
 # `monoscan sim` end to end: byte-identical output for equal arguments, seeds, bad input.
 add_executable(test_apps_sim sim_cli_test.cpp)
@@ -27,7 +28,7 @@ target_link_libraries(test_apps_sim PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_apps_sim PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
 add_dependencies(test_apps_sim monoscan)
 monoscan_set_warnings(test_apps_sim)
-gtest_discover_tests(test_apps_sim DISCOVERY_TIMEOUT 60)
+monoscan_register_tests(test_apps_sim)
 
 # `monoscan import rgbd` and `import kitti` end to end on the real frames of ../shared/data.
 add_executable(test_apps_import import_cli_test.cpp)
@@ -39,4 +40,4 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
     MONOSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
-gtest_discover_tests(test_apps_import DISCOVERY_TIMEOUT 60)
+monoscan_register_tests(test_apps_import SHARDS 2)

@@ -51,11 +51,12 @@ class WorkDir {
 };
 
 /// Runs `monoscan -q <args>` (args are passed to the shell as written) with output captured in
-/// files of `work`.
-inline CmdResult run_monoscan(const fs::path& work, const std::string& args) {
+/// files of `work`; `binary` is the built one unless given.
+inline CmdResult run_monoscan(const fs::path& work, const std::string& args,
+                              const fs::path& binary = MONOSCAN_BIN) {
     const fs::path out = work / "stdout.txt", err = work / "stderr.txt";
-    const std::string cmd = std::string("'") + MONOSCAN_BIN + "' -q " + args + " >'" +
-                            out.string() + "' 2>'" + err.string() + "'";
+    const std::string cmd = "'" + binary.string() + "' -q " + args + " >'" + out.string() +
+                            "' 2>'" + err.string() + "'";
     const int status = std::system(cmd.c_str());
     CmdResult r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -640,4 +640,19 @@ TEST(ImportVideo, BadInputIsOneLineAndWritesNothing) {
     EXPECT_EQ(lines(every.err), 1) << every.err;
 }
 
+TEST(ImportVideo, WithoutItsVideoModuleTheBinarySaysSoAndRunsTheRest) {
+    // A copy of the binary without monoscan_video.so beside it: `import video` names the module
+    // in one line and writes nothing; the other commands never load it.
+    const fs::path alone = work_dir() / "alone";
+    fs::create_directories(alone);
+    fs::copy_file(MONOSCAN_BIN, alone / "monoscan", fs::copy_options::overwrite_existing);
+    const CmdResult r = run_monoscan(
+        work_dir(), import_video(grey_ramp_video(4), camera_yaml(320, 240), work_dir() / "v5"),
+        alone / "monoscan");
+    expect_one_line_error(r, (alone / "monoscan_video.so").string(),
+                          "video support cannot be loaded");
+    EXPECT_FALSE(fs::exists(work_dir() / "v5"));
+    EXPECT_EQ(run_monoscan(work_dir(), "fit-range --help", alone / "monoscan").code, 0);
+}
+
 }  // namespace

@@ -1,1 +1,1 @@
-monoscan_add_tests(pipeline SOURCES pixellaser_test.cpp evaluation_test.cpp)
+monoscan_add_tests(pipeline SOURCES pixellaser_test.cpp evaluation_test.cpp SHARDS 2)
