@@ -38,11 +38,12 @@ function(monoscan_add_module name)
   monoscan_set_warnings(monoscan_${name})
 endfunction()
 
-# monoscan_add_tests(<module> SOURCES <files...> [LIBS <targets...>] [SHARDS <n>])
+# monoscan_add_tests(<module> SOURCES <files...> [LIBS <targets...>] [SHARDS <n>]
+#                    [WITHOUT_AVX2_TOO])
 # One GoogleTest executable per module (test_<module>), one test file per source file,
 # registered with CTest by monoscan_register_tests.
 function(monoscan_add_tests module)
-  cmake_parse_arguments(ARG "" "SHARDS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "WITHOUT_AVX2_TOO" "SHARDS" "SOURCES;LIBS" ${ARGN})
   add_executable(test_${module} ${ARG_SOURCES})
   target_link_libraries(test_${module} PRIVATE monoscan::${module} ${ARG_LIBS}
                         GTest::gtest GTest::gmock GTest::gtest_main)
@@ -50,10 +51,14 @@ function(monoscan_add_tests module)
       MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
       MONOSCAN_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   monoscan_set_warnings(test_${module})
-  monoscan_register_tests(test_${module} SHARDS ${ARG_SHARDS})
+  set(without_avx2)
+  if(ARG_WITHOUT_AVX2_TOO)
+    set(without_avx2 WITHOUT_AVX2_TOO)
+  endif()
+  monoscan_register_tests(test_${module} SHARDS ${ARG_SHARDS} ${without_avx2})
 endfunction()
 
-# monoscan_register_tests(<test executable> [SHARDS <n>])
+# monoscan_register_tests(<test executable> [SHARDS <n>] [WITHOUT_AVX2_TOO])
 # Registers a GoogleTest executable with CTest as <n> processes (default 1), named <target> or
 # <target>/<k>, each running its share of the executable's tests (GoogleTest's sharding: the
 # k-th shard runs tests k, k + n, k + 2n, ... of the binary's list), so a slow executable
@@ -63,27 +68,36 @@ endfunction()
 # FFmpeg and GStreamer, 140-250 shared libraries), more than most of the tests take; with one
 # process per case that was most of the suite's test time (docs/design-notes.md). A failing
 # shard prints every test it ran and names the failures; one case alone runs as
-# `build/tests/<module>/test_<module> --gtest_filter=<Suite.Case>`.
+# `build/tests/<module>/test_<module> --gtest_filter=<Suite.Case>`. WITHOUT_AVX2_TOO adds the
+# entry <target>/without-avx2, the whole executable again with MONOSCAN_NO_AVX2=1, so that the
+# baseline versions of the row kernels (core/cpu_clones.hpp) are tested on an AVX2 machine too.
 function(monoscan_register_tests target)
-  cmake_parse_arguments(ARG "" "SHARDS" "" ${ARGN})
+  cmake_parse_arguments(ARG "WITHOUT_AVX2_TOO" "SHARDS" "" ${ARGN})
   set(environment "MONOSCAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   if(MONOSCAN_TEST_PER_CASE)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}")
-    return()
-  endif()
-  if(NOT ARG_SHARDS)
-    set(ARG_SHARDS 1)
-  endif()
-  math(EXPR last "${ARG_SHARDS} - 1")
-  foreach(k RANGE ${last})
-    set(name ${target})
-    if(ARG_SHARDS GREATER 1)
-      set(name ${target}/${k})
+  else()
+    if(NOT ARG_SHARDS)
+      set(ARG_SHARDS 1)
     endif()
-    add_test(NAME ${name} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    # COST: CTest starts the costlier entries first, so the slow shards do not end the run alone.
-    set_tests_properties(${name} PROPERTIES
-        ENVIRONMENT "${environment};GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${k}"
-        COST ${ARG_SHARDS})
-  endforeach()
+    math(EXPR last "${ARG_SHARDS} - 1")
+    foreach(k RANGE ${last})
+      set(name ${target})
+      if(ARG_SHARDS GREATER 1)
+        set(name ${target}/${k})
+      endif()
+      add_test(NAME ${name} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      # COST: CTest starts the costlier entries first, so the slow shards do not end the run
+      # alone.
+      set_tests_properties(${name} PROPERTIES
+          ENVIRONMENT "${environment};GTEST_TOTAL_SHARDS=${ARG_SHARDS};GTEST_SHARD_INDEX=${k}"
+          COST ${ARG_SHARDS})
+    endforeach()
+  endif()
+  if(ARG_WITHOUT_AVX2_TOO)
+    add_test(NAME ${target}/without-avx2 COMMAND ${target}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${target}/without-avx2 PROPERTIES
+        ENVIRONMENT "${environment};MONOSCAN_NO_AVX2=1")
+  endif()
 endfunction()

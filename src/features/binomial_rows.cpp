@@ -24,38 +24,56 @@ int binomial_reflect101(int i, int n) {
 
 // The interior of a row's horizontal pass, bytes [reach, n - reach) of an interleaved BGR row
 // (taps 3 bytes apart): at most 16 x 255, so 16 bits hold it.
-MONOSCAN_AVX2_CLONES
-void interior_sums5(const std::uint8_t* __restrict row, int n, std::uint16_t* __restrict out) {
+MONOSCAN_ALWAYS_INLINE void interior_sums5_body(const std::uint8_t* __restrict row, int n,
+                                                std::uint16_t* __restrict out) {
     for (int i = 6; i < n - 6; ++i) {
         out[i] = static_cast<std::uint16_t>(row[i - 6] + row[i + 6] +
                                             4 * (row[i - 3] + row[i + 3]) + 6 * row[i]);
     }
 }
-MONOSCAN_AVX2_CLONES
-void interior_sums3(const std::uint8_t* __restrict row, int n, std::uint16_t* __restrict out) {
+MONOSCAN_AVX2_VERSIONS(interior_sums5,
+                       (const std::uint8_t* __restrict row, int n, std::uint16_t* __restrict out),
+                       (row, n, out))
+MONOSCAN_ALWAYS_INLINE void interior_sums3_body(const std::uint8_t* __restrict row, int n,
+                                                std::uint16_t* __restrict out) {
     for (int i = 3; i < n - 3; ++i)
         out[i] = static_cast<std::uint16_t>(row[i - 3] + row[i + 3] + 2 * row[i]);
 }
+MONOSCAN_AVX2_VERSIONS(interior_sums3,
+                       (const std::uint8_t* __restrict row, int n, std::uint16_t* __restrict out),
+                       (row, n, out))
 
 // The vertical pass and the rounding (half up) of one output row: at most 256 x 255 + 128 before
 // the shift, so 16 bits hold it too.
-MONOSCAN_AVX2_CLONES
-void vertical_round5(const std::uint16_t* __restrict a, const std::uint16_t* __restrict b,
-                     const std::uint16_t* __restrict c, const std::uint16_t* __restrict d,
-                     const std::uint16_t* __restrict e, int n, std::uint8_t* __restrict out) {
+MONOSCAN_ALWAYS_INLINE void vertical_round5_body(const std::uint16_t* __restrict a,
+                                                 const std::uint16_t* __restrict b,
+                                                 const std::uint16_t* __restrict c,
+                                                 const std::uint16_t* __restrict d,
+                                                 const std::uint16_t* __restrict e, int n,
+                                                 std::uint8_t* __restrict out) {
     for (int i = 0; i < n; ++i) {
         const auto s = static_cast<std::uint16_t>(a[i] + e[i] + 4 * (b[i] + d[i]) + 6 * c[i] + 128);
         out[i] = static_cast<std::uint8_t>(s >> 8);
     }
 }
-MONOSCAN_AVX2_CLONES
-void vertical_round3(const std::uint16_t* __restrict a, const std::uint16_t* __restrict b,
-                     const std::uint16_t* __restrict c, int n, std::uint8_t* __restrict out) {
+MONOSCAN_AVX2_VERSIONS(vertical_round5,
+                       (const std::uint16_t* __restrict a, const std::uint16_t* __restrict b,
+                        const std::uint16_t* __restrict c, const std::uint16_t* __restrict d,
+                        const std::uint16_t* __restrict e, int n, std::uint8_t* __restrict out),
+                       (a, b, c, d, e, n, out))
+MONOSCAN_ALWAYS_INLINE void vertical_round3_body(const std::uint16_t* __restrict a,
+                                                 const std::uint16_t* __restrict b,
+                                                 const std::uint16_t* __restrict c, int n,
+                                                 std::uint8_t* __restrict out) {
     for (int i = 0; i < n; ++i) {
         const auto s = static_cast<std::uint16_t>(a[i] + c[i] + 2 * b[i] + 8);
         out[i] = static_cast<std::uint8_t>(s >> 4);
     }
 }
+MONOSCAN_AVX2_VERSIONS(vertical_round3,
+                       (const std::uint16_t* __restrict a, const std::uint16_t* __restrict b,
+                        const std::uint16_t* __restrict c, int n, std::uint8_t* __restrict out),
+                       (a, b, c, n, out))
 
 // out[3 x + c] = sum over k of w[k] row[3 binomial_reflect101(x + k - half) + c]: the horizontal
 // pass of one interleaved BGR row (at most 16 x 255, so 16 bits hold it).

@@ -32,11 +32,14 @@ constexpr int kSumChunkRows = 32;
 // ColumnGreySums (the sums of the rows beneath plus this row), and the side edges' column sums.
 // A plain loop, vectorised (this module's cost model, CMakeLists.txt), with AVX2 where the CPU
 // has it: 0.7 instructions per value against 1.2 for the SSE2 code it replaces.
-MONOSCAN_AVX2_CLONES
-void add_bytes(const std::uint8_t* bytes, const std::int32_t* sums, std::int32_t* out,
-               std::size_t n) {
+MONOSCAN_ALWAYS_INLINE void add_bytes_body(const std::uint8_t* bytes, const std::int32_t* sums,
+                                           std::int32_t* out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) out[i] = sums[i] + bytes[i];
 }
+MONOSCAN_AVX2_VERSIONS(add_bytes,
+                       (const std::uint8_t* bytes, const std::int32_t* sums, std::int32_t* out,
+                        std::size_t n),
+                       (bytes, sums, out, n))
 
 // Colour contrast of a step whose B, G and R differ by d[0], d[1], d[2]: their root mean
 // square, so that a grey step of d levels scores d (the snap's colour edges, the side edges).

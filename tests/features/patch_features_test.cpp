@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/cpu_clones.hpp"
 #include "features/binomial_rows.hpp"
 
 namespace monoscan::features {
@@ -306,6 +309,21 @@ cv::Mat smooth_in_chunks(const cv::Mat& bgr, int size, int top, int chunk) {
     for (int end = bgr.rows; end > top; end -= chunk)
         binomial_smooth_rows(bgr, size, std::max(top, end - chunk), end, out, scratch);
     return out;
+}
+
+// CTest runs this executable twice, the second time with MONOSCAN_NO_AVX2=1
+// (tests/features/CMakeLists.txt): the row kernels' baseline versions must pass the same tests.
+TEST(BinomialRows, TheEnvironmentChoosesTheKernelVersion) {
+    const char* off = std::getenv("MONOSCAN_NO_AVX2");
+    if (off && *off && std::string_view(off) != "0") {
+        EXPECT_FALSE(core::use_avx2());
+    } else {
+#if defined(__x86_64__) && defined(__GNUC__)
+        EXPECT_EQ(core::use_avx2(), __builtin_cpu_supports("avx2") != 0);
+#else
+        EXPECT_FALSE(core::use_avx2());
+#endif
+    }
 }
 
 TEST(BinomialRows, AreTheSlowReferenceAndOpenCvGaussian) {

@@ -1,1 +1,1 @@
-monoscan_add_tests(segment SOURCES mask_boundary_test.cpp column_search_test.cpp)
+monoscan_add_tests(segment SOURCES mask_boundary_test.cpp column_search_test.cpp WITHOUT_AVX2_TOO)
