@@ -11,7 +11,7 @@ namespace {
 
 cv::VideoCapture* as_capture(void* video) { return static_cast<cv::VideoCapture*>(video); }
 
-void* open(const char* path) {
+void* open_video(const char* path) {
     const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     auto* video = new cv::VideoCapture();
     for (const int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
@@ -28,10 +28,10 @@ void* open(const char* path) {
     return video;
 }
 
-double fps(void* video) { return as_capture(video)->get(cv::CAP_PROP_FPS); }
-double frame_count(void* video) { return as_capture(video)->get(cv::CAP_PROP_FRAME_COUNT); }
+double video_fps(void* video) { return as_capture(video)->get(cv::CAP_PROP_FPS); }
+double video_frame_count(void* video) { return as_capture(video)->get(cv::CAP_PROP_FRAME_COUNT); }
 
-bool grab(void* video) {
+bool grab_frame(void* video) {
     try {
         return as_capture(video)->grab();
     } catch (const cv::Exception&) {
@@ -39,7 +39,7 @@ bool grab(void* video) {
     }
 }
 
-bool retrieve(void* video, cv::Mat* frame) {
+bool retrieve_frame(void* video, cv::Mat* frame) {
     try {
         return as_capture(video)->retrieve(*frame);
     } catch (const cv::Exception&) {
@@ -47,19 +47,19 @@ bool retrieve(void* video, cv::Mat* frame) {
     }
 }
 
-void close(void* video) { delete as_capture(video); }
+void close_video(void* video) { delete as_capture(video); }
 
 }  // namespace
 
 extern "C" const monoscan::cli::VideoModuleApi* monoscan_video_api() {
     static const monoscan::cli::VideoModuleApi api = [] {
         monoscan::cli::VideoModuleApi a;
-        a.open = open;
-        a.fps = fps;
-        a.frame_count = frame_count;
-        a.grab = grab;
-        a.retrieve = retrieve;
-        a.close = close;
+        a.open = open_video;
+        a.fps = video_fps;
+        a.frame_count = video_frame_count;
+        a.grab = grab_frame;
+        a.retrieve = retrieve_frame;
+        a.close = close_video;
         return a;
     }();
     return &api;

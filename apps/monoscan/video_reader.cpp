@@ -19,10 +19,8 @@ fs::path video_module_path() {
 
 namespace {
 
-// Loaded once and kept: unloading FFmpeg and GStreamer at exit gains nothing.
-const VideoModuleApi* load_module() {
-    static const VideoModuleApi* api = nullptr;
-    if (api) return api;
+// Opens the module and returns its table. Throws monoscan::Error naming the module's path.
+const VideoModuleApi* open_module() {
     const fs::path path = video_module_path();
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
@@ -36,7 +34,13 @@ const VideoModuleApi* load_module() {
     const VideoModuleApi* table = entry ? entry() : nullptr;
     if (!table || table->version != VideoModuleApi::kVersion)
         throw Error(path.string(), 0, "is not the video module of this monoscan build");
-    api = table;
+    return table;
+}
+
+// Loaded once and kept (unloading FFmpeg and GStreamer at exit gains nothing); a load that
+// throws is tried again at the next call.
+const VideoModuleApi* load_module() {
+    static const VideoModuleApi* const api = open_module();
     return api;
 }
 
