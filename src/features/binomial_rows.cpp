@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/cpu_clones.hpp"
+#include "features/reflect101.hpp"
 
 // The row kernels are plain loops that GCC vectorises in 16-bit lanes (the sums fit), also for
 // AVX2 where the CPU has it (core/cpu_clones.hpp): 2.4 instructions per value against 4.9 with
@@ -15,12 +16,6 @@ namespace monoscan::features {
 namespace {
 
 constexpr int kBinomial3[3] = {1, 2, 1}, kBinomial5[5] = {1, 4, 6, 4, 1};
-
-int binomial_reflect101(int i, int n) {
-    if (i < 0) return -i;
-    if (i >= n) return 2 * n - 2 - i;
-    return i;
-}
 
 // The interior of a row's horizontal pass, bytes [reach, n - reach) of an interleaved BGR row
 // (taps 3 bytes apart): at most 16 x 255, so 16 bits hold it.
@@ -75,7 +70,7 @@ MONOSCAN_AVX2_VERSIONS(vertical_round3,
                         const std::uint16_t* __restrict c, int n, std::uint8_t* __restrict out),
                        (a, b, c, n, out))
 
-// out[3 x + c] = sum over k of w[k] row[3 binomial_reflect101(x + k - half) + c]: the horizontal
+// out[3 x + c] = sum over k of w[k] row[3 reflect101(x + k - half) + c]: the horizontal
 // pass of one interleaved BGR row (at most 16 x 255, so 16 bits hold it).
 void horizontal_sums(const std::uint8_t* row, int width, int size, std::uint16_t* out) {
     const int* w = size == 3 ? kBinomial3 : kBinomial5;
@@ -92,7 +87,7 @@ void horizontal_sums(const std::uint8_t* row, int width, int size, std::uint16_t
     const auto border_pixel = [&](int x) {
         std::array<int, 5> at{};  // byte offsets of the taps' pixels
         for (int k = 0; k < size; ++k)
-            at[static_cast<std::size_t>(k)] = 3 * binomial_reflect101(x + k - half, width);
+            at[static_cast<std::size_t>(k)] = 3 * reflect101(x + k - half, width);
         for (int ch = 0; ch < 3; ++ch) {
             int s = 0;
             for (int k = 0; k < size; ++k) s += w[k] * row[at[static_cast<std::size_t>(k)] + ch];
@@ -136,7 +131,7 @@ void binomial_smooth_rows(const cv::Mat& bgr, int size, int row_begin, int row_e
     std::array<const std::uint16_t*, 5> h{};
     for (int r = row_begin; r < row_end; ++r) {
         for (int k = 0; k < size; ++k) {
-            const int src = binomial_reflect101(r + k - half, bgr.rows);
+            const int src = reflect101(r + k - half, bgr.rows);
             const auto slot = static_cast<std::size_t>(src % size);
             std::uint16_t* sums = scratch.data() + slot * static_cast<std::size_t>(n);
             if (slot_row[slot] != src) {

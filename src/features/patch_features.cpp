@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "features/binomial_rows.hpp"
+#include "features/reflect101.hpp"
 #include "features/strip_sums.hpp"
 
 namespace monoscan::features {
@@ -24,12 +25,6 @@ constexpr int kLaws1d[3][3] = {{1, 2, 1}, {-1, 0, 1}, {-1, 2, -1}};
 
 int source_of(const FeatureInfo& info) {
     return info.is_laws ? kLawsBase + static_cast<int>(info.laws) : static_cast<int>(info.channel);
-}
-
-int reflect101(int i, int n) {
-    if (i < 0) return -i;
-    if (i >= n) return 2 * n - 2 - i;
-    return i;
 }
 
 void check_image(const cv::Mat& bgr) {

@@ -10,6 +10,8 @@
 #define MONOSCAN_STRIP_SSE2 0
 #endif
 
+#include "features/reflect101.hpp"
+
 namespace monoscan::features::strip_sums {
 
 namespace {
@@ -184,14 +186,6 @@ void accumulate_i16(const std::int16_t* row, const int* lefts, std::size_t n, in
     // The caller's values: |v| <= 16 * 255 (a Laws response) or narrower.
     accumulate(row, lefts, n, size, powers, 16 * 255, dst, below, stride);
 }
-
-namespace {
-inline int reflect101(int i, int n) {
-    if (i < 0) return -i;
-    if (i >= n) return 2 * n - 2 - i;
-    return i;
-}
-}  // namespace
 
 void laws_row_reference(const std::uint8_t* up, const std::uint8_t* mid, const std::uint8_t* down,
                         int width, const int* vk, const int* hk, int begin, int end,
