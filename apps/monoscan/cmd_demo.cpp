@@ -80,6 +80,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
             to.side_contrast = study.search.front().side_min_contrast;
             to.floor_rows = study.floor_reference_rows;
             to.beam_edges = study.beam_edges;
+            to.grow_references = study.grow_floor_references;
         }
     }
     char threshold[32];
@@ -89,7 +90,8 @@ void run_demo(const DemoOptions& o, bool quiet) {
          (to.thin_contrast > 0.0 ? ", thin bars " + io::format_number(to.thin_contrast) : "") +
          (to.side_contrast > 0.0 ? ", side edges " + io::format_number(to.side_contrast) : "") +
          (to.floor_rows > 0 ? ", floor references " + std::to_string(to.floor_rows) : "") +
-         (to.beam_edges ? ", beam edges" : ""));
+         (to.beam_edges ? ", beam edges" : "") +
+         (to.grow_references ? ", grown floor references" : ""));
     to.dataset = train;
     to.out = o.out / "model.yaml";
     const TrainReport tr = run_train(to, quiet);

@@ -38,6 +38,9 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     cmd->add_flag("--beam-edges,!--no-beam-edges", o->beam_edges,
                   "whether the suggestion passes train --beam-edges (on by default; the study's "
                   "own searches run without them)");
+    cmd->add_flag("--grow-references,!--no-grow-references", o->grow_references,
+                  "whether the suggestion passes train --grow-references (on by default; the "
+                  "study's own searches run without them)");
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     cmd->callback(
         [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });

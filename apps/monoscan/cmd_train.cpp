@@ -73,6 +73,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                   "snap to crosses it within a quarter patch of its middle column and the patch "
                   "moved to the middle column's side of that edge is obstacle (a beam passing "
                   "just inside a leg or a box; off by default, as the paper)");
+    cmd->add_flag("--grow-references,!--no-grow-references", o->grow_references,
+                  "the floor patches that the coarse grid's columns passed (two steps or more "
+                  "below where each stopped) join the frame's floor references, and those "
+                  "columns search on from where they stopped (the floor far from the robot, "
+                  "in a shadow; rays only get longer; at most half the training floor samples' "
+                  "count join; off by default, as the paper)");
     cmd->add_option("--floor-rows", o->floor_rows,
                     "the patches of this many patch rows at the bottom of each scanned frame "
                     "join the floor samples for that frame (the floor in front of the robot, in "

@@ -109,6 +109,8 @@ inline const std::vector<SettingField>& setting_fields() {
         int_field("search.floor_reference_rows",
                   [](M& m) -> int& { return m.config.search.floor_reference_rows; }),
         bool_field("search.beam_edges", [](M& m) -> bool& { return m.config.search.beam_edges; }),
+        bool_field("search.grow_floor_references",
+                   [](M& m) -> bool& { return m.config.search.grow_floor_references; }),
         double_field("scan.range_min_m", [](M& m) -> double& { return m.config.scan.range_min_m; }),
         double_field("scan.range_max_m", [](M& m) -> double& { return m.config.scan.range_max_m; }),
         double_field("scan.boundary_sigma_px",
@@ -175,6 +177,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     m.config.search.floor_reference_rows = 0;
     // ... and without beam edges.
     m.config.search.beam_edges = false;
+    // ... and without grown floor references (the default, said for the record).
+    m.config.search.grow_floor_references = false;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

@@ -258,6 +258,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.side_min_contrast = o.side_contrast;
     config.search.floor_reference_rows = o.floor_rows;
     config.search.beam_edges = o.beam_edges;
+    config.search.grow_floor_references = o.grow_references;
     config.augment_gain = o.augment_gain;
     config.augment_keep_noise = o.augment_keep_noise;
     config.scan.range_min_m = dataset.info.range_min_m;
@@ -720,6 +721,7 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
             [&progress] { progress.tick(); });
         study.floor_reference_rows = o.floor_rows;
         study.beam_edges = o.beam_edges;
+        study.grow_floor_references = o.grow_references;
         return study;
     } catch (const std::invalid_argument& e) {
         throw Error(frames_csv(dataset), 0, std::string("feature study: ") + e.what());
@@ -816,6 +818,7 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
             if (study.floor_reference_rows > 0)
                 out << " --floor-rows " << study.floor_reference_rows;
             if (study.beam_edges) out << " --beam-edges";
+            if (study.grow_floor_references) out << " --grow-references";
         }
         if (study.hsv_smoothing != features::FeatureSet{}.hsv_smoothing)
             out << " --hsv-smoothing " << study.hsv_smoothing;

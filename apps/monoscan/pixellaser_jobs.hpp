@@ -54,11 +54,12 @@ struct TrainOptions {
     int confirm_patches = 1;  ///< see segment::ColumnSearchConfig::confirm_patches
     int snap_radius_px = segment::ColumnSearchConfig{}.snap_radius_px;  ///< its default
     std::string snap_edge = segment::snap_edge_name(segment::ColumnSearchConfig{}.snap_edge);
-    double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;  ///< 0 = off
-    double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;  ///< 0 = off
-    int floor_rows = segment::ColumnSearchConfig{}.floor_reference_rows;     ///< 0 = off
-    bool beam_edges = segment::ColumnSearchConfig{}.beam_edges;              ///< false = off
-    double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;         ///< 1 = off
+    double thin_contrast = segment::ColumnSearchConfig{}.thin_min_contrast;      ///< 0 = off
+    double side_contrast = segment::ColumnSearchConfig{}.side_min_contrast;      ///< 0 = off
+    int floor_rows = segment::ColumnSearchConfig{}.floor_reference_rows;         ///< 0 = off
+    bool beam_edges = segment::ColumnSearchConfig{}.beam_edges;                  ///< false = off
+    bool grow_references = segment::ColumnSearchConfig{}.grow_floor_references;  ///< false = off
+    double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;             ///< 1 = off
     bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
     std::uint64_t seed = 1;
 };
@@ -114,6 +115,8 @@ struct FeatureStudyOptions {
     int floor_rows = pipeline::FeatureStudy::kFloorReferenceRows;
     /// Whether the suggestion turns beam edges on (see FeatureStudy::kBeamEdges).
     bool beam_edges = pipeline::FeatureStudy::kBeamEdges;
+    /// Whether the suggestion grows floor references (see FeatureStudy::kGrowFloorReferences).
+    bool grow_references = pipeline::FeatureStudy::kGrowFloorReferences;
     std::uint64_t seed = 1;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);

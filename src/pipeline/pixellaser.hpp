@@ -200,6 +200,10 @@ struct FeatureStudy {
     /// Whether the suggestion turns beam edges on (segment::ColumnSearchConfig::beam_edges);
     /// set by the caller. The study's own searches run without them (see kBeamEdges).
     bool beam_edges = false;
+    /// Whether the suggestion grows floor references
+    /// (segment::ColumnSearchConfig::grow_floor_references); set by the caller. The study's own
+    /// searches run without them (see kGrowFloorReferences).
+    bool grow_floor_references = false;
     /// feature_study_choosing_augmentation: each gain it tried, in order, with the two-fold
     /// error of that study's best search setting (empty when the study ran with one gain).
     struct AugmentScore {
@@ -225,6 +229,11 @@ struct FeatureStudy {
     /// simulated world-draws they lowered the mean boundary and range errors of all three
     /// worlds (docs/results.md, "Beam edges").
     static constexpr bool kBeamEdges = true;
+    /// `monoscan features` suggests grown floor references, suggested and not chosen as the
+    /// floor references are (the two halves of the training trajectory share their light; on
+    /// the 24 simulated world-draws they lowered the mean boundary error of all three worlds;
+    /// docs/results.md, "Grown floor references").
+    static constexpr bool kGrowFloorReferences = true;
     static constexpr std::array<int, 3> kConfirmGrid = {1, 2, 3};
     static constexpr std::array<double, 5> kThresholdGrid = {0.8, 0.6, 0.7, 0.9, 1.0};
     /// Snap radii (PixelLaser 3.2 "a few pixels"): the default (half a patch) first, a tighter

@@ -411,22 +411,68 @@ void ColumnSearcher::collect_floor_references(const std::vector<int>& columns) {
             }
         }
     }
-    // At most kReferenceShare of the training floor samples, evenly spread over those found.
+    set_floor_references(ColumnSearchConfig::kReferenceShare);
+}
+
+void ColumnSearcher::set_floor_references(double share) {
+    // At most `share` of the training floor samples, evenly spread over those found (a copy:
+    // grown references join all of those found).
     const std::size_t dims = feature_.size();
     const std::size_t found = reference_rows_.size() / dims;
     const auto cap =
-        static_cast<std::size_t>(ColumnSearchConfig::kReferenceShare *
-                                 static_cast<double>(classifier_->traversable_count()));
-    std::size_t kept = found;
-    if (found > cap) {
-        for (std::size_t i = 0; i < cap; ++i) {
-            const std::size_t from = i * found / cap;  // >= i: copying forward is safe
-            std::copy_n(reference_rows_.begin() + static_cast<std::ptrdiff_t>(from * dims), dims,
-                        reference_rows_.begin() + static_cast<std::ptrdiff_t>(i * dims));
-        }
-        kept = cap;
+        static_cast<std::size_t>(share * static_cast<double>(classifier_->traversable_count()));
+    if (found <= cap) {
+        classifier_->set_floor_references(reference_rows_.data(), found, references_);
+        return;
     }
-    classifier_->set_floor_references(reference_rows_.data(), kept, references_);
+    kept_rows_.resize(cap * dims);
+    for (std::size_t i = 0; i < cap; ++i) {
+        const std::size_t from = i * found / cap;
+        std::copy_n(reference_rows_.begin() + static_cast<std::ptrdiff_t>(from * dims), dims,
+                    kept_rows_.begin() + static_cast<std::ptrdiff_t>(i * dims));
+    }
+    classifier_->set_floor_references(kept_rows_.data(), cap, references_);
+}
+
+void ColumnSearcher::grow_floor_references(const std::vector<int>& columns,
+                                           const std::vector<std::size_t>& searched,
+                                           Boundary& out) {
+    const int s = config_.patch_size;
+    const int step = config_.coarse_step_px;
+    // The bottom rows' references already hold the patches below this row.
+    const int highest_bottom_reference = height_ - config_.floor_reference_rows * s;
+    const std::size_t before = reference_rows_.size();
+    for (const std::size_t i : searched) {
+        // A column whose floor reached the top of the search region may have run up a wall.
+        if (!std::isfinite(out.raw_rows[i])) continue;
+        const int left = patch_left(columns[i], width_, s);
+        // The search's coarse steps from the bottom that the classifier called floor (not a
+        // lone obstacle patch the confirm rule passed, nor one that counts as floor for a
+        // side edge: the patch itself looks like an obstacle), the last kGrowMarginSteps below
+        // the stop left out: such a patch may reach into the obstacle.
+        const int last = stop_rows_[i] + ColumnSearchConfig::kGrowMarginSteps * step;
+        for (int y = height_ - s; y >= last; y -= step) {
+            if (y + s > highest_bottom_reference) continue;
+            const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                                    static_cast<std::size_t>(left);
+            if (memo_stamp_[key] != generation_ || memo_value_[key] != kFloor) continue;
+            extractor_->compute(left, y, s, feature_.data());
+            reference_rows_.insert(reference_rows_.end(), feature_.begin(), feature_.end());
+        }
+    }
+    if (reference_rows_.size() == before) return;
+    set_floor_references(ColumnSearchConfig::kGrownReferenceShare);
+    // The answers so far were given without these references: forget them.
+    if (++generation_ == 0) {
+        std::fill(memo_stamp_.begin(), memo_stamp_.end(), 0u);
+        generation_ = 1;
+    }
+    // With more floor samples a decision can only turn to floor, so the patches below a stop
+    // stay floor and each search goes on from where it stopped.
+    for (const std::size_t i : searched) {
+        if (!std::isfinite(out.raw_rows[i])) continue;
+        out.raw_rows[i] = search_from(columns[i], stop_rows_[i], step);
+    }
 }
 
 bool ColumnSearcher::traversable_at(int x, int y) {
@@ -436,26 +482,28 @@ bool ColumnSearcher::traversable_at(int x, int y) {
     // beam columns) share their patches: same rectangle, same answer.
     const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
                             static_cast<std::size_t>(left);
-    if (memo_stamp_[key] == generation_) return memo_value_[key] != 0;
+    if (memo_stamp_[key] == generation_) return memo_value_[key] != kObstacle;
     // Beyond the paper: a thin bar through the patch's middle column ends it as an obstacle
     // does, and saves the classification (and the features' preparation for its rows).
     const bool thin_bar = config_.thin_min_contrast > 0.0 &&
                           grey_sums_.thin_bar_reaches(left + s / 2, y, s, config_.thin_max_width_px,
                                                       config_.thin_min_contrast);
-    bool traversable = false;
+    std::uint8_t answer = kObstacle;
     if (!thin_bar) {
         if (y < extractor_->prepared_top()) extractor_->extend_up(y - kExtendChunkRows);
         extractor_->compute(left, y, s, feature_.data());
         ++classified_;
-        traversable = classifier_->traversable(feature_.data(), references_);
-        if (!traversable && config_.side_min_contrast > 0.0)
-            traversable = floor_beside_side_edge(left, y);
-        else if (traversable && config_.beam_edges)
-            traversable = !obstacle_at_beam_edge(left, y);
+        const bool floor = classifier_->traversable(feature_.data(), references_);
+        if (!floor && config_.side_min_contrast > 0.0)
+            answer = floor_beside_side_edge(left, y) ? kFloorBesideSideEdge : kObstacle;
+        else if (floor && config_.beam_edges)
+            answer = obstacle_at_beam_edge(left, y) ? kObstacle : kFloor;
+        else
+            answer = floor ? kFloor : kObstacle;
     }
     memo_stamp_[key] = generation_;
-    memo_value_[key] = traversable ? 1 : 0;
-    return traversable;
+    memo_value_[key] = answer;
+    return answer != kObstacle;
 }
 
 int ColumnSearcher::measure_vertical_edges(int left, int y, int first, int last) {
@@ -564,7 +612,7 @@ bool ColumnSearcher::obstacle_confirmed(int x, int y, int coarse) {
     return true;
 }
 
-float ColumnSearcher::search_from(int x, int y0, int coarse) {
+float ColumnSearcher::search_from(int x, int y0, int coarse, int* stop_row) {
     const int s = config_.patch_size;
     const int bottom = height_ - s;  // lowest patch row
     y0 = std::clamp(y0, top_, bottom);
@@ -596,6 +644,7 @@ float ColumnSearcher::search_from(int x, int y0, int coarse) {
             y_untrav = y;
         }
     }
+    if (stop_row) *stop_row = y_untrav;
     // Refine inside (y_untrav, y_trav) by bisection to row_step resolution.
     while (y_trav - y_untrav > config_.row_step_px && y_trav <= bottom) {
         const int mid = (y_trav + y_untrav) / 2;
@@ -668,9 +717,11 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
 
     collect_floor_references(columns);
     const int bottom = height_ - config_.patch_size;
+    stop_rows_.assign(n, 0);
     for (const std::size_t i : coarse) {
-        out.raw_rows[i] = search_from(columns[i], bottom, config_.coarse_step_px);
+        out.raw_rows[i] = search_from(columns[i], bottom, config_.coarse_step_px, &stop_rows_[i]);
     }
+    if (config_.grow_floor_references) grow_floor_references(columns, coarse, out);
     // Columns in between start just below the predicted boundary and step by twice that margin,
     // so a good prediction costs 3 classifications (floor, obstacle, one bisection).
     const int fine_step =

@@ -111,6 +111,19 @@ struct ColumnSearchConfig {
     static constexpr double kReferenceMinScore = 0.5;
     static constexpr double kReferenceShare = 0.1;
     static constexpr int kMaxReferenceRows = 8;
+    /// Beyond the paper (grown floor references): after the columns of the coarse grid are
+    /// searched, the floor patches each of them passed on its way up (its coarse steps at least
+    /// kGrowMarginSteps below the step where it stopped, above the bottom rows' references)
+    /// join the frame's floor references, in the columns that found a boundary; then those
+    /// columns are searched again from where they stopped, and the columns in between are
+    /// searched with them. The floor the robot sees far from its feet (in the shadow of a table,
+    /// beside a bright wall) is then near floor samples of this frame that the search has
+    /// already passed. Floor samples only join, so a ray can only get longer. Together with
+    /// the bottom rows' references at most kGrownReferenceShare of the training floor samples'
+    /// count join (evenly spread over those found). false = off (the paper).
+    bool grow_floor_references = false;
+    static constexpr int kGrowMarginSteps = 2;
+    static constexpr double kGrownReferenceShare = 0.5;
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
@@ -219,8 +232,9 @@ class ColumnSearcher {
     // untraversable too, or reach the top of the search region.
     bool obstacle_confirmed(int x, int y, int coarse);
     // Brackets and refines the transition in column x starting from patch row y0; returns the
-    // raw boundary row or NaN when the floor reaches the top of the search region.
-    float search_from(int x, int y0, int step);
+    // raw boundary row or NaN when the floor reaches the top of the search region. stop_row,
+    // when given, receives the patch row of the first untraversable step (its bracket's top).
+    float search_from(int x, int y0, int step, int* stop_row = nullptr);
     // Side edges (ColumnSearchConfig::side_min_contrast): true when the patch at (left, y),
     // called untraversable, has a strong vertical edge beside its middle column and the patch
     // on the middle column's side of that edge is floor.
@@ -240,12 +254,21 @@ class ColumnSearcher {
     // Floor references (ColumnSearchConfig::floor_reference_rows) of the frame, from the
     // bottom patch rows at up to kReferenceColumns of `columns`.
     void collect_floor_references(const std::vector<int>& columns);
+    // The references from reference_rows_, at most `share` of the training floor samples'
+    // count of them (evenly spread), into references_.
+    void set_floor_references(double share);
+    // Grown floor references (ColumnSearchConfig::grow_floor_references) from the searches of
+    // columns[i], i in `searched`, whose results are out.raw_rows[i] and stop_rows_[i]; then
+    // those searches again with them.
+    void grow_floor_references(const std::vector<int>& columns,
+                               const std::vector<std::size_t>& searched, Boundary& out);
 
     ColumnSearchConfig config_;
     std::size_t classified_ = 0;
     // Answers of this frame per (patch row, left edge): valid where stamp == generation_.
     std::vector<std::uint32_t> memo_stamp_;
-    std::vector<std::uint8_t> memo_value_;
+    std::vector<std::uint8_t> memo_value_;  // kObstacle, kFloor or kFloorBesideSideEdge
+    static constexpr std::uint8_t kObstacle = 0, kFloor = 1, kFloorBesideSideEdge = 2;
     std::uint32_t generation_ = 0;
     std::vector<float> feature_;                            // scratch feature vector
     features::PatchFeatureExtractor* extractor_ = nullptr;  // during search()
@@ -256,6 +279,8 @@ class ColumnSearcher {
     std::vector<std::int32_t> side_sums_;   // scratch: B, G, R sums of a patch's columns
     std::vector<double> side_strength_;     // scratch: each edge's contrast across the patch
     std::vector<float> reference_rows_;     // scratch: the floor references' raw features
+    std::vector<float> kept_rows_;          // scratch: those kept under the cap
+    std::vector<int> stop_rows_;            // per searched column: search_from's stop_row
     classify::FloorReferences references_;  // of the frame being searched (empty when off)
     int width_ = 0, height_ = 0, top_ = 0;
 };

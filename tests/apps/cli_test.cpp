@@ -235,6 +235,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
     EXPECT_NE(args.find(" --floor-rows 3"), std::string::npos) << args;  // the default suggestion
     EXPECT_NE(args.find(" --beam-edges"), std::string::npos) << args;    // also suggested
+    EXPECT_NE(args.find(" --grow-references"), std::string::npos) << args;  // and this
     // The study ran without and with --augment-gain 1.2 and says which it kept; the
     // suggestion carries the gain exactly when it kept it.
     EXPECT_NE(r.out.find("Brightness augmentation (train --augment-gain"), std::string::npos);
@@ -248,16 +249,18 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find("search.floor_reference_rows: 3\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find("search.beam_edges: true\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find("search.grow_floor_references: true\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find(kept ? "augment_gain: 1.2\n" : "augment_gain: 1\n"),
               std::string::npos);
     // A given set: the search settings are chosen for it, and the suggestion says so.
     const CmdResult g =
         run("features --dataset '" + data().string() +
             "' --frames 0:1 --test-frames 1:2 --features red_mean,green_var --floor-rows 0 "
-            "--no-beam-edges");
+            "--no-beam-edges --no-grow-references");
     ASSERT_EQ(g.code, 0) << g.err;
     EXPECT_EQ(g.out.find("--floor-rows"), std::string::npos) << g.out;  // none asked for
     EXPECT_EQ(g.out.find("--beam-edges"), std::string::npos) << g.out;
+    EXPECT_EQ(g.out.find("--grow-references"), std::string::npos) << g.out;
     EXPECT_NE(g.out.find("To train on the given set: monoscan train --features red_mean,green_var "
                          "--confirm "),
               std::string::npos)
@@ -370,7 +373,9 @@ TEST_F(Cli, SearchRulesAreRecordedInTheModel) {
          {std::tuple{"--thin-contrast 6", "search.thin_min_contrast", "6", "0"},
           std::tuple{"--side-contrast 6", "search.side_min_contrast", "6", "0"},
           std::tuple{"--floor-rows 3", "search.floor_reference_rows", "3", "0"},
-          std::tuple{"--beam-edges", "search.beam_edges", "true", "false"}}) {
+          std::tuple{"--beam-edges", "search.beam_edges", "true", "false"},
+          std::tuple{"--grow-references --floor-rows 2", "search.grow_floor_references", "true",
+                     "false"}}) {
         const std::string name = std::string(key).substr(7);
         const fs::path on =
             train_recording(name + ".yaml", option, std::string(key) + ": " + value).file;

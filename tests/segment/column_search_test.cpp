@@ -688,6 +688,90 @@ TEST(ColumnSearch, FloorReferencesLeaveOutABoxAtTheRobotsFeet) {
     }
 }
 
+// A test frame whose floor brightens toward the far wall (light from a window behind it):
+// the carpet's colours times a gain from 1 at the bottom row to `far_gain` at the wall's foot.
+testing::SyntheticScene scene_lit_toward_the_wall(double far_gain, double amplitude,
+                                                  unsigned seed) {
+    const int height = 240;
+    auto test = testing::make_scene(160, height, 40.0, amplitude, seed);
+    std::mt19937 rng(seed + 1);
+    std::uniform_int_distribution<int> noise(-20, 20);
+    for (int c = 0; c < 160; ++c) {
+        const int foot = static_cast<int>(test.boundary[static_cast<std::size_t>(c)]) + 1;
+        for (int r = foot; r < height; ++r) {
+            const double gain = 1.0 + (far_gain - 1.0) * (height - 1 - r) / (height - 1.0 - foot);
+            const int n = noise(rng);
+            const auto level = [&](int v) {
+                return static_cast<std::uint8_t>(std::clamp(std::lround(v * gain) + n, 0L, 255L));
+            };
+            test.bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(level(70), level(90), level(120));
+        }
+    }
+    return test;
+}
+
+// Without references beyond the bottom rows the search stops where the brightening floor has
+// become more like the wall than like the training carpet. The floor the columns passed below
+// that row, already brighter than the carpet, joins the references, and the searches go on
+// to the wall. (Colour means only, so that "nearer" is plain.)
+TEST(ColumnSearch, GrownFloorReferencesFollowTheFloorsLight) {
+    const FeatureSet means = FeatureSet::parse("red_mean,green_mean");
+    const auto clf = train_on(testing::make_scene(160, 120, 50.0, 10.0, 16), 20, means);
+    const auto test = scene_lit_toward_the_wall(1.5, 0.0, 17);
+    const std::vector<int> columns = evenly_spaced_columns(160, 8);
+    PatchFeatureExtractor ex(means);
+    ex.prepare(test.bgr);
+    const ColumnSearchConfig bottom_rows{.floor_reference_rows = 3};
+    ColumnSearchConfig grown = bottom_rows;
+    grown.grow_floor_references = true;
+    ColumnSearchConfig grown_alone{};  // without the bottom rows' references
+    grown_alone.grow_floor_references = true;
+    Boundary without, with, alone;
+    ColumnSearcher(bottom_rows).search(test.bgr, ex, clf, columns, without);
+    ColumnSearcher(grown).search(test.bgr, ex, clf, columns, with);
+    ColumnSearcher(grown_alone).search(test.bgr, ex, clf, columns, alone);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+        EXPECT_GT(without.rows[i], test.boundary[columns[i]] + 15.0f) << columns[i];  // short
+        EXPECT_NEAR(with.rows[i], test.boundary[columns[i]], 2.0f) << columns[i];
+        EXPECT_NEAR(alone.rows[i], test.boundary[columns[i]], 2.0f) << columns[i];
+    }
+}
+
+// Grown references only add floor samples: a decision can only turn to floor, so no ray of
+// the coarse grid's columns gets shorter (NaN, floor to the top, counts as the longest), on
+// frames lit in several ways and with the rules beyond the paper on.
+TEST(ColumnSearch, GrownFloorReferencesOnlyLengthenRays) {
+    const FeatureSet means = FeatureSet::parse("red_mean,green_mean");
+    const auto clf = train_on(testing::make_scene(160, 120, 50.0, 10.0, 19), 20, means);
+    const std::vector<int> columns = evenly_spaced_columns(160, 8);  // all on the coarse grid
+    int longer = 0;
+    for (const double far_gain : {1.0, 1.3, 1.5, 1.8}) {
+        for (const unsigned seed : {20u, 21u}) {
+            const auto test = scene_lit_toward_the_wall(far_gain, 25.0, seed);
+            PatchFeatureExtractor ex(means);
+            ex.prepare(test.bgr);
+            ColumnSearchConfig base{.confirm_patches = 2,
+                                    .thin_min_contrast = 6.0,
+                                    .side_min_contrast = 6.0,
+                                    .beam_edges = true,
+                                    .floor_reference_rows = 2};
+            ColumnSearchConfig grown = base;
+            grown.grow_floor_references = true;
+            Boundary without, with;
+            ColumnSearcher(base).search(test.bgr, ex, clf, columns, without);
+            ColumnSearcher(grown).search(test.bgr, ex, clf, columns, with);
+            for (std::size_t i = 0; i < columns.size(); ++i) {
+                const float a = without.raw_rows[i], b = with.raw_rows[i];
+                if (std::isnan(b)) continue;
+                EXPECT_FALSE(std::isnan(a)) << far_gain << " " << columns[i];
+                EXPECT_LE(b, a) << far_gain << " " << columns[i];
+                if (b < a) ++longer;
+            }
+        }
+    }
+    EXPECT_GT(longer, 0);  // and some did get longer
+}
+
 TEST(ColumnSearch, BadInputIsRejected) {
     EXPECT_THROW(ColumnSearcher({.row_step_px = 0}), std::invalid_argument);
     EXPECT_THROW(ColumnSearcher({.patch_size = 20, .coarse_step_px = 30}), std::invalid_argument);
