@@ -177,8 +177,6 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     m.config.search.floor_reference_rows = 0;
     // ... and without beam edges.
     m.config.search.beam_edges = false;
-    // ... and without grown floor references (the default, said for the record).
-    m.config.search.grow_floor_references = false;
     for (const auto& s : file.settings) {
         const auto& fields = model_detail::setting_fields();
         const auto it =

@@ -453,8 +453,7 @@ void ColumnSearcher::grow_floor_references(const std::vector<int>& columns,
         const int last = stop_rows_[i] + ColumnSearchConfig::kGrowMarginSteps * step;
         for (int y = height_ - s; y >= last; y -= step) {
             if (y + s > highest_bottom_reference) continue;
-            const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                                    static_cast<std::size_t>(left);
+            const std::size_t key = memo_key(left, y);
             if (memo_stamp_[key] != generation_ || memo_value_[key] != kFloor) continue;
             extractor_->compute(left, y, s, feature_.data());
             reference_rows_.insert(reference_rows_.end(), feature_.begin(), feature_.end());
@@ -480,8 +479,7 @@ bool ColumnSearcher::traversable_at(int x, int y) {
     const int left = patch_left(x, width_, s);
     // Columns that share a patch left edge (the clamped ones near the image sides, repeated
     // beam columns) share their patches: same rectangle, same answer.
-    const std::size_t key = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                            static_cast<std::size_t>(left);
+    const std::size_t key = memo_key(left, y);
     if (memo_stamp_[key] == generation_) return memo_value_[key] != kObstacle;
     // Beyond the paper: a thin bar through the patch's middle column ends it as an obstacle
     // does, and saves the classification (and the features' preparation for its rows).

@@ -267,7 +267,11 @@ class ColumnSearcher {
     std::size_t classified_ = 0;
     // Answers of this frame per (patch row, left edge): valid where stamp == generation_.
     std::vector<std::uint32_t> memo_stamp_;
-    std::vector<std::uint8_t> memo_value_;  // kObstacle, kFloor or kFloorBesideSideEdge
+    std::vector<std::uint8_t> memo_value_;         // kObstacle, kFloor or kFloorBesideSideEdge
+    std::size_t memo_key(int left, int y) const {  // the patch at (left, y) in the two tables
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+               static_cast<std::size_t>(left);
+    }
     static constexpr std::uint8_t kObstacle = 0, kFloor = 1, kFloorBesideSideEdge = 2;
     std::uint32_t generation_ = 0;
     std::vector<float> feature_;                            // scratch feature vector
