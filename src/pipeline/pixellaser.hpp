@@ -218,12 +218,15 @@ struct FeatureStudy {
     /// (feature_study_choosing_augmentation): the best of three ranges tried on the lab
     /// (docs/results.md).
     static constexpr double kAugmentGainTried = 1.4;
-    /// The floor references `monoscan features` suggests (3 patch rows, the bottom 60 rows of a
-    /// 480-row frame; docs/results.md has 2, 3 and 5). Suggested, not chosen: the two halves of
-    /// the training trajectory share their light, so the study's two-fold searches cannot see
-    /// what the references are for, and searching with them they chose worse settings for the
-    /// test frames (less augmentation, confirm 1; docs/results.md, "Floor references").
-    static constexpr int kFloorReferenceRows = 3;
+    /// The floor references `monoscan features` suggests (5 patch rows, the bottom 100 rows of a
+    /// 480-row frame). With the grown references, 5 rows did better than 3 in all three
+    /// simulated worlds and 6 a little better still, but at 7 rows the lab's first draw begins
+    /// to miss obstacles near the robot's feet, so 5 keeps a margin (docs/results.md, "Five
+    /// floor reference rows"). Suggested, not chosen: the two halves of the training trajectory
+    /// share their light, so the study's two-fold searches cannot see what the references are
+    /// for, and searching with them they chose worse settings for the test frames (less
+    /// augmentation, confirm 1; docs/results.md, "Floor references").
+    static constexpr int kFloorReferenceRows = 5;
     /// `monoscan features` suggests beam edges. Suggested, not chosen, so that the study's
     /// choices stay those it made without them: with the previous suggestion on each of 24
     /// simulated world-draws they lowered the mean boundary and range errors of all three

@@ -233,7 +233,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
     EXPECT_NE(args.find(" --threshold "), std::string::npos) << args;
     EXPECT_NE(args.find(" --snap-radius "), std::string::npos) << args;
     EXPECT_NE(args.find(" --hsv-smoothing 3"), std::string::npos) << args;
-    EXPECT_NE(args.find(" --floor-rows 3"), std::string::npos) << args;  // the default suggestion
+    EXPECT_NE(args.find(" --floor-rows 5"), std::string::npos) << args;  // the default suggestion
     EXPECT_NE(args.find(" --beam-edges"), std::string::npos) << args;    // also suggested
     EXPECT_NE(args.find(" --grow-references"), std::string::npos) << args;  // and this
     // The study ran without and with --augment-gain 1.2 and says which it kept; the
@@ -247,7 +247,7 @@ TEST_F(Cli, FeatureStudyPrintsATable) {
                             suggested.string() + "'");
     EXPECT_EQ(t.code, 0) << args << ": " << t.err;
     EXPECT_NE(slurp(suggested).find("features.hsv_smoothing: 3\n"), std::string::npos);
-    EXPECT_NE(slurp(suggested).find("search.floor_reference_rows: 3\n"), std::string::npos);
+    EXPECT_NE(slurp(suggested).find("search.floor_reference_rows: 5\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find("search.beam_edges: true\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find("search.grow_floor_references: true\n"), std::string::npos);
     EXPECT_NE(slurp(suggested).find(kept ? "augment_gain: 1.2\n" : "augment_gain: 1\n"),
