@@ -207,11 +207,26 @@ FrameTruth load_frame_truth(const io::Dataset& dataset, const io::FrameRecord& f
     return t;
 }
 
+namespace {
+
+// Where a scan's search for a boundary ends, so where a ray without one claims floor up to:
+// the scanner searches from the bottom up to the horizon (PixelLaserScanner's search region).
+double missed_boundary_row(const CameraModel& camera) {
+    try {
+        return std::max(0, scan::beam_columns(camera, 0, 0).horizon_row);
+    } catch (const std::invalid_argument&) {
+        return 0.0;  // no horizon in the image: the search runs to the top row
+    }
+}
+
+}  // namespace
+
 std::vector<pipeline::LabelledFrame> load_labelled_frames(const io::Dataset& dataset, int first,
                                                           int last, bool quiet) {
     std::vector<pipeline::LabelledFrame> frames;
     io::Progress progress("load", static_cast<std::size_t>(last - first), quiet);
     const CameraModel& cam = dataset.info.camera;
+    const int search_top_row = static_cast<int>(missed_boundary_row(cam));
     for (int i = first; i < last; ++i) {
         const auto& rec = dataset.frames[static_cast<std::size_t>(i)];
         FrameTruth truth = load_frame_truth(dataset, rec);
@@ -221,6 +236,7 @@ std::vector<pipeline::LabelledFrame> load_labelled_frames(const io::Dataset& dat
         pipeline::LabelledFrame f;
         f.bgr = io::read_color_image(dataset.resolve(rec.image), cam.width, cam.height);
         f.boundary_row = std::move(truth.columns.boundary_row);
+        f.search_top_row = search_top_row;
         frames.push_back(std::move(f));
         progress.tick();
     }
@@ -524,15 +540,6 @@ void check_beams_fit_the_images(const std::vector<int>& columns, const CameraMod
     }
 }
 
-// Where a scan's search for a boundary ends, so where a ray without one claims floor up to:
-// the scanner searches from the bottom up to the horizon (PixelLaserScanner's search region).
-double missed_boundary_row(const CameraModel& camera) {
-    try {
-        return std::max(0, scan::beam_columns(camera, 0, 0).horizon_row);
-    } catch (const std::invalid_argument&) {
-        return 0.0;  // no horizon in the image: the search runs to the top row
-    }
-}
 }  // namespace
 
 EvalReport run_eval(const EvalOptions& o, bool quiet) {

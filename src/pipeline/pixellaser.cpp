@@ -163,10 +163,25 @@ std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
     return medians;
 }
 
+// The model's raw row offset, over the rows its scans will search: up to each frame's
+// search_top_row (the horizon), as PixelLaserScanner searches. Searched up to the top row
+// instead, a ray that runs past the horizon finds a row above it that is no floor boundary,
+// and its true - raw pulls the median up (by 3-4 px on the hall's one-frame models, whose
+// rows then sat that much low: docs/results.md, "Raw offset below the horizon").
 double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
     const classify::KnnRatioClassifier classifier = make_classifier(model);
-    return measure_raw_offsets(model.config.features, frames, {{&classifier, model.config.search}})
-        .front();
+    const segment::ColumnSearchConfig& search = model.config.search;
+    features::PatchFeatureExtractor extractor(model.config.features);
+    std::vector<double> offsets;
+    for (const LabelledFrame& f : frames) {
+        segment::ColumnSearchConfig region = search;
+        region.top_row = std::clamp(f.search_top_row, search.top_row,
+                                    std::max(search.top_row, f.bgr.rows - search.patch_size));
+        extractor.prepare(f.bgr);
+        segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, classifier, region,
+                                     kRawOffsetColumns, offsets);
+    }
+    return segment::median_offset(std::move(offsets));
 }
 
 }  // namespace

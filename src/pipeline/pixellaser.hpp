@@ -56,6 +56,10 @@ struct PixelLaserConfig {
 struct LabelledFrame {
     cv::Mat bgr;                      ///< CV_8UC3
     std::vector<float> boundary_row;  ///< one per image column
+    /// The first row a scanner searches in this frame: its camera's horizon (as
+    /// PixelLaserScanner's search region); 0 = the top row. Training calibrates the raw row
+    /// offset over the same region the scans will search.
+    int search_top_row = 0;
 };
 
 struct PixelLaserModel {

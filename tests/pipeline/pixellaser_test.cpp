@@ -201,6 +201,52 @@ TEST(PixelLaser, EndToEndOnSyntheticFrames) {
     }
 }
 
+// The slow obvious reference of the raw row calibration: 64 columns a frame, searched up to
+// top_row without snapping, the median of true - raw.
+double reference_raw_offset(const PixelLaserModel& m, const std::vector<LabelledFrame>& fs,
+                            int top_row, std::size_t& rays) {
+    const classify::KnnRatioClassifier clf(m.traversable, m.untraversable, m.dims, m.config.knn,
+                                           *m.standardization);
+    segment::ColumnSearchConfig search = m.config.search;
+    search.top_row = top_row;
+    search.snap_to_edge = false;
+    search.raw_offset_px = 0.0;
+    segment::ColumnSearcher searcher(search);
+    features::PatchFeatureExtractor ex(m.config.features);
+    std::vector<double> offsets;
+    for (const LabelledFrame& f : fs) {
+        ex.prepare(f.bgr);
+        segment::Boundary b;
+        searcher.search(f.bgr, ex, clf, segment::evenly_spaced_columns(f.bgr.cols, 64), b);
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const float t = f.boundary_row[static_cast<std::size_t>(b.columns[i])];
+            if (std::isfinite(t) && std::isfinite(b.raw_rows[i]))
+                offsets.push_back(t - b.raw_rows[i]);
+        }
+    }
+    rays = offsets.size();
+    std::sort(offsets.begin(), offsets.end());
+    return offsets.empty() ? 0.0 : offsets[offsets.size() / 2];
+}
+
+TEST(PixelLaser, TrainingCalibratesTheRawOffsetBelowTheFramesSearchTop) {
+    std::vector<LabelledFrame> below = frames(10, 3);
+    for (LabelledFrame& f : below) f.search_top_row = 40;  // true boundaries lie at rows 35-63
+    const PixelLaserModel all_rows = train_pixellaser(frames(10, 3), PixelLaserConfig{}, 1);
+    const PixelLaserModel horizon = train_pixellaser(below, PixelLaserConfig{}, 1);
+    std::size_t rays_all = 0, rays_below = 0;
+    EXPECT_EQ(all_rows.config.search.raw_offset_px,
+              reference_raw_offset(all_rows, frames(10, 3), 0, rays_all));
+    EXPECT_EQ(horizon.config.search.raw_offset_px,
+              reference_raw_offset(horizon, below, 40, rays_below));
+    // Columns whose boundary the patches from row 40 down do not reach find none; left out.
+    EXPECT_GT(rays_below, 0u);
+    EXPECT_LT(rays_below, rays_all);
+    // Only the offset differs: the same samples.
+    EXPECT_EQ(horizon.traversable, all_rows.traversable);
+    EXPECT_EQ(horizon.config.search.top_row, 0);  // the model keeps no camera's horizon
+}
+
 TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     const FeatureStudy study = feature_study(frames(20, 1), frames(30, 1), PixelLaserConfig{}, 1);
     EXPECT_EQ(study.singles.size(), 30u);
