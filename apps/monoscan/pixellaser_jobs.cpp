@@ -209,13 +209,14 @@ FrameTruth load_frame_truth(const io::Dataset& dataset, const io::FrameRecord& f
 
 namespace {
 
-// Where a scan's search for a boundary ends, so where a ray without one claims floor up to:
-// the scanner searches from the bottom up to the horizon (PixelLaserScanner's search region).
-double missed_boundary_row(const CameraModel& camera) {
+// The top of the scanner's search region (it searches from the bottom up to the horizon;
+// PixelLaserScanner): where a ray without a boundary claims floor up to, and the rows training
+// calibrates its raw offset over.
+int search_region_top(const CameraModel& camera) {
     try {
         return std::max(0, scan::beam_columns(camera, 0, 0).horizon_row);
     } catch (const std::invalid_argument&) {
-        return 0.0;  // no horizon in the image: the search runs to the top row
+        return 0;  // no horizon in the image: the search runs to the top row
     }
 }
 
@@ -226,7 +227,7 @@ std::vector<pipeline::LabelledFrame> load_labelled_frames(const io::Dataset& dat
     std::vector<pipeline::LabelledFrame> frames;
     io::Progress progress("load", static_cast<std::size_t>(last - first), quiet);
     const CameraModel& cam = dataset.info.camera;
-    const int search_top_row = static_cast<int>(missed_boundary_row(cam));
+    const int search_top_row = search_region_top(cam);
     for (int i = first; i < last; ++i) {
         const auto& rec = dataset.frames[static_cast<std::size_t>(i)];
         FrameTruth truth = load_frame_truth(dataset, rec);
@@ -560,7 +561,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     const CameraModel& cam = dataset.info.camera;
     pipeline::EvaluationConfig config;
     config.range_max_m = dataset.info.range_max_m;
-    config.missed_row_px = missed_boundary_row(cam);
+    config.missed_row_px = search_region_top(cam);
     pipeline::ScanEvaluator evaluator(config);
 
     std::size_t selected = 0;

@@ -146,16 +146,25 @@ struct OffsetSetting {
     const classify::KnnRatioClassifier* classifier = nullptr;
     segment::ColumnSearchConfig search;
 };
+// below_horizon: each frame is searched over the rows a scanner searches, up to its
+// search_top_row (the horizon). Searched up to the top row instead, a ray that runs past the
+// horizon finds a row above it that is no floor boundary, and its true - raw pulls the median
+// up (by 3-4 px on the hall's one-frame models, whose rows then sat that much low;
+// docs/results.md, "Raw offset below the horizon").
 std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
                                         const std::vector<LabelledFrame>& frames,
-                                        const std::vector<OffsetSetting>& settings) {
+                                        const std::vector<OffsetSetting>& settings,
+                                        bool below_horizon) {
     features::PatchFeatureExtractor extractor(set);
     std::vector<std::vector<double>> offsets(settings.size());
     for (const LabelledFrame& f : frames) {
         extractor.prepare(f.bgr);
         for (std::size_t k = 0; k < settings.size(); ++k) {
+            segment::ColumnSearchConfig search = settings[k].search;
+            // The searcher clamps the region's top to leave at least one patch.
+            if (below_horizon) search.top_row = std::max(search.top_row, f.search_top_row);
             segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, *settings[k].classifier,
-                                         settings[k].search, kRawOffsetColumns, offsets[k]);
+                                         search, kRawOffsetColumns, offsets[k]);
         }
     }
     std::vector<double> medians;
@@ -163,25 +172,11 @@ std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
     return medians;
 }
 
-// The model's raw row offset, over the rows its scans will search: up to each frame's
-// search_top_row (the horizon), as PixelLaserScanner searches. Searched up to the top row
-// instead, a ray that runs past the horizon finds a row above it that is no floor boundary,
-// and its true - raw pulls the median up (by 3-4 px on the hall's one-frame models, whose
-// rows then sat that much low: docs/results.md, "Raw offset below the horizon").
 double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
     const classify::KnnRatioClassifier classifier = make_classifier(model);
-    const segment::ColumnSearchConfig& search = model.config.search;
-    features::PatchFeatureExtractor extractor(model.config.features);
-    std::vector<double> offsets;
-    for (const LabelledFrame& f : frames) {
-        segment::ColumnSearchConfig region = search;
-        region.top_row = std::clamp(f.search_top_row, search.top_row,
-                                    std::max(search.top_row, f.bgr.rows - search.patch_size));
-        extractor.prepare(f.bgr);
-        segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, classifier, region,
-                                     kRawOffsetColumns, offsets);
-    }
-    return segment::median_offset(std::move(offsets));
+    return measure_raw_offsets(model.config.features, frames, {{&classifier, model.config.search}},
+                               /*below_horizon=*/true)
+        .front();
 }
 
 }  // namespace
@@ -608,7 +603,11 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
         settings.push_back(s);
     }
     const segment::ColumnSearchConfig& snap = base.config.search;
-    const std::vector<double> offsets = measure_raw_offsets(config.features, train, settings);
+    // The study's searches keep to the whole frame, offsets and scores alike (moving them below
+    // the horizon changed its choices for the worse: docs/results.md, "Raw offset below the
+    // horizon").
+    const std::vector<double> offsets =
+        measure_raw_offsets(config.features, train, settings, /*below_horizon=*/false);
     std::vector<segment::ColumnSearcher> searchers;
     for (std::size_t k = 0; k < settings.size(); ++k) {
         settings[k].search.raw_offset_px = offsets[k];
