@@ -604,8 +604,8 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
     }
     const segment::ColumnSearchConfig& snap = base.config.search;
     // The study's searches keep to the whole frame, offsets and scores alike (moving them below
-    // the horizon changed its choices for the worse: docs/results.md, "Raw offset below the
-    // horizon").
+    // the horizon, a miss scored at the horizon or at row 0, changed its choices for the worse:
+    // docs/results.md, "Raw offset below the horizon").
     const std::vector<double> offsets =
         measure_raw_offsets(config.features, train, settings, /*below_horizon=*/false);
     std::vector<segment::ColumnSearcher> searchers;
