@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <random>
@@ -138,45 +139,139 @@ classify::KnnRatioClassifier make_classifier(const PixelLaserModel& m) {
 }
 
 constexpr int kRawOffsetColumns = 64;  // columns per training frame that measure the offset
+// The offset fitted to the snapped rows (measure_raw_offset): searched within +- reach of the
+// median in steps, taken only from this many training frames with rays on, and only when the
+// sign test over the frames gives at most this probability.
+constexpr double kOffsetFitReachPx = 8.0;
+constexpr double kOffsetFitStepPx = 0.5;
+constexpr int kOffsetFitMinFrames = 5;
+constexpr double kOffsetFitSignificance = 0.05;
 
 // The search's systematic offset between its raw row and the true boundary, measured on the
 // training frames themselves (see ColumnSearchConfig::raw_offset_px), for each pair of
-// classifier and search settings: each frame's features are prepared once for all pairs.
+// classifier and search settings of the study: each frame's features are prepared once for all
+// pairs. The study searches the whole frame (its choices were worse below the horizon:
+// docs/results.md, "Raw offset below the horizon"); training calibrates below it
+// (measure_raw_offset).
 struct OffsetSetting {
     const classify::KnnRatioClassifier* classifier = nullptr;
     segment::ColumnSearchConfig search;
 };
-// below_horizon: each frame is searched over the rows a scanner searches, up to its
-// search_top_row (the horizon). Searched up to the top row instead, a ray that runs past the
-// horizon finds a row above it that is no floor boundary, and its true - raw pulls the median
-// up (by 3-4 px on the hall's one-frame models, whose rows then sat that much low;
-// docs/results.md, "Raw offset below the horizon").
 std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
                                         const std::vector<LabelledFrame>& frames,
-                                        const std::vector<OffsetSetting>& settings,
-                                        bool below_horizon) {
+                                        const std::vector<OffsetSetting>& settings) {
     features::PatchFeatureExtractor extractor(set);
     std::vector<std::vector<double>> offsets(settings.size());
     for (const LabelledFrame& f : frames) {
         extractor.prepare(f.bgr);
-        for (std::size_t k = 0; k < settings.size(); ++k) {
-            segment::ColumnSearchConfig search = settings[k].search;
-            // The searcher clamps the region's top to leave at least one patch.
-            if (below_horizon) search.top_row = std::max(search.top_row, f.search_top_row);
+        for (std::size_t k = 0; k < settings.size(); ++k)
             segment::collect_raw_offsets(f.bgr, f.boundary_row, extractor, *settings[k].classifier,
-                                         search, kRawOffsetColumns, offsets[k]);
-        }
+                                         settings[k].search, kRawOffsetColumns, offsets[k]);
     }
     std::vector<double> medians;
     for (auto& o : offsets) medians.push_back(segment::median_offset(std::move(o)));
     return medians;
 }
 
+// The raw rows of one training frame's offset columns with their true rows, where both are
+// finite: searched without snapping and offset, and only below the frame's search_top_row (its
+// horizon), as its scans will search. Searched up to the top row instead, a ray that runs past
+// the horizon finds a row above it that is no floor boundary, and its true - raw pulls the
+// median up (by 3-4 px on the hall's one-frame models; docs/results.md, "Raw offset below the
+// horizon").
+struct RawRays {
+    const LabelledFrame* frame = nullptr;
+    int top_row = 0;  // the search region's top, which a moved row cannot pass (as in a scan)
+    std::vector<int> columns;
+    std::vector<float> raw, truth;
+};
+
+// Sum of |snapped row - true row| over a frame's rays, each raw row moved by `offset` and
+// snapped as the model's scans snap it.
+double snapped_error(const RawRays& r, double offset, const segment::ColumnSearchConfig& search) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < r.raw.size(); ++i) {
+        const float moved = static_cast<float>(
+            std::clamp(r.raw[i] + offset, static_cast<double>(r.top_row), r.frame->bgr.rows - 1.0));
+        const float row =
+            search.snap_to_edge
+                ? segment::snap_to_edge(r.frame->bgr, r.columns[i], moved, search.snap_radius_px,
+                                        search.snap_min_gradient, search.snap_edge)
+                : moved;
+        sum += std::abs(static_cast<double>(row) - r.truth[i]);
+    }
+    return sum;
+}
+
+// P(X >= wins) for X ~ Binomial(n, 1/2): the one-sided sign test.
+double sign_test_p(int wins, int n) {
+    double p = 0.0;
+    for (int k = wins; k <= n; ++k)
+        p += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) -
+                      n * std::log(2.0));
+    return p;
+}
+
 double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
     const classify::KnnRatioClassifier classifier = make_classifier(model);
-    return measure_raw_offsets(model.config.features, frames, {{&classifier, model.config.search}},
-                               /*below_horizon=*/true)
-        .front();
+    segment::ColumnSearchConfig search = model.config.search;
+    search.snap_to_edge = false;
+    search.raw_offset_px = 0.0;
+    features::PatchFeatureExtractor extractor(model.config.features);
+    std::vector<RawRays> rays;
+    std::vector<double> offsets;
+    segment::Boundary b;
+    for (const LabelledFrame& f : frames) {
+        segment::ColumnSearchConfig below = search;
+        // The searcher clamps the region's top to leave at least one patch.
+        below.top_row = std::max(below.top_row, f.search_top_row);
+        segment::ColumnSearcher searcher(below);
+        extractor.prepare(f.bgr);
+        searcher.search(f.bgr, extractor, classifier,
+                        segment::evenly_spaced_columns(f.bgr.cols, kRawOffsetColumns), b);
+        RawRays r;
+        r.frame = &f;
+        r.top_row = std::min(below.top_row, f.bgr.rows - below.patch_size);
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const float t = f.boundary_row[static_cast<std::size_t>(b.columns[i])];
+            if (!std::isfinite(t) || !std::isfinite(b.raw_rows[i])) continue;
+            r.columns.push_back(b.columns[i]);
+            r.raw.push_back(b.raw_rows[i]);
+            r.truth.push_back(t);
+            offsets.push_back(static_cast<double>(t) - b.raw_rows[i]);
+        }
+        if (!r.raw.empty()) rays.push_back(std::move(r));
+    }
+    const double median = segment::median_offset(std::move(offsets));
+    // The raw row is snapped afterwards, so the median is not the offset whose snapped rows
+    // fit best. Among the median +- kOffsetFitReachPx, the one with the least snapped error
+    // over the training rays replaces it only when it fits better on clearly more frames than
+    // it fits worse (a one-sided sign test over the frames): with one frame, or a few, the
+    // best fit follows that frame's edges and the median stays (docs/results.md, "Raw offset
+    // fitted to the snapped rows").
+    if (static_cast<int>(rays.size()) < kOffsetFitMinFrames) return median;
+    double best = median, best_error = std::numeric_limits<double>::infinity();
+    const int steps = static_cast<int>(std::lround(kOffsetFitReachPx / kOffsetFitStepPx));
+    for (int k = -steps; k <= steps; ++k) {
+        const double o = median + k * kOffsetFitStepPx;
+        double error = 0.0;
+        for (const RawRays& r : rays) error += snapped_error(r, o, model.config.search);
+        // Ties go to the offset nearer the median.
+        if (error < best_error ||
+            (error == best_error && std::abs(o - median) < std::abs(best - median))) {
+            best_error = error;
+            best = o;
+        }
+    }
+    if (best == median) return median;
+    int better = 0, worse = 0;
+    for (const RawRays& r : rays) {
+        const double with_best = snapped_error(r, best, model.config.search);
+        const double with_median = snapped_error(r, median, model.config.search);
+        if (with_best < with_median) ++better;
+        if (with_best > with_median) ++worse;
+    }
+    return sign_test_p(better, better + worse) <= kOffsetFitSignificance ? best : median;
 }
 
 }  // namespace
@@ -606,8 +701,7 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
     // The study's searches keep to the whole frame, offsets and scores alike (moving them below
     // the horizon, a miss scored at the horizon or at row 0, changed its choices for the worse:
     // docs/results.md, "Raw offset below the horizon").
-    const std::vector<double> offsets =
-        measure_raw_offsets(config.features, train, settings, /*below_horizon=*/false);
+    const std::vector<double> offsets = measure_raw_offsets(config.features, train, settings);
     std::vector<segment::ColumnSearcher> searchers;
     for (std::size_t k = 0; k < settings.size(); ++k) {
         settings[k].search.raw_offset_px = offsets[k];

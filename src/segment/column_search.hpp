@@ -59,7 +59,8 @@ struct ColumnSearchConfig {
     /// Added to the classifier's boundary row before snapping. A patch that straddles the
     /// boundary is often called floor (its mixed colours give it a high, floor-like variance),
     /// so the raw row sits above the true one by a texture-dependent amount;
-    /// train_pixellaser measures it on the training frames (median of true - raw).
+    /// train_pixellaser measures it on the training frames (median of true - raw, or with
+    /// enough frames the offset whose snapped rows fit them better: docs/pixellaser.md).
     double raw_offset_px = 0.0;
     /// Coarse-to-fine approximation, 0 = off (default, exact search of every column): an
     /// in-between column whose two coarse neighbours' raw rows differ by at most this many

@@ -247,6 +247,130 @@ TEST(PixelLaser, TrainingCalibratesTheRawOffsetBelowTheFramesSearchTop) {
     EXPECT_EQ(horizon.config.search.top_row, 0);  // the model keeps no camera's horizon
 }
 
+// Frames whose floor has a bright stripe from 6 to 9 rows below the boundary: its edges are
+// stronger than the boundary's, so a snap that reaches them lands there.
+std::vector<LabelledFrame> striped(std::vector<LabelledFrame> fs, std::size_t count) {
+    for (std::size_t i = 0; i < count && i < fs.size(); ++i) {
+        LabelledFrame& f = fs[i];
+        f.bgr = f.bgr.clone();
+        for (int c = 0; c < f.bgr.cols; ++c) {
+            const int b = static_cast<int>(f.boundary_row[static_cast<std::size_t>(c)]);
+            for (int r = b + 6; r <= b + 9 && r < f.bgr.rows; ++r)
+                f.bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(250, 250, 250);
+        }
+    }
+    return fs;
+}
+
+// The slow obvious reference of the fitted offset: the median as above; the offsets within
+// +-8 px of it every 0.5 px, each ray's raw row moved by one and snapped as a scan snaps; the one
+// with the least error over all rays (the nearest the median on a tie); kept when the frames
+// it fits better outnumber those it fits worse by a one-sided sign test at 5 %, from 5 frames.
+double reference_fitted_offset(const PixelLaserModel& m, const std::vector<LabelledFrame>& fs,
+                               double& median, double& best_fit) {
+    const classify::KnnRatioClassifier clf(m.traversable, m.untraversable, m.dims, m.config.knn,
+                                           *m.standardization);
+    segment::ColumnSearchConfig search = m.config.search;
+    search.snap_to_edge = false;
+    search.raw_offset_px = 0.0;
+    segment::ColumnSearcher searcher(search);
+    features::PatchFeatureExtractor ex(m.config.features);
+    struct Ray {
+        std::size_t frame;
+        int column;
+        float raw, truth;
+    };
+    std::vector<Ray> rays;
+    std::vector<double> offsets;
+    for (std::size_t k = 0; k < fs.size(); ++k) {
+        ex.prepare(fs[k].bgr);
+        segment::Boundary b;
+        searcher.search(fs[k].bgr, ex, clf, segment::evenly_spaced_columns(fs[k].bgr.cols, 64), b);
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const float t = fs[k].boundary_row[static_cast<std::size_t>(b.columns[i])];
+            if (!std::isfinite(t) || !std::isfinite(b.raw_rows[i])) continue;
+            rays.push_back({k, b.columns[i], b.raw_rows[i], t});
+            offsets.push_back(t - b.raw_rows[i]);
+        }
+    }
+    std::sort(offsets.begin(), offsets.end());
+    median = offsets[offsets.size() / 2];
+    const segment::ColumnSearchConfig& snap = m.config.search;
+    // A ray's error with its raw row moved by `offset` (kept inside the 120-row image, as a scan
+    // keeps it) and snapped as a scan snaps it.
+    const auto error_of = [&](const Ray& r, double offset) {
+        const auto moved = static_cast<float>(std::clamp(r.raw + offset, 0.0, 119.0));
+        return std::abs(static_cast<double>(segment::snap_to_edge(
+                            fs[r.frame].bgr, r.column, moved, snap.snap_radius_px,
+                            snap.snap_min_gradient, snap.snap_edge)) -
+                        r.truth);
+    };
+    // Per frame: the sum of the rays' errors, -1 for a frame without rays.
+    const auto frame_errors = [&](double offset) {
+        std::vector<double> sum(fs.size(), 0.0);
+        std::vector<int> n(fs.size(), 0);
+        for (const Ray& r : rays) {
+            sum[r.frame] += error_of(r, offset);
+            ++n[r.frame];
+        }
+        for (std::size_t k = 0; k < fs.size(); ++k)
+            if (n[k] == 0) sum[k] = -1.0;
+        return sum;
+    };
+    double best = median, best_error = std::numeric_limits<double>::infinity();
+    for (const int k : {0,  -1, 1,   -2, 2,   -3, 3,   -4, 4,   -5, 5,   -6, 6,   -7, 7,   -8, 8,
+                        -9, 9,  -10, 10, -11, 11, -12, 12, -13, 13, -14, 14, -15, 15, -16, 16}) {
+        double error = 0.0;
+        for (const Ray& r : rays) error += error_of(r, median + 0.5 * k);
+        if (error < best_error) {
+            best_error = error;
+            best = median + 0.5 * k;
+        }
+    }
+    best_fit = best;
+    const std::vector<double> with_best = frame_errors(best), with_median = frame_errors(median);
+    int better = 0, worse = 0, frames_with_rays = 0;
+    for (std::size_t k = 0; k < fs.size(); ++k) {
+        if (with_best[k] < 0) continue;
+        ++frames_with_rays;
+        better += with_best[k] < with_median[k];
+        worse += with_best[k] > with_median[k];
+    }
+    if (frames_with_rays < 5) return median;
+    double p = 0.0, choose = 1.0;  // P(X >= better), X ~ Binomial(better + worse, 1/2)
+    const int n = better + worse;
+    for (int k = 0; k <= n; ++k) {
+        if (k >= better) p += choose / std::pow(2.0, n);
+        choose = choose * (n - k) / (k + 1);
+    }
+    return p <= 0.05 ? best : median;
+}
+
+TEST(PixelLaser, TrainingFitsTheRawOffsetToTheSnappedRowsWhenTheFramesAgree) {
+    double median = 0.0, best = 0.0;
+    // On six striped frames an offset that keeps the stripe out of the snap's reach fits every
+    // frame better than the median: the fit replaces it.
+    const auto six = striped(frames(80, 6), 6);
+    const PixelLaserModel fitted = train_pixellaser(six, PixelLaserConfig{}, 1);
+    EXPECT_EQ(fitted.config.search.raw_offset_px,
+              reference_fitted_offset(fitted, six, median, best));
+    EXPECT_NE(fitted.config.search.raw_offset_px, median);
+    // Four frames are too few to trust a fit: the median.
+    const auto four = striped(frames(80, 4), 4);
+    const PixelLaserModel few = train_pixellaser(four, PixelLaserConfig{}, 1);
+    EXPECT_EQ(few.config.search.raw_offset_px, reference_fitted_offset(few, four, median, best));
+    EXPECT_EQ(few.config.search.raw_offset_px, median);
+    EXPECT_NE(best, median);  // though the fit alone would move it
+    // Stripes on three of six frames: the fit is better on those three only, which the sign
+    // test does not take (p = 1/8): the median.
+    const auto half = striped(frames(80, 6), 3);
+    const PixelLaserModel mixed = train_pixellaser(half, PixelLaserConfig{}, 1);
+    EXPECT_EQ(mixed.config.search.raw_offset_px,
+              reference_fitted_offset(mixed, half, median, best));
+    EXPECT_EQ(mixed.config.search.raw_offset_px, median);
+    EXPECT_NE(best, median);
+}
+
 TEST(PixelLaser, FeatureStudyRanksSinglesAndPairs) {
     const FeatureStudy study = feature_study(frames(20, 1), frames(30, 1), PixelLaserConfig{}, 1);
     EXPECT_EQ(study.singles.size(), 30u);
