@@ -361,8 +361,8 @@ TEST(PixelLaser, TrainingFitsTheRawOffsetToTheSnappedRowsWhenTheFramesAgree) {
     EXPECT_EQ(few.config.search.raw_offset_px, reference_fitted_offset(few, four, median, best));
     EXPECT_EQ(few.config.search.raw_offset_px, median);
     EXPECT_NE(best, median);  // though the fit alone would move it
-    // Stripes on three of six frames: the fit is better on those three only, which the sign
-    // test does not take (p = 1/8): the median.
+    // Stripes on three of six frames: the fit is better on the striped frames, too few of six
+    // for the sign test (three of three better would give p = 1/8): the median.
     const auto half = striped(frames(80, 6), 3);
     const PixelLaserModel mixed = train_pixellaser(half, PixelLaserConfig{}, 1);
     EXPECT_EQ(mixed.config.search.raw_offset_px,
