@@ -66,16 +66,20 @@ RangeScan to_scan(const segment::Boundary& boundary, const BeamLayout& layout,
                   const ScanConfig& config, double stamp, RangeAndSigma&& range_and_sigma) {
     config.validate();
     if (boundary.columns.size() != layout.columns.size() ||
-        boundary.rows.size() != boundary.columns.size()) {
+        boundary.rows.size() != boundary.columns.size() ||
+        (!boundary.edge_rows.empty() && boundary.edge_rows.size() != boundary.rows.size())) {
         throw std::invalid_argument(
             "boundary_to_scan: the boundary does not have one row per beam");
     }
+    // Ranges from where the edges lie, to a fraction of a row (segment::Boundary::edge_rows).
+    const std::vector<float>& rows =
+        boundary.edge_rows.empty() ? boundary.rows : boundary.edge_rows;
     RangeScan scan = make_scan(layout, config, stamp);
     const std::size_t n = boundary.size();
     scan.ranges.assign(n, kInf);
     scan.sigmas.assign(n, kNaN);
     for (std::size_t i = 0; i < n; ++i) {
-        const float row = boundary.rows[i];
+        const float row = rows[i];
         if (std::isnan(row)) continue;  // floor to the top of the search region: free
         const auto [range, sigma] = range_and_sigma(boundary.columns[i], row);
         if (!std::isfinite(range) || range > config.range_max_m) continue;

@@ -101,7 +101,8 @@ using ChannelSums = std::array<int, 3>;  // B, G, R (a grey image: the first onl
 // channels are summed over the window's columns once; an edge strength is then a difference of
 // four row sums (the sums are integers, so the order they are added in does not matter).
 float snap_column(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
-                  SnapEdge edge, std::vector<ChannelSums>& sums) {
+                  SnapEdge edge, std::vector<ChannelSums>& sums, float& edge_row) {
+    edge_row = row;
     if (!std::isfinite(row) || image.empty()) return row;
     const int h = image.rows;
     const int c0 = std::max(0, x - 2), c1 = std::min(image.cols - 1, x + 2);
@@ -151,31 +152,39 @@ float snap_column(const cv::Mat& image, int x, float row, int radius_px, double 
         }
     }
     if (best < min_gradient) return row;
+    edge_row = static_cast<float>(best_r);
     // Sub-pixel: the vertex of the parabola through the peak and its neighbours (the edge of
     // an anti-aliased or blurred boundary lies inside a pixel; at 5 m one row is ~6 cm).
-    if (best_r - 1 < 1 || best_r + 1 > h - 3) return static_cast<float>(best_r);
-    const double gm = gradient(best_r - 1), gp = gradient(best_r + 1);
-    const double curvature = gm - 2.0 * best + gp;
-    const double offset =
-        curvature < 0.0 ? std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5) : 0.0;
-    return static_cast<float>(best_r + offset);
+    if (best_r - 1 >= 1 && best_r + 1 <= h - 3) {
+        const double gm = gradient(best_r - 1), gp = gradient(best_r + 1);
+        const double curvature = gm - 2.0 * best + gp;
+        const double offset =
+            curvature < 0.0 ? std::clamp(0.5 * (gm - gp) / curvature, -0.5, 0.5) : 0.0;
+        edge_row = static_cast<float>(best_r + offset);
+    }
+    // The boundary row is the edge's pixel row, as the truth counts rows.
+    return static_cast<float>(best_r);
 }
 
 }  // namespace
 
 float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
-                   SnapEdge edge) {
+                   SnapEdge edge, float* edge_row) {
     std::vector<ChannelSums> sums;
-    return snap_column(image, x, row, radius_px, min_gradient, edge, sums);
+    float edge_at = row;
+    const float snapped = snap_column(image, x, row, radius_px, min_gradient, edge, sums, edge_at);
+    if (edge_row) *edge_row = edge_at;
+    return snapped;
 }
 
 void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
                    Boundary& b) {
     b.rows.resize(b.raw_rows.size());
+    b.edge_rows.resize(b.raw_rows.size());
     std::vector<ChannelSums> sums;
     for (std::size_t i = 0; i < b.raw_rows.size(); ++i)
-        b.rows[i] =
-            snap_column(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient, edge, sums);
+        b.rows[i] = snap_column(image, b.columns[i], b.raw_rows[i], radius_px, min_gradient, edge,
+                                sums, b.edge_rows[i]);
 }
 
 namespace {
@@ -762,7 +771,7 @@ void ColumnSearcher::search(const cv::Mat& bgr, features::PatchFeatureExtractor&
         snap_boundary(bgr, config_.snap_radius_px, config_.snap_min_gradient, config_.snap_edge,
                       out);
     else
-        out.rows = out.raw_rows;
+        out.rows = out.edge_rows = out.raw_rows;
     extractor_ = nullptr;
     classifier_ = nullptr;
     bgr_ = nullptr;

@@ -131,11 +131,15 @@ struct ColumnSearchConfig {
 
 /// The floor boundary per chosen column. rows[i] belongs to columns[i]: the image row of the
 /// first non-floor pixel (as in the truth CSV), NaN = no boundary found (floor reaches the
-/// top of the search region). raw_rows are the rows before edge snapping.
+/// top of the search region). raw_rows are the rows before edge snapping. edge_rows are where
+/// the snapped edges lie to a fraction of a row (see snap_to_edge), what ranges are taken from;
+/// rows[i] is then that edge's pixel row. Where no edge was snapped to, edge_rows[i] = rows[i];
+/// empty = rows (a boundary made elsewhere).
 struct Boundary {
     std::vector<int> columns;
     std::vector<float> rows;
     std::vector<float> raw_rows;
+    std::vector<float> edge_rows;
     std::size_t size() const { return columns.size(); }
 };
 
@@ -306,10 +310,15 @@ double median_offset(std::vector<double> offsets);
 /// SnapEdge::colour the root mean square of the B, G and R differences) for r within +-radius
 /// of `row`; returns r (the first non-floor row at that edge), or `row` unchanged when no edge
 /// reaches min_gradient (levels per pixel). `image` is CV_8UC1 (grey; both kinds are then the
-/// same) or CV_8UC3 (BGR).
+/// same) or CV_8UC3 (BGR). `edge_row`, when given, receives where the edge lies to a fraction
+/// of a row: r moved to the vertex of the parabola through the strengths of the edges r - 1, r
+/// and r + 1 (at most half a row; an anti-aliased or blurred edge lies inside a pixel, and at 5
+/// m one row is ~6 cm), or `row` when nothing was snapped. The truth counts whole rows, so the
+/// boundary row is r; ranges come from the fraction (docs/pixellaser.md, 3.2).
 float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
-                   SnapEdge edge);
-/// snap_to_edge for a whole boundary: b.rows[i] from b.raw_rows[i] at column b.columns[i].
+                   SnapEdge edge, float* edge_row = nullptr);
+/// snap_to_edge for a whole boundary: b.rows[i] and b.edge_rows[i] from b.raw_rows[i] at column
+/// b.columns[i].
 void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
                    Boundary& b);
 

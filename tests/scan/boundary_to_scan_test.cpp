@@ -90,7 +90,7 @@ TEST(BoundaryToScan, RangesFromInversePerspectiveMapping) {
 TEST(BoundaryToScan, BelowRangeMinIsInvalid) {
     const CameraModel cam = test_camera();
     const BeamLayout layout = beam_columns(cam, 1, 20);
-    segment::Boundary b{layout.columns, {479.0f}, {479.0f}};
+    segment::Boundary b{layout.columns, {479.0f}, {479.0f}, {}};
     const RangeScan scan = boundary_to_scan(b, layout, cam, {.range_min_m = 2.0});
     EXPECT_TRUE(std::isnan(scan.ranges[0]));
 }
@@ -102,7 +102,7 @@ TEST(BoundaryToScan, FittedRowRangeModel) {
     for (int row = 180; row < 480; row += 30) pairs.emplace_back(row, 100.0 / (row - 130.0) + 0.1);
     const camera::RowRangeFit fit = camera::fit_row_range(pairs);
     ASSERT_TRUE(fit.ok) << fit.reason;
-    segment::Boundary b{layout.columns, {300.0f, 299.5f, 120.0f}, {}};
+    segment::Boundary b{layout.columns, {300.0f, 299.5f, 120.0f}, {}, {}};
     const RangeScan scan = boundary_to_scan(b, layout, fit, {.range_max_m = 10.0});
     EXPECT_NEAR(scan.ranges[0], 100.0 / (300.5 - 130.0) + 0.1, 1e-3);
     EXPECT_NEAR(scan.ranges[1], 100.0 / (300.0 - 130.0) + 0.1, 1e-3);
@@ -114,12 +114,25 @@ TEST(BoundaryToScan, FittedRowRangeModel) {
 
 TEST(BoundaryToScan, ConvenienceLayoutFromTheBoundaryColumns) {
     const CameraModel cam = test_camera();
-    segment::Boundary b{{540, 320, 100}, {300.0f, 300.0f, 300.0f}, {}};
+    segment::Boundary b{{540, 320, 100}, {300.0f, 300.0f, 300.0f}, {}, {}};
     const RangeScan scan = boundary_to_scan(b, cam, ScanConfig{});
     ASSERT_EQ(scan.size(), 3u);
     EXPECT_LT(scan.angle_min, 0.0);
     EXPECT_GT(scan.angle_increment, 0.0);
     EXPECT_NEAR(scan.ranges[1], boundary_range(cam, 320, 300.0), 1e-5);
+}
+
+TEST(BoundaryToScan, RangesComeFromTheEdgeRowsWhenGiven) {
+    // The boundary row is the edge's pixel row; the range comes from where the edge lies.
+    const CameraModel cam = test_camera();
+    const BeamLayout layout = beam_columns(cam, 2, 20);
+    segment::Boundary b{layout.columns, {300.0f, 250.0f}, {}, {299.6f, 250.0f}};
+    const RangeScan scan = boundary_to_scan(b, layout, cam, ScanConfig{});
+    EXPECT_NEAR(scan.ranges[0], boundary_range(cam, layout.columns[0], 299.6), 1e-5);
+    EXPECT_GT(std::abs(scan.ranges[0] - boundary_range(cam, layout.columns[0], 300.0)), 1e-3);
+    EXPECT_NEAR(scan.ranges[1], boundary_range(cam, layout.columns[1], 250.0), 1e-5);
+    b.edge_rows.pop_back();  // one edge row short
+    EXPECT_THROW(boundary_to_scan(b, layout, cam, ScanConfig{}), std::invalid_argument);
 }
 
 TEST(BoundaryToScan, BadInputIsRejected) {
@@ -128,7 +141,7 @@ TEST(BoundaryToScan, BadInputIsRejected) {
     EXPECT_THROW(beam_columns(up, 32, 20), std::invalid_argument);
     const CameraModel cam = test_camera();
     const BeamLayout layout = beam_columns(cam, 4, 20);
-    segment::Boundary b{{1, 2}, {1.0f, 2.0f}, {}};
+    segment::Boundary b{{1, 2}, {1.0f, 2.0f}, {}, {}};
     EXPECT_THROW(boundary_to_scan(b, layout, cam, ScanConfig{}), std::invalid_argument);
     EXPECT_THROW(boundary_to_scan(segment::Boundary{}, cam, ScanConfig{}), std::invalid_argument);
     EXPECT_THROW(ScanConfig{.range_max_m = -1.0}.validate(), std::invalid_argument);

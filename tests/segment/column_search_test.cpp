@@ -240,13 +240,21 @@ TEST(ColumnSearch, SnapToEdgeIsSubPixel) {
     cv::Mat grey(40, 10, CV_8UC1, cv::Scalar(50));
     grey.rowRange(0, 16).setTo(200);
     grey.row(16).setTo(50 + 0.3 * 150);
-    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey), 15.3f, 0.15f);
+    // The row is the edge's pixel row, as the truth counts rows; the edge row its fraction.
+    float edge_row = 0.0f;
+    EXPECT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey, &edge_row), 15.0f);
+    EXPECT_NEAR(edge_row, 15.3f, 0.15f);
     grey.row(16).setTo(50);
     grey.row(15).setTo(50 + 0.7 * 150);  // now the edge is 0.3 rows above the border
-    EXPECT_NEAR(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey), 14.7f, 0.15f);
+    EXPECT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 10.0, SnapEdge::grey, &edge_row), 15.0f);
+    EXPECT_NEAR(edge_row, 14.7f, 0.15f);
     cv::Mat bgr;
     cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-    EXPECT_NEAR(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::colour), 14.7f, 0.15f);
+    EXPECT_EQ(snap_to_edge(bgr, 5, 19.0f, 6, 10.0, SnapEdge::colour, &edge_row), 15.0f);
+    EXPECT_NEAR(edge_row, 14.7f, 0.15f);
+    // Nothing to snap to: both are the row given.
+    EXPECT_EQ(snap_to_edge(grey, 5, 19.0f, 6, 500.0, SnapEdge::grey, &edge_row), 19.0f);
+    EXPECT_EQ(edge_row, 19.0f);
 }
 
 TEST(ColumnSearch, ColourSnapFindsTheEdgeBetweenSurfacesOfOneBrightness) {
