@@ -139,9 +139,9 @@ classify::KnnRatioClassifier make_classifier(const PixelLaserModel& m) {
 }
 
 constexpr int kRawOffsetColumns = 64;  // columns per training frame that measure the offset
-// The offset fitted to the snapped rows (measure_raw_offset): searched within +- reach of the
-// median in steps, taken only from this many training frames with rays on, and only when the
-// sign test over the frames gives at most this probability.
+// The offset fitted to the snapped rows (fit_offset_to_snapped_rows): searched within +- reach
+// of the median in steps, tried only with at least this many training frames that have rays,
+// and taken only when the sign test over the frames gives at most this probability.
 constexpr double kOffsetFitReachPx = 8.0;
 constexpr double kOffsetFitStepPx = 0.5;
 constexpr int kOffsetFitMinFrames = 5;
@@ -212,14 +212,17 @@ double sign_test_p(int wins, int n) {
     return p;
 }
 
-double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
+// The training frames' rays (frames without any are left out), with every ray's true - raw
+// appended to `offsets`.
+std::vector<RawRays> collect_raw_rays(const PixelLaserModel& model,
+                                      const std::vector<LabelledFrame>& frames,
+                                      std::vector<double>& offsets) {
     const classify::KnnRatioClassifier classifier = make_classifier(model);
     segment::ColumnSearchConfig search = model.config.search;
     search.snap_to_edge = false;
     search.raw_offset_px = 0.0;
     features::PatchFeatureExtractor extractor(model.config.features);
     std::vector<RawRays> rays;
-    std::vector<double> offsets;
     segment::Boundary b;
     for (const LabelledFrame& f : frames) {
         segment::ColumnSearchConfig below = search;
@@ -242,20 +245,23 @@ double measure_raw_offset(const PixelLaserModel& model, const std::vector<Labell
         }
         if (!r.raw.empty()) rays.push_back(std::move(r));
     }
-    const double median = segment::median_offset(std::move(offsets));
-    // The raw row is snapped afterwards, so the median is not the offset whose snapped rows
-    // fit best. Among the median +- kOffsetFitReachPx, the one with the least snapped error
-    // over the training rays replaces it only when it fits better on clearly more frames than
-    // it fits worse (a one-sided sign test over the frames): with one frame, or a few, the
-    // best fit follows that frame's edges and the median stays (docs/results.md, "Raw offset
-    // fitted to the snapped rows").
+    return rays;
+}
+
+// The raw row is snapped afterwards, so the median is not always the offset whose snapped rows
+// fit best. Among the median +- kOffsetFitReachPx, the one with the least snapped error over
+// the rays replaces it only when it fits better on clearly more frames than it fits worse (a
+// one-sided sign test over the frames): with one frame, or a few, the best fit follows that
+// frame's edges and the median stays (docs/results.md, "Raw offset fitted to the snapped rows").
+double fit_offset_to_snapped_rows(const std::vector<RawRays>& rays, double median,
+                                  const segment::ColumnSearchConfig& snap) {
     if (static_cast<int>(rays.size()) < kOffsetFitMinFrames) return median;
     double best = median, best_error = std::numeric_limits<double>::infinity();
     const int steps = static_cast<int>(std::lround(kOffsetFitReachPx / kOffsetFitStepPx));
     for (int k = -steps; k <= steps; ++k) {
         const double o = median + k * kOffsetFitStepPx;
         double error = 0.0;
-        for (const RawRays& r : rays) error += snapped_error(r, o, model.config.search);
+        for (const RawRays& r : rays) error += snapped_error(r, o, snap);
         // Ties go to the offset nearer the median.
         if (error < best_error ||
             (error == best_error && std::abs(o - median) < std::abs(best - median))) {
@@ -266,12 +272,21 @@ double measure_raw_offset(const PixelLaserModel& model, const std::vector<Labell
     if (best == median) return median;
     int better = 0, worse = 0;
     for (const RawRays& r : rays) {
-        const double with_best = snapped_error(r, best, model.config.search);
-        const double with_median = snapped_error(r, median, model.config.search);
+        const double with_best = snapped_error(r, best, snap);
+        const double with_median = snapped_error(r, median, snap);
         if (with_best < with_median) ++better;
         if (with_best > with_median) ++worse;
     }
     return sign_test_p(better, better + worse) <= kOffsetFitSignificance ? best : median;
+}
+
+// Training's raw offset: the median of true - raw over the training frames' rays, or the
+// offset fitted to their snapped rows when the frames agree on it.
+double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
+    std::vector<double> offsets;
+    const std::vector<RawRays> rays = collect_raw_rays(model, frames, offsets);
+    const double median = segment::median_offset(std::move(offsets));
+    return fit_offset_to_snapped_rows(rays, median, model.config.search);
 }
 
 }  // namespace
