@@ -173,33 +173,35 @@ std::vector<double> measure_raw_offsets(const features::FeatureSet& set,
     return medians;
 }
 
-// The raw rows of one training frame's offset columns with their true rows, where both are
-// finite: searched without snapping and offset, and only below the frame's search_top_row (its
-// horizon), as its scans will search. Searched up to the top row instead, a ray that runs past
-// the horizon finds a row above it that is no floor boundary, and its true - raw pulls the
-// median up (by 3-4 px on the hall's one-frame models; docs/results.md, "Raw offset below the
-// horizon").
-struct RawRays {
+// One training frame's rays (segment::collect_raw_rays), searched only below the frame's
+// search_top_row (its horizon), as its scans will search. Searched up to the top row instead, a
+// ray that runs past the horizon finds a row above it that is no floor boundary, and its true -
+// raw pulls the median up (by 3-4 px on the hall's one-frame models; docs/results.md, "Raw
+// offset below the horizon").
+struct FrameRays {
     const LabelledFrame* frame = nullptr;
     int top_row = 0;  // the search region's top, which a moved row cannot pass (as in a scan)
-    std::vector<int> columns;
-    std::vector<float> raw, truth;
+    segment::RawRays rays;
 };
 
-// Sum of |snapped row - true row| over a frame's rays, each raw row moved by `offset` and
-// snapped as the model's scans snap it.
-double snapped_error(const RawRays& r, double offset, const segment::ColumnSearchConfig& search) {
+// Sum of |snapped row - true row| over a frame's rays, each raw row moved by `offset` (inside
+// the search region) and snapped as the model's scans snap it. `moved` is scratch.
+double snapped_error(const FrameRays& f, double offset, const segment::ColumnSearchConfig& search,
+                     segment::Boundary& moved) {
+    const segment::RawRays& r = f.rays;
+    moved.columns = r.columns;
+    moved.raw_rows.resize(r.raw.size());
+    for (std::size_t i = 0; i < r.raw.size(); ++i)
+        moved.raw_rows[i] = static_cast<float>(
+            std::clamp(r.raw[i] + offset, static_cast<double>(f.top_row), f.frame->bgr.rows - 1.0));
+    if (search.snap_to_edge)
+        segment::snap_boundary(f.frame->bgr, search.snap_radius_px, search.snap_min_gradient,
+                               search.snap_edge, moved);
+    else
+        moved.rows = moved.raw_rows;
     double sum = 0.0;
-    for (std::size_t i = 0; i < r.raw.size(); ++i) {
-        const float moved = static_cast<float>(
-            std::clamp(r.raw[i] + offset, static_cast<double>(r.top_row), r.frame->bgr.rows - 1.0));
-        const float row =
-            search.snap_to_edge
-                ? segment::snap_to_edge(r.frame->bgr, r.columns[i], moved, search.snap_radius_px,
-                                        search.snap_min_gradient, search.snap_edge)
-                : moved;
-        sum += std::abs(static_cast<double>(row) - r.truth[i]);
-    }
+    for (std::size_t i = 0; i < r.raw.size(); ++i)
+        sum += std::abs(static_cast<double>(moved.rows[i]) - r.truth[i]);
     return sum;
 }
 
@@ -214,38 +216,27 @@ double sign_test_p(int wins, int n) {
 
 // The training frames' rays (frames without any are left out), with every ray's true - raw
 // appended to `offsets`.
-std::vector<RawRays> collect_raw_rays(const PixelLaserModel& model,
-                                      const std::vector<LabelledFrame>& frames,
-                                      std::vector<double>& offsets) {
+std::vector<FrameRays> collect_raw_rays(const PixelLaserModel& model,
+                                        const std::vector<LabelledFrame>& frames,
+                                        std::vector<double>& offsets) {
     const classify::KnnRatioClassifier classifier = make_classifier(model);
-    segment::ColumnSearchConfig search = model.config.search;
-    search.snap_to_edge = false;
-    search.raw_offset_px = 0.0;
     features::PatchFeatureExtractor extractor(model.config.features);
-    std::vector<RawRays> rays;
-    segment::Boundary b;
+    std::vector<FrameRays> out;
     for (const LabelledFrame& f : frames) {
-        segment::ColumnSearchConfig below = search;
+        segment::ColumnSearchConfig below = model.config.search;
         // The searcher clamps the region's top to leave at least one patch.
         below.top_row = std::max(below.top_row, f.search_top_row);
-        segment::ColumnSearcher searcher(below);
         extractor.prepare(f.bgr);
-        searcher.search(f.bgr, extractor, classifier,
-                        segment::evenly_spaced_columns(f.bgr.cols, kRawOffsetColumns), b);
-        RawRays r;
+        FrameRays r;
         r.frame = &f;
         r.top_row = std::min(below.top_row, f.bgr.rows - below.patch_size);
-        for (std::size_t i = 0; i < b.size(); ++i) {
-            const float t = f.boundary_row[static_cast<std::size_t>(b.columns[i])];
-            if (!std::isfinite(t) || !std::isfinite(b.raw_rows[i])) continue;
-            r.columns.push_back(b.columns[i]);
-            r.raw.push_back(b.raw_rows[i]);
-            r.truth.push_back(t);
-            offsets.push_back(static_cast<double>(t) - b.raw_rows[i]);
-        }
-        if (!r.raw.empty()) rays.push_back(std::move(r));
+        r.rays = segment::collect_raw_rays(f.bgr, f.boundary_row, extractor, classifier, below,
+                                           kRawOffsetColumns);
+        for (std::size_t i = 0; i < r.rays.raw.size(); ++i)
+            offsets.push_back(static_cast<double>(r.rays.truth[i]) - r.rays.raw[i]);
+        if (!r.rays.raw.empty()) out.push_back(std::move(r));
     }
-    return rays;
+    return out;
 }
 
 // The raw row is snapped afterwards, so the median is not always the offset whose snapped rows
@@ -253,15 +244,16 @@ std::vector<RawRays> collect_raw_rays(const PixelLaserModel& model,
 // the rays replaces it only when it fits better on clearly more frames than it fits worse (a
 // one-sided sign test over the frames): with one frame, or a few, the best fit follows that
 // frame's edges and the median stays (docs/results.md, "Raw offset fitted to the snapped rows").
-double fit_offset_to_snapped_rows(const std::vector<RawRays>& rays, double median,
+double fit_offset_to_snapped_rows(const std::vector<FrameRays>& rays, double median,
                                   const segment::ColumnSearchConfig& snap) {
     if (static_cast<int>(rays.size()) < kOffsetFitMinFrames) return median;
+    segment::Boundary moved;
     double best = median, best_error = std::numeric_limits<double>::infinity();
     const int steps = static_cast<int>(std::lround(kOffsetFitReachPx / kOffsetFitStepPx));
     for (int k = -steps; k <= steps; ++k) {
         const double o = median + k * kOffsetFitStepPx;
         double error = 0.0;
-        for (const RawRays& r : rays) error += snapped_error(r, o, snap);
+        for (const FrameRays& r : rays) error += snapped_error(r, o, snap, moved);
         // Ties go to the offset nearer the median.
         if (error < best_error ||
             (error == best_error && std::abs(o - median) < std::abs(best - median))) {
@@ -271,9 +263,9 @@ double fit_offset_to_snapped_rows(const std::vector<RawRays>& rays, double media
     }
     if (best == median) return median;
     int better = 0, worse = 0;
-    for (const RawRays& r : rays) {
-        const double with_best = snapped_error(r, best, snap);
-        const double with_median = snapped_error(r, median, snap);
+    for (const FrameRays& r : rays) {
+        const double with_best = snapped_error(r, best, snap, moved);
+        const double with_median = snapped_error(r, median, snap, moved);
         if (with_best < with_median) ++better;
         if (with_best > with_median) ++worse;
     }
@@ -284,7 +276,7 @@ double fit_offset_to_snapped_rows(const std::vector<RawRays>& rays, double media
 // offset fitted to their snapped rows when the frames agree on it.
 double measure_raw_offset(const PixelLaserModel& model, const std::vector<LabelledFrame>& frames) {
     std::vector<double> offsets;
-    const std::vector<RawRays> rays = collect_raw_rays(model, frames, offsets);
+    const std::vector<FrameRays> rays = collect_raw_rays(model, frames, offsets);
     const double median = segment::median_offset(std::move(offsets));
     return fit_offset_to_snapped_rows(rays, median, model.config.search);
 }
