@@ -14,6 +14,7 @@ const cv::Scalar kGrey(120, 120, 120);
 const cv::Scalar kLight(225, 225, 225);
 const cv::Scalar kBar(180, 110, 40);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kSparseBeamSpacingPx = 3.0;  // found beams farther apart are drawn as dots
 
 std::string format_tick(double v) {
     char buf[32];
@@ -181,13 +182,34 @@ void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::stri
     }
 }
 
+namespace {
+
+// A found boundary: sparse beams (32 columns: one every 20 px) as dots on a thin line, since
+// between two beams the line is only a guess and a leg narrower than their spacing stands
+// there unseen; every column (or nearly) as a plain line.
+void draw_found_boundary(cv::Mat& bgr, std::span<const int> columns, std::span<const float> rows,
+                         const cv::Scalar& color) {
+    const bool sparse =
+        columns.size() > 1 && std::abs(static_cast<double>(columns.back() - columns.front())) /
+                                      static_cast<double>(columns.size() - 1) >
+                                  kSparseBeamSpacingPx;
+    draw_polyline(bgr, columns, rows, color, sparse ? 1 : 2);
+    if (!sparse) return;
+    for (std::size_t i = 0; i < std::min(columns.size(), rows.size()); ++i)
+        if (std::isfinite(rows[i]))
+            cv::circle(bgr, {columns[i], static_cast<int>(std::lround(rows[i]))}, 3, color,
+                       cv::FILLED, cv::LINE_AA);
+}
+
+}  // namespace
+
 cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns,
                          std::span<const float> true_rows, std::span<const int> found_columns,
                          std::span<const float> found_rows) {
     cv::Mat out = to_bgr(image);
     const cv::Scalar green(0, 200, 0), red(0, 0, 255);
     draw_polyline(out, true_columns, true_rows, green, 2);
-    draw_polyline(out, found_columns, found_rows, red, 2);
+    draw_found_boundary(out, found_columns, found_rows, red);
     draw_legend(out, {{green, "true boundary"}, {red, "found boundary"}});
     return out;
 }
@@ -258,7 +280,7 @@ cv::Mat draw_scan(const RangeScan& scan, int size_px) {
 cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
                      std::span<const float> rows, const RangeScan& scan) {
     cv::Mat left = to_bgr(image);
-    draw_polyline(left, columns, rows, cv::Scalar(0, 0, 255), 2);
+    draw_found_boundary(left, columns, rows, cv::Scalar(0, 0, 255));
     draw_legend(left, {{cv::Scalar(0, 0, 255), "found boundary"}});
     if (left.rows < 64)  // a thumbnail: white below it, as high as the smallest plot
         cv::copyMakeBorder(left, left, 0, 64 - left.rows, 0, 0, cv::BORDER_CONSTANT,

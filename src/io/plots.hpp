@@ -48,7 +48,9 @@ void tint_rect(cv::Mat& bgr, const cv::Rect& rect, const cv::Scalar& color, doub
 void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::string>>& entries);
 
 /// Draws the true boundary (green) and the found boundary (red) over `image`, with a legend:
-/// the picture `monoscan eval` writes per frame.
+/// the picture `monoscan eval` writes per frame. Found beams more than 3 px apart (a 32-column
+/// scan) are dots on a thin line, since the line between two beams is only a guess; denser
+/// ones (every column) a plain line.
 cv::Mat overlay_boundary(const cv::Mat& image, std::span<const int> true_columns,
                          std::span<const float> true_rows, std::span<const int> found_columns,
                          std::span<const float> found_rows);
@@ -72,8 +74,9 @@ ScanPlotFrame scan_plot_frame(int size_px, double range_max_m);
 /// scan's range_max is not positive and finite.
 cv::Mat draw_scan(const RangeScan& scan, int size_px);
 
-/// What `monoscan scan --pictures` writes per frame: the image with the found boundary (red),
-/// and beside it the scan from above (draw_scan, as high as the image).
+/// What `monoscan scan --pictures` writes per frame: the image with the found boundary (red,
+/// drawn as overlay_boundary draws it), and beside it the scan from above (draw_scan, as high
+/// as the image).
 cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
                      std::span<const float> rows, const RangeScan& scan);
 

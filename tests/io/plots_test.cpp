@@ -54,6 +54,17 @@ TEST(OverlayBoundary, DrawsBothLinesAndKeepsTheInput) {
     EXPECT_LT(px(100, 60)[2], 100);
     EXPECT_GT(px(60, 140)[2], 200);                // red line (right of the gap)
     EXPECT_EQ(px(60, 80), cv::Vec3b(90, 90, 90));  // the NaN breaks the red line
+    // Beams 40 px apart: a dot at each beam on a thin line.
+    EXPECT_GT(px(63, 40)[2], 200);                 // the dot around the beam at column 40
+    EXPECT_EQ(px(63, 20), cv::Vec3b(90, 90, 90));  // the line between beams is 1 px
+    EXPECT_EQ(px(63, 80), cv::Vec3b(90, 90, 90));  // no dot where the beam found nothing
+    // Every column (dense): a 2 px line and no dots.
+    std::vector<int> dense(160);
+    std::vector<float> dense_rows(160, 60.0f);
+    for (int c = 0; c < 160; ++c) dense[static_cast<std::size_t>(c)] = c;
+    const cv::Mat full = overlay_boundary(grey, cols, true_rows, dense, dense_rows);
+    EXPECT_EQ(full.at<cv::Vec3b>(63, 40), cv::Vec3b(90, 90, 90));
+    EXPECT_GT(full.at<cv::Vec3b>(61, 40)[2], 200);
 }
 
 TEST(TintRect, BlendsAndClips) {
