@@ -141,17 +141,36 @@ float snap_column(const cv::Mat& image, int x, float row, int radius_px, double 
             return std::abs(0.114 * diff[0] + 0.587 * diff[1] + 0.299 * diff[2]) / pixels;
         return channel_rms(diff) / pixels;
     };
-    double best = -1.0;
+    // Beyond the paper's "strongest": each edge (a peak of the strength inside the window) is
+    // weighted by a Gaussian of its distance from the classifier's row, sigma = the radius, so
+    // an edge at the window's end must be 1.65x as strong as one at the row to win. The
+    // strongest alone snapped a row lying at a weak true edge to a stronger one further down
+    // the floor (flecks, contact shadows) as readily as to the boundary. The weight picks the
+    // edge, not the row within it: a blurred edge's peak stays where it is (docs/pixellaser.md,
+    // 3.2).
+    const double sigma = std::max(1, radius_px);
+    const double inv_two_sigma2 = 1.0 / (2.0 * sigma * sigma);
+    double best = -1.0, best_weighted = -1.0;
     int best_r = center;
+    double g = gradient(r_lo);
+    double g_above = -1.0;  // the strength at r - 1 (none before the window)
     for (int r = r_lo; r <= r_hi; ++r) {
-        const double g = gradient(r);
-        // Ties go to the row nearer the classifier's estimate.
-        if (g > best || (g == best && std::abs(r - double(row)) < std::abs(best_r - double(row)))) {
-            best = g;
-            best_r = r;
+        const double g_below = r < r_hi ? gradient(r + 1) : -1.0;
+        if (g >= min_gradient && g >= g_above && g >= g_below) {
+            const double d = r - double(row);
+            const double weighted = g * std::exp(-d * d * inv_two_sigma2);
+            // Ties go to the row nearer the classifier's estimate.
+            if (weighted > best_weighted ||
+                (weighted == best_weighted && std::abs(d) < std::abs(best_r - double(row)))) {
+                best_weighted = weighted;
+                best = g;
+                best_r = r;
+            }
         }
+        g_above = g;
+        g = g_below;
     }
-    if (best < min_gradient) return row;
+    if (best < 0.0) return row;
     edge_row = static_cast<float>(best_r);
     // Sub-pixel: the vertex of the parabola through the peak and its neighbours (the edge of
     // an anti-aliased or blurred boundary lies inside a pixel; at 5 m one row is ~6 cm).

@@ -277,10 +277,28 @@ double edge_reference(const cv::Mat& bgr, int x, int r, SnapEdge edge) {
     return std::sqrt((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 3.0);
 }
 
-TEST(ColumnSearch, SnapPicksTheStrongestEdgeOfAReference) {
+TEST(ColumnSearch, SnapPrefersTheNearerOfTwoEdgesUnlessTheFarOneIsClearlyStronger) {
+    // Floor 50; an obstacle of 130 above row 16 (edge 15, strength 80); a brighter band from
+    // row 28 on below it (edge 27): the classifier's row 19 is 4 rows from the first, 8 from
+    // the second. Weighted by exp(-d^2 / (2 * 10^2)): 80 * 0.92 = 74 against g * 0.73.
+    const auto snapped = [](int band) {
+        cv::Mat grey(48, 10, CV_8UC1, cv::Scalar(50));
+        grey.rowRange(0, 16).setTo(130);
+        grey.rowRange(28, 48).setTo(50 + band);
+        return snap_to_edge(grey, 5, 19.0f, 10, 10.0, SnapEdge::grey);
+    };
+    EXPECT_FLOAT_EQ(snapped(90), 15.0f);   // stronger (90 > 80), but not by enough: the near one
+    EXPECT_FLOAT_EQ(snapped(110), 27.0f);  // 110 * 0.73 = 80 > 74: the far one
+    // Within the window and alone, a weak edge still wins over none.
+    EXPECT_FLOAT_EQ(snapped(0), 15.0f);
+}
+
+TEST(ColumnSearch, SnapPicksTheWeightedStrongestEdgeOfAReference) {
     // Smoothed colour noise over a colour step (rows 60 on): edges of many strengths and
     // directions. For each start row the snap must land within half a row (its sub-pixel
-    // step) of the reference's strongest edge, or stay put when that edge is below the threshold.
+    // step) of the reference's strongest edge (a peak of the strength inside the window) once
+    // weighted by its distance (a Gaussian, sigma the radius) among those that reach the
+    // threshold, or stay put when none does.
     cv::Mat noise(120, 60, CV_8UC3);
     cv::RNG rng(7);
     rng.fill(noise, cv::RNG::UNIFORM, cv::Scalar::all(100), cv::Scalar::all(140));
@@ -296,19 +314,26 @@ TEST(ColumnSearch, SnapPicksTheStrongestEdgeOfAReference) {
             for (int row = 0; row < bgr.rows; row += 3) {
                 double best = -1.0;
                 int best_r = row;
-                for (int r = std::max(1, row - radius); r <= std::min(bgr.rows - 3, row + radius);
-                     ++r) {
+                const int lo = std::max(1, row - radius), hi = std::min(bgr.rows - 3, row + radius);
+                for (int r = lo; r <= hi; ++r) {
                     const double g = edge_reference(bgr, x, r, edge);
-                    if (g > best + 1e-9 || (std::abs(g - best) <= 1e-9 &&
+                    if (g < min_gradient) continue;
+                    // A peak inside the window (the window's ends compare with one side only).
+                    if ((r > lo && edge_reference(bgr, x, r - 1, edge) > g + 1e-9) ||
+                        (r < hi && edge_reference(bgr, x, r + 1, edge) > g + 1e-9))
+                        continue;
+                    const double w =
+                        g * std::exp(-double((r - row) * (r - row)) / (2.0 * radius * radius));
+                    if (w > best + 1e-9 || (std::abs(w - best) <= 1e-9 &&
                                             std::abs(r - row) < std::abs(best_r - row))) {
-                        best = g;
+                        best = w;
                         best_r = r;
                     }
                 }
                 const float got =
                     snap_to_edge(bgr, x, static_cast<float>(row), radius, min_gradient, edge);
                 SCOPED_TRACE("x " + std::to_string(x) + " row " + std::to_string(row));
-                if (best < min_gradient) {
+                if (best < 0.0) {
                     EXPECT_FLOAT_EQ(got, static_cast<float>(row));
                     ++stayed;
                 } else {
@@ -567,8 +592,11 @@ TEST(ColumnSearch, SideEdgesLetABeamPassBesideABox) {
     // Beams: on the floor far from the box, 3 px beside its side, 1 px beside it (the edge
     // is at the beam: left alone), on the box.
     const BoxSearches b(samples, {.side_min_contrast = 30.0}, {40, 83, 84, 106});
-    EXPECT_NEAR(b.without.rows[1], 89.0f, 4.0);  // stopped at the box's foot, short of the wall
-    EXPECT_NEAR(b.with.rows[1], 40.0f, 1.0);     // the beam's own column: floor up to the wall
+    // Without side edges it stops at the box's foot, far short of the wall (row 40); the beam's
+    // own columns show no edge there, so the snap lands on some edge of the floor's texture.
+    EXPECT_NEAR(b.without.raw_rows[1], 89.0f, 10.0);
+    EXPECT_GT(b.without.rows[1], 70.0f);
+    EXPECT_NEAR(b.with.rows[1], 40.0f, 1.0);  // the beam's own column: floor up to the wall
     EXPECT_EQ(b.with.rows[2], b.without.rows[2]);
     EXPECT_NEAR(b.with.rows[3], 89.0f, 1.0);  // on the box it still stops at its foot
     EXPECT_EQ(b.with.rows[0], b.without.rows[0]);
