@@ -14,7 +14,6 @@ const cv::Scalar kGrey(120, 120, 120);
 const cv::Scalar kLight(225, 225, 225);
 const cv::Scalar kBar(180, 110, 40);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr double kSparseBeamSpacingPx = 3.0;  // found beams farther apart are drawn as dots
 
 std::string format_tick(double v) {
     char buf[32];
@@ -183,6 +182,8 @@ void draw_legend(cv::Mat& bgr, const std::vector<std::pair<cv::Scalar, std::stri
 }
 
 namespace {
+
+constexpr double kSparseBeamSpacingPx = 3.0;  // found beams farther apart are drawn as dots
 
 // A found boundary: sparse beams (32 columns: one every 20 px) as dots on a thin line, since
 // between two beams the line is only a guess and a leg narrower than their spacing stands

@@ -289,7 +289,7 @@ TEST(ColumnSearch, SnapPrefersTheNearerOfTwoEdgesUnlessTheFarOneIsClearlyStronge
     };
     EXPECT_FLOAT_EQ(snapped(90), 15.0f);   // stronger (90 > 80), but not by enough: the near one
     EXPECT_FLOAT_EQ(snapped(110), 27.0f);  // 110 * 0.73 = 80 > 74: the far one
-    // Within the window and alone, a weak edge still wins over none.
+    // Without the band the obstacle's edge is the only one.
     EXPECT_FLOAT_EQ(snapped(0), 15.0f);
 }
 
