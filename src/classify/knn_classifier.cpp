@@ -715,6 +715,7 @@ bool KnnRatioClassifier::decide(const float* features, const FloorReferences& re
 }
 
 int KnnRatioClassifier::dims() const { return impl_->dims; }
+double KnnRatioClassifier::decision_threshold() const { return impl_->config.threshold; }
 const KnnConfig& KnnRatioClassifier::config() const { return impl_->config; }
 const Standardization& KnnRatioClassifier::standardization() const {
     return impl_->standardization;

@@ -27,6 +27,8 @@
 #include <memory>
 #include <vector>
 
+#include "classify/traversability_classifier.hpp"
+
 namespace monoscan::classify {
 
 struct KnnConfig {
@@ -85,7 +87,9 @@ class FloorReferences {
     std::size_t count_ = 0;
 };
 
-class KnnRatioClassifier {
+/// The first PatchClassifier: score() is the ratio d_untrav / d_trav, decision_threshold() the
+/// config's threshold. `final`, so calls through the concrete type stay direct on the hot path.
+class KnnRatioClassifier final : public PatchClassifier {
   public:
     /// `traversable` and `untraversable` are row-major samples with `dims` floats per row, in
     /// raw (unstandardised) feature units. Throws std::invalid_argument when dims < 1, a
@@ -98,19 +102,19 @@ class KnnRatioClassifier {
     KnnRatioClassifier(const std::vector<float>& traversable,
                        const std::vector<float>& untraversable, int dims, const KnnConfig& config,
                        Standardization standardization);
-    ~KnnRatioClassifier();
+    ~KnnRatioClassifier() override;
     KnnRatioClassifier(KnnRatioClassifier&&) noexcept;
     KnnRatioClassifier& operator=(KnnRatioClassifier&&) noexcept;
 
     /// PixelLaser 2.3 traversability score of a raw feature vector (dims() floats).
-    double score(const float* features) const;
+    double score(const float* features) const override;
     KnnScore score_details(const float* features) const;
     /// score >= threshold, decided exactly from bounds in most cases: an upper bound of d_trav
     /// from the floor tree's first leaf and the obstacle samples within a radius around the
     /// d_untrav at which the decision flips prove most floor patches; otherwise d_untrav
     /// exactly, then the floor query only within a radius around the d_trav at which the
     /// decision flips, stopping as soon as its partial result decides.
-    bool traversable(const float* features) const;
+    bool traversable(const float* features) const override;
 
     /// The same three with the frame's floor references joining the floor samples (with none,
     /// the same as without).
@@ -127,7 +131,8 @@ class KnnRatioClassifier {
     /// it held. Throws std::invalid_argument on a non-finite value.
     void set_floor_references(const float* raw, std::size_t rows, FloorReferences& out) const;
 
-    int dims() const;
+    int dims() const override;
+    double decision_threshold() const override;
     const KnnConfig& config() const;
     const Standardization& standardization() const;
     std::size_t traversable_count() const;

@@ -1,5 +1,6 @@
 #include "segment/mask_boundary.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -19,6 +20,29 @@ std::vector<float> boundary_from_mask(const Mask& mask) {
             // An unknown pixel ends the known floor without a known obstacle: no boundary.
             if (v != Mask::kUnknown) rows[c] = static_cast<float>(r);
             break;
+        }
+    }
+    return rows;
+}
+
+std::vector<float> boundary_from_probability(const cv::Mat& probability, float threshold) {
+    if (probability.empty() || probability.type() != CV_32FC1) {
+        throw std::invalid_argument(
+            "boundary_from_probability: the traversability image is empty or not CV_32FC1");
+    }
+    const float none = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> rows(static_cast<std::size_t>(probability.cols), none);
+    std::vector<std::uint8_t> ended(rows.size(), 0);
+    std::size_t open = rows.size();
+    // Row by row from the bottom (cache-friendly), until every column has ended.
+    for (int r = probability.rows - 1; r >= 0 && open > 0; --r) {
+        const float* p = probability.ptr<float>(r);
+        for (std::size_t c = 0; c < rows.size(); ++c) {
+            if (ended[c] || p[c] >= threshold) continue;  // NaN >= t is false: handled below
+            ended[c] = 1;
+            --open;
+            // An unknown pixel ends the known floor without a known obstacle: no boundary.
+            if (!std::isnan(p[c])) rows[c] = static_cast<float>(r);
         }
     }
     return rows;

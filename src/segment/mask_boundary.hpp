@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "core/mask.hpp"
 
 namespace monoscan::segment {
@@ -13,5 +15,12 @@ namespace monoscan::segment {
 /// when that first pixel is unknown (128): then the transition is not known. Throws
 /// std::invalid_argument when the mask is empty or its data size is not width * height.
 std::vector<float> boundary_from_mask(const Mask& mask);
+
+/// The boundary of a traversability image (classify::PixelClassifier): per column, going up
+/// from the bottom row, the row of the first pixel whose P(traversable) is below `threshold`.
+/// NaN when the column is traversable to the top, or when the first pixel that is not
+/// traversable is unknown (NaN), as boundary_from_mask treats unknown. `probability` is
+/// CV_32FC1; throws std::invalid_argument otherwise or when it is empty.
+std::vector<float> boundary_from_probability(const cv::Mat& probability, float threshold = 0.5f);
 
 }  // namespace monoscan::segment

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 #include <stdexcept>
+
+#include <opencv2/core.hpp>
 
 namespace monoscan::segment {
 namespace {
@@ -39,6 +44,51 @@ TEST(MaskBoundary, BadMaskIsRejected) {
     Mask m(3, 3);
     m.data.pop_back();
     EXPECT_THROW(boundary_from_mask(m), std::invalid_argument);
+}
+
+// The traversability image's boundary agrees with the mask's on the same labels (255 -> 1,
+// 0 -> 0, 128 -> NaN), on a random mask, column by column.
+TEST(BoundaryFromProbability, AgreesWithTheMaskBoundary) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> pick(0, 9);
+    Mask m(23, 17, Mask::kTraversable);
+    cv::Mat p(17, 23, CV_32FC1);
+    for (int r = 0; r < m.height; ++r) {
+        for (int c = 0; c < m.width; ++c) {
+            const int v = pick(rng);
+            const std::uint8_t label =
+                v < 7 ? Mask::kTraversable : (v < 9 ? Mask::kObstacle : Mask::kUnknown);
+            m.at(r, c) = label;
+            p.at<float>(r, c) = label == Mask::kTraversable ? 0.9f
+                                : label == Mask::kObstacle
+                                    ? 0.1f
+                                    : std::numeric_limits<float>::quiet_NaN();
+        }
+    }
+    const auto want = boundary_from_mask(m);
+    const auto got = boundary_from_probability(p);
+    ASSERT_EQ(got.size(), want.size());
+    int finite = 0;
+    for (std::size_t c = 0; c < want.size(); ++c) {
+        if (std::isnan(want[c])) {
+            EXPECT_TRUE(std::isnan(got[c])) << c;
+        } else {
+            EXPECT_EQ(got[c], want[c]) << c;
+            ++finite;
+        }
+    }
+    EXPECT_GT(finite, 5);
+}
+
+TEST(BoundaryFromProbability, ThresholdAndBadInput) {
+    cv::Mat p(4, 2, CV_32FC1, cv::Scalar(0.6f));
+    p.at<float>(1, 0) = 0.4f;
+    const auto b = boundary_from_probability(p, 0.5f);
+    EXPECT_EQ(b[0], 1.0f);
+    EXPECT_TRUE(std::isnan(b[1]));
+    EXPECT_EQ(boundary_from_probability(p, 0.7f)[1], 3.0f);
+    EXPECT_THROW(boundary_from_probability(cv::Mat()), std::invalid_argument);
+    EXPECT_THROW(boundary_from_probability(cv::Mat(2, 2, CV_8UC1)), std::invalid_argument);
 }
 
 }  // namespace
