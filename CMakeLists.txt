@@ -32,8 +32,8 @@ find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # k-d trees for the kNN
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)      # SVM with probabilities (DCT classifier)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 
-# Modules, in the order of DESIGN.md (each uses only modules above it; pipeline does no I/O,
-# so it does not use io).
+# Modules, each using only modules above it. pipeline composes the algorithms and does no I/O;
+# io, after it, reads and writes every format, the models and metrics of pipeline included.
 add_subdirectory(src/core)
 add_subdirectory(src/camera)
 add_subdirectory(src/features)
@@ -44,8 +44,8 @@ add_subdirectory(src/mapping)
 add_subdirectory(src/localization)
 add_subdirectory(src/planning)
 add_subdirectory(src/sim)
-add_subdirectory(src/io)
 add_subdirectory(src/pipeline)
+add_subdirectory(src/io)        # every file format, pipeline's models and metrics included
 add_subdirectory(src/drive)  # closed-loop driving in the simulator (uses pipeline)
 add_subdirectory(apps/monoscan)
 

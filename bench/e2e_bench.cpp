@@ -17,7 +17,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "../apps/monoscan/model_convert.hpp"
+#include "io/pixellaser_model.hpp"
 #include "io/dataset.hpp"
 #include "io/images.hpp"
 #include "io/model_file.hpp"
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
         pipeline::PixelLaserModel model;
         for (int i = 0; i < 5; ++i) {
             const auto t0 = Clock::now();
-            model = cli::load_model(model_path);
+            model = io::load_pixellaser_model(model_path);
             const pipeline::PixelLaserScanner ready(model, cam);
             load_ms.push_back(ms_since(t0));
         }

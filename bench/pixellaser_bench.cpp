@@ -22,7 +22,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "../apps/monoscan/model_convert.hpp"
+#include "io/pixellaser_model.hpp"
 #include "../tests/segment/synthetic_scene.hpp"
 #include "io/model_file.hpp"
 #include "pipeline/pixellaser.hpp"
@@ -212,9 +212,9 @@ void BM_PixelLaser_LoadModel20Frames(benchmark::State& state) {
     const std::filesystem::path path =
         std::filesystem::temp_directory_path() /
         ("monoscan_bench_model_" + std::to_string(std::random_device{}()) + ".yaml");
-    io::write_model_file(path, cli::to_model_file(f.model, "synthetic", "0:20", 20));
+    io::write_model_file(path, io::to_model_file(f.model, "synthetic", "0:20", 20));
     for (auto _ : state) {
-        const pipeline::PixelLaserModel m = cli::load_model(path);
+        const pipeline::PixelLaserModel m = io::load_pixellaser_model(path);
         const classify::KnnRatioClassifier clf(m.traversable, m.untraversable, m.dims, m.config.knn,
                                                *m.standardization);
         benchmark::DoNotOptimize(clf.dims());

@@ -13,7 +13,7 @@
 
 #include "commands.hpp"
 #include "io/text.hpp"
-#include "pixellaser_jobs.hpp"
+#include "jobs.hpp"
 
 namespace monoscan::cli {
 namespace {
@@ -110,6 +110,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
     EvalOptions eo;
     eo.dataset = test;
     eo.scans = so.out;
+    eo.model = to.out;
     eo.json = o.out / "metrics.json";
     const EvalReport er = run_eval(eo, quiet);
     print_metrics(std::cout, er.metrics);

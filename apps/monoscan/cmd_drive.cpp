@@ -24,10 +24,10 @@
 #include "io/atomic_file.hpp"
 #include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
+#include "io/pixellaser_model.hpp"
 #include "io/progress.hpp"
 #include "io/world_yaml.hpp"
-#include "model_convert.hpp"
-#include "pixellaser_jobs.hpp"
+#include "jobs.hpp"
 #include "sim/builtin_worlds.hpp"
 #include "sim/renderer.hpp"
 
@@ -149,7 +149,7 @@ void run_drive(const DriveOptions& o, const GlobalOptions& global) {
     CameraModel camera = world.camera;
     std::optional<pipeline::PixelLaserModel> model;
     if (o.scans == "camera") {
-        model = load_model(o.model);
+        model = io::load_pixellaser_model(o.model);
         if (model->image_width > 0 &&
             (model->image_width != camera.width || model->image_height != camera.height))
             camera = drive::scaled_camera(camera, model->image_width, model->image_height);

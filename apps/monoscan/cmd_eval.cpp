@@ -2,11 +2,155 @@
 
 #include <iostream>
 #include <memory>
+#include <mutex>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include "commands.hpp"
-#include "pixellaser_jobs.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/eval_pictures.hpp"
+#include "io/frame_data.hpp"
+#include "io/frame_labels.hpp"
+#include "io/metrics_json.hpp"
+#include "io/progress.hpp"
+#include "io/scan_sequence.hpp"
+#include "io/scans_jsonl.hpp"
+#include "jobs.hpp"
+#include "pipeline/patch_evaluation.hpp"
 
 namespace monoscan::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The beams of a scan index the truth by image column, so a scan of images of another width
+// would be scored against the wrong columns without any error. `monoscan scan` lays its beams
+// out with scan::beam_columns, whose first and last beams sit on the rightmost and the leftmost
+// of evenly spaced columns whatever the lens: the scan's must sit there on the dataset's images.
+void check_beams_fit_the_images(const std::vector<int>& columns, const CameraModel& camera,
+                                const std::string& file, int line, const std::string& where) {
+    if (columns.empty()) throw Error(file, line, where + "the scan has no beams");
+    const std::vector<int> expected =
+        scan::beam_columns(camera, static_cast<int>(columns.size()), 0).columns;
+    if (columns.front() != expected.front() || columns.back() != expected.back()) {
+        throw Error(file, line,
+                    where + "its " + std::to_string(columns.size()) + " beams span image columns " +
+                        std::to_string(columns.front()) + ".." + std::to_string(columns.back()) +
+                        ", but on the dataset's " + std::to_string(camera.width) +
+                        "-pixel-wide images they would span " + std::to_string(expected.front()) +
+                        ".." + std::to_string(expected.back()) +
+                        " (scanned from another dataset or image size?)");
+    }
+}
+
+// What one scanned frame adds to the metrics.
+struct FrameEval {
+    bool scored = false;  // the frame has labels
+    pipeline::FrameTruth truth;
+    std::vector<pipeline::PatchOutcome> patches;
+};
+
+}  // namespace
+
+EvalReport run_eval(const EvalOptions& o, bool quiet) {
+    const io::Dataset dataset = io::read_dataset(o.dataset);
+    const auto [first, last] =
+        io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
+    const fs::path scans_path = o.scans / "scans.jsonl";
+    if (!fs::exists(scans_path))
+        throw Error(scans_path.string(), 0, "no such file (run 'monoscan scan' first)");
+    const std::string scans_file = scans_path.string();
+    std::vector<io::ScanRecord> scans;
+    for (auto& s : io::read_scans_jsonl(scans_path))
+        if (s.frame >= first && s.frame < last) scans.push_back(std::move(s));
+    const CameraModel& cam = dataset.info.camera;
+    for (const auto& s : scans) {  // every check before any work
+        const std::string where = "frame " + std::to_string(s.frame) + ": ";
+        if (s.frame >= static_cast<int>(dataset.frames.size()))
+            throw Error(scans_file, s.line, where + "not in the dataset");
+        check_beams_fit_the_images(s.columns, cam, scans_file, s.line, where);
+        io::check_scan_is_of_frame(s, dataset.frames[static_cast<std::size_t>(s.frame)], scans_file,
+                                   (o.dataset / "frames.csv").string());
+    }
+    // With the model, each frame is scanned again with the scans' beam count, so that its
+    // patches are classified in the frame's own state (floor references), as the scan was.
+    std::optional<pipeline::PixelLaserModel> model;
+    if (!o.model.empty()) model = io::load_pixellaser_model(o.model);
+    const int beams = scans.empty() ? 0 : static_cast<int>(scans.front().columns.size());
+    tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
+        [&] { return make_scanner(*model, o.model, dataset, beams); });
+    if (model) scanners.local() = make_scanner(*model, o.model, dataset, beams);
+
+    EvalReport report;
+    report.json_path = o.json.empty() ? o.scans / "metrics.json" : o.json;
+    report.picture_dir = o.json.empty() ? o.scans : o.json.parent_path();
+    if (o.pictures) fs::create_directories(report.picture_dir / "overlays");
+    std::vector<FrameEval> frames(scans.size());
+    io::Progress progress("eval", scans.size(), quiet);
+    std::mutex progress_mutex;
+    tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
+        const io::ScanRecord& s = scans[k];
+        const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
+        FrameEval& f = frames[k];
+        f.truth = io::load_frame_labels(dataset, rec);
+        f.scored = f.truth.known;
+        if (f.scored && (model || o.pictures)) {
+            const cv::Mat image = io::load_frame_image(dataset, rec);
+            std::vector<cv::Rect> wrong;
+            if (model) {
+                auto& scanner = *scanners.local();
+                scanner.scan(image, rec.stamp);
+                const int size = scanner.config().search.patch_size;
+                bool around_truth = false;
+                for (const auto& p : pipeline::evaluation_patches(
+                         f.truth, cam.width, cam.height, size, scanner.config().patches_per_group,
+                         s.frame, around_truth)) {
+                    const auto label = pipeline::true_patch_label(f.truth, p.x, p.y, size);
+                    if (!label) continue;
+                    const bool predicted = scanner.patch_traversable(p.x, p.y);
+                    f.patches.push_back({*label, predicted});
+                    if (*label != predicted) wrong.emplace_back(p.x, p.y, size, size);
+                }
+            }
+            if (o.pictures)
+                io::write_image_atomic(
+                    report.picture_dir / "overlays" / io::frame_file_name(s.frame, ".png"),
+                    io::eval_overlay(image, f.truth.columns.boundary_row, s.columns, s.boundary,
+                                     wrong));
+        }
+        const std::lock_guard lock(progress_mutex);
+        progress.tick();
+    });
+    progress.finish();
+
+    pipeline::EvaluationConfig config;
+    config.range_max_m = dataset.info.range_max_m;
+    config.missed_row_px = pipeline::search_region_top(cam);
+    pipeline::ScanEvaluator evaluator(config);
+    for (std::size_t k = 0; k < scans.size(); ++k) {  // in frame order: the same sums each run
+        if (!frames[k].scored) continue;
+        const io::ScanRecord& s = scans[k];
+        const auto& truth = frames[k].truth.columns;
+        try {
+            evaluator.add_frame({s.columns, s.boundary, s.raw_boundary, s.scan.ranges,
+                                 truth.boundary_row, truth.floor_range_m, truth.thin});
+        } catch (const std::invalid_argument& e) {
+            throw Error(scans_file, s.line, "frame " + std::to_string(s.frame) + ": " + e.what());
+        }
+        evaluator.add_patches(frames[k].patches);
+    }
+    report.result = evaluator.result();
+    if (report.result.frames == 0)
+        throw Error(scans_file, 0,
+                    "no scanned frame in the selection has ground truth (for frames "
+                    "without it, scan --pictures shows what was found)");
+    report.metrics = io::metrics_json(report.result, config, dataset.root, o.scans);
+    io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
+    if (o.pictures) io::write_error_histograms(report.result, report.picture_dir);
+    return report;
+}
 
 void register_eval(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
@@ -16,6 +160,9 @@ void register_eval(CLI::App& app, const GlobalOptions& global) {
     auto o = std::make_shared<EvalOptions>();
     cmd->add_option("--dataset", o->dataset, "dataset folder with masks or truth")->required();
     cmd->add_option("--scans", o->scans, "folder written by 'monoscan scan'")->required();
+    cmd->add_option("--model", o->model,
+                    "the model the scans were made with: also classify PixelLaser 2.1's patch "
+                    "sample of each frame (patch accuracy and confusion; scans each frame again)");
     cmd->add_option("--frames", o->frames, "frames A:B to evaluate (default: all scanned)");
     cmd->add_option("--json", o->json, "metrics file (default: <scans>/metrics.json)");
     auto no_pictures = std::make_shared<bool>(false);

@@ -5,9 +5,62 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pixellaser_jobs.hpp"
+#include "core/error.hpp"
+#include "io/frame_labels.hpp"
+#include "io/progress.hpp"
+#include "jobs.hpp"
 
 namespace monoscan::cli {
+
+pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quiet) {
+    const std::vector<features::Feature> given = o.features.empty()
+                                                     ? std::vector<features::Feature>{}
+                                                     : parse_features_option(o.features).features;
+    const io::Dataset dataset = io::read_dataset(o.dataset);
+    const int n = static_cast<int>(dataset.frames.size());
+    if (n < 2 && (o.frames.empty() || o.test_frames.empty()))
+        throw Error((dataset.root / "frames.csv").string(), 0,
+                    "the feature study needs at least 2 frames");
+    const auto train =
+        o.frames.empty() ? std::pair<int, int>{0, n / 2} : io::parse_frame_range(o.frames, n);
+    std::pair<int, int> test;
+    if (!o.test_frames.empty())
+        test = io::parse_frame_range(o.test_frames, n);
+    else if (train.second < n)
+        test = {train.second, n};
+    else if (train.first > 0)
+        test = {0, train.first};
+    else
+        throw UsageError("--frames covers every frame: give --test-frames");
+    const auto train_frames = io::load_labelled_frames(dataset, train.first, train.second, quiet);
+    const auto test_frames = io::load_labelled_frames(dataset, test.first, test.second, quiet);
+    pipeline::PixelLaserConfig config;
+    config.features.hsv_smoothing = o.hsv_smoothing;
+    // One tick per candidate set's search study, on each side of the augmentation choice.
+    io::Progress progress("feature study",
+                          (o.augment_gain == 1.0 ? 1 : 2) * pipeline::FeatureStudy::kForwardStarts,
+                          quiet);
+    try {
+        pipeline::FeatureStudy study = pipeline::feature_study_choosing_augmentation(
+            train_frames, test_frames, config, o.augment_gain, o.seed, given,
+            [&progress] { progress.tick(); });
+        study.floor_reference_rows = o.floor_rows;
+        study.beam_edges = o.beam_edges;
+        study.grow_floor_references = o.grow_references;
+        return study;
+    } catch (const std::invalid_argument& e) {
+        throw Error((dataset.root / "frames.csv").string(), 0,
+                    std::string("feature study: ") + e.what());
+    }
+}
+
+std::string suggested_features(const pipeline::FeatureStudy& study) {
+    const auto set = study.suggested_features();
+    std::string text;
+    for (std::size_t i = 0; i < set.size(); ++i)
+        text += (i ? "," : "") + std::string(features::feature_name(set[i]));
+    return text;
+}
 
 void register_features(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(

@@ -1,16 +1,95 @@
 // `monoscan scan`: turn a dataset's images into range scans with a trained model
 
+#include <chrono>
 #include <iostream>
 #include <memory>
+#include <mutex>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include "commands.hpp"
-#include "pixellaser_jobs.hpp"
+#include "core/statistics.hpp"
+#include "io/atomic_file.hpp"
+#include "io/carmen.hpp"
+#include "io/frame_data.hpp"
+#include "io/plots.hpp"
+#include "io/progress.hpp"
+#include "io/scans_jsonl.hpp"
+#include "jobs.hpp"
 
 namespace monoscan::cli {
+namespace fs = std::filesystem;
+
+ScanReport run_scan(const ScanOptions& o, bool quiet) {
+    const int columns = parse_columns(o.columns);
+    const pipeline::PixelLaserModel model = io::load_pixellaser_model(o.model);
+    const io::Dataset dataset = io::read_dataset(o.dataset);
+    const auto [first, last] =
+        io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
+    // One scanner per thread (a scanner keeps per-frame buffers); the first one made here, so
+    // that a model that does not fit the dataset is refused before any work.
+    auto checked = make_scanner(model, o.model, dataset, columns);
+    tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
+        [&] { return make_scanner(model, o.model, dataset, columns); });
+    scanners.local() = std::move(checked);
+
+    // Frames are independent: each is scanned on any core, into its own slot.
+    const auto count = static_cast<std::size_t>(last - first);
+    std::vector<io::ScanRecord> records(count);
+    std::vector<double> times_ms(count);
+    if (o.pictures) fs::create_directories(o.out / "pictures");
+    io::Progress progress("scan", count, quiet);
+    std::mutex progress_mutex;
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+        const int i = first + static_cast<int>(k);
+        const auto& rec = dataset.frames[static_cast<std::size_t>(i)];
+        const cv::Mat bgr = io::load_frame_image(dataset, rec);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto& result = scanners.local()->scan(bgr, rec.stamp);
+        times_ms[k] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        io::ScanRecord& sr = records[k];
+        sr.frame = i;
+        sr.scan = result.scan;
+        sr.scan.stamp = rec.stamp;
+        sr.columns = result.boundary.columns;
+        sr.boundary = result.boundary.rows;
+        sr.raw_boundary = result.boundary.raw_rows;
+        if (o.pictures)
+            io::write_image_atomic(o.out / "pictures" / io::frame_file_name(i, ".png"),
+                                   io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan));
+        const std::lock_guard lock(progress_mutex);
+        progress.tick();
+    });
+    progress.finish();
+
+    io::CarmenLog log;  // the writer puts the beams in CARMEN's counter-clockwise order
+    for (std::size_t k = 0; k < count; ++k) {
+        const auto& rec = dataset.frames[static_cast<std::size_t>(records[k].frame)];
+        io::CarmenLaser laser;
+        laser.scan = records[k].scan;
+        const Pose2 pose = rec.gt_pose ? *rec.gt_pose : rec.odom.value_or(Pose2{});
+        laser.laser_pose = pose;
+        laser.robot_pose = rec.odom.value_or(pose);
+        laser.host = "monoscan";
+        laser.logger_timestamp = rec.stamp;
+        log.lasers.push_back(laser);
+    }
+    io::write_scans_jsonl(o.out / "scans.jsonl", records);
+    io::write_carmen(o.out / "scans.carmen", log);
+
+    ScanReport r;
+    r.frames = last - first;
+    r.beams = records.empty() ? 0 : records.front().scan.size();
+    r.median_ms_per_frame = median(times_ms);
+    return r;
+}
 
 void register_scan(CLI::App& app, const GlobalOptions& global) {
-    auto* cmd = app.add_subcommand(
-        "scan", "turn images into range scans (scans.jsonl, scans.carmen, patches.jsonl)");
+    auto* cmd =
+        app.add_subcommand("scan", "turn images into range scans (scans.jsonl, scans.carmen)");
     auto o = std::make_shared<ScanOptions>();
     cmd->add_option("--model", o->model, "model file from 'monoscan train'")->required();
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();

@@ -4,9 +4,65 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "pixellaser_jobs.hpp"
+#include "core/error.hpp"
+#include "io/frame_labels.hpp"
+#include "jobs.hpp"
 
 namespace monoscan::cli {
+namespace fs = std::filesystem;
+using pipeline::PixelLaserModel;
+
+TrainReport run_train(const TrainOptions& o, bool quiet) {
+    if (o.method != "knn")
+        throw UsageError("--method '" + o.method + "' is not available (available: knn)");
+    const io::Dataset dataset = io::read_dataset(o.dataset);
+    const auto [first, last] =
+        io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
+    pipeline::PixelLaserConfig config;
+    config.features = parse_features_option(o.features);
+    config.features.hsv_smoothing = o.hsv_smoothing;
+    config.knn.neighbors = o.neighbors;
+    config.knn.threshold = o.threshold;
+    config.search.confirm_patches = o.confirm_patches;
+    config.search.snap_radius_px = o.snap_radius_px;
+    config.search.snap_edge = segment::parse_snap_edge(o.snap_edge);  // CLI11 checked it
+    config.search.thin_min_contrast = o.thin_contrast;
+    config.search.side_min_contrast = o.side_contrast;
+    config.search.floor_reference_rows = o.floor_rows;
+    config.search.beam_edges = o.beam_edges;
+    config.search.grow_floor_references = o.grow_references;
+    config.augment_gain = o.augment_gain;
+    config.augment_keep_noise = o.augment_keep_noise;
+    config.scan.range_min_m = dataset.info.range_min_m;
+    config.scan.range_max_m = dataset.info.range_max_m;
+    try {
+        config.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const auto frames = io::load_labelled_frames(dataset, first, last, quiet);
+    PixelLaserModel model;
+    try {
+        model = pipeline::train_pixellaser(frames, config, o.seed);
+    } catch (const std::invalid_argument& e) {
+        throw Error((dataset.root / "frames.csv").string(), 0,
+                    "cannot train on frames " + std::to_string(first) + ":" + std::to_string(last) +
+                        ": " + e.what());
+    }
+    // The dataset by its folder's name: a model file names no path of the machine it was made on.
+    fs::path folder = fs::absolute(o.dataset).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();  // "dir/" -> "dir"
+    const std::string dataset_name = folder.filename().string();
+    io::write_model_file(
+        o.out, io::to_model_file(model, dataset_name,
+                                 std::to_string(first) + ":" + std::to_string(last), last - first));
+    TrainReport r;
+    r.frames = last - first;
+    r.traversable = model.traversable.size() / static_cast<std::size_t>(model.dims);
+    r.untraversable = model.untraversable.size() / static_cast<std::size_t>(model.dims);
+    r.file_bytes = fs::file_size(o.out);
+    return r;
+}
 
 void register_train(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(

@@ -16,6 +16,7 @@ namespace monoscan::cli {
 /// Options shared by every subcommand.
 struct GlobalOptions {
     bool quiet = false;  ///< no progress bars
+    int threads = 0;     ///< cores the frame loops may use (0 = all)
 };
 
 /// Arguments that parse but do not make sense together (exit code 2).

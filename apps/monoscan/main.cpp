@@ -2,6 +2,9 @@
 
 #include <iostream>
 
+#include <memory>
+
+#include <tbb/global_control.h>
 #include <opencv2/core.hpp>
 
 #include "commands.hpp"
@@ -21,6 +24,17 @@ int main(int argc, char** argv) {
     app.fallthrough();
     GlobalOptions global;
     app.add_flag("-q,--quiet", global.quiet, "No progress bars");
+    // Frames are independent, so scan and eval spread them over the cores; the output is the
+    // same for any count.
+    std::unique_ptr<tbb::global_control> thread_limit;
+    app.add_option("--threads", global.threads, "cores to use (0 = all)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 1024))
+        ->each([&thread_limit](const std::string& n) {
+            if (std::stoi(n) > 0)
+                thread_limit = std::make_unique<tbb::global_control>(
+                    tbb::global_control::max_allowed_parallelism, std::stoul(n));
+        });
 
     register_sim(app, global);
     register_train(app, global);

@@ -44,6 +44,8 @@ void check_record(const ScanRecord& r) {
     if (!r.scan.sigmas.empty() && r.scan.sigmas.size() != r.scan.ranges.size())
         fail("sigmas and ranges differ in length");
     if (r.columns.size() != r.boundary.size()) fail("columns and boundary differ in length");
+    if (!r.raw_boundary.empty() && r.raw_boundary.size() != r.boundary.size())
+        fail("raw_boundary and boundary differ in length");
     if (!r.columns.empty() && r.columns.size() != r.scan.ranges.size())
         fail("columns must list one image column per beam");
     for (double v : {r.scan.stamp, r.scan.angle_min, r.scan.angle_increment, r.scan.range_min,
@@ -93,8 +95,8 @@ const json& array_field(const json& object, const char* key, const Where& at) {
 
 ScanRecord parse_record(const json& object, const Where& at) {
     static const std::set<std::string> known{
-        "frame",     "stamp",  "angle_min", "angle_increment", "range_min",
-        "range_max", "ranges", "sigmas",    "columns",         "boundary"};
+        "frame",  "stamp",  "angle_min", "angle_increment", "range_min",   "range_max",
+        "ranges", "sigmas", "columns",   "boundary",        "raw_boundary"};
     if (!object.is_object()) bad(at, "expected a JSON object");
     for (const auto& item : object.items())
         if (known.count(item.key()) == 0) bad(at, "unknown field '" + item.key() + "'");
@@ -141,13 +143,23 @@ ScanRecord parse_record(const json& object, const Where& at) {
     if (!columns.empty() && columns.size() != ranges.size())
         bad(at, "columns has " + std::to_string(columns.size()) + " values, ranges " +
                     std::to_string(ranges.size()) + " (one column per beam)");
-    for (std::size_t i = 0; i < boundary.size(); ++i) {
-        if (boundary[i].is_null()) {
-            r.boundary.push_back(NAN);
-        } else {
-            r.boundary.push_back(static_cast<float>(
-                finite_number(boundary[i], "boundary[" + std::to_string(i) + "]", at)));
+    const auto rows = [&](const json& values, const char* key, std::vector<float>& out) {
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (values[i].is_null()) {
+                out.push_back(NAN);
+            } else {
+                out.push_back(static_cast<float>(finite_number(
+                    values[i], std::string(key) + "[" + std::to_string(i) + "]", at)));
+            }
         }
+    };
+    rows(boundary, "boundary", r.boundary);
+    if (object.contains("raw_boundary")) {
+        const json& raw = array_field(object, "raw_boundary", at);
+        if (raw.size() != boundary.size())
+            bad(at, "raw_boundary has " + std::to_string(raw.size()) + " values, boundary " +
+                        std::to_string(boundary.size()));
+        rows(raw, "raw_boundary", r.raw_boundary);
     }
     return r;
 }
@@ -171,12 +183,18 @@ void write_scans_jsonl(const fs::path& path, const std::vector<ScanRecord>& scan
             ranges.push_back(beam_value(r.scan.ranges[i], "ranges", i));
         for (std::size_t i = 0; i < r.scan.sigmas.size(); ++i)
             sigmas.push_back(beam_value(r.scan.sigmas[i], "sigmas", i));
-        for (float b : r.boundary)
-            boundary.push_back(std::isfinite(b) ? json(shortest(b)) : json(nullptr));
+        const auto rows = [](const std::vector<float>& values) {
+            json out = json::array();
+            for (float b : values)
+                out.push_back(std::isfinite(b) ? json(shortest(b)) : json(nullptr));
+            return out;
+        };
+        boundary = rows(r.boundary);
         line["ranges"] = ranges;
         line["sigmas"] = sigmas;
         line["columns"] = r.columns;
         line["boundary"] = boundary;
+        if (!r.raw_boundary.empty()) line["raw_boundary"] = rows(r.raw_boundary);
         text += line.dump();
         text += '\n';
     }

@@ -16,7 +16,10 @@ struct ScanRecord {
     RangeScan scan;               ///< scan.stamp is the frame's stamp
     std::vector<int> columns;     ///< image columns used, one per beam
     std::vector<float> boundary;  ///< boundary image row per column; NaN = none
-    int line = 0;                 ///< read_scans_jsonl: the record's line in the file (not written)
+    /// Per beam, the classifier's row before edge snapping (`raw_boundary`, written when not
+    /// empty: eval reports the boundary error before snapping from it); NaN = none.
+    std::vector<float> raw_boundary;
+    int line = 0;  ///< read_scans_jsonl: the record's line in the file (not written)
 };
 
 void write_scans_jsonl(const std::filesystem::path& path, const std::vector<ScanRecord>& scans);

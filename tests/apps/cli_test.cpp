@@ -48,7 +48,7 @@ class Cli : public ::testing::Test {
     static fs::path data() { return root() / "lab"; }
     static fs::path model() { return root() / "model.yaml"; }
     /// `monoscan scan` of the fixture's frames 3:5 with `model`; returns the contents of the
-    /// scan folder's `file` (e.g. scans.jsonl, patches.jsonl).
+    /// scan folder's `file` (e.g. scans.jsonl).
     static std::string scan_output(const fs::path& model, const std::string& file) {
         const fs::path out = work_dir() / ("scans-" + model.stem().string());
         const CmdResult r = run("scan --model '" + model.string() + "' --dataset '" +
@@ -146,8 +146,9 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
         run("scan --model '" + model().string() + "' --dataset '" + data().string() +
             "' --frames 3:6 --columns 16 --out '" + scans.string() + "'");
     ASSERT_EQ(scan.code, 0) << scan.err;
-    for (const char* f : {"scans.jsonl", "scans.carmen", "patches.jsonl"})
-        EXPECT_TRUE(fs::exists(scans / f)) << f;
+    for (const char* f : {"scans.jsonl", "scans.carmen"}) EXPECT_TRUE(fs::exists(scans / f)) << f;
+    // scan writes scans only: nothing derived from the dataset's ground truth.
+    EXPECT_EQ(std::distance(fs::directory_iterator(scans), fs::directory_iterator{}), 2);
     std::ifstream jsonl(scans / "scans.jsonl");
     std::string line;
     int records = 0;
@@ -155,14 +156,16 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
         const auto j = nlohmann::json::parse(line);
         EXPECT_EQ(j.at("ranges").size(), 16u);
         EXPECT_EQ(j.at("columns").size(), 16u);
+        EXPECT_EQ(j.at("raw_boundary").size(), 16u);  // eval's error before snapping
         ++records;
     }
     EXPECT_EQ(records, 3);
     EXPECT_NE(slurp(scans / "scans.carmen").find("FLASER 16 "), std::string::npos);
 
     const fs::path json = work_dir() / "eval" / "metrics.json";
-    const CmdResult eval = run("eval --dataset '" + data().string() + "' --scans '" +
-                               scans.string() + "' --json '" + json.string() + "'");
+    const CmdResult eval =
+        run("eval --dataset '" + data().string() + "' --scans '" + scans.string() + "' --model '" +
+            model().string() + "' --json '" + json.string() + "'");
     ASSERT_EQ(eval.code, 0) << eval.err;
     EXPECT_NE(eval.out.find("boundary error"), std::string::npos);
     const auto m = nlohmann::json::parse(slurp(json));
@@ -190,6 +193,23 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_boundary_px.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "histogram_range_m.png"));
     EXPECT_TRUE(fs::exists(json.parent_path() / "overlays" / "000003.png"));
+
+    // Frames are spread over the cores; on one core the scans and metrics are the same bytes.
+    const fs::path serial = work_dir() / "scans-serial";
+    const CmdResult one_core =
+        run("--threads 1 scan --model '" + model().string() + "' --dataset '" + data().string() +
+            "' --frames 3:6 --columns 16 --out '" + serial.string() + "'");
+    ASSERT_EQ(one_core.code, 0) << one_core.err;
+    EXPECT_EQ(slurp(serial / "scans.jsonl"), slurp(scans / "scans.jsonl"));
+    EXPECT_EQ(slurp(serial / "scans.carmen"), slurp(scans / "scans.carmen"));
+    // Without the model, eval scores boundaries and ranges only: no patch metrics.
+    const CmdResult no_model = run("--threads 1 eval --dataset '" + data().string() +
+                                   "' --scans '" + serial.string() + "' --no-pictures");
+    ASSERT_EQ(no_model.code, 0) << no_model.err;
+    const auto n = nlohmann::json::parse(slurp(serial / "metrics.json"));
+    EXPECT_TRUE(n.at("patch_accuracy").is_null());
+    EXPECT_EQ(n.at("boundary_px_mean"), m.at("boundary_px_mean"));
+    EXPECT_EQ(n.at("boundary_px_raw_mean"), m.at("boundary_px_raw_mean"));
 }
 
 TEST_F(Cli, ScanPicturesShowTheBoundaryAndTheScan) {
@@ -337,8 +357,8 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
     // train records --hsv-smoothing; a model file without the setting (written before it
     // existed) was trained per pixel and must be read so: its scan equals the one of a model
     // trained with --hsv-smoothing 1, and differs from the default smoothing's.
-    const auto scores = [](const fs::path& model) {  // the patch scores of a 2-frame scan
-        return scan_output(model, "patches.jsonl");
+    const auto scores = [](const fs::path& model) {  // a 2-frame scan, raw rows included
+        return scan_output(model, "scans.jsonl");
     };
     const std::string features = "--features hue_mean,saturation_mean,saturation_var";
     const fs::path per_pixel =

@@ -1,7 +1,8 @@
 #pragma once
 // The bodies of the PixelLaser commands (train, scan, eval, features) as functions, so that
-// `monoscan demo` runs exactly what the commands run, without spawning processes. Each reads
-// and writes files (this is the CLI layer); the algorithms live in pipeline/.
+// `monoscan demo` runs exactly what the commands run, without spawning processes. Each is
+// defined in its command's file (run_scan in cmd_scan.cpp, ...) and orchestrates: io reads and
+// writes, pipeline computes. The terminal tables are in reporting.cpp.
 //
 // Errors: bad input throws monoscan::Error naming the file; wrong argument combinations throw
 // cli::UsageError.
@@ -9,36 +10,20 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "core/mask.hpp"
 #include "io/dataset.hpp"
 #include "io/model_file.hpp"
-#include "model_convert.hpp"
+#include "io/pixellaser_model.hpp"
 #include "pipeline/evaluation.hpp"
 #include "pipeline/pixellaser.hpp"
 
 namespace monoscan::cli {
-
-// ---- ground truth of a frame ----------------------------------------------------------------
-
-/// What a frame's labels say: per-column boundary and range (truth CSV, else derived from the
-/// mask) and the mask when there is one.
-struct FrameTruth {
-    bool known = false;  ///< false: the frame has neither truth CSV nor mask
-    pipeline::ColumnReference columns;
-    std::optional<Mask> mask;
-};
-FrameTruth load_frame_truth(const io::Dataset& dataset, const io::FrameRecord& frame);
-
-/// Frames [first, last) as training frames (image + true boundary). Throws monoscan::Error
-/// naming frames.csv when a frame has no labels.
-std::vector<pipeline::LabelledFrame> load_labelled_frames(const io::Dataset& dataset, int first,
-                                                          int last, bool quiet);
 
 // ---- commands -------------------------------------------------------------------------------
 
@@ -87,7 +72,10 @@ ScanReport run_scan(const ScanOptions& options, bool quiet);
 
 struct EvalOptions {
     std::filesystem::path dataset;
-    std::filesystem::path scans;  ///< folder with scans.jsonl (and patches.jsonl)
+    std::filesystem::path scans;  ///< folder with scans.jsonl
+    /// The model the scans were made with: eval then scans each frame again and classifies
+    /// PixelLaser 2.1's patch sample (patch accuracy, confusion); "" = boundary and range only.
+    std::filesystem::path model;
     std::string frames;
     std::filesystem::path json;  ///< "" = <scans>/metrics.json
     bool pictures = true;        ///< histograms and overlays
@@ -127,5 +115,16 @@ std::string suggested_features(const pipeline::FeatureStudy& study);
 
 /// "N" or "all" (-> 0 = every column). Throws UsageError otherwise.
 int parse_columns(const std::string& text);
+/// --features text (FeatureSet::parse) or a UsageError naming the option.
+features::FeatureSet parse_features_option(const std::string& text);
+/// The dataset's camera, checked once before any work: a scanner needs floor rows below the
+/// horizon. Throws monoscan::Error naming dataset.yaml.
+void check_camera_sees_floor(const io::Dataset& dataset);
+/// A scanner for `model` on the dataset's camera with `columns` beams (0 = every column) and
+/// the dataset's range limits; checks the model's image size against the camera's. Throws
+/// monoscan::Error naming the model or dataset.yaml.
+std::unique_ptr<pipeline::PixelLaserScanner> make_scanner(pipeline::PixelLaserModel model,
+                                                          const std::filesystem::path& model_path,
+                                                          const io::Dataset& dataset, int columns);
 
 }  // namespace monoscan::cli

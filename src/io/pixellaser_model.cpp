@@ -1,24 +1,18 @@
-#pragma once
-// Model files <-> PixelLaserModel: which key in a model file's `settings` is which field of
-// PixelLaserConfig, and the checks that a file fits the model it describes. Header-only so
-// that the CLI and the end-to-end benchmark share it (io knows the file format, pipeline the
-// model; neither depends on the other).
+#include "io/pixellaser_model.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/model_file.hpp"
 #include "io/text.hpp"
-#include "pipeline/pixellaser.hpp"
 
-namespace monoscan::cli {
-namespace model_detail {
+namespace monoscan::io {
 using pipeline::PixelLaserModel;
-namespace fs = std::filesystem;
+
+namespace {
 
 // ---- settings table: every field of PixelLaserConfig, by a stable key ----------------------
 
@@ -29,21 +23,21 @@ struct SettingField {
 };
 
 template <typename Ref>
-inline SettingField int_field(const char* key, Ref ref) {
+SettingField int_field(const char* key, Ref ref) {
     return {key, [ref](PixelLaserModel& m) { return std::to_string(ref(m)); },
             [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
-                ref(m) = static_cast<int>(io::parse_integer(v, f, line, key));
+                ref(m) = static_cast<int>(parse_integer(v, f, line, key));
             }};
 }
 template <typename Ref>
-inline SettingField double_field(const char* key, Ref ref) {
-    return {key, [ref](PixelLaserModel& m) { return io::format_number(ref(m)); },
+SettingField double_field(const char* key, Ref ref) {
+    return {key, [ref](PixelLaserModel& m) { return format_number(ref(m)); },
             [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
-                ref(m) = io::parse_finite(v, f, line, key);
+                ref(m) = parse_finite(v, f, line, key);
             }};
 }
 template <typename Ref>
-inline SettingField bool_field(const char* key, Ref ref) {
+SettingField bool_field(const char* key, Ref ref) {
     return {key, [ref](PixelLaserModel& m) { return std::string(ref(m) ? "true" : "false"); },
             [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
                 if (v != "true" && v != "false")
@@ -54,7 +48,7 @@ inline SettingField bool_field(const char* key, Ref ref) {
 }
 
 template <typename Ref>
-inline SettingField snap_edge_field(const char* key, Ref ref) {
+SettingField snap_edge_field(const char* key, Ref ref) {
     return {key, [ref](PixelLaserModel& m) { return std::string(segment::snap_edge_name(ref(m))); },
             [ref, key](PixelLaserModel& m, const std::string& v, const std::string& f, int line) {
                 try {
@@ -65,7 +59,7 @@ inline SettingField snap_edge_field(const char* key, Ref ref) {
             }};
 }
 
-inline const std::vector<SettingField>& setting_fields() {
+const std::vector<SettingField>& setting_fields() {
     using M = PixelLaserModel;
     static const std::vector<SettingField> fields = {
         int_field("image_width", [](M& m) -> int& { return m.image_width; }),
@@ -119,23 +113,17 @@ inline const std::vector<SettingField>& setting_fields() {
     return fields;
 }
 
-}  // namespace model_detail
+}  // namespace
 
-/// PixelLaserModel -> file contents (every setting of its config, its standardisation, its
-/// samples) with a note of the training data.
-/// File contents -> model: throws monoscan::Error(path, line, ...) on an unknown method or
-/// feature name, an unknown setting, a bad value, or a model that fails validation.
-using model_detail::PixelLaserModel;
-
-inline io::ModelFile to_model_file(const PixelLaserModel& model, const std::string& dataset,
-                                   const std::string& frames, int frame_count) {
+ModelFile to_model_file(const PixelLaserModel& model, const std::string& dataset,
+                        const std::string& frames, int frame_count) {
     model.validate();
-    io::ModelFile f;
+    ModelFile f;
     f.method = "knn";
     for (const auto feature : model.config.features.features)
         f.features.emplace_back(features::feature_name(feature));
     PixelLaserModel copy = model;
-    for (const auto& field : model_detail::setting_fields())
+    for (const auto& field : setting_fields())
         f.settings.push_back({field.key, field.get(copy), 0});
     // Record the standardisation the classifier will use, so the file states it exactly.
     const classify::Standardization st =
@@ -153,8 +141,7 @@ inline io::ModelFile to_model_file(const PixelLaserModel& model, const std::stri
     return f;
 }
 
-inline PixelLaserModel from_model_file(const io::ModelFile& file,
-                                       const std::filesystem::path& path) {
+PixelLaserModel from_model_file(const ModelFile& file, const std::filesystem::path& path) {
     const std::string p = path.string();
     if (file.method != "knn")
         throw Error(p, 0, "method '" + file.method + "' is not supported (knn)");
@@ -178,10 +165,9 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     // ... and without beam edges.
     m.config.search.beam_edges = false;
     for (const auto& s : file.settings) {
-        const auto& fields = model_detail::setting_fields();
-        const auto it =
-            std::find_if(fields.begin(), fields.end(),
-                         [&](const model_detail::SettingField& f) { return s.key == f.key; });
+        const auto& fields = setting_fields();
+        const auto it = std::find_if(fields.begin(), fields.end(),
+                                     [&](const SettingField& f) { return s.key == f.key; });
         if (it == fields.end()) throw Error(p, s.line, "unknown setting '" + s.key + "'");
         it->set(m, s.value, p, s.line);
     }
@@ -204,8 +190,8 @@ inline PixelLaserModel from_model_file(const io::ModelFile& file,
     return m;
 }
 
-inline PixelLaserModel load_model(const std::filesystem::path& path) {
-    return from_model_file(io::read_model_file(path), path);
+PixelLaserModel load_pixellaser_model(const std::filesystem::path& path) {
+    return from_model_file(read_model_file(path), path);
 }
 
-}  // namespace monoscan::cli
+}  // namespace monoscan::io

@@ -1,0 +1,25 @@
+#pragma once
+// The pictures `monoscan eval` writes: PixelLaser Fig. 5's two error histograms, and per frame
+// the found and true boundaries over the image with the misclassified patches tinted.
+
+#include <filesystem>
+#include <span>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "pipeline/evaluation.hpp"
+
+namespace monoscan::io {
+
+/// histogram_boundary_px.png and histogram_range_m.png in `dir`, written atomically.
+void write_error_histograms(const pipeline::EvaluationResult& result,
+                            const std::filesystem::path& dir);
+
+/// The frame with its true boundary (one row per image column), the found boundary (one row per
+/// beam at `columns`) and the patches in `wrong` tinted, with a legend when any is.
+cv::Mat eval_overlay(const cv::Mat& image, std::span<const float> true_rows,
+                     std::span<const int> columns, std::span<const float> found_rows,
+                     const std::vector<cv::Rect>& wrong);
+
+}  // namespace monoscan::io
