@@ -5,7 +5,8 @@ foreach(source ${MONOSCAN_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   string(REGEX REPLACE "_bench$" "" name ${name})
   add_executable(bench_${name} ${source})
-  target_link_libraries(bench_${name} PRIVATE monoscan::pipeline monoscan::io benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE monoscan::pipeline monoscan::localization
+                        monoscan::planning monoscan::io benchmark::benchmark)
   target_compile_definitions(bench_${name} PRIVATE
       MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
   monoscan_set_warnings(bench_${name})

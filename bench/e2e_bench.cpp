@@ -17,10 +17,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "io/pixellaser_model.hpp"
 #include "io/dataset.hpp"
 #include "io/images.hpp"
 #include "io/model_file.hpp"
+#include "io/pixellaser_model.hpp"
 #include "pipeline/pixellaser.hpp"
 
 namespace {

@@ -22,9 +22,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "io/pixellaser_model.hpp"
 #include "../tests/segment/synthetic_scene.hpp"
 #include "io/model_file.hpp"
+#include "io/pixellaser_model.hpp"
 #include "pipeline/pixellaser.hpp"
 
 namespace {

@@ -222,12 +222,14 @@ ModelFile read_model_file(const fs::path& path) {
     if (format != kModelFormat)
         fail(path, root["format"], "format is '" + format + "', expected '" + kModelFormat + "'");
     const auto version = scalar<int>(path, required(path, root, "version"), "version");
-    if (version != ModelFile::kVersion)
+    if (version < ModelFile::kOldestVersion || version > ModelFile::kVersion)
         fail(path, root["version"],
              "model file version " + std::to_string(version) + " is not supported (expected " +
+                 std::to_string(ModelFile::kOldestVersion) + " to " +
                  std::to_string(ModelFile::kVersion) + ")");
 
     ModelFile m;
+    m.version = version;
     m.method = scalar<std::string>(path, required(path, root, "method"), "method");
     const YAML::Node features = required(path, root, "features");
     if (!features.IsSequence() || features.size() == 0)

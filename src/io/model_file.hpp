@@ -7,7 +7,7 @@
 // class, so a 20-frame model (2 x 1280 x 6 floats) is about 85 kB.
 //
 //   format: monoscan-model
-//   version: 1
+//   version: 2
 //   method: knn
 //   features: [red_mean, red_var, ...]       # one name per dimension
 //   settings: {k: 10, threshold: 0.8, ...}   # flat map of scalars, kept as text
@@ -34,7 +34,13 @@ struct ModelSetting {
 };
 
 struct ModelFile {
-    static constexpr int kVersion = 1;
+    /// 2: every setting of the method is in the file, and none of a scan's options (beam count,
+    /// range limits: the dataset's, given when scanning). Version 1 files (settings that were
+    /// added later are absent, and a scan's options present) are read; what they mean is
+    /// io/pixellaser_model's migration.
+    static constexpr int kVersion = 2;
+    static constexpr int kOldestVersion = 1;
+    int version = kVersion;  ///< as read; written files are always kVersion
     std::string method = "knn";
     std::vector<std::string> features;          ///< one name per feature dimension
     std::vector<ModelSetting> settings;         ///< in file order; keys unique

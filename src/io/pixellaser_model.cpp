@@ -113,6 +113,27 @@ const std::vector<SettingField>& setting_fields() {
     return fields;
 }
 
+// A scan's options, not the model's: the beam count and range limits come with each scan
+// (the dataset's range limits, --columns), so a version 2 file does not hold them.
+bool is_scan_option(const std::string& key) {
+    return key == "search.columns" || key == "scan.range_min_m" || key == "scan.range_max_m";
+}
+
+// Version 1 files omit the settings added after they were written; each is what the code did
+// before the setting existed.
+void migrate_version_1(PixelLaserModel& m) {
+    m.config.features.hsv_smoothing = 1;                  // HSV of the unsmoothed frame
+    m.config.search.snap_edge = segment::SnapEdge::grey;  // snapped to grey-level edges
+    m.config.augment_keep_noise = false;       // darker copies' noise scaled down with the values
+    m.config.search.floor_reference_rows = 0;  // searched without floor references
+    m.config.search.beam_edges = false;        // ... and without beam edges
+    // The other rules beyond the paper, off, whatever today's defaults are.
+    m.config.search.thin_min_contrast = 0.0;
+    m.config.search.side_min_contrast = 0.0;
+    m.config.search.grow_floor_references = false;
+    m.config.augment_gain = 1.0;
+}
+
 }  // namespace
 
 ModelFile to_model_file(const PixelLaserModel& model, const std::string& dataset,
@@ -124,7 +145,7 @@ ModelFile to_model_file(const PixelLaserModel& model, const std::string& dataset
         f.features.emplace_back(features::feature_name(feature));
     PixelLaserModel copy = model;
     for (const auto& field : setting_fields())
-        f.settings.push_back({field.key, field.get(copy), 0});
+        if (!is_scan_option(field.key)) f.settings.push_back({field.key, field.get(copy), 0});
     // Record the standardisation the classifier will use, so the file states it exactly.
     const classify::Standardization st =
         model.standardization ? *model.standardization
@@ -154,23 +175,24 @@ PixelLaserModel from_model_file(const ModelFile& file, const std::filesystem::pa
             throw Error(p, 0, std::string("features: ") + e.what());
         }
     }
-    // Files from before the setting existed were trained on HSV of the unsmoothed frame.
-    m.config.features.hsv_smoothing = 1;
-    // ... and snapped to grey-level edges.
-    m.config.search.snap_edge = segment::SnapEdge::grey;
-    // ... and, with augment_gain, scaled their darker copies' noise down with the values.
-    m.config.augment_keep_noise = false;
-    // ... and searched without floor references.
-    m.config.search.floor_reference_rows = 0;
-    // ... and without beam edges.
-    m.config.search.beam_edges = false;
+    if (file.version == 1) migrate_version_1(m);
+    const auto& fields = setting_fields();
+    std::vector<bool> given(fields.size(), false);
     for (const auto& s : file.settings) {
-        const auto& fields = setting_fields();
         const auto it = std::find_if(fields.begin(), fields.end(),
                                      [&](const SettingField& f) { return s.key == f.key; });
-        if (it == fields.end()) throw Error(p, s.line, "unknown setting '" + s.key + "'");
+        if (it == fields.end() || (file.version >= 2 && is_scan_option(s.key)))
+            throw Error(p, s.line,
+                        "unknown setting '" + s.key + "'" +
+                            (it == fields.end() ? "" : " (a scan's option: the dataset gives it)"));
         it->set(m, s.value, p, s.line);
+        given[static_cast<std::size_t>(it - fields.begin())] = true;
     }
+    if (file.version >= 2)  // a version 2 file states every setting: nothing is assumed
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            if (!given[i] && !is_scan_option(fields[i].key))
+                throw Error(p, file.settings.empty() ? 0 : file.settings.front().line - 1,
+                            std::string("settings: '") + fields[i].key + "' is missing");
     m.dims = static_cast<int>(file.dims());
     m.traversable = file.traversable;
     m.untraversable = file.obstacle;

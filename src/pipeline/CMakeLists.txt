@@ -1,4 +1,4 @@
 monoscan_add_module(pipeline
   SOURCES pixellaser.cpp evaluation.cpp frame_truth.cpp patch_evaluation.cpp
-  PUBLIC_DEPS monoscan::scan monoscan::classify monoscan::camera monoscan::mapping monoscan::localization monoscan::planning monoscan::sim
+  PUBLIC_DEPS monoscan::scan monoscan::segment monoscan::classify monoscan::features monoscan::camera
   PRIVATE_DEPS TBB::tbb)

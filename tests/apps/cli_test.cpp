@@ -99,6 +99,16 @@ class Cli : public ::testing::Test {
         std::ofstream(out) << text;
         return {out, 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'))};
     }
+    /// `model` marked as a version 1 file, the version that read settings absent from the file
+    /// as what the code did before they existed (the migration in io/pixellaser_model).
+    static fs::path as_version_1(const fs::path& model) {
+        std::string text = slurp(model);
+        const std::size_t at = text.find("version: 2\n");
+        EXPECT_NE(at, std::string::npos);
+        if (at != std::string::npos) text.replace(at, 10, "version: 1");
+        std::ofstream(model) << text;
+        return model;
+    }
     /// Scanning with `model` fails (code 1) with one line naming the file, the line and what.
     static void expect_model_error(const std::pair<fs::path, int>& model, const std::string& what) {
         const CmdResult r =
@@ -118,7 +128,16 @@ class Cli : public ::testing::Test {
     static void expect_missing_setting_reads_as(const fs::path& file, const std::string& key,
                                                 const std::string& value, const std::string& off) {
         const std::string line = key + ": " + value;
-        const fs::path old_file = edit_setting(file, "  " + line + "\n", "", "old.yaml").first;
+        const fs::path old_file =
+            as_version_1(edit_setting(file, "  " + line + "\n", "", "old.yaml").first);
+        // A version 2 file states every setting: one without it is refused, naming it.
+        const fs::path v2 = edit_setting(file, "  " + line + "\n", "", "v2-missing.yaml").first;
+        const int settings_line = [&] {  // the line of `settings:`, where the setting belongs
+            const std::string text = slurp(v2);
+            return 1 + static_cast<int>(std::count(
+                           text.begin(), text.begin() + text.find("\nsettings:") + 1, '\n'));
+        }();
+        expect_model_error({v2, settings_line}, "settings: '" + key + "' is missing");
         const fs::path zero = edit_setting(file, line, key + ": " + off, "zero.yaml").first;
         EXPECT_EQ(scan_output(old_file, "scans.jsonl"), scan_output(zero, "scans.jsonl")) << key;
     }
@@ -366,8 +385,8 @@ TEST_F(Cli, HsvSmoothingIsRecordedInTheModel) {
             .file;
     const fs::path smoothed =
         train_recording("hsv5.yaml", features, "features.hsv_smoothing: 5").file;
-    const fs::path old_file =
-        edit_setting(per_pixel, "  features.hsv_smoothing: 1\n", "", "hsv-old.yaml").first;
+    const fs::path old_file = as_version_1(
+        edit_setting(per_pixel, "  features.hsv_smoothing: 1\n", "", "hsv-old.yaml").first);
     const std::string old_scores = scores(old_file);
     EXPECT_EQ(old_scores, scores(per_pixel));
     EXPECT_NE(old_scores, scores(smoothed));
@@ -436,8 +455,8 @@ TEST_F(Cli, SnapEdgeIsRecordedInTheModel) {
     const fs::path grey =
         train_recording("grey.yaml", "--snap-edge grey", "search.snap_edge: grey").file;
     // A file without the key (written before it existed) snapped to grey edges, and still does.
-    const fs::path old_file =
-        edit_setting(colour, "  search.snap_edge: colour\n", "", "snap-old.yaml").first;
+    const fs::path old_file = as_version_1(
+        edit_setting(colour, "  search.snap_edge: colour\n", "", "snap-old.yaml").first);
     const std::string grey_scans = scan_output(grey, "scans.jsonl");
     EXPECT_EQ(scan_output(old_file, "scans.jsonl"), grey_scans);
     EXPECT_NE(scan_output(colour, "scans.jsonl"), grey_scans);  // so the check above can fail

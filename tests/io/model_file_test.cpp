@@ -111,8 +111,8 @@ TEST_F(BadModelFile, GoodOneLoads) { EXPECT_NO_THROW(read_model_file(dir_ / "goo
 TEST_F(BadModelFile, MissingFile) { EXPECT_THROW(read_model_file(dir_ / "absent.yaml"), Error); }
 
 TEST_F(BadModelFile, WrongVersion) {
-    const auto msg = error_for(testing::replace_once(good_, "version: 1", "version: 2"));
-    EXPECT_NE(msg.find("version 2"), std::string::npos) << msg;
+    const auto msg = error_for(testing::replace_once(good_, "version: 2", "version: 3"));
+    EXPECT_NE(msg.find("version 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("bad.yaml:2:"), std::string::npos) << msg;
 }
 
