@@ -43,6 +43,7 @@ add_subdirectory(src/scan)
 add_subdirectory(src/mapping)
 add_subdirectory(src/localization)
 add_subdirectory(src/planning)
+add_subdirectory(src/slam)  # particle-filter SLAM and the CoreSLAM-style mapper
 add_subdirectory(src/sim)
 add_subdirectory(src/io)
 add_subdirectory(src/pipeline)

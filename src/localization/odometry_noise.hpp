@@ -25,3 +25,24 @@ std::vector<Pose2> noisy_odometry(const std::vector<Pose2>& reference, const Odo
                                   std::uint64_t seed);
 
 }  // namespace monoscan::localization
+
+namespace monoscan::localization {
+
+/// The rotate-translate-rotate noise model of the SLAM benchmarks (standard deviations, as in
+/// the SLAM issue): each step between consecutive reference poses is split into rot1, trans,
+/// rot2 (odometry_delta) and perturbed with
+///   sd_rot_k = rot_from_rot |rot_k| + rot_from_trans |trans|,
+///   sd_trans = trans_from_trans |trans| + trans_from_rot (|rot1| + |rot2|),
+/// and the noisy steps are chained from the first reference pose.
+struct RtrOdometryNoise {
+    double rot_from_rot = 0.02;                              ///< rad / rad
+    double rot_from_trans = 0.5 * std::numbers::pi / 180.0;  ///< rad / m
+    double trans_from_trans = 0.02;                          ///< m / m
+    double trans_from_rot = 0.005;                           ///< m / rad
+};
+
+/// Throws std::invalid_argument for negative or non-finite noise.
+std::vector<Pose2> noisy_odometry_rtr(const std::vector<Pose2>& reference,
+                                      const RtrOdometryNoise& noise, std::uint64_t seed);
+
+}  // namespace monoscan::localization
