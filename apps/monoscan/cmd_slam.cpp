@@ -225,6 +225,15 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--sigma-hit", o->rbpf.match.sigma_hit_m, "end point sigma, metres (rbpf)")
         ->capture_default_str();
+    cmd->add_option("--proposal-step", o->rbpf.proposal_step_xy_m,
+                    "spacing of the points the proposal is fitted to, metres (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--proposal-step-theta", o->rbpf.proposal_step_theta_rad,
+                    "spacing of the points the proposal is fitted to, radians (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--fill-gap", o->rbpf.match.fill_gap_m,
+                    "map points between neighbouring returns closer than this, metres (rbpf)")
+        ->capture_default_str();
     cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
     cmd->add_option("--odom-noise", o->odom_noise,
                     "a1,a2_deg_per_m,a3,a4: make odometry from the reference poses with the "

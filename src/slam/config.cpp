@@ -17,8 +17,8 @@ void ScanMatchConfig::validate() const {
     };
     require(positive(resolution_m), "resolution_m", "must be > 0");
     require(positive(max_distance_m) && max_distance_m >= resolution_m &&
-                max_distance_m <= 64 * resolution_m,
-            "max_distance_m", "must be between 1 and 64 cells");
+                max_distance_m <= 7 * resolution_m,
+            "max_distance_m", "must be between 1 and 7 cells");
     require(beams >= 1 && beams <= 100000, "beams", "must be in [1, 100000]");
     require(positive(max_range_m), "max_range_m", "must be > 0");
     require(positive(sigma_hit_m), "sigma_hit_m", "must be > 0");
@@ -28,6 +28,7 @@ void ScanMatchConfig::validate() const {
     require(positive(step_theta_rad), "step_theta_rad", "must be > 0");
     require(refinements >= 0 && refinements <= 30, "refinements", "must be in [0, 30]");
     require(max_iterations >= 0, "max_iterations", "must be >= 0");
+    require(non_negative(fill_gap_m), "fill_gap_m", "must be >= 0");
     require(min_beams >= 1, "min_beams", "must be >= 1");
 }
 

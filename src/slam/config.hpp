@@ -12,7 +12,7 @@ namespace monoscan::slam {
 /// that maximises it.
 struct ScanMatchConfig {
     double resolution_m = 0.05;    ///< cell size of the particles' distance maps
-    double max_distance_m = 0.3;   ///< the distance field saturates here (its capture range)
+    double max_distance_m = 0.3;   ///< the distance field saturates here, 1 to 7 cells
     int beams = 90;                ///< beams matched per scan, spread evenly over the returns
     double max_range_m = 30.0;     ///< returns further than this are not matched nor mapped
     double sigma_hit_m = 0.05;     ///< end point noise, added in quadrature to each beam's sigma
@@ -22,6 +22,11 @@ struct ScanMatchConfig {
     double step_theta_rad = 0.05;  ///< first step of the hill climb, radians
     int refinements = 6;           ///< times the hill climb halves its steps before it stops
     int max_iterations = 120;      ///< bound on hill climb steps per scan
+    /// The map gets a point every cell on the segment between the end points of two
+    /// neighbouring returns closer than this (metres; 0 = end points only): a wall seen at a
+    /// grazing angle or far away is otherwise a row of dots a beam spacing apart, between which
+    /// later scans' end points read a distance that is not there.
+    double fill_gap_m = 0.3;
     /// A scan with fewer usable returns than this is not matched (the motion model alone
     /// moves the particles) but still weighted and mapped.
     int min_beams = 8;

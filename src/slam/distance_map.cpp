@@ -6,57 +6,32 @@
 
 namespace monoscan::slam {
 
-namespace {
-constexpr int kSub = 8;  // sub-cell positions per axis of an inserted point
-}
-
 DistanceMap::DistanceMap(double resolution_m, double max_distance_m, double max_extent_m)
     : resolution_(resolution_m),
       inv_resolution_(1.0 / resolution_m),
-      max_distance_(max_distance_m) {
+      max_distance_(max_distance_m),
+      max_distance_f_(static_cast<float>(max_distance_m)) {
     if (!(std::isfinite(resolution_m) && resolution_m > 0.0))
         throw std::invalid_argument("DistanceMap: resolution_m must be > 0");
-    if (!(std::isfinite(max_distance_m) && max_distance_m >= resolution_m))
-        throw std::invalid_argument("DistanceMap: max_distance_m must be >= the resolution");
+    // Offsets of up to 7.5 cells fit the int8 cells (127 / 16).
+    if (!(std::isfinite(max_distance_m) && max_distance_m >= resolution_m &&
+          max_distance_m <= 7.0 * resolution_m))
+        throw std::invalid_argument("DistanceMap: max_distance_m must be 1 to 7 cells");
     if (!(std::isfinite(max_extent_m) && max_extent_m > 0.0))
         throw std::invalid_argument("DistanceMap: max_extent_m must be > 0");
-    if (max_distance_m > 64.0 * resolution_m)
-        throw std::invalid_argument("DistanceMap: max_distance_m must be <= 64 cells");
-    value_step_ = static_cast<float>(max_distance_m / kFar);
     radius_cells_ = static_cast<int>(std::ceil(max_distance_m * inv_resolution_));
     max_block_ = static_cast<int>(std::ceil(max_extent_m * inv_resolution_ / kBlockSize)) + 1;
-    const int side = 2 * radius_cells_ + 1;
-    auto kernels = std::make_shared<std::vector<std::uint8_t>>(
-        static_cast<std::size_t>(kSub * kSub * side * side));
-    auto out = kernels->begin();
-    for (int sy = 0; sy < kSub; ++sy)
-        for (int sx = 0; sx < kSub; ++sx) {
-            const double px = (sx + 0.5) / kSub, py = (sy + 0.5) / kSub;  // in the cell
-            for (int dy = -radius_cells_; dy <= radius_cells_; ++dy)
-                for (int dx = -radius_cells_; dx <= radius_cells_; ++dx) {
-                    const double d = std::hypot(dx + 0.5 - px, dy + 0.5 - py) * resolution_;
-                    *out++ = static_cast<std::uint8_t>(
-                        std::min<long>(kFar, std::lround(d / max_distance_ * kFar)));
-                }
-        }
-    kernels_ = std::move(kernels);
+    const double max_units = max_distance_m * inv_resolution_ * kSub;
+    max_d2_ = static_cast<int>(max_units * max_units);
 }
 
-float DistanceMap::distance(double x_m, double y_m) const {
-    const double fx = x_m * inv_resolution_ - 0.5, fy = y_m * inv_resolution_ - 0.5;
-    if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) return static_cast<float>(max_distance_);
-    const double flx = std::floor(fx), fly = std::floor(fy);
-    const int ix = static_cast<int>(flx), iy = static_cast<int>(fly);
-    const float tx = static_cast<float>(fx - flx), ty = static_cast<float>(fy - fly);
-    const float v00 = read(ix, iy), v10 = read(ix + 1, iy);
-    const float v01 = read(ix, iy + 1), v11 = read(ix + 1, iy + 1);
-    const float bottom = v00 + (v10 - v00) * tx, top = v01 + (v11 - v01) * tx;
-    return (bottom + (top - bottom) * ty) * value_step_;
+float DistanceMap::cell_distance(int ix, int iy) const {
+    const Cell c = read(ix, iy);
+    if (c.dx == kEmpty) return max_distance_f_;
+    return static_cast<float>(std::min(max_distance_, std::hypot(c.dx, c.dy) / kSub * resolution_));
 }
 
-std::uint8_t DistanceMap::cell(int ix, int iy) const { return read(ix, iy); }
-
-std::uint8_t* DistanceMap::writable_block(int bx, int by) {
+DistanceMap::Cell* DistanceMap::writable_block(int bx, int by) {
     if (std::abs(bx) > max_block_ || std::abs(by) > max_block_) return nullptr;
     int tx = bx - bx0_, ty = by - by0_;
     if (tx < 0 || ty < 0 || tx >= bw_ || ty >= bh_) {
@@ -76,12 +51,10 @@ std::uint8_t* DistanceMap::writable_block(int bx, int by) {
         tx = bx - bx0_, ty = by - by0_;
     }
     std::shared_ptr<Block>& block = table_[static_cast<std::size_t>(ty) * bw_ + tx];
-    if (!block) {
-        block = std::make_shared<Block>();
-        block->fill(kFar);
-    } else if (block.use_count() > 1) {
+    if (!block)
+        block = std::make_shared<Block>();  // every cell empty
+    else if (block.use_count() > 1)
         block = std::make_shared<Block>(*block);  // copy on write
-    }
     return block->data();
 }
 
@@ -89,28 +62,30 @@ bool DistanceMap::add_point(double x_m, double y_m) {
     const double fx = x_m * inv_resolution_, fy = y_m * inv_resolution_;
     const double limit = (max_block_ - 1) * static_cast<double>(kBlockSize);
     if (!(std::abs(fx) < limit && std::abs(fy) < limit)) return false;
-    const double flx = std::floor(fx), fly = std::floor(fy);
-    const int ix = static_cast<int>(flx), iy = static_cast<int>(fly);
-    const int sx = std::min(kSub - 1, static_cast<int>((fx - flx) * kSub));
-    const int sy = std::min(kSub - 1, static_cast<int>((fy - fly) * kSub));
-    const int r = radius_cells_, side = 2 * r + 1;
-    const std::uint8_t* kernel =
-        kernels_->data() + static_cast<std::size_t>((sy * kSub + sx) * side * side);
+    const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
+    // The point in offset units from the lower-left corner of its cell's centre grid.
+    const int px = static_cast<int>(std::lround((fx - ix - 0.5) * kSub));
+    const int py = static_cast<int>(std::lround((fy - iy - 0.5) * kSub));
+    const int r = radius_cells_;
     constexpr int kMask = kBlockSize - 1;
-    for (int dy = -r; dy <= r; ++dy, kernel += side) {
+    for (int dy = -r; dy <= r; ++dy) {
         const int cy = iy + dy;
+        const int oy = py - dy * kSub;  // offset from that row's centres
         int cx = ix - r;
         const int cx_end = ix + r + 1;
         while (cx < cx_end) {  // one block-row segment at a time
             const int bx = cx >> kBlockBits;
             const int seg_end = std::min(cx_end, (bx + 1) << kBlockBits);
-            std::uint8_t* block = writable_block(bx, cy >> kBlockBits);
+            Cell* block = writable_block(bx, cy >> kBlockBits);
             if (block) {
-                std::uint8_t* row = block + ((cy & kMask) << kBlockBits);
+                Cell* row = block + ((cy & kMask) << kBlockBits);
                 for (int x = cx; x < seg_end; ++x) {
-                    const std::uint8_t k = kernel[x - (ix - r)];
-                    std::uint8_t& c = row[x & kMask];
-                    if (k < c) c = k;
+                    const int ox = px - (x - ix) * kSub;
+                    const int d2 = ox * ox + oy * oy;
+                    if (d2 > max_d2_) continue;
+                    Cell& c = row[x & kMask];
+                    if (c.dx == kEmpty || d2 < c.dx * c.dx + c.dy * c.dy)
+                        c = {static_cast<std::int8_t>(ox), static_cast<std::int8_t>(oy)};
                 }
             }
             cx = seg_end;

@@ -1,10 +1,13 @@
 #pragma once
-// The map each SLAM particle matches its scans against: a truncated distance field of the
-// scan end points seen so far (the likelihood field of Probabilistic Robotics 6.4, but built
-// incrementally: inserting an end point lowers every cell within max_distance to its distance
-// from the point, so no distance transform runs per particle and scan). Cells hold the
-// distance quantised to 8 bits; reads interpolate bilinearly between cell centres, which gives
-// the scan matcher a smooth surface to climb.
+// The map each SLAM particle matches its scans against: for every cell, the scan end point
+// nearest to its centre (within max_distance), stored as an offset from the centre in 1/16
+// cells, as GMapping keeps the mean of the end points in each cell for sub-cell accuracy. A
+// read takes the cell of the query point and returns the exact distance from the query to
+// that cell's point, saturated at max_distance: the likelihood field of Probabilistic
+// Robotics 6.4, but built incrementally (inserting a point updates the cells within
+// max_distance), so no distance transform runs per particle and scan, and it is zero at the
+// points themselves (a bilinear read of a distance grid is not: at a cell corner it reads
+// 0.7 cells, which flattens the likelihood's peak).
 //
 // Storage is copy-on-write by blocks of 32 x 32 cells: copying a map copies only a table of
 // shared block pointers, and a block is duplicated the first time a copy writes into it while
@@ -17,6 +20,7 @@
 // must not be written from two threads.
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -28,61 +32,74 @@ class DistanceMap {
   public:
     static constexpr int kBlockBits = 5;
     static constexpr int kBlockSize = 1 << kBlockBits;  ///< cells along a block's edge
-    static constexpr std::uint8_t kFar = 255;           ///< cell value at max_distance or beyond
+    /// A cell's nearest point, offset from the cell centre in 1/16 cells; dx == kEmpty: none.
+    struct Cell {
+        std::int8_t dx = kEmpty, dy = 0;
+    };
+    static constexpr std::int8_t kEmpty = -128;
+    static constexpr int kSub = 16;  ///< offset units per cell
 
     /// Cells of `resolution_m` on a lattice with a corner at the world origin; end points
     /// influence cells up to `max_distance_m` away. `max_extent_m`: points further than this
     /// from the origin are dropped (a bound on the memory a corrupt pose can claim). Throws
-    /// std::invalid_argument for non-positive or non-finite values or max_distance_m under
-    /// one cell.
+    /// std::invalid_argument for non-positive or non-finite values or max_distance_m outside
+    /// [1, 7] cells.
     DistanceMap(double resolution_m, double max_distance_m, double max_extent_m = 5000.0);
 
     double resolution() const { return resolution_; }
     double max_distance() const { return max_distance_; }
 
-    /// Distance (metres) from the world point to the nearest inserted end point, bilinear
-    /// between cell centres, saturated at max_distance() (also where nothing was inserted).
-    float distance(double x_m, double y_m) const;
+    /// Distance (metres) from the world point to the point its cell holds (about the nearest
+    /// inserted point), saturated at max_distance() (also where nothing was inserted).
+    float distance(double x_m, double y_m) const {
+        const double fx = x_m * inv_resolution_, fy = y_m * inv_resolution_;
+        if (!(std::abs(fx) < 1e9 && std::abs(fy) < 1e9)) return max_distance_f_;
+        const double flx = std::floor(fx), fly = std::floor(fy);
+        const Cell c = read(static_cast<int>(flx), static_cast<int>(fly));
+        if (c.dx == kEmpty) return max_distance_f_;
+        // Offsets from the query to the stored point, in cells.
+        const double ox = (c.dx + 0.5 * kSub) / kSub - (fx - flx);
+        const double oy = (c.dy + 0.5 * kSub) / kSub - (fy - fly);
+        const auto d = static_cast<float>(std::sqrt(ox * ox + oy * oy) * resolution_);
+        return d < max_distance_f_ ? d : max_distance_f_;
+    }
 
     /// Inserts an obstacle point. Returns false (and changes nothing) when it lies outside
-    /// max_extent_m or is not finite. The point's position inside its cell is kept to 1/8 cell.
+    /// max_extent_m or is not finite. The point's position is kept to 1/16 cell.
     bool add_point(double x_m, double y_m);
 
-    /// The quantised value of cell (ix, iy) (kFar for cells never reached).
-    std::uint8_t cell(int ix, int iy) const;
-    /// Distance that a cell value stands for, metres.
-    float value_to_distance(std::uint8_t v) const { return static_cast<float>(v) * value_step_; }
+    /// Distance from the centre of cell (ix, iy) to its point, metres (max_distance() if none).
+    float cell_distance(int ix, int iy) const;
 
     /// Blocks this map holds (allocated, shared or not).
     std::size_t block_count() const;
     /// Distinct blocks held by all the maps together (memory in use: count * block_bytes()).
     static std::size_t distinct_blocks(const std::vector<const DistanceMap*>& maps);
-    static constexpr std::size_t block_bytes() { return kBlockSize * kBlockSize; }
+    static constexpr std::size_t block_bytes() { return sizeof(Block); }
     /// Cell index bounds of the block table, [x0, x1) x [y0, y1) (empty map: all 0).
     std::array<int, 4> cell_bounds() const;
 
   private:
-    using Block = std::array<std::uint8_t, kBlockSize * kBlockSize>;
+    using Block = std::array<Cell, kBlockSize * kBlockSize>;
     /// The block at block coordinates (bx, by) for writing: allocated, unshared, and the table
     /// grown to hold it. nullptr when it lies beyond max_extent.
-    std::uint8_t* writable_block(int bx, int by);
-    const std::uint8_t* block_or_null(int bx, int by) const {
+    Cell* writable_block(int bx, int by);
+    const Cell* block_or_null(int bx, int by) const {
         const int tx = bx - bx0_, ty = by - by0_;
         if (tx < 0 || ty < 0 || tx >= bw_ || ty >= bh_) return nullptr;
         const Block* b = table_[static_cast<std::size_t>(ty) * bw_ + tx].get();
         return b ? b->data() : nullptr;
     }
-    std::uint8_t read(int ix, int iy) const {
-        const std::uint8_t* b = block_or_null(ix >> kBlockBits, iy >> kBlockBits);
-        return b ? b[((iy & (kBlockSize - 1)) << kBlockBits) | (ix & (kBlockSize - 1))] : kFar;
+    Cell read(int ix, int iy) const {
+        const Cell* b = block_or_null(ix >> kBlockBits, iy >> kBlockBits);
+        return b ? b[((iy & (kBlockSize - 1)) << kBlockBits) | (ix & (kBlockSize - 1))] : Cell{};
     }
 
     double resolution_, inv_resolution_, max_distance_;
-    float value_step_;  ///< metres per quantisation step
-    int radius_cells_;  ///< kernel half width
+    float max_distance_f_;
+    int radius_cells_;  ///< cells within max_distance of a point: this far from its cell
     int max_block_;     ///< |block coordinate| limit from max_extent
-    /// Kernels for the 8 x 8 sub-cell positions of a point, each (2r+1)^2 values, row-major.
-    std::shared_ptr<const std::vector<std::uint8_t>> kernels_;
+    int max_d2_;        ///< (max_distance in offset units)^2
     std::vector<std::shared_ptr<Block>> table_;  ///< bw_ x bh_, row-major
     int bx0_ = 0, by0_ = 0, bw_ = 0, bh_ = 0;
 };

@@ -202,7 +202,8 @@ void GridSlam::resample() {
     for (std::size_t i = 0; i < n; ++i) w[i] = std::exp(particles_[i].log_weight);
     const double total = std::accumulate(w.begin(), w.end(), 0.0);
     std::mt19937_64 rng(mix(config_.seed ^ mix(step_ * 7919ULL + 0xabcdefULL)));
-    const double r = std::uniform_real_distribution<double>(0.0, total / static_cast<double>(n))(rng);
+    const double r =
+        std::uniform_real_distribution<double>(0.0, total / static_cast<double>(n))(rng);
     std::vector<Particle> next;
     next.reserve(n);
     double c = w[0];

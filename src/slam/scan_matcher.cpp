@@ -31,15 +31,26 @@ void ScanLikelihood::set_scan(const RangeScan& scan, const Pose2& T_robot_sensor
     for (std::size_t i = 0; i < scan.size(); ++i)
         if (scan.is_hit(i) && scan.ranges[i] <= max_range) returns.push_back(i);
     const double s2 = config_.sigma_hit_m * config_.sigma_hit_m;
+    std::vector<Eigen::Vector2d> ends;
     for (std::size_t i : returns)
-        map_points_.push_back(T_robot_sensor * mapping::beam_end(scan, i, Pose2(), scan.ranges[i]));
+        ends.push_back(T_robot_sensor * mapping::beam_end(scan, i, Pose2(), scan.ranges[i]));
+    const double fill_step = config_.resolution_m;  // one point per cell is enough
+    for (std::size_t j = 0; j < ends.size(); ++j) {
+        map_points_.push_back(ends[j]);
+        if (j + 1 == ends.size() || returns[j + 1] != returns[j] + 1) continue;
+        const Eigen::Vector2d gap = ends[j + 1] - ends[j];
+        const double length = gap.norm();
+        if (length >= config_.fill_gap_m || length <= fill_step) continue;
+        const int steps = static_cast<int>(length / fill_step);
+        for (int k = 1; k <= steps; ++k) map_points_.push_back(ends[j] + gap * (k / (steps + 1.0)));
+    }
     // Probabilistic Robotics 6.4 uses a subset of the beams; evenly spread over the returns.
     const std::size_t n = std::min<std::size_t>(returns.size(), config_.beams);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t j = returns.size() == n ? k : k * returns.size() / n;
         const std::size_t i = returns[j];
         const double sigma = mapping::beam_sigma(scan, i, 0.0);
-        const Eigen::Vector2d& p = map_points_[j];
+        const Eigen::Vector2d& p = ends[j];
         beams_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
                           static_cast<float>(0.5 / (s2 + sigma * sigma))});
     }

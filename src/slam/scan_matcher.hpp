@@ -36,7 +36,8 @@ class ScanLikelihood {
 
     /// Returns chosen for matching.
     std::size_t beam_count() const { return beams_.size(); }
-    /// End points of all usable returns, robot frame (what is inserted into the maps).
+    /// End points of all usable returns and the points filling the gaps between neighbours
+    /// (config.fill_gap_m), robot frame: what is inserted into the maps.
     const std::vector<Eigen::Vector2d>& map_points() const { return map_points_; }
 
     /// Sum over the matching beams of the log-likelihood above at pose T_world_robot.

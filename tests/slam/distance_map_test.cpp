@@ -33,9 +33,8 @@ TEST(DistanceMap, CellsHoldTheDistanceToTheNearestPoint) {
         for (int ix = -70; ix < 70; ix += 3) {
             const Eigen::Vector2d c((ix + 0.5) * 0.05, (iy + 0.5) * 0.05);
             const double expected = brute_distance(points, c, 0.3);
-            // Quantisation: the point's position to 1/8 cell (0.0044 m), the value to 1/255.
-            EXPECT_NEAR(map.value_to_distance(map.cell(ix, iy)), expected, 0.0062)
-                << ix << "," << iy;
+            // Quantisation: the point's position to 1/16 cell (0.0022 m per axis).
+            EXPECT_NEAR(map.cell_distance(ix, iy), expected, 0.0032) << ix << "," << iy;
         }
 }
 
@@ -51,6 +50,7 @@ TEST(DistanceMap, ReadsInterpolateAndSaturate) {
     EXPECT_FALSE(map.add_point(1e300, 0.0));
     EXPECT_THROW(DistanceMap(0.0, 0.3), std::invalid_argument);
     EXPECT_THROW(DistanceMap(0.05, 0.01), std::invalid_argument);
+    EXPECT_THROW(DistanceMap(0.05, 0.5), std::invalid_argument);
 }
 
 TEST(DistanceMap, CopyOnWriteMatchesAPlainCopy) {
@@ -71,8 +71,8 @@ TEST(DistanceMap, CopyOnWriteMatchesAPlainCopy) {
     for (const auto& p : only_b) rb.add_point(p.x(), p.y());
     for (int iy = -140; iy < 100; ++iy)
         for (int ix = -140; ix < 100; ++ix) {
-            ASSERT_EQ(a.cell(ix, iy), ra.cell(ix, iy)) << ix << "," << iy;
-            ASSERT_EQ(b.cell(ix, iy), rb.cell(ix, iy)) << ix << "," << iy;
+            ASSERT_EQ(a.cell_distance(ix, iy), ra.cell_distance(ix, iy)) << ix << "," << iy;
+            ASSERT_EQ(b.cell_distance(ix, iy), rb.cell_distance(ix, iy)) << ix << "," << iy;
         }
     // Only the blocks the two wrote after the copy exist twice.
     const std::size_t distinct = DistanceMap::distinct_blocks({&a, &b});

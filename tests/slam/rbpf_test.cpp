@@ -40,12 +40,14 @@ TEST(GridSlam, FollowsTheLoopInATinyWorld) {
     const double odom = localization::absolute_trajectory_error(r.odometry, r.truth).rmse_m;
     EXPECT_LT(slam, 0.03);
     EXPECT_GT(odom, 3 * slam);
-    // The expected poses: each within 6 cm of the truth, seen from the first pose.
+    // The expected poses: each, after the alignment, within 8 cm and 1.7 degrees of the truth
+    // (exact scans; what is left comes from the proposal's sampling noise on each step).
+    const Pose2 T =
+        localization::absolute_trajectory_error(r.estimate, r.truth).T_reference_estimate;
     for (std::size_t i = 0; i < r.truth.size(); ++i) {
-        const Pose2 e = r.estimate.front().between(r.estimate[i]);
-        const Pose2 t = r.truth.front().between(r.truth[i]);
-        EXPECT_LT(std::hypot(e.x - t.x, e.y - t.y), 0.06) << "pose " << i;
-        EXPECT_LT(std::abs(normalize_angle(e.theta - t.theta)), 0.02) << "pose " << i;
+        const Pose2 e = T * r.estimate[i];
+        EXPECT_LT(std::hypot(e.x - r.truth[i].x, e.y - r.truth[i].y), 0.05) << "pose " << i;
+        EXPECT_LT(std::abs(normalize_angle(e.theta - r.truth[i].theta)), 0.03) << "pose " << i;
     }
 }
 
@@ -65,10 +67,18 @@ TEST(GridSlam, SameSeedSameRunOtherSeedOtherRun) {
 TEST(GridSlam, ParticlesShareMapBlocks) {
     RbpfConfig config;
     config.particles = 20;
+    // Resampling at every scan: copies of one parent share its blocks, so the lineages that
+    // survive share the map behind the robot (with no resampling at all the maps of the
+    // particles are all different, and nothing can be shared).
+    config.resample_neff_fraction = 1.0;
     GridSlam slam(config);
-    const auto world = testing::make_world();
-    const auto truth = testing::make_loop();
-    for (std::size_t i = 0; i < 12; ++i) slam.update(truth[i], testing::cast(world, truth[i]));
+    const auto world = testing::make_corridor();
+    // Along the corridor with a 4 m sensor: the map behind the robot is no longer written, so
+    // the particles' maps share it (copy-on-write) instead of holding 20 copies.
+    for (int i = 0; i < 100; ++i) {
+        const Pose2 p(1.0 + 0.3 * i, 1.0, 0.0);
+        slam.update(p, testing::cast(world, p, 181, 4.0));
+    }
     std::vector<const DistanceMap*> maps;
     std::size_t total = 0;
     for (std::size_t i = 0; i < slam.particle_count(); ++i) {
@@ -76,6 +86,8 @@ TEST(GridSlam, ParticlesShareMapBlocks) {
         total += slam.map(i).block_count();
     }
     EXPECT_LT(DistanceMap::distinct_blocks(maps), total / 2);
+    EXPECT_LT(slam.memory_bytes(), total * DistanceMap::block_bytes() / 2);
+    EXPECT_NEAR(slam.pose(slam.best_particle()).x, 1.0 + 0.3 * 99, 0.2);
 }
 
 TEST(GridSlam, BadInputIsReportedOrSkipped) {

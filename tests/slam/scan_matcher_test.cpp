@@ -55,6 +55,7 @@ TEST(ScanLikelihood, UsesOnlyReturns) {
     scan.ranges[2] = 100.0f;  // beyond range_max: invalid
     ScanMatchConfig config;
     config.beams = 1000;
+    config.fill_gap_m = 0.0;  // end points only
     ScanLikelihood likelihood(config);
     likelihood.set_scan(scan);
     EXPECT_EQ(likelihood.beam_count(), scan.size() - 3);

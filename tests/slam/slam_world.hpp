@@ -29,6 +29,18 @@ inline std::vector<Segment> make_world() {
     return w;
 }
 
+/// A 40 m corridor, 2 m wide, with a post every 3 m on alternating sides.
+inline std::vector<Segment> make_corridor() {
+    using V = Eigen::Vector2d;
+    std::vector<Segment> w = {{V(0, 0), V(40, 0)}, {V(0, 2), V(40, 2)}, {V(0, 0), V(0, 2)}};
+    for (int k = 1; k < 13; ++k) {
+        const double x = 3.0 * k, y = k % 2 ? 0.0 : 1.8;
+        w.push_back({V(x, y), V(x, y + 0.2)});
+        w.push_back({V(x, y + 0.2), V(x + 0.2, y + 0.2)});
+    }
+    return w;
+}
+
 /// Exact ranges from `pose` (the first wall along each beam), 180 degrees.
 inline RangeScan cast(const std::vector<Segment>& world, const Pose2& pose, int beams = 181,
                       double range_max = 20.0) {
