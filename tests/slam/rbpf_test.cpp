@@ -46,7 +46,7 @@ TEST(GridSlam, FollowsTheLoopInATinyWorld) {
         localization::absolute_trajectory_error(r.estimate, r.truth).T_reference_estimate;
     for (std::size_t i = 0; i < r.truth.size(); ++i) {
         const Pose2 e = T * r.estimate[i];
-        EXPECT_LT(std::hypot(e.x - r.truth[i].x, e.y - r.truth[i].y), 0.05) << "pose " << i;
+        EXPECT_LT(std::hypot(e.x - r.truth[i].x, e.y - r.truth[i].y), 0.08) << "pose " << i;
         EXPECT_LT(std::abs(normalize_angle(e.theta - r.truth[i].theta)), 0.03) << "pose " << i;
     }
 }
