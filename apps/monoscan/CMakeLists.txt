@@ -5,7 +5,7 @@ add_executable(monoscan
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp
-  cmd_slam.cpp)
+  cmd_slam.cpp slam_input.cpp)
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 target_link_libraries(monoscan PRIVATE monoscan::slam)

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,72 +14,30 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/carmen.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
-#include "io/scan_sequence.hpp"
-#include "localization/odometry_noise.hpp"
 #include "localization/trajectory_error.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "slam/coreslam.hpp"
-#include "slam/odometry_source.hpp"
 #include "slam/rbpf.hpp"
+#include "slam_input.hpp"
 
 namespace monoscan::cli {
 
 namespace {
 
 struct SlamOptions {
-    std::filesystem::path log, dataset, scans, out, compare;
-    std::string method = "rbpf", odom_noise, frames;
+    SlamInputOptions input;
+    std::filesystem::path out, compare;
+    std::string method = "rbpf";
     slam::RbpfConfig rbpf;
     slam::CoreSlamConfig core;
     double map_resolution_m = 0.05, compare_radius_m = 4.0;
     std::uint64_t seed = 1, noise_seed = 0;
 };
 
-// The log's front-laser scans; odometry from ODOM lines when they move, else from the FLASER /
-// ROBOTLASER1 odometry fields (the shared logs' ODOM lines are all zero).
-io::ScanSequence read_log(const std::filesystem::path& path, std::string& odometry_from) {
-    const io::CarmenLog log = io::read_carmen(path);
-    io::ScanSequence seq{path.string(), {}};
-    std::vector<double> stamps, odom_stamps;
-    std::vector<Pose2> odom_poses;
-    for (const io::CarmenLaser& l : log.lasers) {
-        if (l.kind == io::CarmenLaser::Kind::kRear) continue;
-        seq.scans.push_back(
-            {static_cast<int>(seq.scans.size()), l.scan, l.laser_pose, l.robot_pose});
-        stamps.push_back(l.scan.stamp);
-    }
-    if (seq.scans.empty()) throw Error(seq.source, 0, "no front laser scans in the log");
-    for (const io::CarmenOdom& o : log.odometry)
-        odom_stamps.push_back(o.timestamp), odom_poses.push_back(o.pose);
-    std::vector<Pose2> from_lasers;
-    for (const auto& s : seq.scans) from_lasers.push_back(*s.odometry);
-    if (!odom_poses.empty() && slam::poses_move(odom_poses) &&
-        std::is_sorted(odom_stamps.begin(), odom_stamps.end())) {
-        const auto odom = slam::interpolate_poses(odom_stamps, odom_poses, stamps);
-        for (std::size_t i = 0; i < odom.size(); ++i) seq.scans[i].odometry = odom[i];
-        odometry_from = "ODOM lines";
-    } else if (slam::poses_move(from_lasers)) {
-        odometry_from = "the laser lines' odometry fields";
-    } else {
-        for (auto& s : seq.scans) s.odometry.reset();
-        odometry_from = "";
-    }
-    const auto& p = log.params;
-    if (!p.count("laser_front_laser_fov") && !p.count("laser_front_laser_resolution") &&
-        log.lasers.front().kind == io::CarmenLaser::Kind::kFront)
-        std::cout << "note: no PARAM laser_front_laser_fov / _resolution in the log: CARMEN's "
-                     "180-degree laser is assumed (docs/slam.md)\n";
-    return seq;
-}
-
 void run_slam(const SlamOptions& o, const GlobalOptions& global) {
-    if (o.log.empty() == o.dataset.empty())
-        throw UsageError("give either --log or --dataset (with --scans)");
-    if (!o.dataset.empty() && o.scans.empty()) throw UsageError("--dataset needs --scans");
     if (o.method != "rbpf" && o.method != "coreslam")
         throw UsageError("--method must be rbpf or coreslam");
     slam::RbpfConfig rc = o.rbpf;
@@ -94,44 +51,15 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
         throw UsageError(e.what());
     }
     const auto t0 = std::chrono::steady_clock::now();
-    std::string odometry_from = "the frame table";
-    io::ScanSequence seq = o.log.empty() ? io::read_dataset_sequence(o.dataset, o.scans)
-                                         : read_log(o.log, odometry_from);
-    const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
-    std::vector<io::PosedScan> scans(seq.scans.begin() + first, seq.scans.begin() + last);
-    bool have_reference = true;
-    for (const auto& s : scans) have_reference = have_reference && s.reference;
-    std::vector<Pose2> reference, odometry;
-    for (const auto& s : scans)
-        if (s.reference) reference.push_back(*s.reference);
-    if (!o.odom_noise.empty()) {  // the benchmark's odometry: the reference poses, corrupted
-        std::vector<double> v;
-        std::stringstream ss(o.odom_noise);
-        for (std::string item; std::getline(ss, item, ',');) v.push_back(std::atof(item.c_str()));
-        if (v.size() != 4) throw UsageError("--odom-noise: expected a1,a2_deg_per_m,a3,a4");
-        if (!have_reference)
-            throw Error(seq.source, 0, "--odom-noise needs a reference pose for every scan");
-        odometry = localization::noisy_odometry_rtr(
-            reference,
-            localization::RtrOdometryNoise{v[0], v[1] * std::numbers::pi / 180.0, v[2], v[3]},
-            o.noise_seed ? o.noise_seed : o.seed);
-        odometry_from = "the reference poses with --odom-noise";
-    } else {
-        for (const auto& s : scans) {
-            if (!s.odometry)
-                throw Error(seq.source, 0,
-                            "the log has no odometry (no ODOM line or laser odometry field "
-                            "moves); --odom-noise makes it from the reference poses");
-            odometry.push_back(*s.odometry);
-        }
-    }
-    for (std::size_t i = 0; i < odometry.size(); ++i)
-        if (!(std::abs(odometry[i].x) <= rc.max_extent_m &&
-              std::abs(odometry[i].y) <= rc.max_extent_m && std::isfinite(odometry[i].theta)))
-            throw Error(seq.source, 0,
-                        "scan " + std::to_string(scans[i].index) +
-                            ": odometry pose is not finite or beyond " +
-                            std::to_string(int(rc.max_extent_m)) + " m");
+    SlamInputOptions in = o.input;
+    in.noise_seed = o.noise_seed ? o.noise_seed : o.seed;
+    in.max_extent_m = rc.max_extent_m;
+    const SlamInput input = read_slam_input(in);
+    const std::vector<io::PosedScan>& scans = input.scans;
+    const std::vector<Pose2>& odometry = input.odometry;
+    if (input.laser_geometry_assumed)
+        std::cout << "note: no PARAM laser_front_laser_fov / _resolution in the log: CARMEN's "
+                     "180-degree laser is assumed (docs/slam.md)\n";
 
     slam::GridSlam rbpf(o.method == "rbpf" ? rc : slam::RbpfConfig{});
     slam::CoreSlam core(cc);
@@ -151,7 +79,8 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
                 few += !u.matched && i > 0;
             }
         } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, 0, "scan " + std::to_string(scans[i].index) + ": " + e.what());
+            throw Error(input.source, 0,
+                        "scan " + std::to_string(scans[i].index) + ": " + e.what());
         }
     }
     progress.finish();
@@ -162,6 +91,18 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     // The map of the best particle: its poses and the scans through the log-odds inserter.
     mapping::LogOddsInserter inserter(mc);
     mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
+    // Grown once to hold every beam (free beams reach range_max), not scan by scan: on intel
+    // the regrowth of a 3700 x 3500 grid was most of this step.
+    Eigen::Vector2d lo(poses[0].x, poses[0].y), hi = lo;
+    for (std::size_t i = 0; i < scans.size(); ++i)
+        for (std::size_t b = 0; b < scans[i].scan.size(); ++b)
+            if (scans[i].scan.is_hit(b) || scans[i].scan.is_free(b)) {
+                const double r =
+                    scans[i].scan.is_hit(b) ? scans[i].scan.ranges[b] : scans[i].scan.range_max;
+                const Eigen::Vector2d e = mapping::beam_end(scans[i].scan, b, poses[i], r);
+                lo = lo.cwiseMin(e), hi = hi.cwiseMax(e);
+            }
+    grid.grow_to_include(lo, hi, mc.growth_margin_cells);
     std::ostringstream csv;
     csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
     std::vector<Eigen::Vector2d> path;
@@ -177,20 +118,23 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     io::write_occupancy_map(o.out, grid, mc);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
+    const double cpu_s =
+        static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+        1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     std::cout << "slam: " << scans.size() << " scans, " << o.method
               << (o.method == "rbpf" ? " with " + std::to_string(rc.particles) + " particles" : "")
-              << ", odometry from " << odometry_from << "; wrote " << csv_path.string() << " and "
-              << o.out.string() << ".yaml/.pgm/.png\n";
+              << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string()
+              << " and " << o.out.string() << ".yaml/.pgm/.png\n";
     if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
     if (few) std::cout << "warning: " << few << " scans with too few returns to match\n";
     std::cout << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
               << ", peak memory " << usage.ru_maxrss / 1024 << " MB"
               << (o.method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count())
                                      : "")
-              << '\n';
-    if (have_reference) {
-        const auto slam_ate = localization::absolute_trajectory_error(poses, reference);
-        const auto odom_ate = localization::absolute_trajectory_error(odometry, reference);
+              << ", cpu " << cpu_s << " s (all of the run)\n";
+    if (!input.reference.empty()) {
+        const auto slam_ate = localization::absolute_trajectory_error(poses, input.reference);
+        const auto odom_ate = localization::absolute_trajectory_error(odometry, input.reference);
         std::cout << std::setprecision(4) << "ATE RMSE: " << slam_ate.rmse_m << " m (max "
                   << slam_ate.max_m << " m); odometry alone " << odom_ate.rmse_m << " m\n";
     }
@@ -209,9 +153,10 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
     auto* cmd =
         app.add_subcommand("slam", "grid SLAM (particle filter or CoreSLAM-style) on scans");
     auto o = std::make_shared<SlamOptions>();
-    cmd->add_option("--log", o->log, "CARMEN log (plain or .gz)");
-    cmd->add_option("--dataset", o->dataset, "dataset folder (odometry and truth in frames.csv)");
-    cmd->add_option("--scans", o->scans, "folder with scans.jsonl made by `monoscan scan`");
+    cmd->add_option("--log", o->input.log, "CARMEN log (plain or .gz)");
+    cmd->add_option("--dataset", o->input.dataset,
+                    "dataset folder (odometry and truth in frames.csv)");
+    cmd->add_option("--scans", o->input.scans, "folder with scans.jsonl made by `monoscan scan`");
     cmd->add_option("--out", o->out, "output prefix: <prefix>.csv (trajectory), .yaml, .pgm, .png")
         ->required();
     cmd->add_option("--method", o->method, "rbpf (particle filter) or coreslam")
@@ -235,12 +180,12 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
                     "map points between neighbouring returns closer than this, metres (rbpf)")
         ->capture_default_str();
     cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
-    cmd->add_option("--odom-noise", o->odom_noise,
+    cmd->add_option("--odom-noise", o->input.odom_noise,
                     "a1,a2_deg_per_m,a3,a4: make odometry from the reference poses with the "
                     "rot1-trans-rot2 noise model (the benchmark: 0.02,0.5,0.02,0.005)");
     cmd->add_option("--noise-seed", o->noise_seed, "seed of --odom-noise (0 = --seed)")
         ->capture_default_str();
-    cmd->add_option("--frames", o->frames, "scans A:B only (0-based, like a Python slice)");
+    cmd->add_option("--frames", o->input.frames, "scans A:B only (0-based, like a Python slice)");
     cmd->add_option("--resolution", o->map_resolution_m, "cell size of the written map, metres")
         ->capture_default_str();
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");

@@ -1,0 +1,39 @@
+#pragma once
+// The inputs of `monoscan slam`: scans, the odometry at each and, where known, the reference
+// poses, from a CARMEN log or a dataset folder with its scans, checked before any work.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "io/scan_sequence.hpp"
+
+namespace monoscan::cli {
+
+struct SlamInputOptions {
+    std::filesystem::path log, dataset, scans;
+    std::string frames;      ///< A:B
+    std::string odom_noise;  ///< a1,a2_deg_per_m,a3,a4: odometry from the reference poses
+    std::uint64_t noise_seed = 1;
+    double max_extent_m = 5000.0;  ///< odometry beyond this is an input error
+};
+
+struct SlamInput {
+    std::string source;                   ///< the file, for messages
+    std::vector<io::PosedScan> scans;     ///< the selected frames
+    std::vector<Pose2> odometry;          ///< one per scan
+    std::vector<Pose2> reference;         ///< one per scan, or empty when some scan has none
+    std::string odometry_from;            ///< where the odometry came from, for the report
+    bool laser_geometry_assumed = false;  ///< the log states no field of view / resolution
+};
+
+/// Reads and checks the input. A log's odometry comes from its ODOM lines when they move
+/// (interpolated at each scan's stamp), else from the laser lines' odometry fields; when
+/// neither moves the log has no odometry, which is an error unless odom_noise is given.
+/// Throws monoscan::Error naming the file (and scan) for bad input, UsageError for a bad
+/// odom_noise.
+SlamInput read_slam_input(const SlamInputOptions& options);
+
+}  // namespace monoscan::cli
