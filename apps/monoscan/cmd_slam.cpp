@@ -104,7 +104,7 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
             }
     grid.grow_to_include(lo, hi, mc.growth_margin_cells);
     std::ostringstream csv;
-    csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
+    csv << "index,stamp,x,y,theta\n" << std::setprecision(15);  // stamps of 1e9 s to the us
     std::vector<Eigen::Vector2d> path;
     for (std::size_t i = 0; i < scans.size(); ++i) {
         inserter.insert(scans[i].scan, poses[i], grid);

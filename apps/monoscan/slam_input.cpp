@@ -77,6 +77,7 @@ SlamInput read_slam_input(const SlamInputOptions& o) {
     input.source = seq.source;
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
     input.scans.assign(seq.scans.begin() + first, seq.scans.begin() + last);
+    if (input.scans.empty()) throw Error(input.source, 0, "--frames selects no scan");
     for (const auto& s : input.scans)
         if (s.reference) input.reference.push_back(*s.reference);
     if (input.reference.size() != input.scans.size()) input.reference.clear();
