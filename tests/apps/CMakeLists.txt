@@ -41,3 +41,11 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
 monoscan_register_tests(test_apps_import SHARDS 2)
+
+# `monoscan slam` end to end: the trajectory contract, determinism, bad input.
+add_executable(test_apps_slam slam_cli_test.cpp)
+target_link_libraries(test_apps_slam PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_slam PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_slam monoscan)
+monoscan_set_warnings(test_apps_slam)
+monoscan_register_tests(test_apps_slam)

@@ -1,0 +1,111 @@
+// `monoscan slam` end to end through the binary, on tiny hand-made CARMEN logs of a 6 m x 4 m
+// room: the trajectory CSV contract and the map files, the same seed giving the same output,
+// and bad input (no odometry, a truncated line, poses of 1e300, a jump of 1000 m, a scan with
+// zero beams) with the CLI's exit codes.
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cli_harness.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using namespace monoscan::cli_test;  // CmdResult, run(), work_dir(), slurp(), lines()
+
+// Exact range from (x, y) along `a` to the walls x = 0, 6, y = 0, 4.
+double room_range(double x, double y, double a) {
+    double best = 1e9;
+    const double c = std::cos(a), s = std::sin(a);
+    if (c > 1e-9) best = std::min(best, (6 - x) / c);
+    if (c < -1e-9) best = std::min(best, -x / c);
+    if (s > 1e-9) best = std::min(best, (4 - y) / s);
+    if (s < -1e-9) best = std::min(best, -y / s);
+    return best;
+}
+
+// FLASER lines of 180 beams along x at y = 2; odometry = the pose unless `odom` changes it.
+// `cut` drops the last characters of the file.
+fs::path write_log(const std::string& name, int scans, double (*odom_x)(int k, double x) = nullptr,
+                   int zero_beam_scan = -1, std::size_t cut = 0) {
+    std::ostringstream log;
+    log.precision(10);
+    for (int k = 0; k < scans; ++k) {
+        const double x = 1.0 + 0.2 * k, y = 2.0, th = 0.05 * std::sin(k);
+        const double ox = odom_x ? odom_x(k, x) : x;
+        const int n = k == zero_beam_scan ? 0 : 180;
+        log << "FLASER " << n;
+        for (int i = 0; i < n; ++i)
+            log << ' ' << room_range(x, y, th - std::numbers::pi / 2 + i * std::numbers::pi / 180);
+        log << ' ' << x << ' ' << y << ' ' << th << ' ' << ox << ' ' << y << ' ' << th << ' ' << k
+            << " host " << k << '\n';
+    }
+    std::string text = log.str();
+    text.resize(text.size() - cut);
+    const fs::path p = work_dir() / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+TEST(SlamCli, WritesTheTrajectoryContractAndTheMapSameSeedSameOutput) {
+    const fs::path log = write_log("room.log", 12);
+    const fs::path a = work_dir() / "a", b = work_dir() / "b";
+    const CmdResult r = run("slam --log " + q(log) + " --particles 8 --out " + q(a));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("ATE RMSE"), std::string::npos);
+    for (const char* ext : {".csv", ".yaml", ".pgm", ".png"}) {
+        fs::path f = a;
+        f += ext;
+        EXPECT_TRUE(fs::exists(f)) << f;
+    }
+    const std::string csv = slurp(a.string() + ".csv");
+    EXPECT_EQ(csv.rfind("index,stamp,x,y,theta\n", 0), 0u);
+    EXPECT_EQ(lines(csv), 13);  // header + one row per scan
+    ASSERT_EQ(run("slam --log " + q(log) + " --particles 8 --out " + q(b)).code, 0);
+    EXPECT_EQ(csv, slurp(b.string() + ".csv"));
+    EXPECT_EQ(slurp(a.string() + ".pgm"), slurp(b.string() + ".pgm"));
+    EXPECT_EQ(run("slam --log " + q(log) + " --method nope --out " + q(a)).code, 2);
+}
+
+TEST(SlamCli, BadInputGetsOneLineOrADocumentedSkip) {
+    const fs::path out = work_dir() / "bad";
+    // No odometry: the laser lines' odometry fields never move (and no ODOM line).
+    const fs::path still = work_dir() / "still.log";
+    std::ofstream(still, std::ios::binary) << "FLASER 3 1 1 1 0.1 0 0 0 0 0 1 h 1\n"
+                                              "FLASER 3 1 1 1 0.2 0 0 0 0 0 2 h 2\n"
+                                              "FLASER 3 1 1 1 0.3 0 0 0 0 0 3 h 3\n";
+    CmdResult r = run("slam --log " + q(still) + " --out " + q(out));
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("no odometry"), std::string::npos) << r.err;
+    EXPECT_EQ(lines(r.err), 1);
+    // A log that ends mid-line.
+    r = run("slam --log " + q(write_log("cut.log", 5, nullptr, -1, 30)) + " --out " + q(out));
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("cut.log:5"), std::string::npos) << r.err;
+    // Poses of 1e300.
+    r = run("slam --log " +
+            q(write_log("huge.log", 5, [](int k, double x) { return k == 3 ? 1e300 : x; })) +
+            " --out " + q(out));
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("scan 3"), std::string::npos) << r.err;
+    // A jump of 1000 m: skipped and counted.
+    r = run("slam --log " +
+            q(write_log("jump.log", 8, [](int k, double x) { return k >= 4 ? x + 1000 : x; })) +
+            " --particles 4 --out " + q(out));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 odometry jumps skipped"), std::string::npos) << r.out;
+    // A scan with zero beams: moved by odometry only, counted.
+    r = run("slam --log " + q(write_log("zero.log", 6, nullptr, 3)) + " --particles 4 --out " +
+            q(out));
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 scans with too few returns"), std::string::npos) << r.out;
+}
+
+}  // namespace
