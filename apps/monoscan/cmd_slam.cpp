@@ -1,0 +1,198 @@
+// `monoscan slam`: grid SLAM on laser or camera scans (docs/slam.md)
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/occupancy_map_io.hpp"
+#include "io/progress.hpp"
+#include "localization/trajectory_error.hpp"
+#include "mapping/log_odds_update.hpp"
+#include "mapping/map_agreement.hpp"
+#include "slam/coreslam.hpp"
+#include "slam/rbpf.hpp"
+#include "slam_input.hpp"
+
+namespace monoscan::cli {
+
+namespace {
+
+struct SlamOptions {
+    SlamInputOptions input;
+    std::filesystem::path out, compare;
+    std::string method = "rbpf";
+    slam::RbpfConfig rbpf;
+    slam::CoreSlamConfig core;
+    double map_resolution_m = 0.05, compare_radius_m = 4.0;
+    std::uint64_t seed = 1, noise_seed = 0;
+};
+
+void run_slam(const SlamOptions& o, const GlobalOptions& global) {
+    if (o.method != "rbpf" && o.method != "coreslam")
+        throw UsageError("--method must be rbpf or coreslam");
+    slam::RbpfConfig rc = o.rbpf;
+    slam::CoreSlamConfig cc = o.core;
+    rc.seed = cc.seed = o.seed;
+    mapping::MappingConfig mc;
+    mc.resolution_m = o.map_resolution_m;
+    try {
+        rc.validate(), cc.validate(), mc.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    SlamInputOptions in = o.input;
+    in.noise_seed = o.noise_seed ? o.noise_seed : o.seed;
+    in.max_extent_m = rc.max_extent_m;
+    const SlamInput input = read_slam_input(in);
+    const std::vector<io::PosedScan>& scans = input.scans;
+    const std::vector<Pose2>& odometry = input.odometry;
+    if (input.laser_geometry_assumed)
+        std::cout << "note: no PARAM laser_front_laser_fov / _resolution in the log: CARMEN's "
+                     "180-degree laser is assumed (docs/slam.md)\n";
+
+    slam::GridSlam rbpf(o.method == "rbpf" ? rc : slam::RbpfConfig{});
+    slam::CoreSlam core(cc);
+    std::vector<Pose2> poses;
+    int jumps = 0, few = 0;
+    io::Progress progress("slam", scans.size(), global.quiet);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        progress.tick();
+        try {
+            if (o.method == "rbpf") {
+                const slam::SlamUpdate u = rbpf.update(odometry[i], scans[i].scan);
+                jumps += u.status == slam::SlamStatus::kOdometryJump;
+                few += u.status == slam::SlamStatus::kFewBeams;
+            } else {
+                const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
+                jumps += u.odometry_jump;
+                few += !u.matched && i > 0;
+            }
+        } catch (const std::invalid_argument& e) {
+            throw Error(input.source, 0,
+                        "scan " + std::to_string(scans[i].index) + ": " + e.what());
+        }
+    }
+    progress.finish();
+    poses = o.method == "rbpf" ? rbpf.trajectory(rbpf.best_particle()) : core.trajectory();
+    const double slam_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    // The map of the best particle: its poses and the scans through the log-odds inserter.
+    mapping::LogOddsInserter inserter(mc);
+    mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
+    // Grown once to hold every beam (free beams reach range_max), not scan by scan: on intel
+    // the regrowth of a 3700 x 3500 grid was most of this step.
+    Eigen::Vector2d lo(poses[0].x, poses[0].y), hi = lo;
+    for (std::size_t i = 0; i < scans.size(); ++i)
+        for (std::size_t b = 0; b < scans[i].scan.size(); ++b)
+            if (scans[i].scan.is_hit(b) || scans[i].scan.is_free(b)) {
+                const double r =
+                    scans[i].scan.is_hit(b) ? scans[i].scan.ranges[b] : scans[i].scan.range_max;
+                const Eigen::Vector2d e = mapping::beam_end(scans[i].scan, b, poses[i], r);
+                lo = lo.cwiseMin(e), hi = hi.cwiseMax(e);
+            }
+    grid.grow_to_include(lo, hi, mc.growth_margin_cells);
+    std::ostringstream csv;
+    csv << "index,stamp,x,y,theta\n" << std::setprecision(15);  // stamps of 1e9 s to the us
+    std::vector<Eigen::Vector2d> path;
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        inserter.insert(scans[i].scan, poses[i], grid);
+        path.emplace_back(poses[i].x, poses[i].y);
+        csv << scans[i].index << ',' << scans[i].scan.stamp << ',' << poses[i].x << ','
+            << poses[i].y << ',' << poses[i].theta << '\n';
+    }
+    std::filesystem::path csv_path = o.out;
+    csv_path += ".csv";
+    io::write_file_atomic(csv_path, csv.str());
+    io::write_occupancy_map(o.out, grid, mc);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double cpu_s =
+        static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+        1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    std::cout << "slam: " << scans.size() << " scans, " << o.method
+              << (o.method == "rbpf" ? " with " + std::to_string(rc.particles) + " particles" : "")
+              << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string()
+              << " and " << o.out.string() << ".yaml/.pgm/.png\n";
+    if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
+    if (few) std::cout << "warning: " << few << " scans with too few returns to match\n";
+    std::cout << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
+              << ", peak memory " << usage.ru_maxrss / 1024 << " MB"
+              << (o.method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count())
+                                     : "")
+              << ", cpu " << cpu_s << " s (all of the run)\n";
+    if (!input.reference.empty()) {
+        const auto slam_ate = localization::absolute_trajectory_error(poses, input.reference);
+        const auto odom_ate = localization::absolute_trajectory_error(odometry, input.reference);
+        std::cout << std::setprecision(4) << "ATE RMSE: " << slam_ate.rmse_m << " m (max "
+                  << slam_ate.max_m << " m); odometry alone " << odom_ate.rmse_m << " m\n";
+    }
+    if (!o.compare.empty()) {
+        const io::LoadedMap truth = io::read_occupancy_map(o.compare);
+        const auto a =
+            mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);
+        std::cout << std::setprecision(2) << "map agreement with " << o.compare.string() << ": "
+                  << 100.0 * a.fraction() << " % of " << a.compared << " cells\n";
+    }
+}
+
+}  // namespace
+
+void register_slam(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd =
+        app.add_subcommand("slam", "grid SLAM (particle filter or CoreSLAM-style) on scans");
+    auto o = std::make_shared<SlamOptions>();
+    cmd->add_option("--log", o->input.log, "CARMEN log (plain or .gz)");
+    cmd->add_option("--dataset", o->input.dataset,
+                    "dataset folder (odometry and truth in frames.csv)");
+    cmd->add_option("--scans", o->input.scans, "folder with scans.jsonl made by `monoscan scan`");
+    cmd->add_option("--out", o->out, "output prefix: <prefix>.csv (trajectory), .yaml, .pgm, .png")
+        ->required();
+    cmd->add_option("--method", o->method, "rbpf (particle filter) or coreslam")
+        ->capture_default_str();
+    cmd->add_option("--particles", o->rbpf.particles, "particle count (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--beams", o->rbpf.match.beams, "returns matched per scan (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--likelihood-scale", o->rbpf.likelihood_scale,
+                    "exponent of the scan likelihood (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--sigma-hit", o->rbpf.match.sigma_hit_m, "end point sigma, metres (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--proposal-step", o->rbpf.proposal_step_xy_m,
+                    "spacing of the points the proposal is fitted to, metres (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--proposal-step-theta", o->rbpf.proposal_step_theta_rad,
+                    "spacing of the points the proposal is fitted to, radians (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--fill-gap", o->rbpf.match.fill_gap_m,
+                    "map points between neighbouring returns closer than this, metres (rbpf)")
+        ->capture_default_str();
+    cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
+    cmd->add_option("--odom-noise", o->input.odom_noise,
+                    "a1,a2_deg_per_m,a3,a4: make odometry from the reference poses with the "
+                    "rot1-trans-rot2 noise model (the benchmark: 0.02,0.5,0.02,0.005)");
+    cmd->add_option("--noise-seed", o->noise_seed, "seed of --odom-noise (0 = --seed)")
+        ->capture_default_str();
+    cmd->add_option("--frames", o->input.frames, "scans A:B only (0-based, like a Python slice)");
+    cmd->add_option("--resolution", o->map_resolution_m, "cell size of the written map, metres")
+        ->capture_default_str();
+    cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
+    cmd->add_option("--compare-radius", o->compare_radius_m,
+                    "agreement within this distance of the path, metres")
+        ->capture_default_str();
+    cmd->callback([o, &global] { run_slam(*o, global); });
+}
+
+}  // namespace monoscan::cli
