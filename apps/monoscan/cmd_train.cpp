@@ -2,11 +2,65 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "commands.hpp"
+#include "io/dataset.hpp"
 #include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
+
+namespace {
+// A dataset of fewer frames gives the study too little to split in two (it trains on one half
+// and searches the other): below this `--features auto` trains the paper's method.
+constexpr int kMinStudyFrames = 2;
+
+// `--features auto`: PixelLaser 2.2's feature study run on the training frames (first half
+// against second half), and its suggested set, stopping rule, snap radius, augmentation and
+// floor references taken for the model, except where a flag was given. Returns what it chose.
+std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet) {
+    const io::Dataset d = io::read_dataset(t.dataset);
+    const auto [a, b] = t.frames.empty()
+                            ? std::pair<int, int>{0, static_cast<int>(d.frames.size())}
+                            : io::parse_frame_range(t.frames, static_cast<int>(d.frames.size()));
+    if (b - a < kMinStudyFrames) {
+        t.features = "paper";
+        return "features: paper (the feature study needs " + std::to_string(kMinStudyFrames) +
+               " training frames, the dataset gives " + std::to_string(b - a) + ")";
+    }
+    FeatureStudyOptions so;
+    so.dataset = t.dataset;
+    const int mid = a + (b - a) / 2;
+    so.frames = std::to_string(a) + ":" + std::to_string(mid);
+    so.test_frames = std::to_string(mid) + ":" + std::to_string(b);
+    so.hsv_smoothing = t.hsv_smoothing;
+    so.seed = t.seed;
+    const pipeline::FeatureStudy study = run_feature_study(so, quiet);
+    t.features = suggested_features(study);
+    if (t.features.empty() || study.search.empty()) {
+        t.features = "paper";
+        return "features: paper (the feature study found no pair to rank)";
+    }
+    const pipeline::SearchSettingScore& best = study.search.front();
+    const auto unless_given = [&cmd](const char* flag, auto& field, auto value) {
+        if (cmd.count(flag) == 0) field = value;
+    };
+    unless_given("--confirm", t.confirm_patches, best.confirm_patches);
+    unless_given("--threshold", t.threshold, best.threshold);
+    unless_given("--thin-contrast", t.thin_contrast, best.thin_min_contrast);
+    unless_given("--side-contrast", t.side_contrast, best.side_min_contrast);
+    unless_given("--snap-radius", t.snap_radius_px, best.snap_radius_px);
+    unless_given("--augment-gain", t.augment_gain, study.augment_gain);
+    unless_given("--floor-rows", t.floor_rows, study.floor_reference_rows);
+    unless_given("--beam-edges", t.beam_edges, study.beam_edges);
+    unless_given("--grow-references", t.grow_references, study.grow_floor_references);
+    return "features: the study chose " + t.features + ", confirm " +
+           std::to_string(t.confirm_patches) + ", threshold " + io::format_number(t.threshold) +
+           ", snap radius " + std::to_string(t.snap_radius_px) + " (frames " + so.frames +
+           " against " + so.test_frames + ")";
+}
+}  // namespace
 
 void register_train(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
@@ -19,8 +73,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
     cmd->add_option("--features", o->features,
-                    "feature set: 'paper' or comma-separated names (see 'monoscan features')")
-        ->capture_default_str();
+                    "feature set: 'auto' (the feature study's choice on the training frames, with "
+                    "its search settings), 'paper' (PixelLaser's six and its rules) or "
+                    "comma-separated names (see 'monoscan features')")
+        ->default_str("auto");
+    o->features = "auto";
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
     cmd->add_option("--augment-gain", o->augment_gain,
                     "also train on copies of each frame with its pixel values scaled by G^-1, "
@@ -87,8 +144,10 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback([o, &global] {
-        const TrainReport r = run_train(*o, global.quiet);
+    cmd->callback([o, &global, cmd] {
+        TrainOptions t = *o;
+        if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
+        const TrainReport r = run_train(t, global.quiet);
         std::cout << "trained on " << r.frames << " frames: " << r.traversable << " traversable + "
                   << r.untraversable << " obstacle patches -> " << o->out.string() << " ("
                   << r.file_bytes / 1024 << " kB)\n";
