@@ -80,8 +80,11 @@ class Cli : public ::testing::Test {
     static Trained train_recording(const std::string& name, const std::string& args,
                                    const std::string& setting) {
         const fs::path file = work_dir() / name;
-        const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:3 " + args +
-                                " --out '" + file.string() + "'");
+        // The paper's method unless the case names a set (the default runs the feature study).
+        const std::string set =
+            args.find("--features") == std::string::npos ? "--features paper " : "";
+        const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:3 " + set +
+                                args + " --out '" + file.string() + "'");
         EXPECT_EQ(r.code, 0) << r.err;
         EXPECT_NE(slurp(file).find("  " + setting + "\n"), std::string::npos) << setting;
         return {file, r.out};
@@ -132,8 +135,9 @@ class Cli : public ::testing::Test {
                                   "' --frames 6 --size 320x240 --rate 1 --no-sweep "
                                   "--sheet-frames 0");
         ASSERT_EQ(sim.code, 0) << sim.err;
-        const CmdResult train = run("train --dataset '" + data().string() +
-                                    "' --frames 0:3 --out '" + model().string() + "'");
+        const CmdResult train =
+            run("train --dataset '" + data().string() + "' --frames 0:3 --features paper --out '" +
+                model().string() + "'");
         ASSERT_EQ(train.code, 0) << train.err;
         std::ofstream(root() / "stamp", std::ios::binary) << stamp;
     }
@@ -479,10 +483,40 @@ fs::path copy_with_masks(const fs::path& from, const std::string& name, const cv
     return to;
 }
 
+TEST_F(Cli, TrainByDefaultTrainsTheFeatureStudysChoice) {
+    // No --features: the study runs on the training frames (first half against second half)
+    // and its set and search settings are trained; a flag given wins over its choice.
+    const fs::path chosen = work_dir() / "chosen.yaml";
+    const CmdResult r = run("train --dataset '" + data().string() + "' --frames 0:2 --confirm 3 " +
+                            "--out '" + chosen.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("features: the study chose "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(frames 0:1 against 1:2)"), std::string::npos) << r.out;
+    const std::string text = slurp(chosen);
+    EXPECT_NE(text.find("  search.confirm_patches: 3\n"), std::string::npos);
+    // The study suggests the floor references (5 rows); the paper has none.
+    EXPECT_NE(text.find("  search.floor_reference_rows: 5\n"), std::string::npos);
+    // One training frame cannot be split: the paper's method, said so.
+    const fs::path one = work_dir() / "one.yaml";
+    const CmdResult p =
+        run("train --dataset '" + data().string() + "' --frames 0:1 --out '" + one.string() + "'");
+    ASSERT_EQ(p.code, 0) << p.err;
+    EXPECT_NE(p.out.find("features: paper (the feature study needs 2 training frames"),
+              std::string::npos)
+        << p.out;
+    EXPECT_NE(slurp(one).find("  search.floor_reference_rows: 0\n"), std::string::npos);
+    // --features paper: no study, nothing said about it.
+    const CmdResult q = run("train --dataset '" + data().string() +
+                            "' --frames 0:2 --features paper --out '" + one.string() + "'");
+    ASSERT_EQ(q.code, 0) << q.err;
+    EXPECT_EQ(q.out.find("features:"), std::string::npos) << q.out;
+}
+
 TEST_F(Cli, TrainingDataWithOneClassEmpty) {
     const fs::path d = copy_with_masks(data(), "all_floor", cv::Mat(240, 320, CV_8UC1, 255));
-    const CmdResult r = run("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
-                            (work_dir() / "m.yaml").string() + "'");
+    const CmdResult r =
+        run("train --dataset '" + d.string() + "' --frames 0:2 --features paper --out '" +
+            (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
 }
@@ -541,8 +575,9 @@ TEST_F(Cli, EvalAndMapRefuseScansOfAnotherDataset) {
 
 TEST_F(Cli, MaskOfTheWrongSize) {
     const fs::path d = copy_with_masks(data(), "small_masks", cv::Mat(24, 32, CV_8UC1, 255));
-    const CmdResult r = run("train --dataset '" + d.string() + "' --frames 0:2 --out '" +
-                            (work_dir() / "m.yaml").string() + "'");
+    const CmdResult r =
+        run("train --dataset '" + d.string() + "' --frames 0:2 --features paper --out '" +
+            (work_dir() / "m.yaml").string() + "'");
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("alt_masks/0.png"), std::string::npos) << r.err;

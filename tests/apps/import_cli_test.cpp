@@ -602,7 +602,9 @@ TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
     // these frames 93 of 96 beams within 10 cm: JPEG moves the features of a few patches).
     const auto& frames = small_sim();
     const fs::path sim = frames.root, model = work_dir() / "video-model.yaml";
-    ASSERT_EQ(run("train --dataset " + quoted(sim) + " --frames 0:3 --out " + quoted(model)).code,
+    ASSERT_EQ(run("train --dataset " + quoted(sim) + " --frames 0:3 --features paper --out " +
+                  quoted(model))
+                  .code,
               0);
     const fs::path video = work_dir() / "sim.avi";
     {
