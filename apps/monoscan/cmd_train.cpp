@@ -1,5 +1,6 @@
 // `monoscan train`: train a traversability classifier from labelled frames (PixelLaser 2.1-2.3)
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "commands.hpp"
 #include "io/dataset.hpp"
+#include "io/text.hpp"
 #include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
@@ -15,6 +17,9 @@ namespace {
 // A dataset of fewer frames gives the study too little to split in two (it trains on one half
 // and searches the other): below this `--features auto` trains the paper's method.
 constexpr int kMinStudyFrames = 2;
+// The time budget: the study runs on at most this many of the training frames (the first ones),
+// about 45 s of CPU for 640x480 frames; the model is then trained on all of them.
+constexpr int kMaxStudyFrames = 20;
 
 // `--features auto`: PixelLaser 2.2's feature study run on the training frames (first half
 // against second half), and its suggested set, stopping rule, snap radius, augmentation and
@@ -31,9 +36,9 @@ std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet) {
     }
     FeatureStudyOptions so;
     so.dataset = t.dataset;
-    const int mid = a + (b - a) / 2;
+    const int end = std::min(b, a + kMaxStudyFrames), mid = a + (end - a) / 2;
     so.frames = std::to_string(a) + ":" + std::to_string(mid);
-    so.test_frames = std::to_string(mid) + ":" + std::to_string(b);
+    so.test_frames = std::to_string(mid) + ":" + std::to_string(end);
     so.hsv_smoothing = t.hsv_smoothing;
     so.seed = t.seed;
     const pipeline::FeatureStudy study = run_feature_study(so, quiet);
