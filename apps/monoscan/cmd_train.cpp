@@ -75,8 +75,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
     cmd->add_option("--features", o->features,
-                    "feature set: 'paper' or comma-separated names (see 'monoscan features')")
-        ->capture_default_str();
+                    "feature set: 'auto' (the feature study's choice on the training frames, with "
+                    "its search settings), 'paper' (PixelLaser's six and its rules) or "
+                    "comma-separated names (see 'monoscan features')")
+        ->default_str("auto");
+    o->features = "auto";
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
     cmd->add_option("--augment-gain", o->augment_gain,
                     "also train on copies of each frame with its pixel values scaled by G^-1, "
@@ -143,8 +146,10 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback([o, &global] {
-        const TrainReport r = run_train(*o, global.quiet);
+    cmd->callback([o, &global, cmd] {
+        TrainOptions t = *o;
+        if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
+        const TrainReport r = run_train(t, global.quiet);
         std::cout << "trained on " << r.frames << " frames: " << r.traversable << " traversable + "
                   << r.untraversable << " obstacle patches -> " << o->out.string() << " ("
                   << r.file_bytes / 1024 << " kB)\n";

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "io/dataset.hpp"
@@ -109,6 +110,11 @@ struct FeatureStudyOptions {
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);
 void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study);
+/// `train --features auto`: PixelLaser 2.2's feature study run on the training frames (first
+/// half against second half, at most kMaxStudyFrames of them) and its suggested set, stopping
+/// rule, snap radius, augmentation and floor references written into `t`, except where `cmd`
+/// was given the flag. Below two training frames, the paper's method. Returns what it chose.
+std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet);
 /// The set the study suggests (FeatureStudy::suggested_features) as `train --features` text;
 /// "" when the study is empty. The suggested search settings are study.search.front().
 std::string suggested_features(const pipeline::FeatureStudy& study);
