@@ -1,5 +1,5 @@
 monoscan_add_module(classify
-  SOURCES knn_classifier.cpp roc_auc.cpp
+  SOURCES colour_classifier.cpp fusion.cpp knn_classifier.cpp patch_grid.cpp pixel_confusion.cpp relaxation.cpp roc_auc.cpp texture_classifier.cpp
   PUBLIC_DEPS monoscan::features
   PRIVATE_DEPS ${LIBSVM_LIBRARY})
 # nanoflann and libsvm are header locations outside the default search path on some systems.

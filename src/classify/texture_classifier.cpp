@@ -1,0 +1,221 @@
+#include "classify/texture_classifier.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <libsvm/svm.h>
+#include <opencv2/imgproc.hpp>
+
+#include "features/dct_texture.hpp"
+
+namespace monoscan::classify {
+
+void TextureConfig::validate() const {
+    if (stride_px < 1 || stride_px > 16)
+        throw std::invalid_argument("stride_px must be in [1, 16]");
+    if (!(class_fraction >= 0.5 && class_fraction < 1.0))
+        throw std::invalid_argument("class_fraction must be in [0.5, 1)");
+    if (!(min_labelled_fraction > 0.0 && min_labelled_fraction <= 1.0))
+        throw std::invalid_argument("min_labelled_fraction must be in (0, 1]");
+    if (min_patches_per_class < 2)
+        throw std::invalid_argument("min_patches_per_class must be >= 2");
+    if (max_patches_per_class < min_patches_per_class)
+        throw std::invalid_argument("max_patches_per_class must be >= min_patches_per_class");
+    if (cv_folds < 2) throw std::invalid_argument("cv_folds must be >= 2");
+    if (c_grid.empty() || gamma_grid.empty())
+        throw std::invalid_argument("c_grid and gamma_grid must not be empty");
+    for (const double v : c_grid)
+        if (!(v > 0)) throw std::invalid_argument("c_grid values must be > 0");
+    for (const double v : gamma_grid)
+        if (!(v > 0)) throw std::invalid_argument("gamma_grid values must be > 0");
+}
+
+namespace {
+void quiet_print(const char*) {}
+
+void check_texture_frame(const cv::Mat& bgr) {
+    if (bgr.type() != CV_8UC3 || bgr.empty())
+        throw std::invalid_argument("texture classifier: the frame must be CV_8UC3 BGR");
+}
+
+cv::Mat hue_of(const cv::Mat& bgr) {
+    cv::Mat hsv, hue;
+    cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
+    cv::extractChannel(hsv, hue, 0);
+    return hue;
+}
+
+constexpr int kNodes = features::kDctFeatureCount + 1;  // + the terminator (index -1)
+}  // namespace
+
+TextureClassifier::TextureClassifier(TextureConfig cfg) : cfg_(std::move(cfg)) {
+    cfg_.validate();
+    svm_set_print_string_function(&quiet_print);
+}
+
+TextureClassifier::~TextureClassifier() {
+    if (model_) svm_free_and_destroy_model(&model_);
+}
+
+TextureTrainReport TextureClassifier::train(const cv::Mat& bgr, const Mask& labels) {
+    check_texture_frame(bgr);
+    if (labels.width != bgr.cols || labels.height != bgr.rows)
+        throw std::invalid_argument("texture classifier: labels differ in size from the frame");
+    TextureTrainReport report;
+    const PatchGrid grid =
+        PatchGrid::over(bgr.cols, bgr.rows, features::kDctPatchSize, cfg_.stride_px);
+    const cv::Mat patch_class =
+        patch_labels(labels, grid, cfg_.class_fraction, cfg_.min_labelled_fraction);
+    const cv::Mat f = features::dct_feature_grid(hue_of(bgr), cfg_.stride_px);
+
+    // Training patches per class, subsampled evenly to at most max_patches_per_class.
+    std::array<std::vector<int>, 2> members;
+    for (int k = 0; k < grid.count(); ++k) {
+        const int l = patch_class.at<std::int8_t>(k / grid.nx, k % grid.nx);
+        if (l >= 0) members[static_cast<std::size_t>(l)].push_back(k);
+    }
+    report.obstacle_patches = static_cast<int>(members[0].size());
+    report.traversable_patches = static_cast<int>(members[1].size());
+    for (int t = 0; t < 2; ++t)
+        if (static_cast<int>(members[static_cast<std::size_t>(t)].size()) <
+            cfg_.min_patches_per_class) {
+            report.status = {false,
+                             "texture: only " +
+                                 std::to_string(members[static_cast<std::size_t>(t)].size()) +
+                                 (t ? " traversable" : " obstacle") + " training patches"};
+            return report;
+        }
+    std::vector<int> rows_used;
+    std::vector<double> y;
+    for (int t = 0; t < 2; ++t) {
+        const auto& m = members[static_cast<std::size_t>(t)];
+        const int take = std::min<int>(static_cast<int>(m.size()), cfg_.max_patches_per_class);
+        for (int i = 0; i < take; ++i) {
+            rows_used.push_back(m[static_cast<std::size_t>(static_cast<long>(i) *
+                                                           static_cast<long>(m.size()) / take)]);
+            y.push_back(t);
+        }
+    }
+    report.obstacle_patches = std::min(report.obstacle_patches, cfg_.max_patches_per_class);
+    report.traversable_patches = std::min(report.traversable_patches, cfg_.max_patches_per_class);
+
+    // Standardise each feature on the training patches.
+    const int d = features::kDctFeatureCount;
+    std::vector<float> mean(static_cast<std::size_t>(d), 0.0f),
+        scale(static_cast<std::size_t>(d), 1.0f);
+    for (int k = 0; k < d; ++k) {
+        double s = 0, s2 = 0;
+        for (const int r : rows_used) {
+            const double v = f.at<float>(r, k);
+            s += v;
+            s2 += v * v;
+        }
+        const double n = static_cast<double>(rows_used.size());
+        const double m = s / n, var = std::max(0.0, s2 / n - m * m);
+        mean[static_cast<std::size_t>(k)] = static_cast<float>(m);
+        scale[static_cast<std::size_t>(k)] =
+            var > 1e-12 ? static_cast<float>(1.0 / std::sqrt(var)) : 1.0f;
+    }
+    const std::size_t l = rows_used.size();
+    auto nodes = std::shared_ptr<svm_node[]>(new svm_node[l * kNodes]);
+    std::vector<svm_node*> x(l);
+    for (std::size_t i = 0; i < l; ++i) {
+        svm_node* row = nodes.get() + i * kNodes;
+        for (int k = 0; k < d; ++k) {
+            row[k].index = k + 1;
+            row[k].value = (f.at<float>(rows_used[i], k) - mean[static_cast<std::size_t>(k)]) *
+                           scale[static_cast<std::size_t>(k)];
+        }
+        row[d].index = -1;
+        x[i] = row;
+    }
+    svm_problem prob{};
+    prob.l = static_cast<int>(l);
+    prob.y = y.data();
+    prob.x = x.data();
+    svm_parameter param{};
+    param.svm_type = C_SVC;
+    param.kernel_type = RBF;
+    param.cache_size = 50;
+    param.eps = 1e-3;
+    param.shrinking = 1;
+
+    // C and gamma by cross-validation on the training patches (libsvm's grid search, small).
+    std::vector<double> target(l);
+    double best_acc = -1;
+    for (const double c : cfg_.c_grid)
+        for (const double gamma : cfg_.gamma_grid) {
+            param.C = c;
+            param.gamma = gamma;
+            param.probability = 0;
+            if (const char* err = svm_check_parameter(&prob, &param)) {
+                report.status = {false, std::string("texture: SVM parameters rejected: ") + err};
+                return report;
+            }
+            std::srand(cfg_.seed);
+            svm_cross_validation(&prob, &param, cfg_.cv_folds, target.data());
+            int correct = 0;
+            for (std::size_t i = 0; i < l; ++i) correct += target[i] == y[i];
+            const double acc = static_cast<double>(correct) / static_cast<double>(l);
+            if (acc > best_acc) {
+                best_acc = acc;
+                report.c = c;
+                report.gamma = gamma;
+            }
+        }
+    param.C = report.c;
+    param.gamma = report.gamma;
+    param.probability = 1;
+    std::srand(cfg_.seed);
+    svm_model* model = svm_train(&prob, &param);
+    if (!model || svm_check_probability_model(model) == 0) {
+        if (model) svm_free_and_destroy_model(&model);
+        report.status = {false, "texture: the SVM failed to train a probability model"};
+        return report;
+    }
+    if (model_) svm_free_and_destroy_model(&model_);
+    model_ = model;
+    nodes_ = nodes;  // svm_train's model points into these nodes (its support vectors)
+    mean_ = mean;
+    scale_ = scale;
+    grid_ = grid;
+    int class_labels[2];
+    svm_get_labels(model_, class_labels);
+    trav_index_ = class_labels[0] == 1 ? 0 : 1;
+    report.cv_accuracy = best_acc;
+    report.support_vectors = model_->l;
+    report.status = {true, ""};
+    return report;
+}
+
+cv::Mat TextureClassifier::patch_probabilities(const cv::Mat& hue) const {
+    if (!trained()) throw std::invalid_argument("texture classifier: not trained");
+    if (hue.cols != grid_.width || hue.rows != grid_.height)
+        throw std::invalid_argument(
+            "texture classifier: frame size differs from the training frame's");
+    const cv::Mat f = features::dct_feature_grid(hue, cfg_.stride_px);
+    cv::Mat out(grid_.ny, grid_.nx, CV_32F);
+    svm_node row[kNodes];
+    double p[2];
+    const int d = features::kDctFeatureCount;
+    for (int k = 0; k < grid_.count(); ++k) {
+        for (int j = 0; j < d; ++j) {
+            row[j].index = j + 1;
+            row[j].value = (f.at<float>(k, j) - mean_[static_cast<std::size_t>(j)]) *
+                           scale_[static_cast<std::size_t>(j)];
+        }
+        row[d].index = -1;
+        svm_predict_probability(model_, row, p);
+        out.at<float>(k / grid_.nx, k % grid_.nx) = static_cast<float>(p[trav_index_]);
+    }
+    return out;
+}
+
+void TextureClassifier::classify(const cv::Mat& bgr, cv::Mat& probability) {
+    check_texture_frame(bgr);
+    // Maier et al. IV-B.3: each pixel gets the mean of the patches containing it.
+    probability = patch_mean_per_pixel(patch_probabilities(hue_of(bgr)), grid_);
+}
+
+}  // namespace monoscan::classify
