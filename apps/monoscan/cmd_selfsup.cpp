@@ -30,6 +30,7 @@ struct SelfSupOptions {
     fs::path dataset, out;
     std::string labels = "auto", frames;
     int pictures_every = 1;
+    int relax_iterations = 100, max_patches = 300;
 };
 
 nlohmann::json confusion_json(const classify::PixelConfusion& c) {
@@ -48,6 +49,8 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     if (labels == "auto") labels = fs::is_directory(ds.root / "sweeps") ? "sweep" : "depth";
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(ds.frames.size()));
     pipeline::SelfSupConfig cfg;
+    cfg.classifier.relaxation.max_iterations = o.relax_iterations;
+    cfg.classifier.texture.max_patches_per_class = o.max_patches;
     cfg.scan.range_min_m = ds.info.range_min_m;
     cfg.scan.range_max_m = ds.info.range_max_m;
     pipeline::SelfSupRunner runner(cfg, cam);
@@ -174,6 +177,14 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global) {
                     "write ip/<frame>.png for every n-th frame (0 = none)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--relax-iterations", o->relax_iterations,
+                    "at most this many relaxation-labelling iterations (0 = none)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 10000));
+    cmd->add_option("--max-patches", o->max_patches,
+                    "training patches per class for the SVM (larger classes are subsampled)")
+        ->capture_default_str()
+        ->check(CLI::Range(10, 100000));
     cmd->callback([o, &global] { run_selfsup(*o, global.quiet); });
 }
 

@@ -9,3 +9,9 @@ if(_type STREQUAL "INTERFACE_LIBRARY")
 else()
   target_include_directories(monoscan_classify PUBLIC ${NANOFLANN_INCLUDE_DIR} ${LIBSVM_INCLUDE_DIR})
 endif()
+# The texture SVM's kernel loop and the relaxation sweep run over support vectors and patches,
+# whose counts are not known to be multiples of the vector width: GCC's -O2 "very cheap" cost
+# model leaves such loops scalar, the dynamic one vectorises them (as for features).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(monoscan_classify PRIVATE -fvect-cost-model=dynamic)
+endif()

@@ -1,6 +1,7 @@
 #include "classify/texture_classifier.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -183,6 +184,19 @@ TextureTrainReport TextureClassifier::train(const cv::Mat& bgr, const Mask& labe
     int class_labels[2];
     svm_get_labels(model_, class_labels);
     trav_index_ = class_labels[0] == 1 ? 0 : 1;
+    // The dense copy of the decision function (libsvm's binary case: one rho, one sigmoid).
+    sv_t_.create(d, model_->l, CV_32F);
+    sv_t_.setTo(0);
+    coef_.create(1, model_->l, CV_32F);
+    for (int i = 0; i < model_->l; ++i) {
+        for (const svm_node* n = model_->SV[i]; n->index != -1; ++n)
+            sv_t_.at<float>(n->index - 1, i) = static_cast<float>(n->value);
+        coef_.at<float>(0, i) = static_cast<float>(model_->sv_coef[0][i]);
+    }
+    gamma_ = param.gamma;
+    rho_ = model_->rho[0];
+    prob_a_ = model_->probA[0];
+    prob_b_ = model_->probB[0];
     report.cv_accuracy = best_acc;
     report.support_vectors = model_->l;
     report.status = {true, ""};
@@ -194,22 +208,68 @@ cv::Mat TextureClassifier::patch_probabilities(const cv::Mat& hue) const {
     if (hue.cols != grid_.width || hue.rows != grid_.height)
         throw std::invalid_argument(
             "texture classifier: frame size differs from the training frame's");
-    const cv::Mat f = features::dct_feature_grid(hue, cfg_.stride_px);
-    cv::Mat out(grid_.ny, grid_.nx, CV_32F);
-    svm_node row[kNodes];
-    double p[2];
+    cv::Mat f = features::dct_feature_grid(hue, cfg_.stride_px);
     const int d = features::kDctFeatureCount;
-    for (int k = 0; k < grid_.count(); ++k) {
+    for (int r = 0; r < f.rows; ++r) {
+        float* row = f.ptr<float>(r);
+        for (int j = 0; j < d; ++j)
+            row[j] =
+                (row[j] - mean_[static_cast<std::size_t>(j)]) * scale_[static_cast<std::size_t>(j)];
+    }
+    // RBF kernel of every patch with every support vector, -gamma |x - s|^2 per pair, summed
+    // over the features with the support vectors innermost (contiguous in sv_t_: vectorises).
+    const int nsv = sv_t_.cols;
+    cv::Mat k(f.rows, nsv, CV_32F);
+    for (int r = 0; r < f.rows; ++r) {
+        const float* x = f.ptr<float>(r);
+        float* row = k.ptr<float>(r);
+        std::fill(row, row + nsv, 0.0f);
         for (int j = 0; j < d; ++j) {
-            row[j].index = j + 1;
-            row[j].value = (f.at<float>(k, j) - mean_[static_cast<std::size_t>(j)]) *
-                           scale_[static_cast<std::size_t>(j)];
+            const float* s = sv_t_.ptr<float>(j);
+            const float xj = x[j];
+            for (int c = 0; c < nsv; ++c) {
+                const float diff = xj - s[c];
+                row[c] += diff * diff;
+            }
         }
-        row[d].index = -1;
-        svm_predict_probability(model_, row, p);
-        out.at<float>(k / grid_.nx, k % grid_.nx) = static_cast<float>(p[trav_index_]);
+        const auto g = static_cast<float>(-gamma_);
+        for (int c = 0; c < nsv; ++c) row[c] *= g;
+    }
+    cv::exp(k, k);
+    cv::Mat dec(f.rows, 1, CV_32F);
+    const float* coef = coef_.ptr<float>(0);
+    for (int r = 0; r < f.rows; ++r) {
+        const float* row = k.ptr<float>(r);
+        double acc = 0;
+        for (int c = 0; c < nsv; ++c) acc += static_cast<double>(row[c]) * coef[c];
+        dec.at<float>(r, 0) = static_cast<float>(acc);
+    }
+    cv::Mat out(grid_.ny, grid_.nx, CV_32F);
+    for (int i = 0; i < grid_.count(); ++i) {
+        // libsvm's sigmoid_predict and its clamp to [1e-7, 1 - 1e-7] (svm.cpp).
+        const double fapb = (dec.at<float>(i, 0) - rho_) * prob_a_ + prob_b_;
+        double p0 =
+            fapb >= 0 ? std::exp(-fapb) / (1.0 + std::exp(-fapb)) : 1.0 / (1.0 + std::exp(fapb));
+        p0 = std::clamp(p0, 1e-7, 1.0 - 1e-7);
+        out.at<float>(i / grid_.nx, i % grid_.nx) =
+            static_cast<float>(trav_index_ == 0 ? p0 : 1.0 - p0);
     }
     return out;
+}
+
+double TextureClassifier::libsvm_probability(const features::DctFeatures& f) const {
+    if (!trained()) throw std::invalid_argument("texture classifier: not trained");
+    svm_node row[kNodes];
+    const int d = features::kDctFeatureCount;
+    for (int j = 0; j < d; ++j) {
+        row[j].index = j + 1;
+        row[j].value = (f[static_cast<std::size_t>(j)] - mean_[static_cast<std::size_t>(j)]) *
+                       scale_[static_cast<std::size_t>(j)];
+    }
+    row[d].index = -1;
+    double p[2];
+    svm_predict_probability(model_, row, p);
+    return p[trav_index_];
 }
 
 void TextureClassifier::classify(const cv::Mat& bgr, cv::Mat& probability) {

@@ -18,6 +18,7 @@
 #include "classify/patch_grid.hpp"
 #include "classify/traversability_classifier.hpp"
 #include "core/mask.hpp"
+#include "features/dct_texture.hpp"
 
 struct svm_model;
 
@@ -28,7 +29,7 @@ struct TextureConfig {
     double class_fraction = 0.9;         ///< theta_P: share of a patch's labels for a class
     double min_labelled_fraction = 0.5;  ///< patches with fewer labelled pixels are not used
     int min_patches_per_class = 10;      ///< fewer training patches of a class: cannot train
-    int max_patches_per_class = 600;     ///< larger classes are subsampled (evenly, fixed seed)
+    int max_patches_per_class = 300;     ///< larger classes are subsampled (evenly, fixed seed)
     int cv_folds = 3;                    ///< cross-validation folds for C and gamma
     std::vector<double> c_grid{1.0, 10.0, 100.0};
     std::vector<double> gamma_grid{0.02, 0.08, 0.3};  ///< on standardised features
@@ -58,6 +59,9 @@ class TextureClassifier : public PixelClassifier {
     void classify(const cv::Mat& bgr, cv::Mat& probability) override;
     /// P(traversable) per patch (ny x nx CV_32FC1) of an 8-bit hue image (HSV channel 0).
     cv::Mat patch_probabilities(const cv::Mat& hue) const;
+    /// The same for one feature vector through libsvm's own svm_predict_probability (the slow
+    /// reference the dense evaluation is tested against).
+    double libsvm_probability(const features::DctFeatures& f) const;
     const PatchGrid& grid() const { return grid_; }
     const TextureConfig& config() const { return cfg_; }
 
@@ -68,6 +72,11 @@ class TextureClassifier : public PixelClassifier {
     svm_model* model_ = nullptr;
     std::shared_ptr<void> nodes_;  ///< svm_node storage the model references
     int trav_index_ = 0;           ///< position of the traversable class in the model
+    // The model's binary decision function, dense, for evaluating all patches at once:
+    // dec(x) = sum_i coef_i exp(-gamma |x - sv_i|^2) - rho; P(first label) = Platt's sigmoid.
+    cv::Mat sv_t_;  ///< support vectors as columns (standardised features x nSV), CV_32F
+    cv::Mat coef_;  ///< 1 x nSV
+    double gamma_ = 0, rho_ = 0, prob_a_ = 0, prob_b_ = 0;
 };
 
 }  // namespace monoscan::classify

@@ -1,6 +1,10 @@
 #include "features/dct_texture.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace monoscan::features {
 
@@ -74,21 +78,58 @@ cv::Mat dct_feature_grid(const cv::Mat& hue, int stride_px) {
     if (stride_px < 1) throw std::invalid_argument("dct_feature_grid: stride_px must be >= 1");
     if (hue.cols < kDctPatchSize || hue.rows < kDctPatchSize)
         throw std::invalid_argument("dct_feature_grid: image smaller than one 16x16 patch");
-    const int nx = (hue.cols - kDctPatchSize) / stride_px + 1;
-    const int ny = (hue.rows - kDctPatchSize) / stride_px + 1;
+    constexpr int N = kDctPatchSize;
+    const int nx = (hue.cols - N) / stride_px + 1;
+    const int ny = (hue.rows - N) / stride_px + 1;
+    // The 2-D DCT is D = C P C^T with C the orthonormal DCT-II matrix (what cv::dct computes).
+    // Overlapping patches share work: C is applied once per strip of 16 rows (all columns), then
+    // C^T to each patch of the strip.
+    static const cv::Mat C = [] {
+        cv::Mat c(N, N, CV_32F);
+        for (int k = 0; k < N; ++k)
+            for (int n = 0; n < N; ++n)
+                c.at<float>(k, n) =
+                    static_cast<float>((k == 0 ? std::sqrt(1.0 / N) : std::sqrt(2.0 / N)) *
+                                       std::cos(std::numbers::pi * (2 * n + 1) * k / (2.0 * N)));
+        return c;
+    }();
+    static const cv::Mat Ct = C.t();
     cv::Mat hue_f;
     hue.convertTo(hue_f, CV_32F);
     cv::Mat out(nx * ny, kDctFeatureCount, CV_32F);
-    cv::Mat d;
-    for (int j = 0; j < ny; ++j)
+    const int W = hue.cols;
+    std::vector<float> strip(static_cast<std::size_t>(N) * static_cast<std::size_t>(W));
+    cv::Mat d(N, N, CV_32F);
+    for (int j = 0; j < ny; ++j) {
+        // Column transform of the strip: strip[k][x] = sum_n C[k][n] hue[y0 + n][x].
+        std::fill(strip.begin(), strip.end(), 0.0f);
+        for (int k = 0; k < N; ++k) {
+            float* t = strip.data() + static_cast<std::size_t>(k) * W;
+            for (int n = 0; n < N; ++n) {
+                const float c = C.at<float>(k, n);
+                const float* h = hue_f.ptr<float>(j * stride_px + n);
+                for (int x = 0; x < W; ++x) t[x] += c * h[x];
+            }
+        }
+        // Row transform of each patch: D[k][l] = sum_m strip[k][x0 + m] C[l][m].
         for (int i = 0; i < nx; ++i) {
-            const cv::Mat patch =
-                hue_f(cv::Rect(i * stride_px, j * stride_px, kDctPatchSize, kDctPatchSize)).clone();
-            cv::dct(patch, d);
+            const int x0 = i * stride_px;
+            // (As sums of scaled rows of C^T, not dot products: float reductions do not
+            // vectorise without -ffast-math, these loops do.)
+            for (int k = 0; k < N; ++k) {
+                const float* t = strip.data() + static_cast<std::size_t>(k) * W + x0;
+                float acc[N] = {};
+                for (int m = 0; m < N; ++m) {
+                    const float* ct = Ct.ptr<float>(m);
+                    for (int l = 0; l < N; ++l) acc[l] += t[m] * ct[l];
+                }
+                std::copy(acc, acc + N, d.ptr<float>(k));
+            }
             const DctFeatures f = features_of_dct(d);
             float* row = out.ptr<float>(j * nx + i);
             for (int k = 0; k < kDctFeatureCount; ++k) row[k] = f[static_cast<std::size_t>(k)];
         }
+    }
     return out;
 }
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
 #include "classify/fusion.hpp"
+#include "features/dct_texture.hpp"
 #include "selfsup_synthetic.hpp"
 
 namespace monoscan::classify {
@@ -26,6 +28,25 @@ TEST(TextureClassifier, SeparatesTexturesColourCannot) {
     cv::Mat pc;
     c.classify(testing::frame(testing::Difference::kTexture, 32, 5), pc);
     EXPECT_LT(labelled_error(p, testing::labels()), labelled_error(pc, testing::labels()));
+}
+
+TEST(TextureClassifier, DenseEvaluationMatchesLibsvm) {
+    TextureClassifier t;
+    const cv::Mat train = testing::frame(testing::Difference::kTexture);
+    ASSERT_TRUE(t.train(train, testing::labels()).status.ok);
+    const cv::Mat test = testing::frame(testing::Difference::kTexture, 28, 7);
+    cv::Mat hsv, hue;
+    cv::cvtColor(test, hsv, cv::COLOR_BGR2HSV);
+    cv::extractChannel(hsv, hue, 0);
+    const cv::Mat dense = t.patch_probabilities(hue);
+    const cv::Mat f = features::dct_feature_grid(hue, 8);
+    for (int k = 0; k < f.rows; ++k) {
+        features::DctFeatures x{};
+        for (int j = 0; j < features::kDctFeatureCount; ++j)
+            x[static_cast<std::size_t>(j)] = f.at<float>(k, j);
+        EXPECT_NEAR(dense.at<float>(k / t.grid().nx, k % t.grid().nx), t.libsvm_probability(x),
+                    1e-4);
+    }
 }
 
 TEST(TextureClassifier, TooFewPatchesOfAClass) {

@@ -80,7 +80,8 @@ TEST(DctTexture, GridLayoutAndBadInput) {
     hue(cv::Rect(16, 8, 16, 16)).convertTo(patch, CV_32F);
     const DctFeatures f = dct_features(patch);
     for (int k = 0; k < kDctFeatureCount; ++k)
-        EXPECT_FLOAT_EQ(g.at<float>(1 * 5 + 2, k), f[static_cast<std::size_t>(k)]);
+        EXPECT_NEAR(g.at<float>(1 * 5 + 2, k), f[static_cast<std::size_t>(k)],
+                    1e-3 * (1 + std::abs(f[static_cast<std::size_t>(k)])));
     EXPECT_THROW(dct_feature_grid(cv::Mat(8, 8, CV_8U), 8), std::invalid_argument);
     EXPECT_THROW(dct_features(cv::Mat(8, 8, CV_32F)), std::invalid_argument);
 }
