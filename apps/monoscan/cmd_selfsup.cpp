@@ -31,6 +31,7 @@ struct SelfSupOptions {
     std::string labels = "auto", frames;
     int pictures_every = 1;
     int relax_iterations = 100, max_patches = 300;
+    bool no_retrain = false;
 };
 
 nlohmann::json confusion_json(const classify::PixelConfusion& c) {
@@ -50,6 +51,7 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(ds.frames.size()));
     pipeline::SelfSupConfig cfg;
     cfg.classifier.relaxation.max_iterations = o.relax_iterations;
+    cfg.retrain_on_change = !o.no_retrain;
     cfg.classifier.texture.max_patches_per_class = o.max_patches;
     cfg.scan.range_min_m = ds.info.range_min_m;
     cfg.scan.range_max_m = ds.info.range_max_m;
@@ -185,6 +187,8 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global) {
                     "training patches per class for the SVM (larger classes are subsampled)")
         ->capture_default_str()
         ->check(CLI::Range(10, 100000));
+    cmd->add_flag("--no-retrain", o->no_retrain,
+                  "train once, from the first frame with usable labels (no retraining trigger)");
     cmd->callback([o, &global] { run_selfsup(*o, global.quiet); });
 }
 

@@ -63,7 +63,10 @@ void FusedClassifier::classify_all(const cv::Mat& bgr, FusedOutput& out) {
     const cv::Mat initial = 0.5 * (pixel_mean_per_patch(out.colour, grid) + texture_patches);
     const RelaxationResult r = relax(initial, compat_, cfg_.relaxation);
     out.relaxation_iterations = r.iterations;
-    out.relaxed = patch_mean_per_pixel(r.probability, grid);
+    // The paper does not say how the relaxed nodes become pixels; interpolating between the
+    // patch centres puts the boundary between two nodes where P crosses 0.5, finer than the
+    // 8 px blocks the mean of the containing patches gives.
+    out.relaxed = patch_bilinear_per_pixel(r.probability, grid);
 }
 
 void FusedClassifier::classify(const cv::Mat& bgr, cv::Mat& probability) {

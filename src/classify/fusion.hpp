@@ -23,19 +23,19 @@ struct FusedConfig {
     TextureConfig texture;
     RelaxationConfig relaxation;
     /// Maier et al. V-D: error on the training frame above this = "cannot be learned".
-    double max_training_error = 0.15;
+    double max_training_error = 0.25;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 struct FusedTrainReport {
-    TrainStatus status;           ///< not ok: the labels could not train a model
-    TextureTrainReport texture;   ///< the SVM's patches, C, gamma, CV accuracy
+    TrainStatus status;                  ///< not ok: the labels could not train a model
+    TextureTrainReport texture;          ///< the SVM's patches, C, gamma, CV accuracy
     double colour_training_error = 0.0;  ///< labelled training pixels colour gets wrong
     double texture_cv_error = 0.0;       ///< 1 - the SVM's cross-validated patch accuracy
     /// V-D: the smaller of the two (the better cue); above max_training_error the floor cannot
     /// be learned from these labels.
     double training_error = 0.0;
-    bool learnable = false;       ///< status ok and training_error <= max_training_error
+    bool learnable = false;  ///< status ok and training_error <= max_training_error
 };
 
 /// Every stage's picture of one frame (Table I compares them).

@@ -1,8 +1,10 @@
 #include "classify/patch_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace monoscan::classify {
 
@@ -77,6 +79,44 @@ cv::Mat patch_mean_per_pixel(const cv::Mat& patch_values, const PatchGrid& grid)
             out.at<float>(v, u) =
                 c > 0 ? sum.at<float>(v, u) / c : std::numeric_limits<float>::quiet_NaN();
         }
+    return out;
+}
+
+cv::Mat patch_bilinear_per_pixel(const cv::Mat& patch_values, const PatchGrid& grid) {
+    if (patch_values.type() != CV_32FC1 || patch_values.rows != grid.ny ||
+        patch_values.cols != grid.nx)
+        throw std::invalid_argument("patch_bilinear_per_pixel: values must be ny x nx CV_32FC1");
+    // Patch (i, j) is centred on pixel (stride i + (patch - 1) / 2, stride j + (patch - 1) / 2).
+    const double c0 = 0.5 * (grid.patch_px - 1);
+    auto axis = [&](int n, int size, std::vector<int>& i0, std::vector<float>& w) {
+        i0.resize(static_cast<std::size_t>(size));
+        w.resize(static_cast<std::size_t>(size));
+        for (int p = 0; p < size; ++p) {
+            const double g = std::clamp((p - c0) / grid.stride_px, 0.0, static_cast<double>(n - 1));
+            const int a = std::min(static_cast<int>(g), std::max(0, n - 2));
+            i0[static_cast<std::size_t>(p)] = a;
+            w[static_cast<std::size_t>(p)] = n > 1 ? static_cast<float>(g - a) : 0.0f;
+        }
+    };
+    std::vector<int> ix, iy;
+    std::vector<float> wx, wy;
+    axis(grid.nx, grid.width, ix, wx);
+    axis(grid.ny, grid.height, iy, wy);
+    cv::Mat out(grid.height, grid.width, CV_32F);
+    for (int v = 0; v < grid.height; ++v) {
+        const int j = iy[static_cast<std::size_t>(v)];
+        const int j1 = std::min(j + 1, grid.ny - 1);
+        const float b = wy[static_cast<std::size_t>(v)];
+        const float* r0 = patch_values.ptr<float>(j);
+        const float* r1 = patch_values.ptr<float>(j1);
+        float* o = out.ptr<float>(v);
+        for (int u = 0; u < grid.width; ++u) {
+            const int i = ix[static_cast<std::size_t>(u)];
+            const int i1 = std::min(i + 1, grid.nx - 1);
+            const float a = wx[static_cast<std::size_t>(u)];
+            o[u] = (1 - b) * ((1 - a) * r0[i] + a * r0[i1]) + b * ((1 - a) * r1[i] + a * r1[i1]);
+        }
+    }
     return out;
 }
 

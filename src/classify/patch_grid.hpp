@@ -30,6 +30,11 @@ cv::Mat patch_labels(const Mask& mask, const PatchGrid& grid, double class_fract
 /// patches containing it; NaN where no patch covers a pixel.
 cv::Mat patch_mean_per_pixel(const cv::Mat& patch_values, const PatchGrid& grid);
 
+/// Per pixel (CV_32FC1, the image's size) the values of the patches interpolated bilinearly
+/// between the patches' centres (constant beyond the outermost centres). NaN patches make the
+/// pixels they touch NaN.
+cv::Mat patch_bilinear_per_pixel(const cv::Mat& patch_values, const PatchGrid& grid);
+
 /// Per patch the mean of a per-pixel CV_32FC1 image over the patch (NaN pixels skipped; NaN
 /// when all are).
 cv::Mat pixel_mean_per_patch(const cv::Mat& pixels, const PatchGrid& grid);

@@ -50,7 +50,8 @@ SelfSupFrame SelfSupRunner::step(int frame, const cv::Mat& bgr, double stamp,
         // while the floor could not be learned, try again every retry_frames frames.
         const bool retry =
             !learned_ && (last_attempt_ < 0 || frame - last_attempt_ >= cfg_.retry_frames);
-        const bool changed = learned_ && d.state == selfsup::TriggerState::kChanged;
+        const bool changed =
+            learned_ && cfg_.retrain_on_change && d.state == selfsup::TriggerState::kChanged;
         if (retry || changed) {
             last_attempt_ = frame;
             f.trained_here = true;

@@ -31,8 +31,9 @@ struct SelfSupConfig {
     classify::FusedConfig classifier;
     selfsup::RetrainConfig retrain;
     scan::ScanConfig scan;
-    int retry_frames = 10;  ///< while range-only, try to learn again after this many frames
-    void validate() const;  ///< throws std::invalid_argument naming the field
+    int retry_frames = 10;          ///< while range-only, try to learn again after this many frames
+    bool retrain_on_change = true;  ///< false: train once (the protocol of Table I's scoring)
+    void validate() const;          ///< throws std::invalid_argument naming the field
 };
 
 /// The range sensor's labels of frame i, or nullopt when it has none for that frame.

@@ -41,3 +41,11 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
 monoscan_register_tests(test_apps_import SHARDS 2)
+
+# `monoscan selfsup` end to end on a tiny simulated run (docs/selfsup.md).
+add_executable(test_apps_selfsup selfsup_cli_test.cpp)
+target_link_libraries(test_apps_selfsup PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_selfsup PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_selfsup monoscan)
+monoscan_set_warnings(test_apps_selfsup)
+monoscan_register_tests(test_apps_selfsup)

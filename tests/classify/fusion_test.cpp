@@ -28,12 +28,22 @@ TEST(FusedClassifier, CombinesColourAndTextureAndChecksTheTrainingFrame) {
 
 TEST(FusedClassifier, AnUnlearnableFloorIsReported) {
     // Maier et al. V-D: obstacle and floor look the same -> large error on the training frame.
-    FusedClassifier f;
+    // (The texture cue's error is cross-validated on the 66 patches of this small frame: the
+    // best of the 9 (C, gamma) pairs is optimistic there, about 0.2 instead of 0.5, so the
+    // threshold here is 0.15.)
+    FusedConfig cfg;
+    cfg.max_training_error = 0.15;
+    FusedClassifier same(cfg), apart(cfg);
     const FusedTrainReport r =
-        f.train(testing::frame(testing::Difference::kNone), testing::labels());
+        same.train(testing::frame(testing::Difference::kNone), testing::labels());
     ASSERT_TRUE(r.status.ok) << r.status.reason;
-    EXPECT_FALSE(r.learnable);
-    EXPECT_GT(r.training_error, 0.15);
+    EXPECT_FALSE(r.learnable) << "colour " << r.colour_training_error << ", texture CV "
+                              << r.texture_cv_error;
+    EXPECT_GT(r.colour_training_error, 0.4);
+    const FusedTrainReport ok =
+        apart.train(testing::frame(testing::Difference::kColour), testing::labels());
+    EXPECT_TRUE(ok.learnable);
+    EXPECT_GT(r.training_error, 3 * ok.training_error + 0.1);
 }
 
 TEST(FusedClassifier, LabelsWithOneClassDoNotTrain) {

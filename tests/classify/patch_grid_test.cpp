@@ -54,5 +54,19 @@ TEST(PatchGrid, MeansAgreeWithBruteForce) {
     EXPECT_THROW(PatchGrid::over(8, 8), std::invalid_argument);
 }
 
+TEST(PatchGrid, BilinearHitsTheCentresAndInterpolatesBetween) {
+    const PatchGrid g = PatchGrid::over(40, 24);  // 4 x 2 patches, centres at 7.5 + 8 i
+    cv::Mat values(g.ny, g.nx, CV_32F);
+    for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) values.at<float>(j, i) = static_cast<float>(i + 10 * j);
+    const cv::Mat px = patch_bilinear_per_pixel(values, g);
+    // Pixel 11 lies between centres 7.5 and 15.5: weight 3.5 / 8 on the second.
+    EXPECT_NEAR(px.at<float>(0, 11), 3.5f / 8.0f, 1e-5);
+    EXPECT_NEAR(px.at<float>(0, 0), 0.0f, 1e-6);     // before the first centre: constant
+    EXPECT_NEAR(px.at<float>(23, 39), 13.0f, 1e-6);  // after the last: constant
+    EXPECT_NEAR(px.at<float>(11, 31), 10.0f * 3.5f / 8.0f + 23.5f / 8.0f, 1e-5);
+    EXPECT_THROW(patch_bilinear_per_pixel(cv::Mat(1, 1, CV_32F), g), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace monoscan::classify
