@@ -116,6 +116,10 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
         if (f.mode == pipeline::FrameMode::kCamera) {
             ++camera_frames;
             ms_total += ms;
+        }
+        // The classifiers are scored whenever there is a model, even while the range sensor
+        // decides (a floor judged unlearnable still gets its Table I row).
+        if (!f.images.relaxed.empty()) {
             if (!f.trained_here && !rec.mask.empty()) {
                 const Mask truth = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
                 colour.add(f.images.colour, truth);

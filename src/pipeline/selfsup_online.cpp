@@ -81,6 +81,9 @@ SelfSupFrame SelfSupRunner::step(int frame, const cv::Mat& bgr, double stamp,
         model_.classify_all(bgr, f.images);
         f.probability = f.images.relaxed;
     } else if (f.mode == FrameMode::kRangeOnly) {
+        // The camera's opinion is still computed when a model exists (for scoring it), but
+        // the range sensor decides.
+        if (model_.trained()) model_.classify_all(bgr, f.images);
         if (!range) range = labels(frame);
         f.probability = range && range->ground.ok()
                             ? probability_from_mask(range->mask)

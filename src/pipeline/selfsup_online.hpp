@@ -48,7 +48,7 @@ struct SelfSupFrame {
     std::string event;           ///< why it trained, fell back or skipped (empty: nothing new)
     double correlation = 0.0;    ///< histogram correlation with the last training (NaN: none)
     std::optional<classify::FusedTrainReport> train;
-    classify::FusedOutput images;  ///< all stages (camera mode only)
+    classify::FusedOutput images;  ///< all stages (empty while there is no model)
     cv::Mat probability;           ///< I_p, CV_32FC1; NaN = unknown
     std::vector<int> columns;      ///< image column per beam
     std::vector<float> rows;       ///< boundary row per beam (NaN: none)

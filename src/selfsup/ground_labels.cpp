@@ -22,6 +22,7 @@ void GroundLabelConfig::validate() const {
         throw std::invalid_argument("grow_radius_cells must be in [1, 50]");
     if (!(step_height_m > 0.0)) throw std::invalid_argument("step_height_m must be > 0");
     if (!(seed_radius_m > 0.0)) throw std::invalid_argument("seed_radius_m must be > 0");
+    if (!(seed_elevation_m > 0.0)) throw std::invalid_argument("seed_elevation_m must be > 0");
     if (min_ground_points < 3) throw std::invalid_argument("min_ground_points must be >= 3");
     if (!(max_plane_tilt_deg > 0.0 && max_plane_tilt_deg < 90.0))
         throw std::invalid_argument("max_plane_tilt_deg must be in (0, 90)");
@@ -51,6 +52,8 @@ GroundLabelling label_ground(const std::vector<Eigen::Vector3f>& points_robot,
     // Maier et al. IV-A: end points into the xy grid, mean elevation per cell.
     std::vector<int> point_cell(points_robot.size(), -1);
     std::vector<double> sum_z(cells, 0.0);
+    std::vector<float> zlo(cells, std::numeric_limits<float>::infinity());
+    std::vector<float> zhi(cells, -std::numeric_limits<float>::infinity());
     std::vector<int> count(cells, 0);
     for (std::size_t i = 0; i < points_robot.size(); ++i) {
         const Eigen::Vector3f& p = points_robot[i];
@@ -59,15 +62,18 @@ GroundLabelling label_ground(const std::vector<Eigen::Vector3f>& points_robot,
         const int c = g.cell_index(p.x(), p.y());
         if (c < 0) continue;
         point_cell[i] = c;
-        sum_z[static_cast<std::size_t>(c)] += p.z();
-        ++count[static_cast<std::size_t>(c)];
+        const auto uc = static_cast<std::size_t>(c);
+        sum_z[uc] += p.z();
+        zlo[uc] = std::min(zlo[uc], p.z());
+        zhi[uc] = std::max(zhi[uc], p.z());
+        ++count[uc];
     }
     auto mean_z = [&](int c) {
         return sum_z[static_cast<std::size_t>(c)] / count[static_cast<std::size_t>(c)];
     };
 
     // Seed: the robot stands on the ground (z = 0 in its frame), but its own cell is not
-    // observed, so the nearest observed cell within the seed radius at floor level is used.
+    // observed, so the nearest observed flat cell within the seed radius at floor level is used.
     int seed = -1;
     double best = cfg.seed_radius_m;
     int observed = 0;
@@ -79,7 +85,10 @@ GroundLabelling label_ground(const std::vector<Eigen::Vector3f>& points_robot,
             const double x = g.origin_x_m + (c + 0.5) * g.cell_size_m;
             const double y = g.origin_y_m + (r + 0.5) * g.cell_size_m;
             const double d = std::hypot(x, y);
-            if (d < best && std::abs(mean_z(k)) <= cfg.step_height_m) {
+            // A floor cell is flat: its points span no more than the step height.
+            const bool flat = zhi[static_cast<std::size_t>(k)] - zlo[static_cast<std::size_t>(k)] <=
+                              cfg.step_height_m;
+            if (d < best && flat && std::abs(mean_z(k)) <= cfg.seed_elevation_m) {
                 best = d;
                 seed = k;
             }

@@ -9,7 +9,7 @@
 //
 // The robot's own cell is never seen by a sensor mounted on the robot (the sweep's nearest
 // floor line is tens of centimetres away), so the growing starts from the observed cell nearest
-// to the robot whose mean elevation is within step_height_m of the robot's floor (z = 0).
+// to the robot whose mean elevation is within seed_elevation_m of the robot's floor (z = 0).
 
 #include <cstdint>
 #include <string>
@@ -31,7 +31,10 @@ struct GroundLabelConfig {
     /// The robot's step height: a cell whose highest point lies more than this above the plane
     /// (or whose lowest lies more than this below) is an obstacle.
     double step_height_m = 0.04;
-    double seed_radius_m = 2.0;  ///< the growing's seed must lie within this of the robot
+    double seed_radius_m = 3.0;  ///< the growing's seed must lie within this of the robot
+    /// ... and its mean elevation within this of the robot's floor (z = 0): the floor is known
+    /// only as well as the sensor's mounting (a hand-held depth camera's is a few cm off).
+    double seed_elevation_m = 0.10;
     int min_ground_points = 30;  ///< fewer points in the grown region: no ground plane
     /// The plane's normal must be within this angle of the robot's up axis.
     double max_plane_tilt_deg = 20.0;
