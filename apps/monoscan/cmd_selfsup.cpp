@@ -2,10 +2,13 @@
 // classifiers (docs/selfsup.md): labels from the range sensor, I_p per frame, scans, retraining.
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,10 @@
 #include "classify/colour_classifier.hpp"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 

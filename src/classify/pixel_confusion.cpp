@@ -1,6 +1,7 @@
 #include "classify/pixel_confusion.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 

@@ -1,9 +1,12 @@
 #include "classify/texture_classifier.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <libsvm/svm.h>
 #include <opencv2/imgproc.hpp>

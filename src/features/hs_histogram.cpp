@@ -1,6 +1,8 @@
 #include "features/hs_histogram.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace monoscan::features {

@@ -1,6 +1,8 @@
 #include "io/probability_picture.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace monoscan::io {

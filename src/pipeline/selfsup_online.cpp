@@ -1,8 +1,10 @@
 #include "pipeline/selfsup_online.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "segment/mask_boundary.hpp"
 

@@ -15,6 +15,7 @@
 // from the points (label_ground), each pixel is labelled by its point's height above the plane,
 // with camera::floor_mask_from_depth.
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
