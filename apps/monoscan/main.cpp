@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     register_drive(app, global);
     register_demo(app, global);
     register_slam(app, global);
+    register_selfsup(app, global);
 
     try {
         app.parse(argc, argv);
