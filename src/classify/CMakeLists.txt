@@ -1,5 +1,5 @@
 monoscan_add_module(classify
-  SOURCES knn_classifier.cpp roc_auc.cpp
+  SOURCES gaussian_process.cpp knn_classifier.cpp roc_auc.cpp
   PUBLIC_DEPS monoscan::features
   PRIVATE_DEPS ${LIBSVM_LIBRARY})
 # nanoflann and libsvm are header locations outside the default search path on some systems.

@@ -1,5 +1,5 @@
 monoscan_add_module(features
-  SOURCES binomial_rows.cpp feature_set.cpp patch_features.cpp strip_sums.cpp
+  SOURCES binomial_rows.cpp column_features.cpp feature_set.cpp patch_features.cpp strip_sums.cpp
   PUBLIC_DEPS monoscan::core ${OpenCV_LIBS} Eigen3::Eigen)
 # GCC vectorises at -O2 too, but with its "very cheap" cost model, which refuses any loop whose
 # trip count is not known to be a multiple of the vector width: the running column sums of every

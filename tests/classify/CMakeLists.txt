@@ -1,1 +1,1 @@
-monoscan_add_tests(classify SOURCES knn_classifier_test.cpp roc_auc_test.cpp)
+monoscan_add_tests(classify SOURCES gaussian_process_test.cpp knn_classifier_test.cpp roc_auc_test.cpp)
