@@ -1,3 +1,3 @@
 monoscan_add_module(scan
-  SOURCES boundary_to_scan.cpp
+  SOURCES angular_smoothing.cpp boundary_to_scan.cpp gp_range.cpp gp_range_model.cpp
   PUBLIC_DEPS monoscan::segment monoscan::camera)

@@ -1,1 +1,1 @@
-monoscan_add_tests(scan SOURCES boundary_to_scan_test.cpp)
+monoscan_add_tests(scan SOURCES angular_smoothing_test.cpp boundary_to_scan_test.cpp gp_range_test.cpp)
