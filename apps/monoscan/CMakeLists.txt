@@ -4,7 +4,8 @@ add_executable(monoscan
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
-  import_images.cpp video_reader.cpp)
+  import_images.cpp video_reader.cpp
+  cmd_gp.cpp gp_jobs.cpp)
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")

@@ -71,5 +71,6 @@ void register_localize(CLI::App& app, const GlobalOptions& global);
 void register_plan(CLI::App& app, const GlobalOptions& global);
 void register_drive(CLI::App& app, const GlobalOptions& global);
 void register_demo(CLI::App& app, const GlobalOptions& global);
+void register_gp(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     register_plan(app, global);
     register_drive(app, global);
     register_demo(app, global);
+    register_gp(app, global);
 
     try {
         app.parse(argc, argv);

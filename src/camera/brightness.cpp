@@ -33,6 +33,7 @@ void BrightnessConfig::validate() const {
     require(lightmap_strength >= 0.0 && lightmap_strength <= 1.0, "lightmap_strength");
     require(lightmap_max_factor >= 1.0 && std::isfinite(lightmap_max_factor),
             "lightmap_max_factor");
+    require(lightmap_downsample >= 1 && lightmap_downsample <= 64, "lightmap_downsample");
 }
 
 double normalize_brightness(const cv::Mat& image, cv::Mat& out, const BrightnessConfig& cfg) {
@@ -50,6 +51,16 @@ cv::Mat lightmap(const cv::Mat& image, const BrightnessConfig& cfg) {
     cfg.validate();
     cv::Mat grey, map;
     grey_of(image).convertTo(grey, CV_32F);
+    const int k = cfg.lightmap_downsample;
+    if (k > 1 && grey.cols >= 2 * k && grey.rows >= 2 * k) {
+        cv::Mat small;
+        cv::resize(grey, small, {(grey.cols + k - 1) / k, (grey.rows + k - 1) / k}, 0, 0,
+                   cv::INTER_AREA);
+        const double sigma = cfg.lightmap_sigma_px / k;
+        cv::GaussianBlur(small, small, {0, 0}, sigma, sigma, cv::BORDER_REFLECT);
+        cv::resize(small, map, grey.size(), 0, 0, cv::INTER_LINEAR);
+        return map;
+    }
     cv::GaussianBlur(grey, map, {0, 0}, cfg.lightmap_sigma_px, cfg.lightmap_sigma_px,
                      cv::BORDER_REFLECT);
     return map;

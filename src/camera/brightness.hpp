@@ -17,7 +17,10 @@ struct BrightnessConfig {
     /// 0 = no damping, 1 = every pixel scaled to the image's mean brightness.
     double lightmap_strength = 0.7;
     double lightmap_max_factor = 3.0;  ///< per-pixel factor clamped to [1/x, x]
-    void validate() const;             ///< throws std::invalid_argument naming the field
+    /// > 1: the lightmap is blurred at 1/k of the resolution (area-averaged, sigma / k) and
+    /// scaled back up bilinearly; a blur this strong loses nothing by it and costs ~k^3 less.
+    int lightmap_downsample = 1;
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// Scales the image so its grey mean becomes cfg.target_mean (clamped gain). Returns the gain.

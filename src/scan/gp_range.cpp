@@ -51,14 +51,15 @@ void EdgeParams::validate() const {
         if (!(t > 0.0)) throw std::invalid_argument("EdgeParams.laws5_threshold: must be > 0");
     for (double t : canny_high)
         if (!(t > 0.0)) throw std::invalid_argument("EdgeParams.canny_high: must be > 0");
-    if (!(canny_low_ratio > 0.0 && canny_low_ratio <= 1.0))
-        throw std::invalid_argument("EdgeParams.canny_low_ratio: must be in (0, 1]");
+    for (double r : canny_low_ratio)
+        if (!(r > 0.0 && r <= 1.0))
+            throw std::invalid_argument("EdgeParams.canny_low_ratio: must be in (0, 1]");
     if (skip_rows < 0) throw std::invalid_argument("EdgeParams.skip_rows: must be >= 0");
     lmd.validate();
 }
 
 void EdgeSearchConfig::validate() const {
-    if (laws5_thresholds.empty() || canny_highs.empty())
+    if (laws5_thresholds.empty() || canny_highs.empty() || canny_low_ratios.empty())
         throw std::invalid_argument("EdgeSearchConfig: empty threshold grid");
     if (!(cap_px > 0.0)) throw std::invalid_argument("EdgeSearchConfig.cap_px: must be > 0");
 }
@@ -85,12 +86,14 @@ ColumnImage make_column_image(const cv::Mat& frame_bgr,
 
 std::array<std::vector<float>, kEdgeFeatures> edge_feature_rows(const ColumnImage& image,
                                                                 const EdgeParams& p) {
-    const auto canny = [&](const cv::Mat& g, double high) {
-        return features::first_edge_rows_canny(g, p.canny_low_ratio * high, high, p.skip_rows);
+    const auto canny = [&](const cv::Mat& g, int k) {
+        const auto i = static_cast<std::size_t>(k);
+        return features::first_edge_rows_canny(g, p.canny_low_ratio[i] * p.canny_high[i],
+                                               p.canny_high[i], p.skip_rows);
     };
     return {features::first_edge_rows_laws5(image.grey, p.laws5_threshold[0], p.skip_rows),
             features::first_edge_rows_laws5(image.grey_lmd, p.laws5_threshold[1], p.skip_rows),
-            canny(image.grey, p.canny_high[0]), canny(image.grey_lmd, p.canny_high[1])};
+            canny(image.grey, 0), canny(image.grey_lmd, 1)};
 }
 
 EdgeSearchResult optimise_edge_params(const std::vector<ColumnImage>& images,
@@ -104,25 +107,35 @@ EdgeSearchResult optimise_edge_params(const std::vector<ColumnImage>& images,
     best.params = start;
     for (int f = 0; f < kEdgeFeatures; ++f) {
         const bool laws = f < 2, damped = f % 2 == 1;
+        const auto slot = static_cast<std::size_t>(damped ? 1 : 0);
+        // Laws5 has one parameter (the threshold); Canny two (high threshold, low / high).
         const std::vector<double>& grid = laws ? cfg.laws5_thresholds : cfg.canny_highs;
-        double best_err = HUGE_VAL, best_value = grid.front();
+        const std::vector<double> ratios = laws ? std::vector<double>{1.0} : cfg.canny_low_ratios;
+        double best_err = HUGE_VAL, best_value = grid.front(), best_ratio = ratios.front();
         for (double value : grid) {
-            double sum = 0.0, count = 0.0;
-            for (std::size_t i = 0; i < images.size(); ++i) {
-                const cv::Mat& g = damped ? images[i].grey_lmd : images[i].grey;
-                const std::vector<float> rows =
-                    laws ? features::first_edge_rows_laws5(g, value, start.skip_rows)
-                         : features::first_edge_rows_canny(g, start.canny_low_ratio * value, value,
-                                                           start.skip_rows);
-                sum += capped_error(rows, truth_rows[i], cfg.cap_px, count);
+            for (double ratio : ratios) {
+                double sum = 0.0, count = 0.0;
+                for (std::size_t i = 0; i < images.size(); ++i) {
+                    const cv::Mat& g = damped ? images[i].grey_lmd : images[i].grey;
+                    const std::vector<float> rows =
+                        laws ? features::first_edge_rows_laws5(g, value, start.skip_rows)
+                             : features::first_edge_rows_canny(g, ratio * value, value,
+                                                               start.skip_rows);
+                    sum += capped_error(rows, truth_rows[i], cfg.cap_px, count);
+                }
+                const double err = count > 0 ? sum / count : HUGE_VAL;
+                if (err < best_err) best_err = err, best_value = value, best_ratio = ratio;
             }
-            const double err = count > 0 ? sum / count : HUGE_VAL;
-            if (err < best_err) best_err = err, best_value = value;
         }
         if (!std::isfinite(best_err))
             throw std::invalid_argument(
                 "optimise_edge_params: no training column has a laser end point in the image");
-        (laws ? best.params.laws5_threshold : best.params.canny_high)[damped ? 1 : 0] = best_value;
+        if (laws) {
+            best.params.laws5_threshold[slot] = best_value;
+        } else {
+            best.params.canny_high[slot] = best_value;
+            best.params.canny_low_ratio[slot] = best_ratio;
+        }
         best.mean_error_px[static_cast<std::size_t>(f)] = best_err;
     }
     return best;

@@ -53,10 +53,16 @@ struct EdgeParams {
     std::array<double, 2> laws5_threshold{3000.0, 3000.0};
     /// Canny's high threshold of Laws3+Canny and +LMD; low = canny_low_ratio * high.
     std::array<double, 2> canny_high{100.0, 100.0};
-    double canny_low_ratio = 0.4;
-    int skip_rows = 2;             ///< rows at the start of the search left out (image border)
-    camera::BrightnessConfig lmd;  ///< lightmap damping of the +LMD features
-    void validate() const;         ///< throws std::invalid_argument naming the field
+    std::array<double, 2> canny_low_ratio{0.4, 0.4};
+    int skip_rows = 2;  ///< rows at the start of the search left out (image border)
+    /// Lightmap damping of the +LMD features; the lightmap is blurred at a quarter of the
+    /// resolution (measured: the same lightmap within 2 grey levels, a tenth of the time).
+    camera::BrightnessConfig lmd = [] {
+        camera::BrightnessConfig c;
+        c.lightmap_downsample = 4;
+        return c;
+    }();
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// A frame prepared for column features: the column image in colour, grey, and grey after
@@ -77,9 +83,10 @@ std::array<std::vector<float>, kEdgeFeatures> edge_feature_rows(const ColumnImag
                                                                 const EdgeParams& params);
 
 struct EdgeSearchConfig {
-    std::vector<double> laws5_thresholds{500,  750,  1000, 1500, 2000, 3000,
-                                         4000, 5000, 6000, 8000, 10000};
-    std::vector<double> canny_highs{20, 30, 40, 60, 80, 100, 130, 160, 200, 250, 300};
+    std::vector<double> laws5_thresholds{500,  1000, 1500,  2000,  3000,  4000, 5000,
+                                         6500, 8000, 10000, 13000, 16000, 20000};
+    std::vector<double> canny_highs{20, 40, 60, 80, 100, 130, 160, 200, 250, 300, 400, 500, 650};
+    std::vector<double> canny_low_ratios{0.2, 0.4, 0.7, 1.0};
     double cap_px = 30.0;  ///< a column's error is capped (an edge missed is a bounded loss)
     void validate() const;
 };

@@ -51,5 +51,25 @@ TEST(Brightness, LightmapDampingEvensOutAShadowAndKeepsHue) {
     EXPECT_EQ(cv::norm(out, image, cv::NORM_INF), 0.0);
 }
 
+TEST(Brightness, DownsampledLightmapMatchesTheFullResolutionOne) {
+    // A smooth light gradient with fine texture: the lightmap is the gradient either way.
+    cv::Mat image(180, 640, CV_8UC1);
+    for (int r = 0; r < image.rows; ++r)
+        for (int c = 0; c < image.cols; ++c)
+            image.at<uchar>(r, c) = cv::saturate_cast<uchar>(40 + 0.25 * c + 30 * ((r + c) % 3));
+    BrightnessConfig cfg;
+    const cv::Mat full = lightmap(image, cfg);
+    cfg.lightmap_downsample = 4;
+    const cv::Mat fast = lightmap(image, cfg);
+    ASSERT_EQ(fast.size(), full.size());
+    cv::Mat diff;
+    cv::absdiff(full(cv::Rect(40, 40, 560, 100)), fast(cv::Rect(40, 40, 560, 100)), diff);
+    double max_diff = 0.0;
+    cv::minMaxLoc(diff, nullptr, &max_diff);
+    EXPECT_LT(max_diff, 2.0);  // grey levels, away from the borders
+    cfg.lightmap_downsample = 0;
+    EXPECT_THROW(cfg.validate(), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace monoscan::camera
