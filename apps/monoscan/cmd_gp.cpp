@@ -47,6 +47,12 @@ void register_gp(CLI::App& app, const GlobalOptions& global) {
     train->add_option("--pca-columns", t->pca_columns, "strips per frame the PCA is fitted on")
         ->capture_default_str()
         ->check(CLI::Range(1, 10000));
+    train
+        ->add_option("--exact-check", t->exact_check,
+                     "also fit an exact GP on this many training columns and print how far the "
+                     "sparse GP's predictions are from it on as many others")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 4000));
     train->add_option("--out", t->out, "model file (JSON)")->required();
     train->callback([t, &global] { run_gp_train(*t, global.quiet); });
 

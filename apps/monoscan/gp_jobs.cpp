@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "classify/gaussian_process.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -41,6 +42,28 @@ std::vector<int> every(int step, int width) {
     std::vector<int> cols;
     for (int c = 0; c < width; c += step) cols.push_back(c);
     return cols;
+}
+
+// The sparse GP against the exact GP (same hyperparameters) fitted on n training columns, on n
+// other training columns: how much the approximation costs.
+void report_exact_gap(const scan::TrainingSet& set, const classify::SparseGp& sparse, int n) {
+    Eigen::VectorXd y;
+    const Eigen::MatrixXd x = classify::random_rows(set.X, 2 * n, 99, &set.y, &y);
+    const Eigen::Index k = x.rows() / 2;
+    classify::ExactGp exact;
+    exact.fit(x.topRows(k), y.head(k), sparse.parts().hyper);
+    const auto q = x.bottomRows(x.rows() - k);
+    const classify::GpPrediction pe = exact.predict(q), ps = sparse.predict(q);
+    const auto rms = [](const Eigen::VectorXd& v) {
+        return std::sqrt(v.squaredNorm() /
+                         static_cast<double>(std::max<Eigen::Index>(1, v.size())));
+    };
+    const Eigen::VectorXd yq = y.tail(q.rows());
+    std::cout << "exact GP on " << k << " columns vs the sparse GP, on " << q.rows()
+              << " others: mean gap rms " << rms(pe.mean - ps.mean) << " m, sigma gap rms "
+              << rms((pe.variance.array().sqrt() - ps.variance.array().sqrt()).matrix())
+              << " m; rmse to the targets exact " << rms(pe.mean - yq) << " m, sparse "
+              << rms(ps.mean - yq) << " m\n";
 }
 
 }  // namespace
@@ -131,6 +154,7 @@ void run_gp_train(const GpTrainOptions& o, bool quiet) {
                   << ") + " << model.parametric.b << ", rms " << model.parametric.rms_m << " m";
     }
     std::cout << " -> " << o.out.string() << "\n";
+    if (o.exact_check > 0 && model.gp) report_exact_gap(set, *model.gp, o.exact_check);
 }
 
 void run_gp_scan(const GpScanOptions& o, bool quiet) {

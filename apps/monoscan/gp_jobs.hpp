@@ -18,6 +18,7 @@ struct GpTrainOptions {
     int tune_frames = 60;  ///< frames the edge thresholds are optimised on
     int pca_row_step = 0;  ///< 0: 1 for panoramas, 4 for perspective frames
     int pca_columns = 32;  ///< strips per frame the PCA is fitted on
+    int exact_check = 0;   ///< > 0: compare the sparse GP with an exact one on this many columns
 };
 struct GpScanOptions {
     std::filesystem::path model, dataset, out;

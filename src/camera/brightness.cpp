@@ -46,29 +46,50 @@ double normalize_brightness(const cv::Mat& image, cv::Mat& out, const Brightness
     return gain;
 }
 
+namespace {
+
+// The lightmap at 1/k of the resolution (k = cfg.lightmap_downsample > 1): area-averaged grey,
+// blurred with sigma / k.
+cv::Mat small_lightmap(const cv::Mat& image, const BrightnessConfig& cfg) {
+    const int k = cfg.lightmap_downsample;
+    cv::Mat grey, small;
+    grey_of(image).convertTo(grey, CV_32F);
+    cv::resize(grey, small, {(grey.cols + k - 1) / k, (grey.rows + k - 1) / k}, 0, 0,
+               cv::INTER_AREA);
+    const double sigma = cfg.lightmap_sigma_px / k;
+    cv::GaussianBlur(small, small, {0, 0}, sigma, sigma, cv::BORDER_REFLECT);
+    return small;
+}
+
+bool downsampled(const cv::Mat& image, const BrightnessConfig& cfg) {
+    const int k = cfg.lightmap_downsample;
+    return k > 1 && image.cols >= 2 * k && image.rows >= 2 * k;
+}
+
+}  // namespace
+
 cv::Mat lightmap(const cv::Mat& image, const BrightnessConfig& cfg) {
     check_image(image);
     cfg.validate();
-    cv::Mat grey, map;
-    grey_of(image).convertTo(grey, CV_32F);
-    const int k = cfg.lightmap_downsample;
-    if (k > 1 && grey.cols >= 2 * k && grey.rows >= 2 * k) {
-        cv::Mat small;
-        cv::resize(grey, small, {(grey.cols + k - 1) / k, (grey.rows + k - 1) / k}, 0, 0,
-                   cv::INTER_AREA);
-        const double sigma = cfg.lightmap_sigma_px / k;
-        cv::GaussianBlur(small, small, {0, 0}, sigma, sigma, cv::BORDER_REFLECT);
-        cv::resize(small, map, grey.size(), 0, 0, cv::INTER_LINEAR);
+    cv::Mat map;
+    if (downsampled(image, cfg)) {
+        cv::resize(small_lightmap(image, cfg), map, image.size(), 0, 0, cv::INTER_LINEAR);
         return map;
     }
+    cv::Mat grey;
+    grey_of(image).convertTo(grey, CV_32F);
     cv::GaussianBlur(grey, map, {0, 0}, cfg.lightmap_sigma_px, cfg.lightmap_sigma_px,
                      cv::BORDER_REFLECT);
     return map;
 }
 
 void lightmap_damping(const cv::Mat& image, cv::Mat& out, const BrightnessConfig& cfg) {
+    check_image(image);
+    cfg.validate();
     // Plagemann IV: grey, strongly smoothed copy = lightmap; brightness scaled against it.
-    const cv::Mat map = lightmap(image, cfg);
+    // Downsampled, the factor is smooth too, so it is computed small and scaled up.
+    const bool small = downsampled(image, cfg);
+    const cv::Mat map = small ? small_lightmap(image, cfg) : lightmap(image, cfg);
     const double mean = std::max(cv::mean(map)[0], 1.0);
     cv::Mat factor;
     cv::max(map, 1.0, factor);
@@ -76,6 +97,7 @@ void lightmap_damping(const cv::Mat& image, cv::Mat& out, const BrightnessConfig
     cv::pow(factor, cfg.lightmap_strength, factor);
     cv::min(factor, cfg.lightmap_max_factor, factor);
     cv::max(factor, 1.0 / cfg.lightmap_max_factor, factor);
+    if (small) cv::resize(factor, factor, image.size(), 0, 0, cv::INTER_LINEAR);
     cv::Mat scaled;
     image.convertTo(scaled, CV_32F);
     if (image.channels() == 3) cv::cvtColor(factor, factor, cv::COLOR_GRAY2BGR);

@@ -32,6 +32,13 @@ double capped_error(const std::vector<float>& rows, const std::vector<float>& tr
 
 }  // namespace
 
+cv::Mat hsv_of(const ColumnImage& image) {
+    if (!image.hsv.empty()) return image.hsv;
+    cv::Mat hsv;
+    cv::cvtColor(image.bgr, hsv, cv::COLOR_BGR2HSV);
+    return hsv;
+}
+
 const char* to_string(ColumnFeatureKind kind) {
     return kFeatureNames[static_cast<std::size_t>(kind)];
 }
@@ -78,7 +85,6 @@ ColumnImage make_column_image(const cv::Mat& frame_bgr,
         out.bgr = frame_bgr;
     }
     cv::cvtColor(out.bgr, out.grey, cv::COLOR_BGR2GRAY);
-    cv::cvtColor(out.bgr, out.hsv, cv::COLOR_BGR2HSV);
     // Plagemann IV-2: lightmap damping as optional preprocessing of the edge detectors.
     camera::lightmap_damping(out.grey, out.grey_lmd, lmd);
     return out;
@@ -147,9 +153,10 @@ features::ColumnPca fit_column_pca(const std::vector<ColumnImage>& images, int r
         throw std::invalid_argument("fit_column_pca: columns_per_image must be >= 1");
     std::vector<Eigen::VectorXf> strips;
     for (const ColumnImage& im : images) {
-        const int n = std::min(columns_per_image, im.hsv.cols);
+        const cv::Mat hsv = hsv_of(im);
+        const int n = std::min(columns_per_image, hsv.cols);
         for (int k = 0; k < n; ++k)
-            strips.push_back(features::hsv_column_strip(im.hsv, (k * im.hsv.cols) / n, row_step));
+            strips.push_back(features::hsv_column_strip(hsv, (k * hsv.cols) / n, row_step));
     }
     return features::ColumnPca::fit(strips, components);
 }
@@ -163,11 +170,12 @@ Eigen::MatrixXd column_features(const GpRangeModel& model, const ColumnImage& im
     const auto n = static_cast<Eigen::Index>(columns.size());
     if (model.features == ColumnFeatureKind::Pca) {
         if (!model.pca) throw std::invalid_argument("column_features: the model has no PCA");
+        const cv::Mat hsv = hsv_of(image);
         Eigen::MatrixXd x(n, model.pca->components());
         for (Eigen::Index i = 0; i < n; ++i)
             x.row(i) = model.pca
                            ->project(features::hsv_column_strip(
-                               image.hsv, columns[static_cast<std::size_t>(i)], model.pca_row_step))
+                               hsv, columns[static_cast<std::size_t>(i)], model.pca_row_step))
                            .transpose();
         return x;
     }

@@ -66,11 +66,13 @@ struct EdgeParams {
 };
 
 /// A frame prepared for column features: the column image in colour, grey, and grey after
-/// lightmap damping.
+/// lightmap damping; `hsv` may be left empty (only the PCA needs it; hsv_of converts).
 struct ColumnImage {
     ColumnImageKind kind = ColumnImageKind::Perspective;
     cv::Mat bgr, grey, grey_lmd, hsv;
 };
+/// image.hsv, or the BGR image converted to OpenCV's 8-bit HSV when it is empty.
+cv::Mat hsv_of(const ColumnImage& image);
 /// `unwarp` set: the frame is omnidirectional and is unwarped first. Lightmap damping runs on
 /// the column image (Plagemann IV-2 damps "the raw images"; on the panorama it costs a
 /// fraction, and the ring's black surround would darken the lightmap near the rim).

@@ -67,6 +67,16 @@ TEST(Brightness, DownsampledLightmapMatchesTheFullResolutionOne) {
     double max_diff = 0.0;
     cv::minMaxLoc(diff, nullptr, &max_diff);
     EXPECT_LT(max_diff, 2.0);  // grey levels, away from the borders
+    // Damping with the downsampled factor: the same image within a few grey levels.
+    cv::Mat damped_full, damped_fast;
+    cfg.lightmap_downsample = 1;
+    lightmap_damping(image, damped_full, cfg);
+    cfg.lightmap_downsample = 4;
+    lightmap_damping(image, damped_fast, cfg);
+    cv::absdiff(damped_full(cv::Rect(40, 40, 560, 100)), damped_fast(cv::Rect(40, 40, 560, 100)),
+                diff);
+    cv::minMaxLoc(diff, nullptr, &max_diff);
+    EXPECT_LE(max_diff, 3.0);
     cfg.lightmap_downsample = 0;
     EXPECT_THROW(cfg.validate(), std::invalid_argument);
 }
