@@ -86,12 +86,12 @@ BENCHMARK(BM_Gp_FeatureGpScan360)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::
 BENCHMARK(BM_Gp_FeatureGpGbpScan360)->Arg(256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Gp_PcaGpScan360)->Arg(256)->Unit(benchmark::kMillisecond);
 
-// The column image alone (unwarp, grey, HSV, lightmap damping).
+// The column image alone (unwarp, grey, lightmap damping).
 void BM_Gp_ColumnImage(benchmark::State& state) {
     cv::setNumThreads(1);
     const std::optional<camera::OmniUnwarper> u{camera::OmniUnwarper(ring())};
     const cv::Mat frame = omni_frame();
-    const camera::BrightnessConfig lmd;
+    const camera::BrightnessConfig lmd = scan::EdgeParams{}.lmd;  // as the models use it
     for (auto _ : state) {
         const scan::ColumnImage im = scan::make_column_image(frame, u, lmd);
         benchmark::DoNotOptimize(im.grey.data);
