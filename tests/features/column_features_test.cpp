@@ -1,5 +1,6 @@
 #include "features/column_features.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
