@@ -74,5 +74,6 @@ void register_drive(CLI::App& app, const GlobalOptions& global);
 void register_demo(CLI::App& app, const GlobalOptions& global);
 void register_slam(CLI::App& app, const GlobalOptions& global);
 void register_selfsup(CLI::App& app, const GlobalOptions& global);
+void register_gp(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

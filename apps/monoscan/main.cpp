@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
     register_demo(app, global);
     register_slam(app, global);
     register_selfsup(app, global);
+    register_gp(app, global);
 
     try {
         app.parse(argc, argv);
