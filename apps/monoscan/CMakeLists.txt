@@ -5,6 +5,16 @@ add_executable(monoscan
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp)
+target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan report
+# monoscan label: a local web server, cpp-httplib (Debian libcpp-httplib-dev: a shared library
+# whose pkg-config file gives the defines its ABI was built with); its header is kept out of the
+# unity batches.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+target_sources(monoscan PRIVATE cmd_label.cpp label_server.cpp)
+set_source_files_properties(label_server.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_link_libraries(monoscan PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")

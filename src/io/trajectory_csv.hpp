@@ -1,0 +1,23 @@
+#pragma once
+// The trajectory CSV of the commands that estimate poses (`localize`, later `slam`;
+// DESIGN.md): a header `index,stamp,x,y,theta`, then one row per scan in the map frame (metres,
+// radians). `monoscan report --slam` reads it.
+
+#include <filesystem>
+#include <vector>
+
+#include "core/pose2.hpp"
+
+namespace monoscan::io {
+
+struct TrajectoryRow {
+    int index = 0;       ///< scan or frame index
+    double stamp = 0.0;  ///< seconds
+    Pose2 pose;          ///< T_map_robot
+};
+
+/// Throws monoscan::Error naming the file and line on a missing file, a wrong header, a row
+/// without five fields or a number that is not finite.
+std::vector<TrajectoryRow> read_trajectory_csv(const std::filesystem::path& path);
+
+}  // namespace monoscan::io
