@@ -106,7 +106,10 @@ void serve_labels(const LabelOptions& o, bool quiet,
         const io::LabelImage* im = store.find(req.matches[1].str());
         if (!im) return text(res, 404, "not an image of this session");
         const auto bytes = store.mask_bytes(*im);
-        if (!bytes) return text(res, 404, "no mask yet");
+        if (!bytes) {  // not an error: the page starts from "unknown"
+            res.status = 204;
+            return;
+        }
         res.set_content(std::string(bytes->begin(), bytes->end()), "application/octet-stream");
     });
     server.Put(R"(/api/mask/(.+))", [&](const httplib::Request& req, httplib::Response& res) {

@@ -21,6 +21,7 @@ figcaption { color: #555; max-width: 640px; }
 svg { max-width: 100%; height: auto; }
 #viewer .pair { display: flex; gap: 12px; align-items: flex-start; flex-wrap: wrap; }
 #viewer .pair > div { flex: 1 1 0; min-width: 280px; }
+#viewer .pair svg { width: 100%; }
 #controls { display: flex; gap: 12px; align-items: center; margin: 8px 0; }
 #slider { flex: 1; } #frame-label { min-width: 260px; font-variant-numeric: tabular-nums; }
 .note { color: #555; max-width: 900px; }
@@ -99,7 +100,7 @@ std::string report_metric_text(const ReportMetric& m) {
 
 std::string html_report_page(const ReportContent& c) {
     std::ostringstream s;
-    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\">"
       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
       << "<title>" << xml_escape(c.title) << "</title><style>" << kReportStyle
       << "</style></head>\n"

@@ -6,7 +6,7 @@ namespace monoscan::io {
 namespace {
 
 const char* const kLabelHead = R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>monoscan label</title><style>
+<html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>monoscan label</title><style>
 body { font: 14px system-ui, sans-serif; margin: 0; display: flex; flex-direction: column; height: 100vh; }
 #bar { display: flex; gap: 6px; align-items: center; padding: 6px 10px; background: #f0f0f0; flex-wrap: wrap; }
 #bar button { padding: 4px 10px; } #bar button.on { background: #2f6eb4; color: #fff; }
@@ -150,12 +150,12 @@ async function load(k) {
   pixels = ctx.getImageData(0, 0, w, h).data;
   mask = new Uint8Array(w * h).fill(128);
   const m = await fetch(q('/api/mask/' + encodeURIComponent(im.name)));
-  if (m.ok) { const b = new Uint8Array(await m.arrayBuffer()); if (b.length === w * h) mask = b; }
+  if (m.status === 200) { const b = new Uint8Array(await m.arrayBuffer()); if (b.length === w * h) mask = b; }
   undo = [];
   setZoom(zoom); redraw();
   document.body.dataset.image = im.name;
   document.title = 'monoscan label: ' + im.name;
-  status((k + 1) + ' of ' + images.length + ': ' + im.name + (m.ok ? ' (its saved mask)' : ''));
+  status((k + 1) + ' of ' + images.length + ': ' + im.name + (m.status === 200 ? ' (its saved mask)' : ''));
 }
 (async () => {
   const r = await fetch(q('/api/images'));

@@ -7,7 +7,7 @@
 //
 // The page talks to these routes, each with `?token=<token>`: GET /api/images (JSON list of
 // {name, width, height, labelled}), GET /api/image/<name> (PNG), GET /api/mask/<name> (raw
-// bytes, one label per pixel, row-major; 404 when none yet), PUT /api/mask/<name> (the same).
+// bytes, one label per pixel, row-major; 204 when none yet), PUT /api/mask/<name> (the same).
 //
 // Hooks for tests: buttons #tool-brush, #tool-fill, #label-floor, #label-obstacle,
 // #label-unknown, #undo, #zoom-in, #zoom-out, #save; the canvas #paint (image pixels, CSS size

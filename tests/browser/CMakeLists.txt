@@ -2,7 +2,7 @@
 # playwright-core from npm (tests/browser/package-lock.json). They skip (exit 77) with a message
 # when node, npm or chromium is absent. The first run installs playwright-core into the build
 # folder with `npm ci` (a few seconds); later runs reuse it.
-foreach(test report)
+foreach(test report label)
   add_test(NAME browser_${test}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:monoscan>
                    ${CMAKE_CURRENT_BINARY_DIR}/work_${test} ${test})

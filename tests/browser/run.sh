@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A browser test of monoscan: run.sh <monoscan binary> <work folder> <test: report>
+# A browser test of monoscan: run.sh <monoscan binary> <work folder> <test: report | label>
 # Installs playwright-core (pinned in package-lock.json) with `npm ci` into the work folder
 # once, makes a tiny simulated dataset, and runs <test>.test.mjs against the system Chromium.
 # Exits 77 (CTest's "skipped") with a message when node, npm or chromium is absent or the npm
@@ -42,6 +42,9 @@ case "$test" in
     run report --dataset "$data" --scans "$work/report/scans" --out "$work/report/html"
     shot=${MONOSCAN_SCREENSHOT:-$work/report/report.png}
     node "$work/node/report.test.mjs" "$work/report/html" "$work/report/metrics.json" "$shot"
+    ;;
+  label)
+    node "$work/node/label.test.mjs" "$bin" "$work/label"
     ;;
   *) echo "run.sh: unknown test '$test'" >&2; exit 2 ;;
 esac
