@@ -249,10 +249,11 @@ ReportSummary write_report_impl(const ReportOptions& o, bool quiet) {
     config.missed_row_px = missed_row(cam);
     pipeline::ScanEvaluator evaluator(config);
 
-    // The frames in the viewer: evenly spread over the scans, at most max_frames.
+    // The frames in the viewer: at most max_frames, evenly spread from the first to the last.
     std::set<std::size_t> shown;
     const std::size_t n = scans.size(), k = static_cast<std::size_t>(o.max_frames);
-    for (std::size_t i = 0; i < std::min(n, k); ++i) shown.insert(n <= k ? i : i * n / k);
+    for (std::size_t i = 0; i < std::min(n, k); ++i)
+        shown.insert(n <= k ? i : k == 1 ? 0 : (i * (n - 1) + (k - 1) / 2) / (k - 1));
 
     io::ReportContent c;
     std::vector<int> all_columns(static_cast<std::size_t>(cam.width));

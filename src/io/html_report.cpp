@@ -100,7 +100,8 @@ std::string report_metric_text(const ReportMetric& m) {
 
 std::string html_report_page(const ReportContent& c) {
     std::ostringstream s;
-    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\">"
+    s << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><link rel=\"icon\" "
+         "href=\"data:,\">"
       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
       << "<title>" << xml_escape(c.title) << "</title><style>" << kReportStyle
       << "</style></head>\n"

@@ -41,3 +41,13 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
 monoscan_register_tests(test_apps_import SHARDS 2)
+
+# `monoscan report` (and label's refusals before it serves) end to end on a tiny simulated
+# dataset.
+add_executable(test_apps_report report_cli_test.cpp)
+target_link_libraries(test_apps_report PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(test_apps_report PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_report monoscan)
+monoscan_set_warnings(test_apps_report)
+monoscan_register_tests(test_apps_report)

@@ -77,9 +77,10 @@ TEST(SvgHistogram, BarHeightsFollowTheCountsAndNotesSitRightOfTheBars) {
     const auto xs = attribute_values(svg, "rect", "class=\"bar\"", "x");
     const auto ws = attribute_values(svg, "rect", "class=\"bar\"", "width");
     const double bars_right = xs.back() + ws.back();
-    const auto note_x = attribute_values(svg, "text", "font-size=\"12\">a long", "x");
-    ASSERT_EQ(note_x.size(), 1u);
-    EXPECT_GT(note_x[0], bars_right);
+    const auto note = svg.find(">a long note");
+    ASSERT_NE(note, std::string::npos);
+    const auto tag = svg.rfind("<text x=\"", note);
+    EXPECT_GT(std::stod(svg.substr(tag + 9)), bars_right);
     s.bins = 0;
     EXPECT_THROW(svg_histogram(v, s), std::invalid_argument);
 }
