@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
+#include "io/map_picture.hpp"
 #include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
@@ -126,24 +127,34 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     std::set<int> png_steps;
     if (!o.png.empty())
         for (double v : parse_numbers(o.png_steps, "--png-steps", 0)) png_steps.insert(int(v));
-    const int scale =
-        std::max(1, static_cast<int>(std::lround(0.02 / map.config.resolution_m *
-                                                 (map.grid.geometry().width() < 300 ? 8 : 1))));
-    const cv::Mat base = io::render_grid(map.grid, scale);
+    // The known part of the map (plus 1 m), with the estimated track so far (start marked).
+    const io::MapPicture base = io::map_picture(map.grid, 1.0);
+    std::vector<Eigen::Vector2d> track;
     auto draw_step = [&](int step, const std::optional<Pose2>& truth, const Pose2& estimate) {
-        cv::Mat image = base.clone();
+        io::MapPicture pic = base;
+        pic.image = base.image.clone();
         std::vector<Pose2> poses;
         std::vector<double> weights;
         for (const auto& p : mcl.particles()) {
             poses.push_back(p.pose);
             weights.push_back(p.weight);
         }
-        io::draw_particles(image, map.grid.geometry(), scale, poses, weights);
-        if (truth) io::draw_pose(image, map.grid.geometry(), scale, *truth, {255, 0, 0}, 0.2);
-        io::draw_pose(image, map.grid.geometry(), scale, estimate, {255, 0, 255}, 0.2);
+        io::draw_polyline(pic.image, pic.view, pic.scale, track, {200, 120, 0}, 1);
+        io::draw_particles(pic.image, pic.view, pic.scale, poses, weights);
+        if (truth) io::draw_pose(pic.image, pic.view, pic.scale, *truth, {255, 0, 0}, 0.2);
+        io::draw_pose(pic.image, pic.view, pic.scale, estimate, {255, 0, 255}, 0.2);
+        if (!track.empty())
+            io::draw_start_end(pic.image, pic.view, pic.scale, track.front(),
+                               {estimate.x, estimate.y}, {0, 160, 0}, {255, 0, 255}, 4);
+        auto legend = io::map_legend_cells();
+        legend.insert(legend.end(), {{cv::Scalar(0, 255, 0), "particle, likeliest"},
+                                     {cv::Scalar(0, 0, 255), "particle, least likely"},
+                                     {cv::Scalar(255, 0, 0), "true pose"},
+                                     {cv::Scalar(255, 0, 255), "estimate (square: now)"},
+                                     {cv::Scalar(0, 160, 0), "start of the track"}});
         std::filesystem::path file = o.png;
         file += "_step" + std::to_string(step) + ".png";
-        io::write_image_atomic(file, image);
+        io::write_image_atomic(file, io::finish_map_picture(pic, legend));
     };
 
     std::ostringstream csv;
@@ -183,6 +194,7 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
                 ++counted;
             }
         }
+        track.emplace_back(r.estimate.x, r.estimate.y);
         if (png_steps.count(step)) draw_step(step, s.reference, r.estimate);
     }
     progress.finish();

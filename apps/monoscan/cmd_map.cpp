@@ -86,7 +86,7 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
     if (inserted == 0)
         throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
 
-    io::write_occupancy_map(o.out, grid, config);
+    io::write_occupancy_map(o.out, grid, config, path);
     std::cout << "map: " << inserted << " scans inserted (" << skipped << " without a pose), "
               << grid.geometry().width() << " x " << grid.geometry().height() << " cells of "
               << config.resolution_m << " m\n"

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/map_picture.hpp"
 #include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "planning/astar.hpp"
@@ -62,14 +63,22 @@ void run_plan(const PlanOptions& o) {
     io::write_file_atomic(o.out, csv.str());
     std::filesystem::path png = o.png;
     if (png.empty()) png = std::filesystem::path(o.out).replace_extension(".png");
-    const int scale = costmap.geometry.width() < 400 ? 4 : 1;
-    cv::Mat image = io::render_grid(map.grid, scale);
-    io::draw_polyline(image, costmap.geometry, scale, points, {0, 0, 255}, 2);
-    io::draw_pose(image, costmap.geometry, scale, Pose2(start.x(), start.y(), 0.0), {0, 160, 0},
+    // The known part of the map around the path, with the robot's size at start and goal.
+    std::vector<Eigen::Vector2d> shown = points;
+    shown.push_back(start);
+    shown.push_back(goal);
+    io::MapPicture pic = io::map_picture(map.grid, 1.0, shown);
+    io::draw_polyline(pic.image, pic.view, pic.scale, points, {0, 0, 255}, 2);
+    io::draw_pose(pic.image, pic.view, pic.scale, Pose2(start.x(), start.y(), 0.0), {0, 160, 0},
                   o.config.robot_radius_m);
-    io::draw_pose(image, costmap.geometry, scale, Pose2(goal.x(), goal.y(), 0.0), {255, 0, 0},
+    io::draw_pose(pic.image, pic.view, pic.scale, Pose2(goal.x(), goal.y(), 0.0), {255, 0, 0},
                   o.config.robot_radius_m);
-    io::write_image_atomic(png, image);
+    io::draw_start_end(pic.image, pic.view, pic.scale, start, goal, {0, 160, 0}, {255, 0, 0});
+    auto legend = io::map_legend_cells();
+    legend.insert(legend.end(), {{cv::Scalar(0, 0, 255), "path"},
+                                 {cv::Scalar(0, 160, 0), "start (circle)"},
+                                 {cv::Scalar(255, 0, 0), "goal (square)"}});
+    io::write_image_atomic(png, io::finish_map_picture(pic, legend));
     std::cout << "plan: " << result.cells.size() << " cells, length " << result.length_m
               << " m, cost " << result.cost << ", " << result.expanded << " nodes expanded; wrote "
               << o.out.string() << " and " << png.string() << '\n';

@@ -62,7 +62,7 @@ void draw_particles(cv::Mat& image, const mapping::GridGeometry& g, int scale,
         const Eigen::Vector2d b =
             a + tick_m * Eigen::Vector2d(std::cos(p.theta), std::sin(p.theta));
         cv::line(image, to_pixel(g, scale, a), to_pixel(g, scale, b), color, 1, cv::LINE_AA);
-        cv::circle(image, to_pixel(g, scale, a), 1, color, cv::FILLED);
+        cv::circle(image, to_pixel(g, scale, a), 2, color, cv::FILLED);  // visible at 1 px per cell
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/map_picture.hpp"
 #include "io/map_render.hpp"
 
 namespace monoscan::io {
@@ -70,13 +71,25 @@ LoadedMap read_occupancy_map(const std::filesystem::path& yaml) {
 }
 
 void write_occupancy_map(const std::filesystem::path& prefix, const mapping::OccupancyGrid& grid,
-                         const mapping::MappingConfig& config) {
+                         const mapping::MappingConfig& config,
+                         const std::vector<Eigen::Vector2d>& path) {
     if (grid.geometry().cell_count() == 0)
         throw Error(prefix.string(), 0, "the map is empty (no scan was inserted)");
     write_map(prefix, to_map_server(grid, config));
     std::filesystem::path png = prefix;
     png += ".png";
-    write_image_atomic(png, render_grid(grid, 1));
+    // The picture: the known part plus 1 m, a scale bar, a legend, the path with its ends.
+    MapPicture pic = map_picture(grid, 1.0, path);
+    auto legend = map_legend_cells();
+    if (!path.empty()) {
+        draw_polyline(pic.image, pic.view, pic.scale, path, {200, 120, 0}, 1);
+        draw_start_end(pic.image, pic.view, pic.scale, path.front(), path.back(), {0, 160, 0},
+                       {255, 0, 255});
+        legend.insert(legend.end(), {{cv::Scalar(200, 120, 0), "robot path"},
+                                     {cv::Scalar(0, 160, 0), "start (circle)"},
+                                     {cv::Scalar(255, 0, 255), "end (square)"}});
+    }
+    write_image_atomic(png, finish_map_picture(pic, legend));
 }
 
 }  // namespace monoscan::io

@@ -6,6 +6,9 @@
 // [0.01, 0.99] (so 50 reads as unknown, as map_server's thresholds would treat it).
 
 #include <filesystem>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "io/map_server.hpp"
 #include "mapping/config.hpp"
@@ -33,8 +36,12 @@ struct LoadedMap {
 /// Reads a map_server YAML (and its image) into a grid.
 LoadedMap read_occupancy_map(const std::filesystem::path& yaml);
 
-/// Writes `<prefix>.yaml`, `<prefix>.pgm` and `<prefix>.png`, each atomically.
+/// Writes `<prefix>.yaml`, `<prefix>.pgm` and `<prefix>.png`, each atomically. The PNG is a
+/// picture (io/map_picture): the known part plus 1 m, a scale bar and a legend, and `path` (the
+/// poses the map was made from) with its start and end marked when given; the YAML and PGM
+/// hold the whole grid.
 void write_occupancy_map(const std::filesystem::path& prefix, const mapping::OccupancyGrid& grid,
-                         const mapping::MappingConfig& config);
+                         const mapping::MappingConfig& config,
+                         const std::vector<Eigen::Vector2d>& path = {});
 
 }  // namespace monoscan::io

@@ -29,9 +29,13 @@ TEST(OccupancyMapIo, RoundTripThroughMapServerKeepsStatesAndGeometry) {
     EXPECT_TRUE(fs::exists(dir / "m.pgm"));
     const cv::Mat png = cv::imread((dir / "m.png").string());
     ASSERT_FALSE(png.empty());
-    EXPECT_EQ(png.cols, 5);
-    EXPECT_EQ(png.rows, 3);
-    EXPECT_LT(png.at<cv::Vec3b>(0, 4)[0], 50);  // occupied top-right cell is dark, north up
+    // A picture (io/map_picture): the 5 x 3 cells plus 1 m (10 cells) on each side at 8 px
+    // per cell, north up, then the band with the scale bar and the legend.
+    EXPECT_EQ(png.cols, 320);
+    EXPECT_GT(png.rows, 23 * 8);
+    EXPECT_LT(png.at<cv::Vec3b>((22 - 12) * 8 + 4, 14 * 8 + 4)[0], 50);   // occupied (4, 2)
+    EXPECT_GT(png.at<cv::Vec3b>((22 - 10) * 8 + 4, 11 * 8 + 4)[0], 240);  // free (1, 0)
+    EXPECT_EQ(png.at<cv::Vec3b>(4, 4)[0], 205);                           // the margin: unknown
 
     const LoadedMap loaded = read_occupancy_map(dir / "m.yaml");
     EXPECT_EQ(loaded.grid.geometry().width(), 5);
