@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -162,6 +163,7 @@ void run_sim(const SimOptions& o, bool quiet) {
     sim::Rng odom_rng(sim::mix64(o.seed ^ 0x0d0du));
     const sim::SweepConfig sweep;
     std::vector<sim::RenderedFrame> sheet;
+    std::vector<std::string> sheet_captions;  // "frame i, stamp t s" per tile
     const int n_sheet = std::min(o.sheet_frames, o.frames);
     io::Progress progress("sim " + world.name, static_cast<std::size_t>(o.frames), quiet);
     for (int i = 0; i < o.frames; ++i) {
@@ -218,8 +220,12 @@ void run_sim(const SimOptions& o, bool quiet) {
         log.odometry.push_back(od);
 
         if (n_sheet > 0 && static_cast<int>(sheet.size()) < n_sheet &&
-            i == (static_cast<int>(sheet.size()) * (o.frames - 1)) / std::max(1, n_sheet - 1))
+            i == (static_cast<int>(sheet.size()) * (o.frames - 1)) / std::max(1, n_sheet - 1)) {
+            char caption[64];
+            std::snprintf(caption, sizeof caption, "frame %d, stamp %.3f s", i, stamp);
+            sheet_captions.emplace_back(caption);
             sheet.push_back(std::move(frame));
+        }
         progress.tick();
     }
     io::write_carmen(out / "laser.carmen", log);
@@ -228,7 +234,7 @@ void run_sim(const SimOptions& o, bool quiet) {
         const auto path = o.contact_sheet.empty() ? out / "contact_sheet.png" : o.contact_sheet;
         // Maximum PNG compression: contact sheets go into docs, where size matters.
         const cv::Mat image =
-            sim::contact_sheet(sheet, 2, o.sheet_scale, true, renderer.omni_ring());
+            sim::contact_sheet(sheet, 2, o.sheet_scale, true, renderer.omni_ring(), sheet_captions);
         io::write_atomic_with(path, [&](const std::filesystem::path& tmp) {
             if (!cv::imwrite(tmp.string(), image, {cv::IMWRITE_PNG_COMPRESSION, 9}))
                 throw Error(path.string(), 0, "cannot write the contact sheet");

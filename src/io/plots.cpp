@@ -70,8 +70,23 @@ cv::Mat draw_histogram(std::span<const float> values, const HistogramStyle& styl
     const int max_count = std::max(1, *std::max_element(counts.begin(), counts.end()));
 
     cv::Mat img(style.height_px, style.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
-    const int left = 92, right = 20, top = 50, bottom = 60;  // room for 5-digit counts
-    const cv::Rect plot(left, top, style.width_px - left - right, style.height_px - top - bottom);
+    const int left = 92, right = 20, bottom = 60;  // room for 5-digit counts
+    // The notes flow in rows between the title and the plot, so that none covers a bar (the
+    // tallest bars of an error histogram stand in the middle, and a long tail on either side).
+    std::vector<std::string> notes = style.notes;
+    if (outside > 0)
+        notes.push_back(std::to_string(outside) + " outside the range, counted in the end bins");
+    const int note_gap = 24, plot_w = style.width_px - left - right;
+    std::vector<cv::Point> note_at;
+    int nx = 0, ny = 0;
+    for (const auto& n : notes) {
+        const int w = text_width(n, 0.45);
+        if (nx > 0 && nx + w > plot_w) nx = 0, ++ny;
+        note_at.emplace_back(left + nx, 58 + 20 * ny);
+        nx += w + note_gap;
+    }
+    const int top = notes.empty() ? 50 : 58 + 20 * ny + 14;
+    const cv::Rect plot(left, top, plot_w, style.height_px - top - bottom);
 
     // y axis: nice ticks on the counts, with grid lines.
     const double ystep = nice_step(max_count, 5);
@@ -118,14 +133,7 @@ cv::Mat draw_histogram(std::span<const float> values, const HistogramStyle& styl
         const int y0 = plot.y + (plot.height - ylabel.rows) / 2;
         ylabel.copyTo(img(cv::Rect(4, y0, ylabel.cols, ylabel.rows)));
     }
-    std::vector<std::string> notes = style.notes;
-    if (outside > 0)
-        notes.push_back(std::to_string(outside) + " outside the range, counted in the end bins");
-    int y = plot.y + 20;
-    for (const auto& n : notes) {
-        text(img, n, {plot.x + plot.width - 10 - text_width(n, 0.45), y}, 0.45, kBlack);
-        y += 20;
-    }
+    for (std::size_t i = 0; i < notes.size(); ++i) text(img, notes[i], note_at[i], 0.45, kBlack);
     return img;
 }
 
@@ -279,15 +287,24 @@ cv::Mat draw_scan(const RangeScan& scan, int size_px) {
 }
 
 cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
-                     std::span<const float> rows, const RangeScan& scan) {
+                     std::span<const float> rows, const RangeScan& scan, int frame) {
     cv::Mat left = to_bgr(image);
     draw_found_boundary(left, columns, rows, cv::Scalar(0, 0, 255));
     draw_legend(left, {{cv::Scalar(0, 0, 255), "found boundary"}});
     if (left.rows < 64)  // a thumbnail: white below it, as high as the smallest plot
         cv::copyMakeBorder(left, left, 0, 64 - left.rows, 0, 0, cv::BORDER_CONSTANT,
                            cv::Scalar(255, 255, 255));
+    cv::Mat right = draw_scan(scan, left.rows);
+    // The frame and stamp in the plot's top left corner, which lies beyond range_max from the
+    // robot at the bottom centre and so holds nothing of the scan.
+    char caption[64];
+    if (frame >= 0)
+        std::snprintf(caption, sizeof caption, "frame %d, stamp %.3f s", frame, scan.stamp);
+    else
+        std::snprintf(caption, sizeof caption, "stamp %.3f s", scan.stamp);
+    text(right, caption, {6, 16}, 0.42, kBlack);
     cv::Mat out;
-    cv::hconcat(left, draw_scan(scan, left.rows), out);
+    cv::hconcat(left, right, out);
     return out;
 }
 

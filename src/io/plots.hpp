@@ -76,8 +76,9 @@ cv::Mat draw_scan(const RangeScan& scan, int size_px);
 
 /// What `monoscan scan --pictures` writes per frame: the image with the found boundary (red,
 /// drawn as overlay_boundary draws it), and beside it the scan from above (draw_scan, as high
-/// as the image).
+/// as the image) with "frame <frame>, stamp <scan.stamp> s" in its top left corner (the stamp
+/// alone when frame < 0).
 cv::Mat scan_picture(const cv::Mat& image, std::span<const int> columns,
-                     std::span<const float> rows, const RangeScan& scan);
+                     std::span<const float> rows, const RangeScan& scan, int frame = -1);
 
 }  // namespace monoscan::io

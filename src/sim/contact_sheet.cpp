@@ -44,7 +44,8 @@ cv::Mat overlay_truth(const RenderedFrame& frame, const std::optional<camera::Om
 }
 
 cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, double scale,
-                      bool pairs, const std::optional<camera::OmniConfig>& ring) {
+                      bool pairs, const std::optional<camera::OmniConfig>& ring,
+                      const std::vector<std::string>& captions) {
     if (frames.empty() || columns < 1 || !(scale > 0.0))
         throw std::invalid_argument("contact_sheet: needs frames, columns >= 1 and scale > 0");
     const int w = static_cast<int>(std::lround(frames[0].image.cols * scale));
@@ -67,6 +68,16 @@ cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, dou
         cv::resize(overlay_truth(frames[static_cast<std::size_t>(i)], ring), small, {w, h}, 0, 0,
                    cv::INTER_AREA);
         small.copyTo(sheet(cv::Rect(x0 + (per - 1) * (w + gap), y0, w, h)));
+        if (static_cast<std::size_t>(i) < captions.size()) {
+            const std::string& text = captions[static_cast<std::size_t>(i)];
+            int base = 0;
+            const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &base);
+            const cv::Rect strip(x0, y0 + h - size.height - 8, std::min(w, size.width + 8),
+                                 size.height + 8);
+            sheet(strip).setTo(cv::Scalar(0, 0, 0));
+            cv::putText(sheet, text, {x0 + 4, y0 + h - 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                        cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+        }
     }
     return sheet;
 }

@@ -3,6 +3,7 @@
 // pixels tinted red, the boundary row drawn green) and a grid of such frames.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -18,9 +19,11 @@ cv::Mat overlay_truth(const RenderedFrame& frame,
                       const std::optional<camera::OmniConfig>& ring = std::nullopt);
 
 /// A grid of overlay_truth() images, `columns` wide, each scaled by `scale`; above each, the
-/// plain image and the overlay side by side when `pairs` is true.
+/// plain image and the overlay side by side when `pairs` is true. captions[i] (when given),
+/// e.g. "frame 12, stamp 6.000 s", is written on a dark strip at the bottom left of tile i.
 cv::Mat contact_sheet(const std::vector<RenderedFrame>& frames, int columns, double scale,
                       bool pairs = true,
-                      const std::optional<camera::OmniConfig>& ring = std::nullopt);
+                      const std::optional<camera::OmniConfig>& ring = std::nullopt,
+                      const std::vector<std::string>& captions = {});
 
 }  // namespace monoscan::sim

@@ -41,6 +41,27 @@ TEST(DrawHistogram, BarsAreDrawnWhereTheDataIs) {
     EXPECT_NO_THROW(draw_histogram({}, s));  // empty data: axes only
 }
 
+TEST(DrawHistogram, NotesSitAboveTheBarsNotOnThem) {
+    // Every bin as tall as the plot: any caption inside the plot would lie on a bar.
+    std::vector<float> v;
+    for (int b = 0; b < 10; ++b) v.push_back(0.05f + 0.1f * static_cast<float>(b));
+    HistogramStyle s;
+    s.bins = 10;
+    s.notes = {"rays: 1234", "mean |e|: 4.24 px", "median |e|: 0.50 px", "a fourth note here"};
+    const cv::Mat img = draw_histogram(v, s);
+    cv::Mat bar;
+    cv::inRange(img, cv::Scalar(180, 110, 40), cv::Scalar(180, 110, 40), bar);
+    int top_bar = -1;
+    for (int r = 0; r < img.rows && top_bar < 0; ++r)
+        if (cv::countNonZero(bar.row(r)) > 0) top_bar = r;
+    ASSERT_GT(top_bar, 40);
+    cv::Mat ink;
+    cv::inRange(img, cv::Scalar(0, 0, 0), cv::Scalar(60, 60, 60), ink);
+    // Ink (the notes) between the title and the bars, none on the bars' first 60 rows.
+    EXPECT_GT(cv::countNonZero(ink(cv::Rect(92, 40, img.cols - 112, top_bar - 40))), 50);
+    EXPECT_EQ(cv::countNonZero(ink(cv::Rect(100, top_bar + 2, img.cols - 130, 60))), 0);
+}
+
 TEST(OverlayBoundary, DrawsBothLinesAndKeepsTheInput) {
     const cv::Mat grey(120, 160, CV_8UC1, cv::Scalar(90));
     const std::vector<int> cols{0, 40, 80, 120, 159};
@@ -138,10 +159,23 @@ TEST(ScanPicture, TheImageWithItsBoundaryBesideTheScan) {
     EXPECT_GT(on_line[2], 200);
     EXPECT_LT(on_line[1], 80);
     EXPECT_EQ(pic.at<cv::Vec3b>(200, 20), cv::Vec3b(90, 90, 90));
-    const cv::Mat right = pic(cv::Rect(320, 0, 240, 240));
+    // Below the caption the right part is the scan plot itself.
+    const cv::Rect below(320, 24, 240, 216);
     cv::Mat diff;
-    cv::absdiff(right, draw_scan(three_beams(), 240), diff);
+    cv::absdiff(pic(below), draw_scan(three_beams(), 240)(cv::Rect(0, 24, 240, 216)), diff);
     EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
+    // The caption: dark text in the plot's top left corner, more than draw_scan has there.
+    const auto dark_pixels = [](const cv::Mat& m) {
+        cv::Mat dark;
+        cv::inRange(m, cv::Scalar(0, 0, 0), cv::Scalar(100, 100, 100), dark);
+        return cv::countNonZero(dark);
+    };
+    EXPECT_GT(dark_pixels(pic(cv::Rect(320, 0, 120, 22))),
+              dark_pixels(draw_scan(three_beams(), 240)(cv::Rect(0, 0, 120, 22))) + 30);
+    // With a frame number the caption is longer.
+    const cv::Mat numbered = scan_picture(image, columns, rows, three_beams(), 12);
+    EXPECT_GT(dark_pixels(numbered(cv::Rect(320, 0, 240, 22))),
+              dark_pixels(pic(cv::Rect(320, 0, 240, 22))));
     // A thumbnail lower than the smallest plot is padded below.
     EXPECT_EQ(scan_picture(cv::Mat(40, 60, CV_8UC3), {}, {}, three_beams()).size(),
               cv::Size(60 + 64, 64));
