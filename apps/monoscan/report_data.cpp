@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <optional>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -23,6 +25,7 @@
 #include "io/scan_sequence.hpp"
 #include "io/scans_jsonl.hpp"
 #include "io/svg_plot.hpp"
+#include "io/text.hpp"
 #include "io/trajectory_csv.hpp"
 #include "scan/boundary_to_scan.hpp"
 
@@ -206,7 +209,7 @@ std::optional<io::SvgMapImage> write_map_image(const fs::path& yaml, const fs::p
         for (int col = 0; col < map.width; ++col) {
             const int v = map.at(r, col);
             img.at<std::uint8_t>(map.height - 1 - r, col) =
-                v < 0 ? 205 : static_cast<std::uint8_t>(254 - (254 * std::min(v, 100)) / 100);
+                static_cast<std::uint8_t>(v < 0 ? 205 : 254 - (254 * std::min(v, 100)) / 100);
         }
     io::write_image_atomic(out / "map.png", img);
     return io::SvgMapImage{"map.png", map.origin_x, map.origin_y, map.width * map.resolution,

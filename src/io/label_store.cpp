@@ -3,6 +3,7 @@
 #include <cstring>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include <opencv2/imgcodecs.hpp>
