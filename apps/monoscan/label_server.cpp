@@ -98,13 +98,13 @@ void serve_labels(const LabelOptions& o, bool quiet,
     });
     server.Get(R"(/api/image/(.+))", [&](const httplib::Request& req, httplib::Response& res) {
         const io::LabelImage* im = store.find(req.matches[1].str());
-        if (!im) return text(res, 404, "not an image of this session");
+        if (!im) return text(res, 404, "not one of the images being labelled");
         const auto png = store.image_png(*im);
         res.set_content(std::string(png.begin(), png.end()), "image/png");
     });
     server.Get(R"(/api/mask/(.+))", [&](const httplib::Request& req, httplib::Response& res) {
         const io::LabelImage* im = store.find(req.matches[1].str());
-        if (!im) return text(res, 404, "not an image of this session");
+        if (!im) return text(res, 404, "not one of the images being labelled");
         const auto bytes = store.mask_bytes(*im);
         if (!bytes) {  // not an error: the page starts from "unknown"
             res.status = 204;
@@ -114,7 +114,7 @@ void serve_labels(const LabelOptions& o, bool quiet,
     });
     server.Put(R"(/api/mask/(.+))", [&](const httplib::Request& req, httplib::Response& res) {
         const io::LabelImage* im = store.find(req.matches[1].str());
-        if (!im) return text(res, 404, "not an image of this session");
+        if (!im) return text(res, 404, "not one of the images being labelled");
         // The body is whole here (httplib reads it before calling us): a browser closed in the
         // middle of a save never gets this far, and the write itself is atomic.
         const std::lock_guard lock(saving);

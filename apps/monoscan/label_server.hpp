@@ -1,9 +1,10 @@
 #pragma once
 // The body of `monoscan label`: a web server on 127.0.0.1 (cpp-httplib) that serves the
 // labelling page (io/label_page) and saves its masks (io/label_store). Every request must carry
-// the session's random token (`?token=`): another user or page of the machine that does not
+// the random token of this run (`?token=`): another user or page of the machine that does not
 // know it gets 403. Uploads larger than the largest image's mask get 413; image names that are
-// not the session's (a path, "../") get 404. With a camera file, every save rebuilds
+// not one of the images being labelled (a path, "../") get 404. With a camera file, every save
+// rebuilds
 // `<out>/dataset` from the labelled images (import images: ready for `monoscan train`).
 
 #include <cstddef>

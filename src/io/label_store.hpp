@@ -1,9 +1,9 @@
 #pragma once
-// The files of a labelling session (`monoscan label`): the images being labelled and their
+// The files of a labelling run (`monoscan label`): the images being labelled and their
 // masks in `<out>/masks/<image stem>.png` (255 floor, 0 obstacle, 128 unknown; io/images.hpp),
 // each written atomically so that a save cut off half-way leaves the previous mask whole.
-// Images are named by their file name only: a name that is not one of the session's images
-// (a path, "../x") finds nothing, so no request reaches a file outside the session.
+// Images are named by their file name only: a name that is not one of the images being labelled
+// (a path, "../x") finds nothing, so no request reaches a file outside the images being labelled.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,7 +16,7 @@
 namespace monoscan::io {
 
 struct LabelImage {
-    std::string name;            ///< file name, unique in the session
+    std::string name;            ///< file name, unique among the images
     std::filesystem::path path;  ///< where it is read from
     int width = 0, height = 0;   ///< pixels
 };

@@ -1,7 +1,7 @@
 // `monoscan label` in a real browser: node label.test.mjs <monoscan binary> <work folder>.
 // Makes two small images (a red wall above a grey floor with a black box on it) and a camera
 // file, starts `monoscan label` on them, checks the server's refusals (no token, a wrong one,
-// a path outside the session, an oversized and a wrong-sized upload), then in the page fills
+// a path outside the images being labelled, an oversized and a wrong-sized upload), then in the page fills
 // the floor, paints an obstacle stroke while zoomed in, undoes a stroke, saves, and finds the
 // mask on disk with the expected pixels and the dataset written beside it.
 import { spawn } from 'node:child_process';
@@ -89,7 +89,7 @@ try {
   check.ok((await fetch(base + '/api/images?token=' + '0'.repeat(32))).status === 403,
            'a wrong token: 403');
   check.ok((await fetch(`${base}/api/image/..%2Fcamera.yaml?token=${token}`)).status === 404,
-           'a path outside the session (../camera.yaml): 404');
+           'a path outside the images being labelled (../camera.yaml): 404');
   check.ok((await fetch(`${base}/api/image/%2E%2E%2F%2E%2E%2Fetc%2Fpasswd?token=${token}`)).status === 404,
            'an encoded ../../etc/passwd: 404');
   const put = (name, bytes, t = token) => fetch(`${base}/api/mask/${name}?token=${t}`,
