@@ -75,5 +75,7 @@ void register_demo(CLI::App& app, const GlobalOptions& global);
 void register_slam(CLI::App& app, const GlobalOptions& global);
 void register_selfsup(CLI::App& app, const GlobalOptions& global);
 void register_gp(CLI::App& app, const GlobalOptions& global);
+void register_report(CLI::App& app, const GlobalOptions& global);
+void register_label(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

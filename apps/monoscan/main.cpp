@@ -54,6 +54,8 @@ int main(int argc, char** argv) {
     register_slam(app, global);
     register_selfsup(app, global);
     register_gp(app, global);
+    register_report(app, global);
+    register_label(app, global);
 
     try {
         app.parse(argc, argv);
