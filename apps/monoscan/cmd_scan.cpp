@@ -59,7 +59,7 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         sr.raw_boundary = result.boundary.raw_rows;
         if (o.pictures)
             io::write_image_atomic(o.out / "pictures" / io::frame_file_name(i, ".png"),
-                                   io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan));
+                                   io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan, i));
         const std::lock_guard lock(progress_mutex);
         progress.tick();
     });
