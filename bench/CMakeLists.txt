@@ -6,6 +6,7 @@ foreach(source ${MONOSCAN_BENCH_SOURCES})
   string(REGEX REPLACE "_bench$" "" name ${name})
   add_executable(bench_${name} ${source})
   target_link_libraries(bench_${name} PRIVATE monoscan::pipeline monoscan::io benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE monoscan::slam)
   target_compile_definitions(bench_${name} PRIVATE
       MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
   monoscan_set_warnings(bench_${name})

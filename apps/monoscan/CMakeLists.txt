@@ -5,6 +5,8 @@ add_executable(monoscan
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   pixellaser_jobs.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp)
+target_sources(monoscan PRIVATE cmd_flood.cpp cmd_walls.cpp)
+target_link_libraries(monoscan PRIVATE monoscan::slam)
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::drive monoscan::io CLI11::CLI11
                       ${CMAKE_DL_LIBS})
 target_compile_definitions(monoscan PRIVATE MONOSCAN_VERSION="${PROJECT_VERSION}")

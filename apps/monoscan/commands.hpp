@@ -71,5 +71,7 @@ void register_localize(CLI::App& app, const GlobalOptions& global);
 void register_plan(CLI::App& app, const GlobalOptions& global);
 void register_drive(CLI::App& app, const GlobalOptions& global);
 void register_demo(CLI::App& app, const GlobalOptions& global);
+void register_flood(CLI::App& app, const GlobalOptions& global);
+void register_walls(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
     register_plan(app, global);
     register_drive(app, global);
     register_demo(app, global);
+    register_flood(app, global);
+    register_walls(app, global);
 
     try {
         app.parse(argc, argv);

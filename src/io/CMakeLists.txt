@@ -3,5 +3,5 @@
 file(GLOB MONOSCAN_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 monoscan_add_module(io
   SOURCES ${MONOSCAN_IO_SOURCES}
-  PUBLIC_DEPS monoscan::core monoscan::camera monoscan::mapping monoscan::sim ${OpenCV_LIBS}
+  PUBLIC_DEPS monoscan::core monoscan::camera monoscan::mapping monoscan::sim monoscan::segment ${OpenCV_LIBS}
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB)

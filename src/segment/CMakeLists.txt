@@ -1,6 +1,6 @@
 monoscan_add_module(segment
-  SOURCES mask_boundary.cpp column_search.cpp
-  PUBLIC_DEPS monoscan::classify ${OpenCV_LIBS})
+  SOURCES mask_boundary.cpp column_search.cpp flood_fill_floor.cpp wall_segments.cpp
+  PUBLIC_DEPS monoscan::classify monoscan::camera ${OpenCV_LIBS})
 # As in src/features: GCC's -O2 cost model leaves loops of unknown trip count scalar, such as the
 # running column sums (add_bytes); the -O3 model vectorises them, with the same integers.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

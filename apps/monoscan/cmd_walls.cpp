@@ -1,0 +1,212 @@
+// `monoscan walls`: Manhattan heading correction along a run (Taylor et al., "Visual SLAM with
+// cheap cameras" 5.2, "wall constraints alone", Fig. 8) against odometry alone (Fig. 5): the
+// trajectories, their maps, and their errors against the reference poses and the true map.
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/dataset.hpp"
+#include "io/occupancy_map_io.hpp"
+#include "io/scan_sequence.hpp"
+#include "io/walls_jsonl.hpp"
+#include "localization/odometry_noise.hpp"
+#include "mapping/log_odds_update.hpp"
+#include "mapping/map_agreement.hpp"
+#include "slam/manhattan_heading.hpp"
+#include "slam/trajectory_error.hpp"
+
+namespace monoscan::cli {
+namespace {
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct WallsOptions {
+    fs::path log, dataset, scans, out, compare;
+    std::string segments = "auto", odom_noise, frames, check_wall;
+    std::uint64_t seed = 1;
+    slam::ManhattanConfig heading;
+    segment::WallConfig walls;
+    double compare_radius_m = 4.0;
+};
+
+std::vector<double> parse_wall_numbers(const std::string& text, const char* option, std::size_t n) {
+    std::vector<double> v;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');) {
+        std::size_t used = 0;
+        try {
+            v.push_back(std::stod(item, &used));
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size())
+            throw UsageError(std::string(option) + ": '" + item + "' is not a number");
+    }
+    if (v.size() != n)
+        throw UsageError(std::string(option) + ": expected " + std::to_string(n) + " numbers");
+    return v;
+}
+
+void run_walls(const WallsOptions& o, bool) {
+    if (o.log.empty() == o.dataset.empty()) throw UsageError("give either --log or --dataset");
+    if (!o.dataset.empty() && o.scans.empty()) throw UsageError("--dataset needs --scans");
+    try {
+        o.heading.validate();
+        o.walls.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const io::ScanSequence seq = o.log.empty() ? io::read_dataset_sequence(o.dataset, o.scans)
+                                               : io::read_carmen_sequence(o.log, 0.0);
+    const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
+    std::vector<Pose2> reference, odometry;
+    for (int i = first; i < last; ++i) {
+        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
+        if (!s.reference)
+            throw Error(seq.source, 0,
+                        "scan " + std::to_string(s.index) + " has no reference pose");
+        if (o.odom_noise.empty() && !s.odometry)
+            throw Error(seq.source, 0,
+                        "scan " + std::to_string(s.index) + " has no odometry (give --odom-noise)");
+        reference.push_back(*s.reference);
+        if (s.odometry) odometry.push_back(*s.odometry);
+    }
+    if (!o.odom_noise.empty()) {  // as `localize --odom-noise`
+        const auto v = parse_wall_numbers(o.odom_noise, "--odom-noise", 2);
+        odometry = localization::noisy_odometry(reference, {v[0], v[1] * kDeg}, o.seed);
+    }
+    // The walls of each frame: from the image contour (walls.jsonl) or the scan's points.
+    const bool image = o.segments == "image" || (o.segments == "auto" && !o.scans.empty() &&
+                                                 fs::exists(o.scans / "walls.jsonl"));
+    std::map<int, std::vector<segment::WallSegment>> by_frame;
+    if (image)
+        for (auto& w : io::read_walls_jsonl(o.scans / "walls.jsonl"))
+            by_frame[w.frame] = std::move(w.segments);
+    std::vector<std::vector<segment::WallSegment>> segments;
+    for (int i = first; i < last; ++i) {
+        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
+        segments.push_back(image ? by_frame[s.index]
+                                 : segment::walls_from_scan(s.scan, o.walls).segments);
+    }
+
+    const std::vector<Pose2> odom = slam::anchor_trajectory(odometry, reference.front());
+    std::vector<slam::HeadingCorrection> log;
+    const std::vector<Pose2> walls = slam::correct_headings(odom, segments, o.heading, &log);
+
+    mapping::MappingConfig mc;
+    const auto build_map = [&](const std::vector<Pose2>& poses, const std::string& name) {
+        mapping::LogOddsInserter inserter(mc);
+        mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
+        for (std::size_t k = 0; k < poses.size(); ++k)
+            inserter.insert(seq.scans[static_cast<std::size_t>(first) + k].scan, poses[k], grid);
+        io::write_occupancy_map(o.out / name, grid, mc);
+        return grid;
+    };
+    io::LoadedMap truth;
+    if (!o.compare.empty()) {
+        truth = io::read_occupancy_map(o.compare);
+    } else {  // a log's reference poses are its corrected poses: their map is the reference
+        truth.grid = build_map(reference, "map-reference");
+        truth.config = mc;
+    }
+    std::vector<Eigen::Vector2d> path;
+    for (const Pose2& p : reference) path.emplace_back(p.x, p.y);
+    nlohmann::json summary{
+        {"source", seq.source}, {"scans", last - first}, {"segments", image ? "image" : "scan"}};
+    std::cout << "walls: " << (last - first) << " scans, walls from the "
+              << (image ? "image contour" : "scan points") << "\n"
+              << "run        ATE m   heading mean/max deg   map agreement %   wall deg\n";
+    int corrected = 0;
+    for (const auto& c : log) corrected += c.applied;
+    for (const auto& [name, poses] :
+         {std::pair{std::string("odometry"), odom}, std::pair{std::string("walls"), walls}}) {
+        const slam::TrajectoryError e = slam::trajectory_error(poses, reference);
+        const mapping::OccupancyGrid grid = build_map(poses, "map-" + name);
+        const mapping::MapAgreement a =
+            mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);
+        std::ostringstream csv;
+        csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
+        for (std::size_t k = 0; k < poses.size(); ++k) {
+            const io::PosedScan& s = seq.scans[static_cast<std::size_t>(first) + k];
+            csv << s.index << ',' << s.scan.stamp << ',' << poses[k].x << ',' << poses[k].y << ','
+                << poses[k].theta << '\n';
+        }
+        io::write_file_atomic(o.out / ("trajectory-" + name + ".csv"), csv.str());
+        nlohmann::json j{
+            {"ate_rmse_m", e.ate_rmse_m},           {"heading_mean_deg", e.heading_mean_deg},
+            {"heading_max_deg", e.heading_max_deg}, {"final_position_m", e.final_position_m},
+            {"map_agreement", a.fraction()},        {"map_cells_compared", a.compared}};
+        std::string wall_text = "-";
+        if (!o.check_wall.empty()) {
+            const auto w = parse_wall_numbers(o.check_wall, "--check-wall", 4);
+            const Eigen::Vector2d wa(w[0], w[1]), wb(w[2], w[3]);
+            const auto dir = slam::mapped_wall_direction(poses, segments, wa, wb, 0.5);
+            const double truth_deg = std::atan2(wb.y() - wa.y(), wb.x() - wa.x()) / kDeg;
+            j["wall_true_deg"] = truth_deg;
+            j["wall_mapped_deg"] = dir ? nlohmann::json(*dir / kDeg) : nlohmann::json(nullptr);
+            if (dir) wall_text = std::to_string(*dir / kDeg).substr(0, 6);
+        }
+        summary[name] = j;
+        std::cout << std::left << std::setw(10) << name << std::fixed << std::setprecision(3)
+                  << std::setw(8) << e.ate_rmse_m << std::setprecision(2) << e.heading_mean_deg
+                  << " / " << std::setw(17) << e.heading_max_deg << std::setw(18)
+                  << 100.0 * a.fraction() << wall_text << "\n";
+    }
+    summary["frames_corrected"] = corrected;
+    io::write_file_atomic(o.out / "summary.json", summary.dump(2) + "\n");
+    std::cout << corrected << " of " << (last - first) << " frames corrected; wrote "
+              << (o.out / "summary.json").string() << ", trajectory-*.csv, map-*.png\n";
+}
+
+}  // namespace
+
+void register_walls(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "walls", "Manhattan heading correction from wall segments against odometry alone");
+    auto o = std::make_shared<WallsOptions>();
+    cmd->add_option("--log", o->log, "CARMEN log (reference = its corrected laser poses)");
+    cmd->add_option("--dataset", o->dataset, "dataset folder (odometry and truth in frames.csv)");
+    cmd->add_option("--scans", o->scans, "folder with scans.jsonl (and walls.jsonl from flood)");
+    cmd->add_option("--out", o->out, "output folder")->required();
+    cmd->add_option("--segments", o->segments,
+                    "walls from the image contour (walls.jsonl), the scan points, or auto")
+        ->check(CLI::IsMember({"auto", "image", "scan"}))
+        ->capture_default_str();
+    cmd->add_option("--odom-noise", o->odom_noise,
+                    "fraction,deg_per_m: odometry from the reference poses with this noise");
+    cmd->add_option("--seed", o->seed, "odometry noise seed")->capture_default_str();
+    cmd->add_option("--frames", o->frames, "scans A:B only");
+    cmd->add_option("--compare", o->compare,
+                    "true map (map_server YAML); default for a log: "
+                    "the map of its reference poses");
+    cmd->add_option("--compare-radius", o->compare_radius_m, "agreement within this of the path")
+        ->capture_default_str();
+    cmd->add_option("--check-wall", o->check_wall,
+                    "x1,y1,x2,y2: report the direction the mapped walls give this true wall");
+    cmd->add_option("--max-deviation", o->heading.max_deviation_deg,
+                    "walls within this of an axis count, degrees")
+        ->capture_default_str();
+    cmd->add_option("--gain", o->heading.gain, "share of the mean deviation applied per frame")
+        ->capture_default_str();
+    cmd->add_option("--min-wall", o->heading.min_length_m, "shortest wall counted, metres")
+        ->capture_default_str();
+    cmd->callback([o, &global] {
+        o->walls.min_length_m = o->heading.min_length_m;
+        run_walls(*o, global.quiet);
+    });
+}
+
+}  // namespace monoscan::cli

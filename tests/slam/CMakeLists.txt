@@ -1,0 +1,1 @@
+monoscan_add_tests(slam SOURCES manhattan_heading_test.cpp trajectory_error_test.cpp)
