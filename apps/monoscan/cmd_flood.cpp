@@ -35,6 +35,8 @@ struct FloodOptions {
     std::string columns = "all";
     double cell_m = 0.05;
     double fill_range = segment::FloodFillConfig{}.fill_range;
+    double fill_factor = segment::FloodFillConfig{}.fill_range_factor;
+    int blur_px = segment::FloodFillConfig{}.blur_px;
     double min_wall_m = segment::WallConfig{}.min_length_m;
     bool pictures = false;
 };
@@ -68,6 +70,8 @@ void run_flood(const FloodOptions& o, bool quiet) {
     config.beams = beams;
     config.cell_m = o.cell_m;
     config.flood.fill_range = o.fill_range;
+    config.flood.fill_range_factor = o.fill_factor;
+    config.flood.blur_px = o.blur_px;
     config.walls.min_length_m = o.min_wall_m;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
@@ -155,6 +159,13 @@ void register_flood(CLI::App& app, const GlobalOptions& global) {
                     "grows with the floor patch's texture)")
         ->capture_default_str()
         ->check(in_range(0.01, 255));
+    cmd->add_option("--fill-factor", o->fill_factor,
+                    "floating range as a multiple of the floor patch's median neighbour step")
+        ->capture_default_str()
+        ->check(in_range(0, 100));
+    cmd->add_option("--blur", o->blur_px, "box blur before edges and fill, pixels (1 = none)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 15));
     cmd->add_option("--min-wall", o->min_wall_m, "shortest wall segment kept, metres")
         ->capture_default_str()
         ->check(at_least(0));

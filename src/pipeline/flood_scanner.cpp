@@ -33,10 +33,7 @@ FloodScanner::FloodScanner(const FloodScannerConfig& config, const CameraModel& 
       camera_(camera),
       floor_(config.flood, camera),
       layout_(scan::beam_columns(camera, config.beams, 1)),
-      scan_config_(cut_scan_config(config, camera)) {
-    // Wall points beyond the scan's cut are as smeared as its far beams.
-    config_.walls.max_range_m = std::min(config_.walls.max_range_m, scan_config_.range_max_m);
-}
+      scan_config_(cut_scan_config(config, camera)) {}
 
 const FloodScanResult& FloodScanner::scan(const cv::Mat& bgr, double stamp) {
     const segment::FloodFillResult& f = floor_.segment(bgr);

@@ -4,7 +4,9 @@
 // (segment::boundary_from_mask) -> RangeScan (scan::boundary_to_scan, sigma from the camera
 // model), plus the frame's wall segments (segment/wall_segments.hpp) for the heading
 // correction. The range is cut where one pixel spans more than a grid cell (3.2,
-// camera::cutoff_range; `monoscan camera-info` prints the same number).
+// camera::cutoff_range; `monoscan camera-info` prints the same number). The walls have their
+// own range limit (WallConfig::max_range_m, 4 m as the paper's longest cut): a wall's direction
+// averages many floor points, so it stays useful farther out than a single beam's range.
 //
 // Flags are never free space: beams of columns the segmentation flagged unknown (a leak
 // above the horizon, a blind frame, no floor in front) are NaN (invalid), not +inf.

@@ -16,6 +16,7 @@ namespace monoscan::segment {
 
 namespace {
 constexpr const char* kFloodPrefix = "FloodFillConfig.";
+constexpr int kBottomRows = 6;  // "near the bottom" for the virtual floor row
 using config_check::non_negative;
 using config_check::positive;
 using config_check::require;
@@ -224,7 +225,7 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& bgr) {
     // patch. The guard: rows above the horizon (minus a margin) are blocked, and a fill that
     // reaches the last open row in a column has leaked there (the floor is never seen above
     // the horizon). A leaking fill is redone with half the range; a narrower attempt replaces
-    // the wider one only when it halves the leaking columns.
+    // the wider one only when it halves the leaking columns and keeps half the area.
     cv::Mat best;
     int best_leaks = std::numeric_limits<int>::max(), best_area = -1;
     double range = std::max(config_.fill_range, config_.fill_range_factor * patch_step);
@@ -257,7 +258,7 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& bgr) {
         const bool area_leak = area > config_.max_area_fraction * below_horizon_pixels_;
         const int score = leaks + (area_leak ? width_ : 0);
         // A narrower fill is kept only when it halves the leak: it also finds less floor.
-        if (best_area < 0 || 2 * score < best_leaks) {
+        if (best_area < 0 || (2 * score < best_leaks && 2 * area >= best_area)) {
             best_leaks = score;
             best_area = area;
             best = filled;
@@ -270,10 +271,24 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& bgr) {
     // The floor region: the outer contours of the fill with their holes closed (texture edges
     // inside the floor are not obstacles), grown by the edges' dilation so that the boundary
     // lies on the edge rather than beside it.
+    // The floor goes on below the image to the robot: a virtual floor row under the columns
+    // whose fill reaches the bottom rows makes texture specks on the bottom edge holes too
+    // (a column whose bottom pixel is a speck would otherwise end at the bottom row). Columns
+    // without floor near the bottom (an obstacle in front) get no virtual floor.
+    padded_.create(height_ + 1, width_, CV_8UC1);
+    best.copyTo(padded_(cv::Rect(0, 0, width_, height_)));
+    const int near_rows = std::min(height_, kBottomRows);
+    for (int c = 0; c < width_; ++c) {
+        bool reaches = false;
+        for (int y = height_ - near_rows; y < height_ && !reaches; ++y)
+            reaches = best.at<std::uint8_t>(y, c) != 0;
+        padded_.at<std::uint8_t>(height_, c) = reaches ? 255 : 0;
+    }
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(best, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    cv::Mat floor(height_, width_, CV_8UC1, cv::Scalar(0));
-    cv::drawContours(floor, contours, -1, cv::Scalar(255), cv::FILLED);
+    cv::findContours(padded_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    padded_.setTo(0);
+    cv::drawContours(padded_, contours, -1, cv::Scalar(255), cv::FILLED);
+    cv::Mat floor = padded_(cv::Rect(0, 0, width_, height_)).clone();
     if (config_.edge_dilate_px > 0) {
         const int k = 2 * config_.edge_dilate_px + 1;
         cv::dilate(floor, floor, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));

@@ -43,14 +43,14 @@ struct FloodFillConfig {
     double canny_high_quantile = 0.92;  ///< high threshold = this quantile of the magnitude ...
     /// ... but at least this times its median over the floor patch (the floor's texture level)
     double canny_noise_factor = 4.0;
-    double canny_min_high = 40.0;  ///< ... and at least this (a flat frame has no edges)
+    double canny_min_high = 20.0;  ///< ... and at least this (a flat frame has no edges)
     double canny_low_ratio = 0.4;  ///< low threshold = ratio * high (Canny's 2:1 - 3:1)
     int edge_dilate_px = 1;        ///< closes 1-px gaps in the edges (0 = off)
     int blur_px = 3;               ///< box blur before edges and fill (1 = none)
     // --- flood fill with a floating range (per channel, 8-bit levels between neighbours): this
     // many times the floor patch's median neighbour difference, at least fill_range
     double fill_range = 2.0;
-    double fill_range_factor = 2.5;
+    double fill_range_factor = 4.0;
     int leak_retries = 2;  ///< a leaking fill is redone with half the range, this many times
     // --- the floor patch in front of the robot (bottom centre of the image)
     double seed_width_fraction = 0.25;   ///< of the image width
@@ -64,7 +64,7 @@ struct FloodFillConfig {
     double seed_chroma_tolerance = 0.06;  ///< ... and its chromaticity (b,g,r)/sum within this
     // --- the leak guard
     int horizon_margin_px = 2;        ///< fill above horizon - margin is a leak in that column
-    double max_area_fraction = 0.85;  ///< of the pixels below the horizon
+    double max_area_fraction = 0.98;  ///< of the pixels below the horizon
     // --- brightness adaptation
     double dark_mean = 60.0;     ///< frames with a grey mean below are brightened ...
     double target_mean = 100.0;  ///< ... to this mean ...
@@ -131,7 +131,7 @@ class FloodFillFloor final : public classify::PixelClassifier {
     int learned_ = 0;
     FloodFillResult result_;
     // Per-frame buffers, kept to avoid allocations.
-    cv::Mat work_, grey_, dx_, dy_, edges_, fill_mask_;
+    cv::Mat work_, grey_, dx_, dy_, edges_, fill_mask_, padded_;
 };
 
 }  // namespace monoscan::segment

@@ -1,5 +1,6 @@
 #include "slam/manhattan_heading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -80,10 +81,23 @@ HeadingCorrection ManhattanHeading::update(Pose2& T_world_robot,
                                            const std::vector<segment::WallSegment>& segments) {
     if (!axis_) {
         axis_ = axis_from_longest_wall(T_world_robot, segments, config_);
+        settle_support_m_ = 0.0;
+        for (const auto& s : segments) settle_support_m_ = std::max(settle_support_m_, s.length());
         return {};
     }
     HeadingCorrection c = manhattan_correction(*axis_, T_world_robot, segments, config_);
-    if (c.applied) T_world_robot.theta = normalize_angle(T_world_robot.theta + c.correction_rad);
+    if (!c.applied) return c;
+    if (settle_support_m_ < config_.axis_settle_m) {
+        // Settling: near the start odometry has hardly drifted, so the walls' deviation is the
+        // first wall's own error; the axes take the running length-weighted mean.
+        const double total = settle_support_m_ + c.support_m;
+        axis_ = *axis_ - c.correction_rad / config_.gain * (c.support_m / total);
+        settle_support_m_ = total;
+        c.applied = false;
+        c.correction_rad = 0.0;
+        return c;
+    }
+    T_world_robot.theta = normalize_angle(T_world_robot.theta + c.correction_rad);
     return c;
 }
 

@@ -24,9 +24,13 @@ struct ManhattanConfig {
     double min_length_m = 0.6;        ///< step 3: shorter segments are ignored
     /// Step 7: the share of the weighted mean deviation applied per frame (1 = all of it, as
     /// the paper; less smooths the segments' own angle noise over frames).
-    double gain = 1.0;
+    double gain = 0.3;
     double min_support_m = 0.0;  ///< total length of counted walls needed for a correction
-    void validate() const;       ///< throws std::invalid_argument naming the field
+    /// After the first frame's longest wall sets the axes, the walls of the next frames refine
+    /// them (a length-weighted mean) until this much wall has been counted; the heading is not
+    /// corrected meanwhile. 0 = the paper's rule alone (one wall sets the axes for good).
+    double axis_settle_m = 5.0;
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 struct HeadingCorrection {
@@ -55,17 +59,22 @@ std::optional<double> axis_from_longest_wall(const Pose2& T_world_robot,
 class ManhattanHeading {
   public:
     explicit ManhattanHeading(const ManhattanConfig& config = {});
-    /// Sets the axes from the first frame with a wall, else corrects T_world_robot's heading in
-    /// place. Returns what was done.
+    /// Sets the axes from the first frame with a wall (and refines them while settling), else
+    /// corrects T_world_robot's heading in place. Returns what was done (applied = the heading
+    /// was corrected).
     HeadingCorrection update(Pose2& T_world_robot,
                              const std::vector<segment::WallSegment>& segments);
     std::optional<double> axis() const { return axis_; }
     /// Sets the axes directly (e.g. known from a map).
     void set_axis(double axis_rad) { axis_ = axis_rad; }
 
+    /// True once the axes are final (axis_settle_m of walls counted).
+    bool settled() const { return axis_ && settle_support_m_ >= config_.axis_settle_m; }
+
   private:
     ManhattanConfig config_;
     std::optional<double> axis_;
+    double settle_support_m_ = 0.0;
 };
 
 /// Chains the odometry increments from odometry[0] and corrects each heading with the walls

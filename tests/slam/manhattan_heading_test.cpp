@@ -14,6 +14,13 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 using segment::WallSegment;
 
+// The paper's step 7 literally: the whole mean deviation is applied.
+ManhattanConfig full_gain() {
+    ManhattanConfig c;
+    c.gain = 1.0;
+    return c;
+}
+
 // A wall of the world (a -> b) as the robot at T_world_robot sees it.
 WallSegment seen(const Pose2& T_world_robot, Eigen::Vector2d a, Eigen::Vector2d b) {
     const Pose2 inv = T_world_robot.inverse();
@@ -46,7 +53,7 @@ TEST(ManhattanCorrection, UndoesAHeadingErrorFromAxisWalls) {
                                             seen(truth, {4, 0}, {4, 3})};
     for (double error_deg : {-6.0, -1.0, 0.5, 4.0}) {
         const Pose2 estimate(2, 1, truth.theta + error_deg * kDeg);
-        const HeadingCorrection c = manhattan_correction(0.0, estimate, walls, {});
+        const HeadingCorrection c = manhattan_correction(0.0, estimate, walls, full_gain());
         ASSERT_TRUE(c.applied);
         EXPECT_EQ(c.used, 2);
         EXPECT_NEAR(c.correction_rad, -error_deg * kDeg, 1e-9);
@@ -57,14 +64,14 @@ TEST(ManhattanCorrection, AFortyFiveDegreeWallDoesNotBendTheHeading) {
     const Pose2 truth(0, 0, 0);
     const Pose2 estimate(0, 0, 3 * kDeg);
     const std::vector<WallSegment> diagonal = {seen(truth, {2, 0}, {4, 2})};
-    const HeadingCorrection c = manhattan_correction(0.0, estimate, diagonal, {});
+    const HeadingCorrection c = manhattan_correction(0.0, estimate, diagonal, full_gain());
     EXPECT_FALSE(c.applied);
     EXPECT_EQ(c.rejected, 1);
     EXPECT_EQ(c.correction_rad, 0.0);
     // Beside a Manhattan wall, only that wall counts.
     auto both = diagonal;
     both.push_back(seen(truth, {3, -1}, {3, 1}));
-    EXPECT_NEAR(manhattan_correction(0.0, estimate, both, {}).correction_rad, -3 * kDeg, 1e-9);
+    EXPECT_NEAR(manhattan_correction(0.0, estimate, both, full_gain()).correction_rad, -3 * kDeg, 1e-9);
 }
 
 TEST(ManhattanCorrection, DeviationsAreWeightedByLengthAndShortWallsIgnored) {
@@ -73,7 +80,7 @@ TEST(ManhattanCorrection, DeviationsAreWeightedByLengthAndShortWallsIgnored) {
     a.b = {2.0 * std::cos(2 * kDeg), 2.0 * std::sin(2 * kDeg)};     // 2 m at +2 deg
     b.b = {1.0 * std::cos(-4 * kDeg), 1.0 * std::sin(-4 * kDeg)};   // 1 m at -4 deg
     tiny.b = {0.2 * std::cos(8 * kDeg), 0.2 * std::sin(8 * kDeg)};  // clutter
-    const HeadingCorrection c = manhattan_correction(0.0, pose, {a, b, tiny}, {});
+    const HeadingCorrection c = manhattan_correction(0.0, pose, {a, b, tiny}, full_gain());
     EXPECT_NEAR(c.correction_rad, -(2 * 2 - 4 * 1) / 3.0 * kDeg, 1e-9);
     EXPECT_NEAR(c.support_m, 3.0, 1e-9);
     EXPECT_EQ(c.rejected, 1);
@@ -126,7 +133,9 @@ Loop drive_loop(double drift_deg_per_step, double wall_angle_deg) {
 TEST(CorrectHeadings, RemovesDriftAlongAManhattanLoop) {
     const Loop l = drive_loop(0.3, 0.0);
     std::vector<HeadingCorrection> log;
-    const auto corrected = correct_headings(l.odometry, l.walls, {}, &log);
+    ManhattanConfig paper = full_gain();
+    paper.axis_settle_m = 0.0;  // the first wall sets the axes for good
+    const auto corrected = correct_headings(l.odometry, l.walls, paper, &log);
     const TrajectoryError odom = trajectory_error(l.odometry, l.truth);
     const TrajectoryError walls = trajectory_error(corrected, l.truth);
     EXPECT_GT(odom.heading_mean_deg, 10.0);
@@ -139,10 +148,27 @@ TEST(CorrectHeadings, DiagonalWallsLeaveOdometryAlone) {
     // The first frame sees an axis wall (it sets the axes); every later one a 45 degree wall.
     Loop l = drive_loop(0.1, 45.0);
     l.walls[0] = drive_loop(0.1, 0.0).walls[0];
-    const auto corrected = correct_headings(l.odometry, l.walls, {});
+    ManhattanConfig paper = full_gain();
+    paper.axis_settle_m = 0.0;
+    const auto corrected = correct_headings(l.odometry, l.walls, paper);
     for (std::size_t k = 0; k < corrected.size(); ++k)
         EXPECT_NEAR(normalize_angle(corrected[k].theta - l.odometry[k].theta), 0.0, 1e-9);
     EXPECT_THROW(correct_headings(l.odometry, {}, {}), std::invalid_argument);
+}
+
+TEST(ManhattanHeading, LaterWallsSettleAnAxisTheFirstWallGotWrong) {
+    ManhattanHeading h(full_gain());  // settles over 5 m of walls
+    Pose2 pose(0, 0, 0);
+    WallSegment first, wall;
+    first.b = {2.0 * std::cos(3 * kDeg), 2.0 * std::sin(3 * kDeg)};  // 3 deg off
+    wall.b = {2.0, 0.0};
+    h.update(pose, {first});
+    EXPECT_NEAR(*h.axis(), 3 * kDeg, 1e-9);
+    for (int k = 0; k < 2; ++k) EXPECT_FALSE(h.update(pose, {wall}).applied);  // settling
+    EXPECT_TRUE(h.settled());
+    EXPECT_NEAR(*h.axis(), 1 * kDeg, 1e-9);  // the length-weighted mean of 2 m at 3, 4 m at 0
+    EXPECT_TRUE(h.update(pose, {wall}).applied);
+    EXPECT_NEAR(pose.theta, 1 * kDeg, 1e-9);  // now the heading follows the settled axes
 }
 
 TEST(ManhattanConfig, ValidateNamesTheField) {
