@@ -131,8 +131,11 @@ void run_walls(const WallsOptions& o, bool) {
               << "run        ATE m   heading mean/max deg   map agreement %   wall deg\n";
     int corrected = 0;
     for (const auto& c : log) corrected += c.applied;
+    // The reference poses' run: the best these scans and segments can give (the floor of the
+    // map agreement and of the mapped wall's direction).
     for (const auto& [name, poses] :
-         {std::pair{std::string("odometry"), odom}, std::pair{std::string("walls"), walls}}) {
+         {std::pair{std::string("odometry"), odom}, std::pair{std::string("walls"), walls},
+          std::pair{std::string("reference"), reference}}) {
         const slam::TrajectoryError e = slam::trajectory_error(poses, reference);
         const mapping::OccupancyGrid grid = build_map(poses, "map-" + name);
         const mapping::MapAgreement a =

@@ -42,6 +42,7 @@ void FloodFillConfig::validate() const {
     require(positive(canny_min_high), kFloodPrefix, "canny_min_high", "must be > 0");
     require(canny_low_ratio > 0 && canny_low_ratio <= 1, kFloodPrefix, "canny_low_ratio",
             "must be in (0, 1]");
+    require(work_width_px >= 0, kFloodPrefix, "work_width_px", "must be >= 0");
     require(edge_dilate_px >= 0 && edge_dilate_px <= 5, kFloodPrefix, "edge_dilate_px",
             "must be in [0, 5]");
     require(blur_px >= 1 && blur_px <= 15, kFloodPrefix, "blur_px", "must be in [1, 15]");
@@ -91,13 +92,25 @@ const char* flood_status_name(FloodStatus status) {
 }
 
 FloodFillFloor::FloodFillFloor(const FloodFillConfig& config, const CameraModel& camera)
-    : config_(config), width_(camera.width), height_(camera.height) {
+    : config_(config), full_width_(camera.width), full_height_(camera.height) {
     config_.validate();
     camera.validate();
+    // Work resolution: the camera scaled by 1/k (pixel centres map as (u + 0.5) / k - 0.5).
+    if (config_.work_width_px > 0 && full_width_ > config_.work_width_px)
+        scale_ = (full_width_ + config_.work_width_px - 1) / config_.work_width_px;
+    CameraModel work = camera;
+    work.width = full_width_ / scale_;
+    work.height = full_height_ / scale_;
+    work.fx /= scale_;
+    work.fy /= scale_;
+    work.cx = (camera.cx + 0.5) / scale_ - 0.5;
+    work.cy = (camera.cy + 0.5) / scale_ - 0.5;
+    width_ = work.width;
+    height_ = work.height;
     // The floor is seen only below the horizon (Taylor et al. 3.2, IPM): the leak guard's line.
     horizon_.resize(static_cast<std::size_t>(width_));
     for (int c = 0; c < width_; ++c) {
-        const auto h = camera::horizon_row(camera, c);
+        const auto h = camera::horizon_row(work, c);
         const double row = h ? std::ceil(*h) : 0.0;
         horizon_[c] = static_cast<int>(std::clamp(row, 0.0, static_cast<double>(height_)));
         below_horizon_pixels_ += height_ - horizon_[c];
@@ -131,17 +144,43 @@ bool FloodFillFloor::patch_matches(const cv::Vec3d& c) const {
 
 void FloodFillFloor::flag_all_unknown(FloodStatus status) {
     result_.status = status;
-    std::fill(result_.floor.data.begin(), result_.floor.data.end(), Mask::kUnknown);
-    std::fill(result_.column_unknown.begin(), result_.column_unknown.end(), 1);
-    result_.unknown_columns = width_;
+    result_.floor = Mask(full_width_, full_height_, Mask::kUnknown);
+    result_.column_unknown.assign(static_cast<std::size_t>(full_width_), 1);
+    result_.unknown_columns = full_width_;
     result_.fill_area = 0;
     result_.contour.clear();
 }
 
-const FloodFillResult& FloodFillFloor::segment(const cv::Mat& bgr) {
-    if (bgr.type() != CV_8UC3 || bgr.cols != width_ || bgr.rows != height_)
-        throw std::invalid_argument("FloodFillFloor: expected a " + std::to_string(width_) + "x" +
-                                    std::to_string(height_) + " BGR 8-bit frame");
+void FloodFillFloor::to_full_resolution() {
+    FloodFillResult& r = result_;
+    if (scale_ == 1) return;
+    // Nearest neighbour: a work pixel covers scale x scale frame pixels (the right and bottom
+    // remainder of a size that does not divide repeats the last work pixel).
+    Mask full(full_width_, full_height_, Mask::kObstacle);
+    for (int y = 0; y < full_height_; ++y) {
+        const int wy = std::min(height_ - 1, y / scale_);
+        for (int x = 0; x < full_width_; ++x)
+            full.at(y, x) = r.floor.at(wy, std::min(width_ - 1, x / scale_));
+    }
+    r.floor = std::move(full);
+    std::vector<std::uint8_t> unknown(static_cast<std::size_t>(full_width_));
+    r.unknown_columns = 0;
+    for (int x = 0; x < full_width_; ++x) {
+        unknown[x] = r.column_unknown[std::min(width_ - 1, x / scale_)];
+        r.unknown_columns += unknown[x];
+    }
+    r.column_unknown = std::move(unknown);
+    // A contour pixel is the top floor pixel: its block's top row, middle column.
+    for (cv::Point& p : r.contour) p = {p.x * scale_ + (scale_ - 1) / 2, p.y * scale_};
+    r.fill_area *= scale_ * scale_;
+}
+
+const FloodFillResult& FloodFillFloor::segment(const cv::Mat& frame) {
+    if (frame.type() != CV_8UC3 || frame.cols != full_width_ || frame.rows != full_height_)
+        throw std::invalid_argument("FloodFillFloor: expected a " + std::to_string(full_width_) +
+                                    "x" + std::to_string(full_height_) + " BGR 8-bit frame");
+    if (scale_ > 1) cv::resize(frame, small_, {width_, height_}, 0, 0, cv::INTER_AREA);
+    const cv::Mat& bgr = scale_ > 1 ? small_ : frame;
     FloodFillResult& r = result_;
     r = FloodFillResult{};
     r.floor = Mask(width_, height_, Mask::kObstacle);
@@ -320,16 +359,17 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& bgr) {
     r.fill_area = best_area;
     if (r.unknown_columns > 0) r.status = FloodStatus::kLeak;
     if (r.edge_pixels == 0) r.status = FloodStatus::kNoEdges;
+    to_full_resolution();
     return r;
 }
 
 void FloodFillFloor::classify(const cv::Mat& bgr, cv::Mat& probability) {
     const FloodFillResult& r = segment(bgr);
-    probability.create(height_, width_, CV_32FC1);
+    probability.create(full_height_, full_width_, CV_32FC1);
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    for (int y = 0; y < height_; ++y) {
+    for (int y = 0; y < full_height_; ++y) {
         float* p = probability.ptr<float>(y);
-        for (int x = 0; x < width_; ++x) {
+        for (int x = 0; x < full_width_; ++x) {
             const std::uint8_t v = r.floor.at(y, x);
             p[x] = v == Mask::kTraversable ? 1.0f : v == Mask::kObstacle ? 0.0f : nan;
         }

@@ -39,6 +39,9 @@
 namespace monoscan::segment {
 
 struct FloodFillConfig {
+    /// Frames wider than this are segmented at 1/k of their size (the smallest integer k that
+    /// fits; the paper's camera gave 176x144) and the mask is scaled back up; 0 = never.
+    int work_width_px = 320;
     // --- Canny from gradient statistics (L1 magnitude |dx| + |dy| of a 3x3 Sobel, 8-bit grey)
     double canny_high_quantile = 0.92;  ///< high threshold = this quantile of the magnitude ...
     /// ... but at least this times its median over the floor patch (the floor's texture level)
@@ -106,7 +109,7 @@ class FloodFillFloor final : public classify::PixelClassifier {
     FloodFillFloor(const FloodFillConfig& config, const CameraModel& camera);
 
     /// Segments one CV_8UC3 BGR frame of the camera's size (std::invalid_argument otherwise).
-    const FloodFillResult& segment(const cv::Mat& bgr);
+    const FloodFillResult& segment(const cv::Mat& frame);
     const FloodFillResult& last() const { return result_; }
 
     std::string name() const override { return "flood"; }
@@ -115,15 +118,20 @@ class FloodFillFloor final : public classify::PixelClassifier {
 
     /// The learned seed colour (BGR, 0..255); nullopt before the first frame.
     std::optional<cv::Vec3d> seed_colour() const;
-    /// First image row that sees the floor, per column (horizon rounded up, clamped to rows).
+    /// First row that sees the floor, per column of the work resolution (frame / scale()).
     const std::vector<int>& horizon_rows() const { return horizon_; }
+    int scale() const { return scale_; }
 
   private:
     bool patch_matches(const cv::Vec3d& patch) const;
     void flag_all_unknown(FloodStatus status);
 
+    void to_full_resolution();
+
     FloodFillConfig config_;
-    int width_ = 0, height_ = 0;
+    int full_width_ = 0, full_height_ = 0;  ///< the camera's frame
+    int scale_ = 1;                         ///< work resolution = frame / scale_
+    int width_ = 0, height_ = 0;            ///< work resolution
     std::vector<int> horizon_;
     int below_horizon_pixels_ = 0;
     cv::Rect patch_;
@@ -131,7 +139,7 @@ class FloodFillFloor final : public classify::PixelClassifier {
     int learned_ = 0;
     FloodFillResult result_;
     // Per-frame buffers, kept to avoid allocations.
-    cv::Mat work_, grey_, dx_, dy_, edges_, fill_mask_, padded_;
+    cv::Mat small_, work_, grey_, dx_, dy_, edges_, fill_mask_, padded_, full_;
 };
 
 }  // namespace monoscan::segment

@@ -49,6 +49,27 @@ TEST(FloodFillFloor, FindsTheFloorOfARenderedRoomToTheRow) {
     EXPECT_GE(r.contour.size(), 3u);
 }
 
+TEST(FloodFillFloor, AFullSizeFrameIsSegmentedAtHalfSizeAndScaledBack) {
+    const CameraModel cam = room_camera(640, 480);
+    FloodFillFloor flood({}, cam);
+    EXPECT_EQ(flood.scale(), 2);
+    const auto frame = render_room(cam, room(), kCarpet, 25, 11);
+    const FloodFillResult& r = flood.segment(frame.bgr);
+    ASSERT_EQ(r.floor.width, 640);
+    ASSERT_EQ(r.column_unknown.size(), 640u);
+    EXPECT_EQ(r.status, FloodStatus::kOk);
+    // Half resolution: the boundary to within two full-size rows.
+    EXPECT_GT(share_within(boundary_from_mask(r.floor), frame.boundary, 2.0f), 0.95);
+    for (const cv::Point& p : r.contour) {
+        EXPECT_GE(p.x, 0);
+        EXPECT_LT(p.x, 640);
+        EXPECT_LT(p.y, 480);
+    }
+    FloodFillConfig full;
+    full.work_width_px = 0;  // never scaled
+    EXPECT_EQ(FloodFillFloor(full, cam).scale(), 1);
+}
+
 TEST(FloodFillFloor, CannyThresholdsFollowTheFrameNotFixedNumbers) {
     const CameraModel cam = room_camera();
     FloodFillFloor quiet({}, cam), loud({}, cam);

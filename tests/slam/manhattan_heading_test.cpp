@@ -71,7 +71,8 @@ TEST(ManhattanCorrection, AFortyFiveDegreeWallDoesNotBendTheHeading) {
     // Beside a Manhattan wall, only that wall counts.
     auto both = diagonal;
     both.push_back(seen(truth, {3, -1}, {3, 1}));
-    EXPECT_NEAR(manhattan_correction(0.0, estimate, both, full_gain()).correction_rad, -3 * kDeg, 1e-9);
+    EXPECT_NEAR(manhattan_correction(0.0, estimate, both, full_gain()).correction_rad, -3 * kDeg,
+                1e-9);
 }
 
 TEST(ManhattanCorrection, DeviationsAreWeightedByLengthAndShortWallsIgnored) {
