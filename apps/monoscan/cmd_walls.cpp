@@ -14,11 +14,13 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
+#include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/walls_jsonl.hpp"
@@ -131,6 +133,18 @@ void run_walls(const WallsOptions& o, bool) {
               << "run        ATE m   heading mean/max deg   map agreement %   wall deg\n";
     int corrected = 0;
     for (const auto& c : log) corrected += c.applied;
+    // maps.png: the true map beside each run's map, one height, named.
+    std::vector<cv::Mat> panels;
+    const auto add_panel = [&](const mapping::OccupancyGrid& grid, const std::string& label) {
+        cv::Mat image = io::render_grid(grid, 1);
+        const int h = 400;
+        cv::resize(image, image, {std::max(1, image.cols * h / std::max(1, image.rows)), h}, 0, 0,
+                   cv::INTER_NEAREST);
+        cv::putText(image, label, {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.7, {0, 0, 255}, 2);
+        cv::copyMakeBorder(image, image, 4, 4, 4, 4, cv::BORDER_CONSTANT, {255, 255, 255});
+        panels.push_back(image);
+    };
+    add_panel(truth.grid, o.compare.empty() ? "reference poses" : "true map");
     // The reference poses' run: the best these scans and segments can give (the floor of the
     // map agreement and of the mapped wall's direction).
     for (const auto& [name, poses] :
@@ -138,6 +152,7 @@ void run_walls(const WallsOptions& o, bool) {
           std::pair{std::string("reference"), reference}}) {
         const slam::TrajectoryError e = slam::trajectory_error(poses, reference);
         const mapping::OccupancyGrid grid = build_map(poses, "map-" + name);
+        if (name != "reference" || !o.compare.empty()) add_panel(grid, name);
         const mapping::MapAgreement a =
             mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);
         std::ostringstream csv;
@@ -169,9 +184,13 @@ void run_walls(const WallsOptions& o, bool) {
                   << 100.0 * a.fraction() << wall_text << "\n";
     }
     summary["frames_corrected"] = corrected;
+    cv::Mat sheet;
+    cv::hconcat(panels, sheet);
+    io::write_image_atomic(o.out / "maps.png", sheet);
     io::write_file_atomic(o.out / "summary.json", summary.dump(2) + "\n");
     std::cout << corrected << " of " << (last - first) << " frames corrected; wrote "
-              << (o.out / "summary.json").string() << ", trajectory-*.csv, map-*.png\n";
+              << (o.out / "summary.json").string()
+              << ", maps.png, trajectory-*.csv, map-*.{yaml,pgm,png}\n";
 }
 
 }  // namespace
