@@ -41,3 +41,13 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
 monoscan_register_tests(test_apps_import SHARDS 2)
+
+# `monoscan flood` and `monoscan walls` end to end (the real TUM frames of ../shared/data).
+add_executable(test_apps_flood flood_cli_test.cpp)
+target_link_libraries(test_apps_flood PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_flood PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
+    MONOSCAN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+    MONOSCAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_apps_flood monoscan)
+monoscan_set_warnings(test_apps_flood)
+monoscan_register_tests(test_apps_flood)
