@@ -175,6 +175,17 @@ void FloodFillFloor::to_full_resolution() {
     r.fill_area *= scale_ * scale_;
 }
 
+bool FloodFillFloor::above_horizon(const cv::Mat& region, int c, std::uint8_t value) const {
+    // Rows [horizon - margin - 1, horizon) are open to the fill but see no floor; floor within
+    // the margin below the horizon would be tens of metres away (41 m at 2 rows for a 320x240
+    // camera 0.3 m high): a leak as well, and its boundary would be an infinite, free range.
+    const int open_from = std::max(0, horizon_[c] - config_.horizon_margin_px - 1);
+    const int until = std::min(height_, horizon_[c] + config_.horizon_margin_px);
+    for (int y = open_from; y < until; ++y)
+        if (region.at<std::uint8_t>(y, c) == value) return true;
+    return false;
+}
+
 const FloodFillResult& FloodFillFloor::segment(const cv::Mat& frame) {
     if (frame.type() != CV_8UC3 || frame.cols != full_width_ || frame.rows != full_height_)
         throw std::invalid_argument("FloodFillFloor: expected a " + std::to_string(full_width_) +
@@ -262,7 +273,7 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& frame) {
 
     // 5 / 5.1: flood fill with a floating range, the edges as its mask, from seed points of the
     // patch. The guard: rows above the horizon (minus a margin) are blocked, and a fill that
-    // reaches the last open row in a column has leaked there (the floor is never seen above
+    // reaches above the horizon in a column has leaked there (the floor is never seen above
     // the horizon). A leaking fill is redone with half the range; a narrower attempt replaces
     // the wider one only when it halves the leaking columns and keeps half the area.
     cv::Mat best;
@@ -288,8 +299,7 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& frame) {
             }
         int leaks = 0;
         for (int c = 0; c < width_; ++c) {
-            const int top = horizon_[c] - config_.horizon_margin_px - 1;
-            leaks += top >= 0 && inner.at<std::uint8_t>(top, c) == 255;
+            leaks += above_horizon(inner, c, 255);
         }
         cv::Mat filled;
         cv::compare(inner, 255, filled, cv::CMP_EQ);
@@ -348,9 +358,9 @@ const FloodFillResult& FloodFillFloor::segment(const cv::Mat& frame) {
         std::copy_n(floor.ptr<std::uint8_t>(y), width_,
                     r.floor.data.begin() + static_cast<std::ptrdiff_t>(y) * width_);
     for (int c = 0; c < width_; ++c) {
-        const int top = horizon_[c] - config_.horizon_margin_px - 1;
-        bool unknown = best_leaks >= width_;  // the whole fill leaked (area guard)
-        if (top >= 0) unknown = unknown || floor.at<std::uint8_t>(top, c) == 255;
+        // The whole fill leaked (area guard), or this column's floor shows above the horizon
+        // (a boundary there would be an infinite range, i.e. free space).
+        const bool unknown = best_leaks >= width_ || above_horizon(floor, c, 255);
         if (!unknown) continue;
         r.column_unknown[c] = 1;
         ++r.unknown_columns;

@@ -66,7 +66,8 @@ struct FloodFillConfig {
     double seed_brightness_ratio = 2.0;
     double seed_chroma_tolerance = 0.06;  ///< ... and its chromaticity (b,g,r)/sum within this
     // --- the leak guard
-    int horizon_margin_px = 2;        ///< fill above horizon - margin is a leak in that column
+    /// Rows above horizon - margin are closed to the fill; fill above the horizon is a leak.
+    int horizon_margin_px = 2;
     double max_area_fraction = 0.98;  ///< of the pixels below the horizon
     // --- brightness adaptation
     double dark_mean = 60.0;     ///< frames with a grey mean below are brightened ...
@@ -127,6 +128,8 @@ class FloodFillFloor final : public classify::PixelClassifier {
     void flag_all_unknown(FloodStatus status);
 
     void to_full_resolution();
+    /// Whether column c of a work-size region holds `value` in a row above the horizon.
+    bool above_horizon(const cv::Mat& region, int c, std::uint8_t value) const;
 
     FloodFillConfig config_;
     int full_width_ = 0, full_height_ = 0;  ///< the camera's frame
