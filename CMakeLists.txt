@@ -44,7 +44,7 @@ add_subdirectory(src/selfsup)  # labels from range sensors (Maier et al. IV-A, I
 add_subdirectory(src/mapping)
 add_subdirectory(src/localization)
 add_subdirectory(src/planning)
-add_subdirectory(src/slam)  # particle-filter SLAM and the CoreSLAM-style mapper
+add_subdirectory(src/slam)  # particle-filter SLAM, the CoreSLAM-style mapper, Manhattan heading
 add_subdirectory(src/sim)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/io)        # every file format, pipeline's models and metrics included

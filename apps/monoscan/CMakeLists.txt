@@ -6,7 +6,7 @@ add_executable(monoscan
   job_inputs.cpp reporting.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp
   cmd_slam.cpp slam_input.cpp cmd_selfsup.cpp
-  cmd_gp.cpp gp_jobs.cpp)
+  cmd_gp.cpp gp_jobs.cpp cmd_flood.cpp cmd_walls.cpp)
 target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan report
 # monoscan label: a local web server, cpp-httplib (Debian libcpp-httplib-dev: a shared library
 # whose pkg-config file gives the defines its ABI was built with); its header is kept out of the

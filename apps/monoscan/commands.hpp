@@ -77,5 +77,7 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global);
 void register_gp(CLI::App& app, const GlobalOptions& global);
 void register_report(CLI::App& app, const GlobalOptions& global);
 void register_label(CLI::App& app, const GlobalOptions& global);
+void register_flood(CLI::App& app, const GlobalOptions& global);
+void register_walls(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
     register_gp(app, global);
     register_report(app, global);
     register_label(app, global);
+    register_flood(app, global);
+    register_walls(app, global);
 
     try {
         app.parse(argc, argv);
