@@ -60,3 +60,10 @@ if(MONOSCAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Fuzz targets (fuzz/, docs/robustness.md): libFuzzer programs with -DMONOSCAN_BUILD_FUZZ=ON
+# and clang (scripts/fuzz); with the tests, replays of their committed corpus.
+option(MONOSCAN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz)" OFF)
+if(MONOSCAN_BUILD_FUZZ OR MONOSCAN_BUILD_TESTS)
+  add_subdirectory(fuzz)
+endif()

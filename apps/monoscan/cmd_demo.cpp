@@ -122,10 +122,18 @@ void register_demo(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(
         "demo", "the end-to-end job on the built-in lab world: sim -> train -> scan -> eval");
     auto o = std::make_shared<DemoOptions>();
-    cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-    cmd->add_option("--train-frames", o->train_frames, "training frames")->capture_default_str();
-    cmd->add_option("--test-frames", o->test_frames, "test frames")->capture_default_str();
-    cmd->add_option("--columns", o->columns, "beams per scan: N or all")->capture_default_str();
+    cmd->add_option("--out", o->out, "output folder")
+        ->capture_default_str()
+        ->check(non_empty_path());
+    cmd->add_option("--train-frames", o->train_frames, "training frames")
+        ->capture_default_str()
+        ->check(in_range(1, 100000));
+    cmd->add_option("--test-frames", o->test_frames, "test frames")
+        ->capture_default_str()
+        ->check(in_range(1, 100000));
+    cmd->add_option("--columns", o->columns, "beams per scan: N or all")
+        ->capture_default_str()
+        ->check(columns_check());
     cmd->add_option("--features", o->features,
                     "chosen (what the feature study suggests), paper, or a list for train")
         ->capture_default_str();

@@ -19,6 +19,7 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "io/text.hpp"
 #include "localization/mcl.hpp"
 #include "localization/odometry_noise.hpp"
 #include "mapping/scan_cut.hpp"
@@ -49,6 +50,12 @@ std::vector<double> parse_numbers(const std::string& text, const char* option, s
             std::size_t used = 0;
             v.push_back(std::stod(item, &used));
             if (used != item.size()) throw std::invalid_argument(item);
+            if (!std::isfinite(v.back()) || std::abs(v.back()) > io::kMaxCoordinateM)
+                throw UsageError(std::string(option) + ": '" + item +
+                                 "' is not finite or beyond the limit of +-" +
+                                 io::format_number(io::kMaxCoordinateM));
+        } catch (const UsageError&) {
+            throw;
         } catch (const std::exception&) {
             throw UsageError(std::string(option) + ": '" + item + "' is not a number");
         }
@@ -216,9 +223,15 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--log", o->log, "CARMEN log (plain or .gz)");
     cmd->add_option("--dataset", o->dataset, "dataset folder (odometry and truth in frames.csv)");
     cmd->add_option("--scans", o->scans, "folder with scans.jsonl made by `monoscan scan`");
-    cmd->add_option("--out", o->out, "trajectory CSV (index,stamp,x,y,theta)")->required();
-    cmd->add_option("--particles", o->particles, "particle count")->capture_default_str();
-    cmd->add_option("--beams", o->beams, "beams used per scan")->capture_default_str();
+    cmd->add_option("--out", o->out, "trajectory CSV (index,stamp,x,y,theta)")
+        ->required()
+        ->check(non_empty_path());
+    cmd->add_option("--particles", o->particles, "particle count")
+        ->capture_default_str()
+        ->check(in_range(1, localization::LocalizationConfig::kMaxParticles));
+    cmd->add_option("--beams", o->beams, "beams used per scan")
+        ->capture_default_str()
+        ->check(in_range(1, 100000));
     cmd->add_flag("--global", o->global, "global localization (particles over all free space)");
     cmd->add_option("--initial", o->initial,
                     "x,y,theta_deg start for tracking (default: the first reference pose)");
@@ -228,32 +241,43 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--seed", o->seed, "random seed (filter and odometry noise)")
         ->capture_default_str();
     cmd->add_option("--frames", o->frames, "scans A:B only (0-based, like a Python slice)");
-    cmd->add_option("--fov-deg", o->fov_deg, "keep only the central field of view, degrees");
-    cmd->add_option("--max-range", o->max_range_m, "shorten the range limit, metres");
-    cmd->add_option("--sigma-hit", o->sigma_hit_m, "likelihood field end point sigma, metres");
+    cmd->add_option("--fov-deg", o->fov_deg, "keep only the central field of view, degrees")
+        ->check(in_range(0.0, 360.0));
+    cmd->add_option("--max-range", o->max_range_m, "shorten the range limit, metres")
+        ->check(in_range(0.0, 1000.0));
+    cmd->add_option("--sigma-hit", o->sigma_hit_m,
+                    "likelihood field end point sigma, metres (<= 0: automatic)")
+        ->check(in_range(-1.0, 100.0));
     cmd->add_option("--min-neff-ratio", o->filter.min_neff_ratio,
                     "adaptive tempering: keep this fraction of the effective sample size per "
                     "update (0 = off)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--max-free-rays", o->filter.max_free_rays,
                     "use at most this many no-return beams per scan, evenly spread (0 = all); "
                     "faster, less robust")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0, 100000));
     cmd->add_option("--global-oversampling", o->filter.global_oversampling,
                     "global start: draw this many times --particles poses, keep the likeliest "
                     "--particles after the first scan")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(1, 10000));
     cmd->add_option("--non-free-weight", o->filter.non_free_pose_weight,
                     "weight factor per scan of a particle outside the map's free cells (1 = off)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--spread-sigma-gain", o->filter.spread_sigma_gain,
                     "sensor sigma grows by this times the particle spread (0 = off)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 100.0));
     cmd->add_option("--free-ray-max", o->filter.free_ray_max_m,
                     "use no-return beams as free rays up to this many metres (0 = off)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 1000.0));
     cmd->add_option("--skip", o->skip, "scans left out of the error metric at the start")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0, 1000000000));
     cmd->add_option("--png", o->png, "prefix for particle cloud pictures (<prefix>_step<k>.png)");
     cmd->add_option("--png-steps", o->png_steps, "steps to draw (-1 = before the first update)")
         ->capture_default_str();

@@ -1,5 +1,6 @@
 // `monoscan map`: build an occupancy grid from scans and poses (docs/spatial.md)
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "mapping/reflection_map.hpp"
@@ -42,6 +44,29 @@ std::filesystem::path with_suffix(const std::filesystem::path& prefix, const cha
     return p;
 }
 
+// Before any cell is allocated: the grid that would hold every pose plus its beams' reach
+// stays within config.max_cells, else the scan that pushes it past is named by its line.
+void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
+                      const mapping::ScanCut& cut, const mapping::MappingConfig& config) {
+    double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
+    for (int i = first; i < last; ++i) {
+        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
+        const std::optional<Pose2>& pose = gt ? s.reference : s.odometry;
+        if (!pose) continue;
+        const double reach =
+            cut.max_range_m > 0.0 ? std::min(cut.max_range_m, s.scan.range_max) : s.scan.range_max;
+        lo_x = std::min(lo_x, pose->x - reach);
+        lo_y = std::min(lo_y, pose->y - reach);
+        hi_x = std::max(hi_x, pose->x + reach);
+        hi_y = std::max(hi_y, pose->y + reach);
+        if (const std::string problem = mapping::map_extent_problem(lo_x, lo_y, hi_x, hi_y, config);
+            !problem.empty())
+            throw Error(seq.source, s.line,
+                        "scan " + std::to_string(s.index) + ": " + problem +
+                            " (a pose or range_max far out; or a coarser --resolution)");
+    }
+}
+
 void run_map(const MapOptions& o, const GlobalOptions& global) {
     if (o.log.empty() == o.dataset.empty())
         throw UsageError("give either --log or --dataset (with --scans)");
@@ -56,6 +81,8 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
                                          : io::read_carmen_sequence(o.log, 0.0);
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
     const mapping::ScanCut cut{o.fov_deg * std::numbers::pi / 180.0, o.max_range_m};
+
+    check_map_extent(seq, first, last, o.poses == "gt", cut, config);
 
     mapping::LogOddsInserter inserter(config);
     mapping::OccupancyGrid grid = mapping::make_occupancy_grid(config);
@@ -77,7 +104,7 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
             inserter.insert(scan, *pose, grid);
             if (o.reflection) mapping::insert_reflection_scan(scan, *pose, config, reflection);
         } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, 0, "scan " + std::to_string(s.index) + ": " + e.what());
+            throw Error(seq.source, s.line, "scan " + std::to_string(s.index) + ": " + e.what());
         }
         path.emplace_back(pose->x, pose->y);
         ++inserted;
@@ -131,17 +158,22 @@ void register_map(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--out", o->out, "output prefix: writes <prefix>.yaml, .pgm and .png")
         ->required();
     cmd->add_option("--frames", o->frames, "scans A:B only (0-based, like a Python slice)");
-    cmd->add_option("--resolution", o->resolution_m, "cell size, metres")->capture_default_str();
+    cmd->add_option("--resolution", o->resolution_m, "cell size, metres")
+        ->capture_default_str()
+        ->check(in_range(0.001, 100.0));
     cmd->add_option("--fov-deg", o->fov_deg,
-                    "keep only the central field of view, degrees (camera-like cut; 0 = all)");
+                    "keep only the central field of view, degrees (camera-like cut; 0 = all)")
+        ->check(in_range(0.0, 360.0));
     cmd->add_option("--max-range", o->max_range_m,
-                    "shorten the range limit, metres; hits beyond become free space (0 = keep)");
+                    "shorten the range limit, metres; hits beyond become free space (0 = keep)")
+        ->check(in_range(0.0, 1000.0));
     cmd->add_flag("--reflection", o->reflection,
                   "also build the reflection-probability map (<prefix>.reflection.png)");
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement counts cells within this distance of the path, metres")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(bounds_check(0.0, true, 1000.0));
     cmd->callback([o, &global] { run_map(*o, global); });
 }
 

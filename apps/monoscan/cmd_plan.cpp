@@ -1,5 +1,6 @@
 // `monoscan plan`: shortest safe path in a map (docs/spatial.md)
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
+#include "io/text.hpp"
 #include "planning/astar.hpp"
 #include "planning/costmap.hpp"
 
@@ -31,6 +33,11 @@ Eigen::Vector2d parse_point(const std::string& text, const char* option) {
     char comma = 0;
     if (!(ss >> x >> comma >> y) || comma != ',' || !(ss >> std::ws).eof())
         throw UsageError(std::string(option) + ": expected x,y in metres, got '" + text + "'");
+    if (!std::isfinite(x) || !std::isfinite(y) || std::abs(x) > io::kMaxCoordinateM ||
+        std::abs(y) > io::kMaxCoordinateM)
+        throw UsageError(std::string(option) + ": '" + text +
+                         "' is not finite or beyond the limit of +-" +
+                         io::format_number(io::kMaxCoordinateM) + " m");
     return {x, y};
 }
 
@@ -83,14 +90,18 @@ void register_plan(CLI::App& app, const GlobalOptions& /*global*/) {
     cmd->add_option("--map", o->map, "map_server YAML of the map")->required();
     cmd->add_option("--start", o->start, "start x,y in metres (map frame)")->required();
     cmd->add_option("--goal", o->goal, "goal x,y in metres (map frame)")->required();
-    cmd->add_option("--out", o->out, "path CSV (index,x,y)")->required();
+    cmd->add_option("--out", o->out, "path CSV (index,x,y)")->required()->check(non_empty_path());
     cmd->add_option("--png", o->png, "picture of the path over the map (default: <out>.png)");
-    cmd->add_option("--robot-radius", o->config.robot_radius_m, "metres")->capture_default_str();
+    cmd->add_option("--robot-radius", o->config.robot_radius_m, "metres")
+        ->capture_default_str()
+        ->check(in_range(0.0, 100.0));
     cmd->add_option("--margin", o->config.safety_margin_m, "safety band beyond the radius, metres")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 100.0));
     cmd->add_option("--inflation-cost", o->config.inflation_cost,
                     "extra cost per metre at the inner edge of the safety band")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(0.0, 1e6));
     cmd->callback([o] { run_plan(*o); });
 }
 

@@ -16,8 +16,9 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
     cmd->add_option("--frames", o->frames, "frames A:B to scan (default: all)");
     cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
-        ->capture_default_str();
-    cmd->add_option("--out", o->out, "output folder")->required();
+        ->capture_default_str()
+        ->check(columns_check());
+    cmd->add_option("--out", o->out, "output folder")->required()->check(non_empty_path());
     cmd->add_flag("--pictures", o->pictures,
                   "also write pictures/<frame>.png: the boundary over the image and the scan "
                   "from above");

@@ -33,9 +33,11 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "(false: it is scaled down with the pixel values)")
         ->default_str(o->augment_keep_noise ? "true" : "false");
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(in_range(1, 128));
     cmd->add_option("--threshold", o->threshold, "score below this = obstacle")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(greater_than(0));
     cmd->add_option("--confirm", o->confirm_patches,
                     "untraversable patches in a row that end a column's search (1 = the paper's "
                     "first one; 2 ignores a lone misclassified floor patch)")

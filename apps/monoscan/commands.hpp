@@ -36,7 +36,8 @@ inline CLI::Validator bounds_check(double lo, bool strict, double hi) {
         [lo, strict, hi, bound = bound.str()](std::string& text) -> std::string {
             char* end = nullptr;
             const double v = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0') return "not a number: " + text;
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
+                return "not a finite number: " + text;
             return (strict ? v > lo : v >= lo) && v <= hi ? ""
                                                           : "must be " + bound + ", got " + text;
         },
@@ -45,6 +46,43 @@ inline CLI::Validator bounds_check(double lo, bool strict, double hi) {
 inline CLI::Validator at_least(double lo) { return bounds_check(lo, false, HUGE_VAL); }
 inline CLI::Validator greater_than(double lo) { return bounds_check(lo, true, HUGE_VAL); }
 inline CLI::Validator in_range(double lo, double hi) { return bounds_check(lo, false, hi); }
+
+/// Any finite number (for options whose negative values mean "automatic").
+inline CLI::Validator finite_number() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v))
+                return "not a finite number: " + text;
+            return "";
+        },
+        "NUMBER");
+}
+
+/// A path option that must not be empty (`--out ""` would write into the current folder).
+inline CLI::Validator non_empty_path() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            return text.empty() ? "must not be empty (give a file or folder)" : "";
+        },
+        "PATH");
+}
+
+/// --columns of scan and demo: "all" or a whole number of beams in [2, 100000] (a scan of one
+/// beam has no angle increment, and CARMEN's writer needs two).
+inline CLI::Validator columns_check() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (text == "all") return "";
+            char* end = nullptr;
+            const long n = std::strtol(text.c_str(), &end, 10);
+            if (end == text.c_str() || *end != '\0' || n < 2 || n > 100000)
+                return "must be 'all' or a whole number in [2, 100000], got " + text;
+            return "";
+        },
+        "N|all");
+}
 
 /// --hsv-smoothing for the commands that compute features (train, features): the size of the
 /// binomial kernel applied before the HSV conversion (features::FeatureSet::hsv_smoothing).

@@ -12,6 +12,7 @@
 #include "import_common.hpp"
 #include "io/camera_yaml.hpp"
 #include "io/images.hpp"
+#include "io/kitti_calib.hpp"
 #include "io/progress.hpp"
 #include "io/text.hpp"
 
@@ -20,24 +21,9 @@ namespace fs = std::filesystem;
 using namespace import_detail;
 
 namespace {
-// KITTI calib file: "key: v1 v2 ..." lines.
+// KITTI calib file: "key: v1 v2 ..." lines (io/kitti_calib.hpp).
 std::vector<double> calib_row(const fs::path& path, const std::string& key, std::size_t count) {
-    io::LineReader reader(path);
-    std::string line;
-    while (reader.next(line)) {
-        const auto colon = line.find(':');
-        if (colon == std::string::npos || io::trim(line.substr(0, colon)) != key) continue;
-        const auto fields = io::split_whitespace(std::string_view(line).substr(colon + 1));
-        if (fields.size() != count)
-            throw Error(path.string(), reader.line_number(),
-                        key + ": expected " + std::to_string(count) + " numbers, got " +
-                            std::to_string(fields.size()));
-        std::vector<double> v;
-        for (const auto f : fields)
-            v.push_back(io::parse_finite(f, path.string(), reader.line_number(), key));
-        return v;
-    }
-    throw Error(path.string(), 0, "no '" + key + "' line");
+    return io::read_kitti_calib_row(path, key, count);
 }
 
 // The camera of a KITTI calib file: P2's intrinsics (rectified, so no distortion) and the

@@ -1,8 +1,11 @@
 // monoscan: laser-like range scans, maps and localization from one ordinary camera.
 
 #include <iostream>
+#include <regex>
+#include <string>
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -10,6 +13,30 @@
 #ifndef MONOSCAN_VERSION
 #define MONOSCAN_VERSION "unknown"
 #endif
+
+namespace {
+// A message as one line without the library's internal names: config structs' validate()
+// name their fields "MappingConfig.resolution_m: ..."; the user knows the field, not the type.
+std::string plain(std::string text) {
+    for (char& c : text)
+        if (c == '\n' || c == '\r') c = ' ';
+    static const std::regex internal(R"(\b[A-Z][A-Za-z0-9]*(Config|Options|Settings)\.)");
+    return std::regex_replace(text, internal, "");
+}
+
+// The first word that is not an option names the command; CLI11 alone would only say that
+// one is required.
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.empty() || arg[0] == '-') continue;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+            if (sub->get_name() == arg) return "";
+        return arg;
+    }
+    return "";
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace monoscan::cli;
@@ -38,23 +65,36 @@ int main(int argc, char** argv) {
     register_drive(app, global);
     register_demo(app, global);
 
+    // Our errors say what is wrong in one line; OpenCV's own warnings would come before it.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    if (const std::string name = unknown_command(app, argc, argv); !name.empty()) {
+        std::cerr << "monoscan: usage error: unknown command '" << name << "' (see --help)\n";
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // --help and --version are "errors" with exit code 0; real ones get exit code 2.
-        const int code = app.exit(e);
-        return code == 0 ? 0 : 2;
+        // --help and --version are "errors" with exit code 0; real ones get exit code 2, as
+        // one line (CLI11's own print adds a second line).
+        if (e.get_exit_code() == 0) return app.exit(e);
+        std::cerr << "monoscan: usage error: " << plain(e.what()) << " (see --help)\n";
+        return 2;
     } catch (const UsageError& e) {
-        std::cerr << "monoscan: usage error: " << e.what() << " (see --help)\n";
+        std::cerr << "monoscan: usage error: " << plain(e.what()) << " (see --help)\n";
         return 2;
     } catch (const monoscan::Error& e) {
-        std::cerr << "monoscan: error: " << e.what() << '\n';
+        // An Error about a flag ("--frames: ...") rather than a file is wrong usage.
+        if (e.file().starts_with("--")) {
+            std::cerr << "monoscan: usage error: " << plain(e.what()) << " (see --help)\n";
+            return 2;
+        }
+        std::cerr << "monoscan: error: " << plain(e.what()) << '\n';
         return 1;
     } catch (const cv::Exception& e) {
         std::cerr << "monoscan: error: OpenCV: " << e.err << " in " << e.func << '\n';
         return 1;
     } catch (const std::invalid_argument& e) {
-        std::cerr << "monoscan: error: " << e.what() << '\n';
+        std::cerr << "monoscan: error: " << plain(e.what()) << '\n';
         return 1;
     } catch (const std::exception& e) {
         std::cerr << "monoscan: internal error: " << e.what() << '\n';

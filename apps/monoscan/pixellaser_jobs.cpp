@@ -551,6 +551,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     if (!fs::exists(scans_path))
         throw Error(scans_path.string(), 0, "no such file (run 'monoscan scan' first)");
     const auto scans = io::read_scans_jsonl(scans_path);
+    io::check_scans_match_dataset(o.scans, scans, dataset);
     const fs::path patches_path = o.scans / "patches.jsonl";
     std::vector<FramePatches> patches;
     if (fs::exists(patches_path)) patches = read_patches_jsonl(patches_path);

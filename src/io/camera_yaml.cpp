@@ -184,6 +184,8 @@ cv::FileStorage open_storage(const fs::path& path) {
 }  // namespace
 
 CalibrationRecord read_calibration_record(const fs::path& path) {
+    require_file(path);
+    if (is_plain_yaml_camera_file(path)) return read_camera_plain_yaml(path).record;
     cv::FileStorage storage = open_storage(path);
     const std::string file = path.string();
     CalibrationRecord record;
@@ -210,6 +212,8 @@ CalibrationRecord read_calibration_record(const fs::path& path) {
 }
 
 CameraModel read_camera_yaml(const fs::path& path) {
+    require_file(path);
+    if (is_plain_yaml_camera_file(path)) return read_camera_plain_yaml(path).camera;
     cv::FileStorage storage = open_storage(path);
     const std::string file = path.string();
 

@@ -117,6 +117,15 @@ class Tokens {
         if (parse_double(t_[i], v) && std::isfinite(v)) return v;
         return parse_finite(t_[i], file_, line_, std::string(message_) + " " + what);
     }
+    // A position: finite and within kMaxCoordinateM of the origin (text.hpp).
+    double coordinate(std::size_t i, const char* what) const {
+        const double v = number(i, what);
+        if (std::abs(v) <= kMaxCoordinateM) return v;
+        throw Error(file_, line_,
+                    std::string(message_) + " " + what + ": " + std::string(t_[i]) +
+                        " m is beyond the position limit of +-" + format_number(kMaxCoordinateM) +
+                        " m");
+    }
     double reading(std::size_t i, std::size_t beam) const {
         double v = 0.0;
         if (parse_double(t_[i], v) && std::isfinite(v) && v >= 0) return v;
@@ -169,9 +178,10 @@ CarmenLaser parse_old_laser(const Tokens& t, CarmenLaser::Kind kind, const OldGe
     s.ranges.resize(n);
     for (std::size_t i = 0; i < n; ++i) s.ranges[i] = to_range(t.reading(2 + i, i), g.range_max);
     std::size_t k = 2 + n;
-    laser.laser_pose = Pose2(t.number(k, "x"), t.number(k + 1, "y"), t.number(k + 2, "theta"));
-    laser.robot_pose =
-        Pose2(t.number(k + 3, "odom_x"), t.number(k + 4, "odom_y"), t.number(k + 5, "odom_theta"));
+    laser.laser_pose =
+        Pose2(t.coordinate(k, "x"), t.coordinate(k + 1, "y"), t.number(k + 2, "theta"));
+    laser.robot_pose = Pose2(t.coordinate(k + 3, "odom_x"), t.coordinate(k + 4, "odom_y"),
+                             t.number(k + 5, "odom_theta"));
     s.stamp = t.number(k + 6, "timestamp");
     laser.host = std::string(t.text(k + 7));
     laser.logger_timestamp = t.number(k + 8, "logger_timestamp");
@@ -203,9 +213,9 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
     for (std::size_t i = 0; i < m; ++i)
         laser.remissions[i] = static_cast<float>(t.number(10 + n + i, "remission"));
     std::size_t k = 10 + n + m;
-    laser.laser_pose =
-        Pose2(t.number(k, "laser_x"), t.number(k + 1, "laser_y"), t.number(k + 2, "laser_theta"));
-    laser.robot_pose = Pose2(t.number(k + 3, "robot_x"), t.number(k + 4, "robot_y"),
+    laser.laser_pose = Pose2(t.coordinate(k, "laser_x"), t.coordinate(k + 1, "laser_y"),
+                             t.number(k + 2, "laser_theta"));
+    laser.robot_pose = Pose2(t.coordinate(k + 3, "robot_x"), t.coordinate(k + 4, "robot_y"),
                              t.number(k + 5, "robot_theta"));
     laser.tv = t.number(k + 6, "tv");
     laser.rv = t.number(k + 7, "rv");
@@ -221,7 +231,7 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
 CarmenOdom parse_odom(const Tokens& t) {
     t.require(10, "truncated line");
     CarmenOdom o;
-    o.pose = Pose2(t.number(1, "x"), t.number(2, "y"), t.number(3, "theta"));
+    o.pose = Pose2(t.coordinate(1, "x"), t.coordinate(2, "y"), t.number(3, "theta"));
     o.tv = t.number(4, "tv");
     o.rv = t.number(5, "rv");
     o.accel = t.number(6, "accel");
@@ -272,9 +282,11 @@ CarmenLog read_carmen(const fs::path& path, const CarmenReadOptions& options) {
             }
             log.lasers.push_back(parse_old_laser(
                 t, front ? CarmenLaser::Kind::kFront : CarmenLaser::Kind::kRear, *cached[k]));
+            log.lasers.back().line = n;
         } else if (type == "ROBOTLASER1") {
             const Tokens t(fields, file, n, "ROBOTLASER1");
             CarmenLaser laser = parse_robot_laser(t);
+            laser.line = n;
             log.lasers.push_back(std::move(laser));
         } else if (type == "ODOM") {
             log.odometry.push_back(parse_odom(Tokens(fields, file, n, "ODOM")));

@@ -49,6 +49,7 @@ struct CarmenLaser {
     Pose2 robot_pose;  ///< odometry pose of the robot (FLASER odom_x odom_y odom_theta)
     std::string host;
     double logger_timestamp = 0.0;
+    int line = 0;  ///< read_carmen: the line of the log it came from (not written)
 
     // ROBOTLASER1 only (kept so that such lines survive a read/write round trip).
     int laser_type = 0;

@@ -251,8 +251,8 @@ std::optional<Pose2> parse_pose(const std::vector<std::string_view>& fields, std
     if (!any) return std::nullopt;
     if (fields[first].empty() || fields[first + 1].empty() || fields[first + 2].empty())
         throw Error(file, line, p + "_x, " + p + "_y, " + p + "_theta: give all three or none");
-    return Pose2(parse_finite(fields[first], file, line, p + "_x"),
-                 parse_finite(fields[first + 1], file, line, p + "_y"),
+    return Pose2(parse_coordinate(fields[first], file, line, p + "_x"),
+                 parse_coordinate(fields[first + 1], file, line, p + "_y"),
                  parse_finite(fields[first + 2], file, line, p + "_theta"));
 }
 

@@ -1,8 +1,14 @@
 #include "io/images.hpp"
 
+#include <cstdint>
+#include <fstream>
+#include <initializer_list>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <zlib.h>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -33,10 +39,90 @@ void check_size(const fs::path& path, const cv::Mat& image, int width, int heigh
                         ", expected " + std::to_string(width) + "x" + std::to_string(height));
 }
 
+// Every chunk of a PNG whole: its length within the file and its CRC right, up to IEND. A file
+// cut short or damaged is refused here; libpng would print "libpng error: ..." first.
+void check_png_chunks(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto u8 = [&](std::size_t at) { return static_cast<unsigned char>(bytes[at]); };
+    std::size_t at = 8;
+    while (true) {
+        if (at + 12 > bytes.size())
+            throw Error(path.string(), 0, "truncated PNG file (cut short before its end chunk)");
+        const std::uint32_t length = (std::uint32_t{u8(at)} << 24) |
+                                     (std::uint32_t{u8(at + 1)} << 16) |
+                                     (std::uint32_t{u8(at + 2)} << 8) | std::uint32_t{u8(at + 3)};
+        if (length > bytes.size() - at - 12)
+            throw Error(path.string(), 0, "truncated PNG file (a chunk runs past the end)");
+        const auto* type = reinterpret_cast<const Bytef*>(bytes.data() + at + 4);
+        const uLong crc = crc32(0L, type, static_cast<uInt>(length + 4));
+        const std::size_t end = at + 8 + length;
+        const std::uint32_t stored = (std::uint32_t{u8(end)} << 24) |
+                                     (std::uint32_t{u8(end + 1)} << 16) |
+                                     (std::uint32_t{u8(end + 2)} << 8) | std::uint32_t{u8(end + 3)};
+        if (crc != stored)
+            throw Error(path.string(), 0, "damaged PNG file (a chunk's CRC is wrong)");
+        if (bytes.compare(at + 4, 4, "IEND") == 0) return;
+        at = end + 4;
+    }
+}
+
+// Before the decoder sees the file: a known image signature, and for PNG the size in its
+// header within the image limit. Decoders print their own complaints (libpng's "Read Error",
+// OpenCV's warnings) before failing; a file that is not an image, or an absurd one, is refused
+// here with one line instead.
+void check_image_header(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char h[24] = {};
+    in.read(reinterpret_cast<char*>(h), sizeof h);
+    const auto n = static_cast<std::size_t>(in.gcount());
+    const auto starts = [&](std::initializer_list<unsigned char> magic) {
+        if (n < magic.size()) return false;
+        std::size_t i = 0;
+        for (const unsigned char c : magic)
+            if (h[i++] != c) return false;
+        return true;
+    };
+    if (starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) {
+        if (n < 24 || !(h[12] == 'I' && h[13] == 'H' && h[14] == 'D' && h[15] == 'R'))
+            throw Error(path.string(), 0, "truncated PNG file (no image header)");
+        const auto be32 = [&](int at) {
+            return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) |
+                   (std::uint32_t{h[at + 2]} << 8) | std::uint32_t{h[at + 3]};
+        };
+        const std::uint32_t w = be32(16), hgt = be32(20);
+        if (w == 0 || hgt == 0 || w > kMaxImageSide || hgt > kMaxImageSide)
+            throw Error(path.string(), 0,
+                        "PNG of " + std::to_string(w) + "x" + std::to_string(hgt) +
+                            " pixels; the image limit is " + std::to_string(kMaxImageSide) +
+                            " pixels a side");
+        check_png_chunks(path);
+        return;
+    }
+    if (starts({0xff, 0xd8, 0xff})) {
+        // A JPEG cut short lacks its end marker; libjpeg would warn on stderr and decode grey.
+        in.clear();
+        in.seekg(-2, std::ios::end);
+        unsigned char tail[2] = {};
+        in.read(reinterpret_cast<char*>(tail), 2);
+        if (!in || tail[0] != 0xff || tail[1] != 0xd9)
+            throw Error(path.string(), 0, "truncated JPEG file (no end-of-image marker)");
+        return;
+    }
+    const bool known = starts({0xff, 0xd8, 0xff}) || starts({'B', 'M'}) ||
+                       starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) ||
+                       (n >= 2 && h[0] == 'P' && h[1] >= '1' && h[1] <= '6');
+    if (!known)
+        throw Error(path.string(), 0,
+                    n == 0 ? "empty file, not an image"
+                           : "not an image file (expected PNG, JPEG, BMP, TIFF or PNM)");
+}
+
 }  // namespace
 
 cv::Mat read_image_unchanged(const fs::path& path) {
     require_file(path);
+    check_image_header(path);
     cv::Mat image;
     try {
         image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);

@@ -15,8 +15,13 @@
 
 namespace monoscan::io {
 
+/// The image limit: no side above this many pixels (a 16384 x 16384 colour frame is 800 MB).
+inline constexpr std::uint32_t kMaxImageSide = 16384;
+
 /// Any image as stored in the file (cv::IMREAD_UNCHANGED), for callers that check the type
-/// themselves. (OpenCV 4.6 itself prints a line on stderr for some corrupt files.)
+/// themselves. The file's signature (PNG, JPEG, BMP, TIFF, PNM) and a PNG's size are checked
+/// before the decoder runs, so files that are not images fail with one line; a PNG cut short
+/// after its header can still make libpng print its own line first.
 cv::Mat read_image_unchanged(const std::filesystem::path& path);
 
 /// A colour image as 8-bit BGR (CV_8UC3). Greyscale files are expanded to three channels,

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 #include <opencv2/core.hpp>
 
@@ -59,8 +61,23 @@ std::optional<cv::Mat> read_p5(const fs::path& path) {
     }
     if (header[0] <= 0 || header[1] <= 0 || header[0] > 100000 || header[1] > 100000)
         throw Error(file, 0, "PGM: impossible size");
+    // The memory limit of a map (as mapping::MappingConfig::max_cells, with room for maps made
+    // by other tools): 1e8 cells.
+    if (header[0] * header[1] > 100000000LL)
+        throw Error(file, 0,
+                    "PGM: " + std::to_string(header[0]) + " x " + std::to_string(header[1]) +
+                        " cells, more than the map limit of 1e8 cells");
     if (header[2] != 255) throw Error(file, 0, "PGM: expected 8-bit pixels (maxval 255)");
     in.get();  // the single white-space character after maxval
+    {          // a header that promises more pixels than the file holds: refused before allocating
+        std::error_code ec;
+        const auto size = static_cast<long long>(fs::file_size(path, ec));
+        const long long at = static_cast<long long>(in.tellg());
+        if (!ec && at >= 0 && size - at < header[0] * header[1])
+            throw Error(file, 0,
+                        "PGM: truncated pixel data (" + std::to_string(size - at) + " of " +
+                            std::to_string(header[0] * header[1]) + " bytes)");
+    }
     cv::Mat image(static_cast<int>(header[1]), static_cast<int>(header[0]), CV_8UC1);
     const auto bytes = static_cast<std::streamsize>(image.total());
     in.read(reinterpret_cast<char*>(image.data), bytes);
@@ -96,6 +113,12 @@ MapServerMap read_map(const fs::path& yaml) {
         } else if (key == "origin") {
             const std::vector<double> o = yaml_number_list(value, file, key);
             if (o.size() != 3) throw Error(file, line, "origin: expected [x, y, yaw]");
+            for (const double v : {o[0], o[1]})
+                if (std::abs(v) > kMaxCoordinateM)
+                    throw Error(file, line,
+                                "origin: " + format_number(v) +
+                                    " m is beyond the position limit of +-" +
+                                    format_number(kMaxCoordinateM) + " m");
             map.origin_x = o[0];
             map.origin_y = o[1];
             map.origin_yaw = o[2];

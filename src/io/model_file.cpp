@@ -57,7 +57,11 @@ std::vector<double> number_list(const fs::path& path, const YAML::Node& node,
                                 const std::string& what) {
     if (!node.IsSequence()) fail(path, node, what + " must be a list");
     std::vector<double> out;
-    for (const auto& item : node) out.push_back(scalar<double>(path, item, what));
+    for (const auto& item : node) {
+        out.push_back(scalar<double>(path, item, what));
+        // yaml-cpp reads .nan and .inf as numbers: a NaN mean makes every patch score alike.
+        if (!std::isfinite(out.back())) fail(path, item, what + " holds a non-finite value");
+    }
     return out;
 }
 

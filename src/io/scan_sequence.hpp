@@ -19,6 +19,7 @@ struct PosedScan {
     RangeScan scan;                  ///< in the robot frame (T_robot_sensor = identity)
     std::optional<Pose2> reference;  ///< T_world_robot from ground truth / corrected poses
     std::optional<Pose2> odometry;   ///< wheel odometry pose
+    int line = 0;                    ///< its line in ScanSequence::source (log or scans.jsonl)
 };
 
 struct ScanSequence {
@@ -38,6 +39,15 @@ ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
 
 struct FrameRecord;
 struct ScanRecord;
+struct Dataset;
+/// Stamps alone do not tell two simulated datasets apart (both start at 0 s, 1 s, ...): the
+/// scans.carmen that `monoscan scan` wrote beside scans.jsonl holds each scanned frame's pose
+/// (truth, else odometry). Throws monoscan::Error naming scans.jsonl and the record's line when
+/// a scan's frame is not in the dataset, and scans.carmen and the line when its
+/// laser count differs from the scans' or a pose is not that frame's of `dataset` (1 mm, 1e-6
+/// rad). Scan folders without scans.carmen are accepted as before.
+void check_scans_match_dataset(const std::filesystem::path& scans_dir,
+                               const std::vector<ScanRecord>& scans, const Dataset& dataset);
 /// `monoscan scan` stamps each scan with its frame's stamp, so a scan whose stamp differs from
 /// the frame of its index was made from another dataset (or the dataset was made again since):
 /// scoring or mapping it against these frames would be silently wrong. Throws monoscan::Error

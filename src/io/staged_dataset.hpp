@@ -10,9 +10,11 @@ namespace monoscan::io {
 
 class StagedDataset {
   public:
-    /// Creates the staging folder beside `target`. Throws monoscan::Error naming `target` when
-    /// it is a file, or a folder without dataset.yaml that holds an entry a dataset has
-    /// (images/, masks/, frames.csv, ...): commit() would replace what is not a dataset's.
+    /// Creates the staging folder beside `target`, first removing the staging folders that
+    /// killed runs on the same target left (those of processes that no longer exist). Throws
+    /// monoscan::Error naming `target` when it is a file, or a folder without dataset.yaml that
+    /// holds an entry a dataset has (images/, masks/, frames.csv, ...): commit() would replace what
+    /// is not a dataset's.
     explicit StagedDataset(std::filesystem::path target);
     /// Removes the staging folder unless commit() ran.
     ~StagedDataset();

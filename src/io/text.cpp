@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -109,12 +110,30 @@ double parse_finite(std::string_view token, const std::string& file, int line,
                     std::string_view what) {
     double value = 0.0;
     if (token.empty()) throw Error(file, line, std::string(what) + ": missing number");
-    if (!parse_double(token, value))
+    if (!parse_double(token, value)) {
+        // YAML's spellings of the non-finite values (yaml-cpp reads them as numbers).
+        std::string lower(token);
+        for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (lower == ".nan") throw Error(file, line, std::string(what) + ": NaN is not allowed");
+        if (lower == ".inf" || lower == "+.inf" || lower == "-.inf")
+            throw Error(file, line, std::string(what) + ": infinite value is not allowed");
         throw Error(file, line,
                     std::string(what) + ": expected a number, got '" + std::string(token) + "'");
+    }
     if (std::isnan(value)) throw Error(file, line, std::string(what) + ": NaN is not allowed");
     if (!std::isfinite(value))
         throw Error(file, line, std::string(what) + ": infinite value is not allowed");
+    return value;
+}
+
+double parse_coordinate(std::string_view token, const std::string& file, int line,
+                        std::string_view what) {
+    const double value = parse_finite(token, file, line, what);
+    if (std::abs(value) > kMaxCoordinateM)
+        throw Error(file, line,
+                    std::string(what) + ": " + std::string(token) +
+                        " m is beyond the position limit of +-" + format_number(kMaxCoordinateM) +
+                        " m");
     return value;
 }
 

@@ -11,6 +11,11 @@
 
 namespace monoscan::io {
 
+/// The position limit of every pose read from a file (CARMEN logs, frame tables, trajectories,
+/// command-line poses), metres from the origin. 1000 km holds any map a robot builds and keeps
+/// squares and sums of coordinates far from overflow; a pose past it is a broken file.
+inline constexpr double kMaxCoordinateM = 1e6;
+
 /// Throws monoscan::Error(path, 0, ...) unless `path` names an existing regular file.
 void require_file(const std::filesystem::path& path);
 
@@ -51,6 +56,10 @@ bool parse_double(std::string_view token, double& value);
 /// A finite number, or monoscan::Error "<file>:<line>: <what>: ..." naming what is wrong.
 double parse_finite(std::string_view token, const std::string& file, int line,
                     std::string_view what);
+/// A position coordinate: finite and within +-kMaxCoordinateM, or monoscan::Error naming the
+/// limit.
+double parse_coordinate(std::string_view token, const std::string& file, int line,
+                        std::string_view what);
 /// An integer (no fraction, no exponent), or monoscan::Error.
 long long parse_integer(std::string_view token, const std::string& file, int line,
                         std::string_view what);

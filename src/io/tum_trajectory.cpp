@@ -22,7 +22,9 @@ std::vector<camera::StampedPose3> read_tum_trajectory(const std::filesystem::pat
                         "expected 8 numbers (timestamp tx ty tz qx qy qz qw), got " +
                             std::to_string(fields.size()));
         double v[8];
-        for (int k = 0; k < 8; ++k) v[k] = parse_finite(fields[k], file, n, "pose");
+        for (int k = 0; k < 8; ++k)
+            v[k] = k >= 1 && k <= 3 ? parse_coordinate(fields[k], file, n, "position")
+                                    : parse_finite(fields[k], file, n, "pose");
         if (!poses.empty() && !(v[0] > poses.back().stamp))
             throw Error(file, n, "timestamp not after the previous pose's");
         Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);  // Eigen's order: w, x, y, z

@@ -66,6 +66,7 @@ class WorldReader {
             } catch (const YAML::Exception&) {
                 fail(e, item, std::string(key) + " must contain numbers");
             }
+            if (!std::isfinite(out.back())) fail(e, item, std::string(key) + " must be finite");
         }
         return out;
     }
@@ -304,6 +305,7 @@ sim::World parse_node(WorldReader& r, const YAML::Node& root) {
         r.only_keys(s, "start", {"pose"});
         const auto p = r.numbers(s["pose"], "start", "pose", 3);
         w.start = Pose2(p[0], p[1], p[2] * kDeg);
+        r.remember("start", s);
     }
     if (const YAML::Node wp = root["waypoints"]) {
         if (!wp.IsSequence()) r.fail(wp, "waypoints", "must be a list of [x, y]");

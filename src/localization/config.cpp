@@ -15,7 +15,7 @@ void require(bool ok, const char* field, const char* rule) {
 }  // namespace
 
 void LocalizationConfig::validate() const {
-    require(particles >= 1, "particles", "must be >= 1");
+    require(particles >= 1 && particles <= kMaxParticles, "particles", "must be in [1, 1000000]");
     require(non_negative(alpha1), "alpha1", "must be >= 0");
     require(non_negative(alpha2), "alpha2", "must be >= 0");
     require(non_negative(alpha3), "alpha3", "must be >= 0");
@@ -38,6 +38,8 @@ void LocalizationConfig::validate() const {
     require(non_free_pose_weight > 0.0 && non_free_pose_weight <= 1.0, "non_free_pose_weight",
             "must be in (0, 1]");
     require(global_oversampling >= 1, "global_oversampling", "must be >= 1");
+    require(static_cast<double>(global_oversampling) * particles <= 2e7,
+            "global_oversampling x particles", "must be at most 2e7 (the global start's memory)");
     require(non_negative(init_sigma_xy_m), "init_sigma_xy_m", "must be >= 0");
     require(non_negative(init_sigma_theta_rad), "init_sigma_theta_rad", "must be >= 0");
     require(positive(cluster_bin_m), "cluster_bin_m", "must be > 0");

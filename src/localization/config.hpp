@@ -7,6 +7,9 @@
 namespace monoscan::localization {
 
 struct LocalizationConfig {
+    /// Memory and time limit: 1e6 particles are 32 MB and about a second per update of 60
+    /// beams; 1e8 would be 3.2 GB and minutes per scan (a hang, as far as a robot can tell).
+    static constexpr int kMaxParticles = 1000000;
     int particles = 500;  ///< particle count (constant; KLD sampling is not implemented)
 
     // Odometry motion model (Probabilistic Robotics table 5.6), dimensionless variances.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "mapping/ray_casting.hpp"
 
@@ -78,6 +80,19 @@ void LogOddsInserter::insert(const RangeScan& scan, const Pose2& T_world_sensor,
         lo = lo.cwiseMin(end);
         hi = hi.cwiseMax(end);
     }
+    // The memory limit, checked before any cell index is computed (a pose of 1e10 m would
+    // overflow int cell coordinates) and before the grid grows.
+    Eigen::Vector2d all_lo = lo, all_hi = hi;
+    if (grid.geometry().cell_count() > 0) {
+        const GridGeometry& g = grid.geometry();
+        all_lo = all_lo.cwiseMin(g.origin());
+        all_hi =
+            all_hi.cwiseMax(g.origin() + g.resolution() * Eigen::Vector2d(g.width(), g.height()));
+    }
+    if (const std::string problem =
+            map_extent_problem(all_lo.x(), all_lo.y(), all_hi.x(), all_hi.y(), config_);
+        !problem.empty())
+        throw std::invalid_argument(problem);
     grid.grow_to_include(lo, hi, config_.growth_margin_cells);
     if (!(marks_.geometry() == grid.geometry())) {
         marks_ = Grid<std::uint32_t>(grid.geometry(), 0u);

@@ -98,9 +98,17 @@ int World::find_material(const std::string& material_name) const {
 std::optional<WorldProblem> find_world_problem(const World& w) {
     const int n_materials = static_cast<int>(w.materials.size());
     auto bad_material = [&](int m) { return m < 0 || m >= n_materials; };
+    // Finite and inside the world limit (kMaxWorldCoordinateM): the messages say "finite and
+    // within +-500 m".
     auto finite2 = [](const Eigen::Vector2d& p) {
-        return std::isfinite(p.x()) && std::isfinite(p.y());
+        return std::isfinite(p.x()) && std::isfinite(p.y()) &&
+               std::abs(p.x()) <= kMaxWorldCoordinateM && std::abs(p.y()) <= kMaxWorldCoordinateM;
     };
+    auto size_ok = [](double v) { return v <= kMaxWorldSizeM; };
+    const std::string within = " (within +-" + std::to_string(int(kMaxWorldCoordinateM)) +
+                               " m of the origin, the world limit)";
+    const std::string at_most =
+        "must be at most " + std::to_string(int(kMaxWorldSizeM)) + " m (the world limit)";
 
     if (w.materials.empty()) return WorldProblem{"materials", "the world defines no material"};
     for (const Material& m : w.materials) {
@@ -122,10 +130,11 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
         const Wall& wall = w.walls[i];
         const std::string item = indexed("walls", i);
         if (!finite2(wall.from) || !finite2(wall.to))
-            return WorldProblem{item, "end points must be finite"};
+            return WorldProblem{item, "end points must be finite" + within};
         if ((wall.to - wall.from).norm() < 0.01)
             return WorldProblem{item, "degenerate wall: its end points are less than 1 cm apart"};
         if (!(wall.height_m > 0.0)) return WorldProblem{item, "height must be positive"};
+        if (!size_ok(wall.height_m)) return WorldProblem{item, "height " + at_most};
         if (!(wall.thickness_m >= 0.0 && wall.thickness_m < 2.0))
             return WorldProblem{item, "thickness must be in [0, 2) m"};
         if (bad_material(wall.material)) return WorldProblem{item, "unknown material"};
@@ -134,9 +143,12 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
         const Box& b = w.boxes[i];
         const std::string item = indexed("boxes", i);
         if (!finite2(b.center) || !std::isfinite(b.yaw_rad))
-            return WorldProblem{item, "centre and yaw must be finite"};
+            return WorldProblem{item, "centre and yaw must be finite" + within};
         if (!(b.size_m.x() >= 0.005 && b.size_m.y() >= 0.005))
             return WorldProblem{item, "degenerate box: both sizes must be at least 5 mm"};
+        if (!size_ok(b.size_m.x()) || !size_ok(b.size_m.y()) || !size_ok(b.height_m) ||
+            !size_ok(b.z_min_m))
+            return WorldProblem{item, "sizes, height and z_min " + at_most};
         if (!(b.height_m > 0.0)) return WorldProblem{item, "height must be positive"};
         if (!(b.z_min_m >= 0.0)) return WorldProblem{item, "z_min must not be below the floor"};
         if (bad_material(b.material)) return WorldProblem{item, "unknown material"};
@@ -146,9 +158,11 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
     for (std::size_t i = 0; i < w.cylinders.size(); ++i) {
         const Cylinder& c = w.cylinders[i];
         const std::string item = indexed("cylinders", i);
-        if (!finite2(c.center)) return WorldProblem{item, "centre must be finite"};
+        if (!finite2(c.center)) return WorldProblem{item, "centre must be finite" + within};
         if (!(c.radius_m >= 0.002))
             return WorldProblem{item, "degenerate cylinder: radius must be at least 2 mm"};
+        if (!size_ok(c.radius_m) || !size_ok(c.height_m) || !size_ok(c.z_min_m))
+            return WorldProblem{item, "radius, height and z_min " + at_most};
         if (!(c.height_m > 0.0)) return WorldProblem{item, "height must be positive"};
         if (!(c.z_min_m >= 0.0)) return WorldProblem{item, "z_min must not be below the floor"};
         if (bad_material(c.material)) return WorldProblem{item, "unknown material"};
@@ -162,8 +176,9 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
     for (std::size_t i = 0; i < w.lights.size(); ++i) {
         const PointLight& l = w.lights[i];
         const std::string item = indexed("lights", i);
-        if (!l.position.allFinite() || l.position.z() <= 0.0)
-            return WorldProblem{item, "position must be finite and above the floor"};
+        if (!finite2(l.position.head<2>()) || !std::isfinite(l.position.z()) ||
+            l.position.z() <= 0.0 || !size_ok(l.position.z()))
+            return WorldProblem{item, "position must be finite and above the floor" + within};
         if (!(l.intensity >= 0.0) || !(l.radius_m >= 0.0))
             return WorldProblem{item, "intensity and radius must not be negative"};
         if (!finite_rgb(l.color)) return WorldProblem{item, "colour must be in [0, 1]"};
@@ -171,6 +186,10 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
     if (!(w.ambient >= 0.0)) return WorldProblem{"ambient", "must not be negative"};
     if (w.ceiling_height_m && !(*w.ceiling_height_m > 0.0))
         return WorldProblem{"ceiling", "height must be positive"};
+    if (w.ceiling_height_m && !size_ok(*w.ceiling_height_m))
+        return WorldProblem{"ceiling", "height " + at_most};
+    if (!finite2({w.start.x, w.start.y}) || !std::isfinite(w.start.theta))
+        return WorldProblem{"start", "must be finite" + within};
     if (!(w.camera.mounting.height_m > 0.0))
         return WorldProblem{"camera", "is below the floor (height " +
                                           std::to_string(w.camera.mounting.height_m) + " m)"};
@@ -191,7 +210,7 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
     }
     for (std::size_t i = 0; i < w.waypoints.size(); ++i)
         if (!finite2(w.waypoints[i]))
-            return WorldProblem{indexed("waypoints", i), "must be finite"};
+            return WorldProblem{indexed("waypoints", i), "must be finite" + within};
     return std::nullopt;
 }
 

@@ -145,6 +145,13 @@ struct WorldProblem {
     std::string message;
 };
 
+/// The simulator's world limit: every coordinate within +-kMaxWorldCoordinateM of the origin,
+/// every size and height at most kMaxWorldSizeM. A 1 km square holds any building a camera robot
+/// is simulated in; past it the light maps and the scene grid would need more memory than a
+/// machine has, and a 1e9 m wall is a typo, not a world.
+inline constexpr double kMaxWorldCoordinateM = 500.0;
+inline constexpr double kMaxWorldSizeM = 1000.0;
+
 /// The first problem found (degenerate or overlapping geometry, bad material index, a camera
 /// below the floor, no floor material...), or nullopt when the world is usable.
 std::optional<WorldProblem> find_world_problem(const World& world);

@@ -41,3 +41,14 @@ target_compile_definitions(test_apps_import PRIVATE MONOSCAN_BIN="$<TARGET_FILE:
 add_dependencies(test_apps_import monoscan)
 monoscan_set_warnings(test_apps_import)
 monoscan_register_tests(test_apps_import SHARDS 2)
+
+# The bad-input catalogue (docs/robustness.md): >= 150 hostile inputs over every format and
+# flag, each refused with one line, the right exit code and nothing written.
+add_executable(test_apps_catalogue bad_input_catalogue_test.cpp catalogue_fixture.cpp
+               catalogue_files.cpp catalogue_files2.cpp catalogue_flags.cpp)
+target_link_libraries(test_apps_catalogue PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
+    MONOSCAN_CATALOGUE_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/catalogue_fixture")
+add_dependencies(test_apps_catalogue monoscan)
+monoscan_set_warnings(test_apps_catalogue)
+monoscan_register_tests(test_apps_catalogue SHARDS 4)

@@ -1,0 +1,151 @@
+// Camera files in plain YAML (no "%YAML:1.0" line), which cv::FileStorage refuses: the ROS
+// camera_info layout (camera_calibration_parsers) and hand-written files with the same keys as
+// OpenCV's. Read with yaml-cpp, so every error has the key's line.
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.hpp"
+#include "io/camera_yaml.hpp"
+#include "io/text.hpp"
+#include "io/yaml_util.hpp"
+
+namespace monoscan::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Keys that carry nothing monoscan models (the rectified projection of a mono camera is the
+// camera matrix; rectification is the identity) or that say how a calibration was made.
+const std::set<std::string>& plain_ignored_keys() {
+    static const std::set<std::string> keys{"camera_name",
+                                            "rectification_matrix",
+                                            "projection_matrix",
+                                            "calibration_time",
+                                            "nframes",
+                                            "board_width",
+                                            "board_height",
+                                            "square_size",
+                                            "aspectRatio",
+                                            "fix_aspect_ratio",
+                                            "flags",
+                                            "calibration_flags",
+                                            "fisheye_model",
+                                            "per_view_reprojection_errors",
+                                            "extrinsic_parameters",
+                                            "image_points",
+                                            "grid_points"};
+    return keys;
+}
+
+// A matrix as ROS writes it ({rows, cols, data}), with OpenCV's dt, or a flat list.
+std::vector<double> plain_values(const YAML::Node& node, const std::string& file,
+                                 const std::string& what) {
+    if (node.IsSequence()) return yaml_number_list(node, file, what);
+    if (!node.IsMap())
+        throw Error(file, yaml_line(node), what + ": expected a matrix or a list of numbers");
+    for (const auto& kv : node) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
+        if (key != "rows" && key != "cols" && key != "data" && key != "dt")
+            throw Error(file, yaml_line(kv.first), what + ": unknown key '" + key + "'");
+    }
+    if (!node["data"]) throw Error(file, yaml_line(node), what + ": matrix without a 'data' list");
+    std::vector<double> values = yaml_number_list(node["data"], file, what + ".data");
+    if (node["rows"] && node["cols"]) {
+        const double rows = yaml_number(node["rows"], file, what + ".rows");
+        const double cols = yaml_number(node["cols"], file, what + ".cols");
+        if (rows * cols != static_cast<double>(values.size()))
+            throw Error(file, yaml_line(node["data"]),
+                        what + ": rows x cols (" + format_number(rows) + " x " +
+                            format_number(cols) + ") does not match the " +
+                            std::to_string(values.size()) + " numbers of data");
+    }
+    return values;
+}
+
+}  // namespace
+
+bool is_plain_yaml_camera_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    while (std::getline(in, line)) {
+        const std::string_view t = trim(line);
+        if (t.empty() || t.front() == '#') continue;
+        // OpenCV's storages: "%YAML:1.0" (YAML), "<?xml" (XML), "{" (JSON).
+        return !(t.starts_with("%YAML") || t.front() == '<' || t.front() == '{');
+    }
+    return true;  // empty: yaml-cpp's reader says so with the file name
+}
+
+PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
+    const std::string file = path.string();
+    const YAML::Node root = load_yaml_file(file);
+    if (!root.IsMap())
+        throw Error(file, yaml_line(root), "expected a mapping of keys at the top level");
+    PlainCameraFile out;
+    CameraModel& camera = out.camera;
+    std::vector<double> K, D;
+    int k_line = 0;
+    bool have_width = false, have_height = false;
+    std::set<std::string> seen;
+    for (const auto& kv : root) {
+        const int line = yaml_line(kv.first);
+        if (!kv.first.IsScalar()) throw Error(file, line, "keys must be names");
+        const std::string key = kv.first.Scalar();
+        if (!seen.insert(key).second) throw Error(file, line, "duplicate key '" + key + "'");
+        const YAML::Node& node = kv.second;
+        if (key == "image_width" || key == "image_height") {
+            const double v = yaml_number(node, file, key);
+            if (v != std::floor(v) || v <= 0 || v > 1e6)
+                throw Error(file, line, key + ": expected a positive whole number of pixels");
+            (key == "image_width" ? camera.width : camera.height) = static_cast<int>(v);
+            (key == "image_width" ? have_width : have_height) = true;
+        } else if (key == "camera_matrix") {
+            K = plain_values(node, file, key);
+            k_line = line;
+        } else if (key == "distortion_coefficients") {
+            D = plain_values(node, file, key);
+        } else if (key == "distortion_model") {
+            const std::string model = yaml_string(node, file, key);
+            // plumb_bob is OpenCV's 5-term model; rational_polynomial adds k4-k6, accepted when
+            // they are zero (set_intrinsics checks). equidistant (fisheye) is another model.
+            if (model != "plumb_bob" && model != "rational_polynomial")
+                throw Error(file, line,
+                            "distortion_model '" + model +
+                                "' is not supported (plumb_bob or rational_polynomial)");
+        } else if (key == "avg_reprojection_error") {
+            const double v = yaml_number(node, file, key);
+            if (v < 0.0) throw Error(file, line, key + ": must be >= 0 pixels");
+            out.record.avg_reprojection_error_px = v;
+        } else if (key == "nr_of_frames") {
+            const double v = yaml_number(node, file, key);
+            if (v != std::floor(v) || v < 0 || v > 1e9)
+                throw Error(file, line, key + ": expected a whole number >= 0");
+            out.record.nr_of_frames = static_cast<int>(v);
+        } else if (plain_ignored_keys().count(key) == 0) {
+            bool known = false;
+            for (const MountKey& m : mount_keys()) {
+                if (key != m.name) continue;
+                camera.mounting.*m.field = yaml_number(node, file, key) * m.to_field;
+                known = true;
+            }
+            if (!known) throw Error(file, line, "unknown key '" + key + "'");
+        }
+    }
+    if (!have_width || !have_height) throw Error(file, 0, "missing image_width or image_height");
+    if (K.empty()) throw Error(file, 0, "missing camera_matrix");
+    set_intrinsics(camera, K, D, file, k_line);
+    try {
+        camera.validate();
+    } catch (const std::invalid_argument& e) {
+        throw Error(file, k_line, e.what());
+    }
+    return out;
+}
+
+}  // namespace monoscan::io
