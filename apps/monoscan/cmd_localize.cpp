@@ -167,7 +167,8 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
         try {
             scan = mapping::cut_scan(s.scan, cut);
         } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, 0, "scan " + std::to_string(s.index) + ": " + e.what());
+            throw Error(seq.source, s.line,
+                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
         }
         if (step == 0 && png_steps.count(-1)) draw_step(-1, s.reference, mcl.estimate());
         const localization::UpdateResult r =

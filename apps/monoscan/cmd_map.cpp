@@ -104,7 +104,8 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
             inserter.insert(scan, *pose, grid);
             if (o.reflection) mapping::insert_reflection_scan(scan, *pose, config, reflection);
         } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, s.line, "scan " + std::to_string(s.index) + ": " + e.what());
+            throw Error(seq.source, s.line,
+                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
         }
         path.emplace_back(pose->x, pose->y);
         ++inserted;

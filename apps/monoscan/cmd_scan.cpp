@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "io/staged_folder.hpp"
 #include "pixellaser_jobs.hpp"
 
 namespace monoscan::cli {
@@ -23,7 +24,13 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
                   "also write pictures/<frame>.png: the boundary over the image and the scan "
                   "from above");
     cmd->callback([o, &global] {
-        const ScanReport r = run_scan(*o, global.quiet);
+        // Every output, pictures included, is staged and moved into place together
+        // (docs/robustness.md): a killed run leaves the earlier scans whole.
+        io::StagedFolder staged(o->out);
+        ScanOptions staged_options = *o;
+        staged_options.out = staged.path();
+        const ScanReport r = run_scan(staged_options, global.quiet);
+        staged.commit("scans.jsonl");
         std::cout << "scanned " << r.frames << " frames, " << r.beams << " beams each, median "
                   << r.median_ms_per_frame << " ms per frame -> " << o->out.string() << "\n";
     });

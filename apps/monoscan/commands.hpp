@@ -84,6 +84,16 @@ inline CLI::Validator columns_check() {
         "N|all");
 }
 
+/// mapping::cut_scan's refusals in the words of map's and localize's flags.
+inline std::string cut_scan_message(std::string what) {
+    if (what.find("no beam inside the field of view") != std::string::npos)
+        return "no beam inside the field of view of --fov-deg";
+    if (what.find("max_range_m must exceed") != std::string::npos)
+        return "--max-range must exceed the scan's range_min";
+    if (what.rfind("cut_scan: ", 0) == 0) what.erase(0, 10);
+    return what;
+}
+
 /// --hsv-smoothing for the commands that compute features (train, features): the size of the
 /// binomial kernel applied before the HSV conversion (features::FeatureSet::hsv_smoothing).
 inline void add_hsv_smoothing_option(CLI::App* cmd, int& size) {

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <functional>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace cv {
 class Mat;
@@ -24,5 +26,28 @@ void write_atomic_with(const std::filesystem::path& path,
 
 /// cv::imwrite through write_atomic_with; throws monoscan::Error when encoding fails.
 void write_image_atomic(const std::filesystem::path& path, const cv::Mat& image);
+
+/// Several files that belong together (a map's .pgm, .yaml and .png): each is written under a
+/// temporary name by add(), and commit() renames them all in the order added, so a run that
+/// fails or is killed while writing leaves every target as it was. The destructor removes the
+/// temporary files of a set that was not committed.
+class AtomicFileSet {
+  public:
+    AtomicFileSet() = default;
+    ~AtomicFileSet();
+    AtomicFileSet(const AtomicFileSet&) = delete;
+    AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+
+    void add(const std::filesystem::path& path,
+             const std::function<void(const std::filesystem::path& tmp)>& write);
+    void add_text(const std::filesystem::path& path, std::string_view contents);
+    void add_image(const std::filesystem::path& path, const cv::Mat& image);
+    /// Renames every temporary file onto its target (monoscan::Error naming a file that fails).
+    void commit();
+
+  private:
+    std::vector<std::pair<std::filesystem::path, std::filesystem::path>> files_;  // tmp, path
+    bool committed_ = false;
+};
 
 }  // namespace monoscan::io

@@ -90,7 +90,7 @@ PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
     PlainCameraFile out;
     CameraModel& camera = out.camera;
     std::vector<double> K, D;
-    int k_line = 0;
+    int k_line = 0, d_line = 0;
     bool have_width = false, have_height = false;
     std::set<std::string> seen;
     for (const auto& kv : root) {
@@ -110,6 +110,7 @@ PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
             k_line = line;
         } else if (key == "distortion_coefficients") {
             D = plain_values(node, file, key);
+            d_line = line;
         } else if (key == "distortion_model") {
             const std::string model = yaml_string(node, file, key);
             // plumb_bob is OpenCV's 5-term model; rational_polynomial adds k4-k6, accepted when
@@ -139,6 +140,14 @@ PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
     }
     if (!have_width || !have_height) throw Error(file, 0, "missing image_width or image_height");
     if (K.empty()) throw Error(file, 0, "missing camera_matrix");
+    // set_intrinsics' distortion checks, here so that they name distortion_coefficients' line.
+    if (!D.empty() && D.size() < 4)
+        throw Error(file, d_line, "distortion_coefficients: expected 4 or 5 terms (k1 k2 p1 p2 k3)");
+    for (std::size_t i = 5; i < D.size(); ++i)
+        if (D[i] != 0.0)
+            throw Error(file, d_line,
+                        "distortion_coefficients: only OpenCV's 5-term model is supported; term " +
+                            std::to_string(i + 1) + " is not zero");
     set_intrinsics(camera, K, D, file, k_line);
     try {
         camera.validate();

@@ -175,7 +175,7 @@ MapServerMap read_map(const fs::path& yaml) {
     return map;
 }
 
-void write_map(const fs::path& prefix, const MapServerMap& map) {
+void add_map_files(AtomicFileSet& files, const fs::path& prefix, const MapServerMap& map) {
     if (map.width <= 0 || map.height <= 0 ||
         map.cells.size() != static_cast<std::size_t>(map.width) * map.height)
         throw std::invalid_argument("write_map: width x height does not match the cells");
@@ -215,8 +215,14 @@ void write_map(const fs::path& prefix, const MapServerMap& map) {
         "]\nnegate: 0\noccupied_thresh: " + format_number(map.occupied_thresh) +
         "\nfree_thresh: " + format_number(map.free_thresh) + "\n";
     // Image first: a YAML never names a PGM that is not there.
-    write_file_atomic(pgm, data);
-    write_file_atomic(fs::path(prefix.string() + ".yaml"), yaml);
+    files.add_text(pgm, data);
+    files.add_text(fs::path(prefix.string() + ".yaml"), yaml);
+}
+
+void write_map(const fs::path& prefix, const MapServerMap& map) {
+    AtomicFileSet files;
+    add_map_files(files, prefix, map);
+    files.commit();
 }
 
 }  // namespace monoscan::io

@@ -44,5 +44,9 @@ MapServerMap read_map(const std::filesystem::path& yaml);
 /// thresholds, so read_map gives back 0 / 100 / -1. Throws std::invalid_argument on a map
 /// whose size, resolution, origin or thresholds are impossible.
 void write_map(const std::filesystem::path& prefix, const MapServerMap& map);
+class AtomicFileSet;
+/// write_map's two files added to `files` (committed together with the caller's others).
+void add_map_files(AtomicFileSet& files, const std::filesystem::path& prefix,
+                   const MapServerMap& map);
 
 }  // namespace monoscan::io

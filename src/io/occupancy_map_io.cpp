@@ -73,10 +73,13 @@ void write_occupancy_map(const std::filesystem::path& prefix, const mapping::Occ
                          const mapping::MappingConfig& config) {
     if (grid.geometry().cell_count() == 0)
         throw Error(prefix.string(), 0, "the map is empty (no scan was inserted)");
-    write_map(prefix, to_map_server(grid, config));
+    // The .pgm, .yaml and .png go into place together: a killed run leaves the earlier three.
+    AtomicFileSet files;
+    add_map_files(files, prefix, to_map_server(grid, config));
     std::filesystem::path png = prefix;
     png += ".png";
-    write_image_atomic(png, render_grid(grid, 1));
+    files.add_image(png, render_grid(grid, 1));
+    files.commit();
 }
 
 }  // namespace monoscan::io

@@ -1,15 +1,14 @@
 #include "io/staged_dataset.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
-#include <cerrno>
 
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/staged_folder.hpp"
 
 namespace monoscan::io {
 namespace fs = std::filesystem;
@@ -20,30 +19,6 @@ fs::path sibling(const fs::path& target, const char* what) {
     const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
     return parent /
            ("." + target.filename().string() + "." + what + "-" + std::to_string(getpid()));
-}
-
-// Removes the staging and old-copy siblings of `target` left by runs that were killed (their
-// process is gone): ".<name>.partial-<pid>" and ".<name>.old-<pid>". A live process's folders
-// (a run writing the same target right now) are left alone.
-void remove_stale_siblings(const fs::path& target) {
-    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    std::error_code ec;
-    if (!fs::is_directory(parent, ec)) return;
-    std::vector<fs::path> stale;
-    for (const char* what : {".partial-", ".old-"}) {
-        const std::string prefix = "." + target.filename().string() + what;
-        for (const auto& e : fs::directory_iterator(parent, ec)) {
-            const std::string name = e.path().filename().string();
-            if (name.rfind(prefix, 0) != 0) continue;
-            const std::string pid_text = name.substr(prefix.size());
-            if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos ||
-                pid_text.size() > 9)
-                continue;
-            const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
-            if (pid != getpid() && kill(pid, 0) != 0 && errno == ESRCH) stale.push_back(e.path());
-        }
-    }
-    for (const fs::path& p : stale) fs::remove_all(p, ec);
 }
 
 // What a dataset folder is made of (the dataset format's files and folders).
@@ -76,7 +51,7 @@ StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
                                     "', which a dataset written there would replace; give a new "
                                     "folder");
     }
-    remove_stale_siblings(target_);
+    remove_stale_staging(target_);
     staging_ = sibling(target_, "partial");
     fs::remove_all(staging_, ec);
     if (!fs::create_directories(staging_, ec) || ec)

@@ -66,6 +66,20 @@ void spatial(std::vector<Case>& out) {
     usage(out, "map_dataset_without_scans", "map --dataset {data} --out {dir}/m",
           "--dataset needs --scans");
     usage(out, "map_poses_unknown", map + "--poses best", "--poses must be gt or odom");
+    // The issue: "cut_scan: no beam inside the field of view" had no line and an internal name.
+    const auto four_beams = [](const fs::path& dir, const Fixture&) {
+        write_text(dir / "four.log",
+                   "PARAM laser_front_laser_fov 90\nPARAM laser_front_laser_resolution 30\n"
+                   "PARAM robot_front_laser_max 8\n"
+                   "FLASER 4 2.0 2.1 2.1 2.0 1.0 1.0 0.0 1.0 1.0 0.0 100.0 host 100.0\n");
+    };
+    out.push_back({"map_fov_keeps_no_beam", "map --log {dir}/four.log --out {dir}/m --fov-deg 0.01",
+                   1, "{dir}/four.log:4: scan 0: no beam inside the field of view of --fov-deg",
+                   four_beams});
+    out.push_back({"localize_fov_keeps_no_beam",
+                   "localize --map {map} --log {dir}/four.log --out {dir}/t.csv --fov-deg 0.01", 1,
+                   "{dir}/four.log:4: scan 0: no beam inside the field of view of --fov-deg",
+                   four_beams});
     usage(out, "map_fov_nan", map + "--fov-deg nan", "--fov-deg: not a finite number: nan");
     usage(out, "map_max_range_negative", map + "--max-range -1",
           "--max-range: must be in [0, 1000], got -1");

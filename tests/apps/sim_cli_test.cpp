@@ -115,10 +115,11 @@ void expect_one_line_error(const CmdResult& r, int code, const std::string& file
 TEST(SimCli, BadInputIsAOneLineErrorNamingTheWorldFileAndTheItem) {
     const std::string out = "--out '" + (work_dir() / "bad").string() + "'";
     expect_one_line_error(run("sim --world atlantis " + out), 1, "atlantis", "unknown world");
-    expect_one_line_error(run("sim --world playpen --frames 0 " + out), 1, "worlds/playpen.yaml",
-                          "frames");
-    expect_one_line_error(run("sim --world playpen --camera-height -0.1 " + out), 1,
-                          "worlds/playpen.yaml", "camera: is below the floor");
+    // Flags are wrong usage (exit 2) naming the flag, not the world file (docs/robustness.md).
+    expect_one_line_error(run("sim --world playpen --frames 0 " + out), 2, "--frames",
+                          "must be in [1, 1e+06], got 0");
+    expect_one_line_error(run("sim --world playpen --camera-height -0.1 " + out), 2,
+                          "--camera-height", "must be in [0, 100], got -0.1");
 
     // World files: an unknown material, overlapping boxes, a degenerate cylinder.
     const std::string base = R"(name: bad

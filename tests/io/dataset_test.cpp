@@ -255,7 +255,7 @@ TEST_F(BadDatasetYaml, NaNRange) {
     expect_error([&] { read_dataset(root); }, "dataset.yaml", line_of("range_max_m"), "NaN");
     set_line("range_max_m", "range_max_m: .nan");
     expect_error([&] { read_dataset(root); }, "dataset.yaml", line_of("range_max_m"),
-                 "expected a number");
+                 "NaN is not allowed");
 }
 
 TEST_F(BadDatasetYaml, RangeMaxBelowMin) {

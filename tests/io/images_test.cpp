@@ -35,7 +35,7 @@ TEST(Images, ColorImageBadInput) {
                  "image is 6x4, expected 640x480");
     expect_error([&] { read_color_image(dir / "none.png"); }, "none.png", 0, "file not found");
     write_text(dir / "text.png", "this is not a PNG");
-    expect_error([&] { read_color_image(dir / "text.png"); }, "text.png", 0, "cannot decode");
+    expect_error([&] { read_color_image(dir / "text.png"); }, "text.png", 0, "not an image file");
     cv::imwrite((dir / "d.png").string(), cv::Mat(4, 6, CV_16UC1, cv::Scalar(1000)));
     expect_error([&] { read_color_image(dir / "d.png"); }, "d.png", 0, "16-bit");
     expect_error([&] { read_color_image(dir); }, dir, 0, "is a folder");

@@ -193,7 +193,7 @@ TEST_F(BadMap, MissingOrUnreadableImage) {
     write_text(dir / "bad.pgm", "P5\n3");
     expect_error([&] { read_map(dir / "m.yaml"); }, "bad.pgm", 0, "header");
     write_text(dir / "bad.pgm", "not an image");
-    expect_error([&] { read_map(dir / "m.yaml"); }, "bad.pgm", 0, "cannot decode");
+    expect_error([&] { read_map(dir / "m.yaml"); }, "bad.pgm", 0, "not an image file");
     cv::imwrite((dir / "d.png").string(), cv::Mat(2, 2, CV_16UC1, cv::Scalar(9)));
     yaml("image: d.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
     expect_error([&] { read_map(dir / "m.yaml"); }, "d.png", 0, "8-bit");
