@@ -44,8 +44,9 @@ std::filesystem::path with_suffix(const std::filesystem::path& prefix, const cha
     return p;
 }
 
-// Before any cell is allocated: the grid that would hold every pose plus its beams' reach
-// stays within config.max_cells, else the scan that pushes it past is named by its line.
+// Before any cell is allocated: the grid that holds every beam end (as the inserter places
+// them: hits at their range, no-return beams at range_max) stays within config.max_cells, else
+// the scan that pushes it past is named by its line.
 void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
                       const mapping::ScanCut& cut, const mapping::MappingConfig& config) {
     double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
@@ -53,17 +54,31 @@ void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
         const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
         const std::optional<Pose2>& pose = gt ? s.reference : s.odometry;
         if (!pose) continue;
-        const double reach =
-            cut.max_range_m > 0.0 ? std::min(cut.max_range_m, s.scan.range_max) : s.scan.range_max;
-        lo_x = std::min(lo_x, pose->x - reach);
-        lo_y = std::min(lo_y, pose->y - reach);
-        hi_x = std::max(hi_x, pose->x + reach);
-        hi_y = std::max(hi_y, pose->y + reach);
+        RangeScan scan;
+        try {
+            scan = mapping::cut_scan(s.scan, cut);
+        } catch (const std::invalid_argument& e) {
+            throw Error(seq.source, s.line,
+                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
+        }
+        const auto include = [&](double x, double y) {
+            lo_x = std::min(lo_x, x);
+            lo_y = std::min(lo_y, y);
+            hi_x = std::max(hi_x, x);
+            hi_y = std::max(hi_y, y);
+        };
+        include(pose->x, pose->y);
+        for (std::size_t b = 0; b < scan.size(); ++b) {
+            if (!scan.is_hit(b) && !scan.is_free(b)) continue;
+            const double r = scan.is_hit(b) ? scan.ranges[b] : scan.range_max;
+            const double a = pose->theta + scan.angle(b);
+            include(pose->x + r * std::cos(a), pose->y + r * std::sin(a));
+        }
         if (const std::string problem = mapping::map_extent_problem(lo_x, lo_y, hi_x, hi_y, config);
             !problem.empty())
             throw Error(seq.source, s.line,
                         "scan " + std::to_string(s.index) + ": " + problem +
-                            " (a pose or range_max far out; or a coarser --resolution)");
+                            " (a pose or range far out; or a coarser --resolution)");
     }
 }
 

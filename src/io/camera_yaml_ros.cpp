@@ -142,7 +142,8 @@ PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
     if (K.empty()) throw Error(file, 0, "missing camera_matrix");
     // set_intrinsics' distortion checks, here so that they name distortion_coefficients' line.
     if (!D.empty() && D.size() < 4)
-        throw Error(file, d_line, "distortion_coefficients: expected 4 or 5 terms (k1 k2 p1 p2 k3)");
+        throw Error(file, d_line,
+                    "distortion_coefficients: expected 4 or 5 terms (k1 k2 p1 p2 k3)");
     for (std::size_t i = 5; i < D.size(); ++i)
         if (D[i] != 0.0)
             throw Error(file, d_line,

@@ -17,6 +17,9 @@ namespace monoscan::io {
 namespace fs = std::filesystem;
 
 namespace {
+// The range limit of a laser: 10 km, two orders above any laser a robot carries (SICK LMS: 80 m),
+// so that range_max never stretches a map (each no-return beam is free space up to it).
+constexpr double kMaxLaserRangeM = 1e4;
 
 constexpr double kDefaultFovDeg = 180.0;
 
@@ -101,6 +104,10 @@ OldGeometry old_geometry(const std::map<std::string, std::string>& params, const
     g.range_max = options.max_range_override_m > 0 ? options.max_range_override_m
                   : !std::isnan(param_max)         ? param_max
                                                    : options.default_max_range_m;
+    if (!(g.range_max > 0.0 && g.range_max <= kMaxLaserRangeM))
+        throw Error(file, line,
+                    "maximum range " + format_number(g.range_max) + " m (PARAM " + p.max_range +
+                        ") is not in (0, " + format_number(kMaxLaserRangeM) + "] m");
     return g;
 }
 
@@ -199,6 +206,9 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
     s.angle_increment = t.number(4, "angular_resolution");
     s.range_max = t.number(5, "maximum_range");
     if (s.range_max <= 0) t.fail("maximum_range must be positive");
+    if (s.range_max > kMaxLaserRangeM)
+        t.fail("maximum_range " + format_number(s.range_max) + " m is beyond the range limit of " +
+               format_number(kMaxLaserRangeM) + " m");
     if (s.angle_increment == 0) t.fail("angular_resolution must not be 0");
     laser.accuracy = t.number(6, "accuracy");
     laser.remission_mode = static_cast<int>(t.count(7, "remission_mode"));

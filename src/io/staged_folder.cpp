@@ -22,8 +22,7 @@ fs::path staging_sibling(const fs::path& target, const char* what) {
 }
 
 fs::path normalized_target(fs::path target) {
-    while (target.has_relative_path() && target.filename().empty())
-        target = target.parent_path();
+    while (target.has_relative_path() && target.filename().empty()) target = target.parent_path();
     std::error_code ec;
     if (target.filename() == "." || target.filename() == "..")
         target = fs::weakly_canonical(target, ec);

@@ -85,8 +85,10 @@ TEST(RosCameraInfo, RationalPolynomialNeedsItsExtraTermsZero) {
 
 TEST(RosCameraInfo, EveryNumberMustBeFinite) {
     const fs::path file = scratch_dir() / "camera_info.yaml";
-    write_text(file, testing::replace_once(kRosCameraInfo, "[525.0, 0.0, 319.5", "[.nan, 0.0, 319.5"));
-    expect_error([&] { read_camera_yaml(file); }, file, 7, "camera_matrix.data: NaN is not allowed");
+    write_text(file,
+               testing::replace_once(kRosCameraInfo, "[525.0, 0.0, 319.5", "[.nan, 0.0, 319.5"));
+    expect_error([&] { read_camera_yaml(file); }, file, 7,
+                 "camera_matrix.data: NaN is not allowed");
     write_text(file, testing::replace_once(kRosCameraInfo, "0.001, 0.002", ".inf, 0.002"));
     expect_error([&] { read_camera_yaml(file); }, file, 12,
                  "distortion_coefficients.data: infinite value is not allowed");
@@ -149,8 +151,9 @@ TEST(Limits, AWallPastTheWorldLimitIsRefused) {
         "walls:\n  - {from: [0, 0], to: [1e9, 0], height: 2, material: m}\n";
     expect_error([&] { parse_world(world, "w.yaml"); }, "w.yaml", 6,
                  "walls[0]: end points must be finite (within +-500 m of the origin");
-    expect_error([&] { parse_world(testing::replace_once(world, "[1e9, 0]", "[.nan, 0]"), "w.yaml"); },
-                 "w.yaml", 6, "walls[0]: to must be finite");
+    expect_error(
+        [&] { parse_world(testing::replace_once(world, "[1e9, 0]", "[.nan, 0]"), "w.yaml"); },
+        "w.yaml", 6, "walls[0]: to must be finite");
 }
 
 std::string png_bytes() {
@@ -173,7 +176,8 @@ TEST(ImageFiles, ATruncatedOrDamagedPngIsRefusedBeforeTheDecoder) {
     std::string damaged = png;
     damaged[damaged.size() / 2] = static_cast<char>(damaged[damaged.size() / 2] ^ 0x55);
     write_text(file, damaged);
-    expect_error([&] { read_color_image(file); }, file, 0, "damaged PNG file (a chunk's CRC is wrong)");
+    expect_error([&] { read_color_image(file); }, file, 0,
+                 "damaged PNG file (a chunk's CRC is wrong)");
     write_text(file, "GIF89a....");
     expect_error([&] { read_color_image(file); }, file, 0, "not an image file");
 }
