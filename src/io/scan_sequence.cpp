@@ -78,6 +78,11 @@ void check_scans_match_dataset(const std::filesystem::path& scans_dir,
                         "scan of frame " + std::to_string(r.frame) + " is not in " +
                             (dataset.root / "frames.csv").string() + " (" +
                             std::to_string(dataset.frames.size()) + " frames)");
+    // Stamps first (the cheaper, older check, with the scans.jsonl line), then the poses.
+    for (const ScanRecord& r : scans)
+        check_scan_is_of_frame(r, dataset.frames[static_cast<std::size_t>(r.frame)],
+                               (scans_dir / "scans.jsonl").string(),
+                               (dataset.root / "frames.csv").string());
     const std::filesystem::path carmen_path = scans_dir / "scans.carmen";
     if (!std::filesystem::exists(carmen_path)) return;
     const CarmenLog log = read_carmen(carmen_path);
