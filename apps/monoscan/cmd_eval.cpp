@@ -62,9 +62,10 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     if (!fs::exists(scans_path))
         throw Error(scans_path.string(), 0, "no such file (run 'monoscan scan' first)");
     const std::string scans_file = scans_path.string();
-    std::vector<io::ScanRecord> scans;
-    for (auto& s : io::read_scans_jsonl(scans_path))
-        if (s.frame >= first && s.frame < last) scans.push_back(std::move(s));
+    std::vector<io::ScanRecord> scans = io::read_scans_jsonl(scans_path);
+    io::check_scans_match_dataset(o.scans, scans, dataset);  // another dataset's scans: refused
+    std::erase_if(scans,
+                  [&](const io::ScanRecord& s) { return s.frame < first || s.frame >= last; });
     const CameraModel& cam = dataset.info.camera;
     for (const auto& s : scans) {  // every check before any work
         const std::string where = "frame " + std::to_string(s.frame) + ": ";

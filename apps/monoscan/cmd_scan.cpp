@@ -16,6 +16,7 @@
 #include "io/plots.hpp"
 #include "io/progress.hpp"
 #include "io/scans_jsonl.hpp"
+#include "io/staged_folder.hpp"
 #include "jobs.hpp"
 
 namespace monoscan::cli {
@@ -95,13 +96,20 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
     cmd->add_option("--frames", o->frames, "frames A:B to scan (default: all)");
     cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
-        ->capture_default_str();
-    cmd->add_option("--out", o->out, "output folder")->required();
+        ->capture_default_str()
+        ->check(columns_check());
+    cmd->add_option("--out", o->out, "output folder")->required()->check(non_empty_path());
     cmd->add_flag("--pictures", o->pictures,
                   "also write pictures/<frame>.png: the boundary over the image and the scan "
                   "from above");
     cmd->callback([o, &global] {
-        const ScanReport r = run_scan(*o, global.quiet);
+        // Every output, pictures included, is staged and moved into place together
+        // (docs/robustness.md): a killed run leaves the earlier scans whole.
+        io::StagedFolder staged(o->out);
+        ScanOptions staged_options = *o;
+        staged_options.out = staged.path();
+        const ScanReport r = run_scan(staged_options, global.quiet);
+        staged.commit("scans.jsonl");
         std::cout << "scanned " << r.frames << " frames, " << r.beams << " beams each, median "
                   << r.median_ms_per_frame << " ms per frame -> " << o->out.string() << "\n";
     });

@@ -17,6 +17,9 @@ namespace monoscan::io {
 namespace fs = std::filesystem;
 
 namespace {
+// The range limit of a laser: 10 km, two orders above any laser a robot carries (SICK LMS: 80 m),
+// so that range_max never stretches a map (each no-return beam is free space up to it).
+constexpr double kMaxLaserRangeM = 1e4;
 
 constexpr double kDefaultFovDeg = 180.0;
 
@@ -101,6 +104,10 @@ OldGeometry old_geometry(const std::map<std::string, std::string>& params, const
     g.range_max = options.max_range_override_m > 0 ? options.max_range_override_m
                   : !std::isnan(param_max)         ? param_max
                                                    : options.default_max_range_m;
+    if (!(g.range_max > 0.0 && g.range_max <= kMaxLaserRangeM))
+        throw Error(file, line,
+                    "maximum range " + format_number(g.range_max) + " m (PARAM " + p.max_range +
+                        ") is not in (0, " + format_number(kMaxLaserRangeM) + "] m");
     return g;
 }
 
@@ -116,6 +123,15 @@ class Tokens {
         double v = 0.0;
         if (parse_double(t_[i], v) && std::isfinite(v)) return v;
         return parse_finite(t_[i], file_, line_, std::string(message_) + " " + what);
+    }
+    // A position: finite and within kMaxCoordinateM of the origin (text.hpp).
+    double coordinate(std::size_t i, const char* what) const {
+        const double v = number(i, what);
+        if (std::abs(v) <= kMaxCoordinateM) return v;
+        throw Error(file_, line_,
+                    std::string(message_) + " " + what + ": " + std::string(t_[i]) +
+                        " m is beyond the position limit of +-" + format_number(kMaxCoordinateM) +
+                        " m");
     }
     double reading(std::size_t i, std::size_t beam) const {
         double v = 0.0;
@@ -169,9 +185,10 @@ CarmenLaser parse_old_laser(const Tokens& t, CarmenLaser::Kind kind, const OldGe
     s.ranges.resize(n);
     for (std::size_t i = 0; i < n; ++i) s.ranges[i] = to_range(t.reading(2 + i, i), g.range_max);
     std::size_t k = 2 + n;
-    laser.laser_pose = Pose2(t.number(k, "x"), t.number(k + 1, "y"), t.number(k + 2, "theta"));
-    laser.robot_pose =
-        Pose2(t.number(k + 3, "odom_x"), t.number(k + 4, "odom_y"), t.number(k + 5, "odom_theta"));
+    laser.laser_pose =
+        Pose2(t.coordinate(k, "x"), t.coordinate(k + 1, "y"), t.number(k + 2, "theta"));
+    laser.robot_pose = Pose2(t.coordinate(k + 3, "odom_x"), t.coordinate(k + 4, "odom_y"),
+                             t.number(k + 5, "odom_theta"));
     s.stamp = t.number(k + 6, "timestamp");
     laser.host = std::string(t.text(k + 7));
     laser.logger_timestamp = t.number(k + 8, "logger_timestamp");
@@ -189,6 +206,9 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
     s.angle_increment = t.number(4, "angular_resolution");
     s.range_max = t.number(5, "maximum_range");
     if (s.range_max <= 0) t.fail("maximum_range must be positive");
+    if (s.range_max > kMaxLaserRangeM)
+        t.fail("maximum_range " + format_number(s.range_max) + " m is beyond the range limit of " +
+               format_number(kMaxLaserRangeM) + " m");
     if (s.angle_increment == 0) t.fail("angular_resolution must not be 0");
     laser.accuracy = t.number(6, "accuracy");
     laser.remission_mode = static_cast<int>(t.count(7, "remission_mode"));
@@ -203,9 +223,9 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
     for (std::size_t i = 0; i < m; ++i)
         laser.remissions[i] = static_cast<float>(t.number(10 + n + i, "remission"));
     std::size_t k = 10 + n + m;
-    laser.laser_pose =
-        Pose2(t.number(k, "laser_x"), t.number(k + 1, "laser_y"), t.number(k + 2, "laser_theta"));
-    laser.robot_pose = Pose2(t.number(k + 3, "robot_x"), t.number(k + 4, "robot_y"),
+    laser.laser_pose = Pose2(t.coordinate(k, "laser_x"), t.coordinate(k + 1, "laser_y"),
+                             t.number(k + 2, "laser_theta"));
+    laser.robot_pose = Pose2(t.coordinate(k + 3, "robot_x"), t.coordinate(k + 4, "robot_y"),
                              t.number(k + 5, "robot_theta"));
     laser.tv = t.number(k + 6, "tv");
     laser.rv = t.number(k + 7, "rv");
@@ -221,7 +241,7 @@ CarmenLaser parse_robot_laser(const Tokens& t) {
 CarmenOdom parse_odom(const Tokens& t) {
     t.require(10, "truncated line");
     CarmenOdom o;
-    o.pose = Pose2(t.number(1, "x"), t.number(2, "y"), t.number(3, "theta"));
+    o.pose = Pose2(t.coordinate(1, "x"), t.coordinate(2, "y"), t.number(3, "theta"));
     o.tv = t.number(4, "tv");
     o.rv = t.number(5, "rv");
     o.accel = t.number(6, "accel");
@@ -272,9 +292,11 @@ CarmenLog read_carmen(const fs::path& path, const CarmenReadOptions& options) {
             }
             log.lasers.push_back(parse_old_laser(
                 t, front ? CarmenLaser::Kind::kFront : CarmenLaser::Kind::kRear, *cached[k]));
+            log.lasers.back().line = n;
         } else if (type == "ROBOTLASER1") {
             const Tokens t(fields, file, n, "ROBOTLASER1");
             CarmenLaser laser = parse_robot_laser(t);
+            laser.line = n;
             log.lasers.push_back(std::move(laser));
         } else if (type == "ODOM") {
             log.odometry.push_back(parse_odom(Tokens(fields, file, n, "ODOM")));

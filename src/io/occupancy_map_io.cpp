@@ -75,7 +75,9 @@ void write_occupancy_map(const std::filesystem::path& prefix, const mapping::Occ
                          const std::vector<Eigen::Vector2d>& path) {
     if (grid.geometry().cell_count() == 0)
         throw Error(prefix.string(), 0, "the map is empty (no scan was inserted)");
-    write_map(prefix, to_map_server(grid, config));
+    // The .pgm, .yaml and .png go into place together: a killed run leaves the earlier three.
+    AtomicFileSet files;
+    add_map_files(files, prefix, to_map_server(grid, config));
     std::filesystem::path png = prefix;
     png += ".png";
     // The picture: the known part plus 1 m, a scale bar, a legend, the path with its ends.
@@ -89,7 +91,8 @@ void write_occupancy_map(const std::filesystem::path& prefix, const mapping::Occ
                                      {cv::Scalar(0, 160, 0), "start (circle)"},
                                      {cv::Scalar(255, 0, 255), "end (square)"}});
     }
-    write_image_atomic(png, finish_map_picture(pic, legend));
+    files.add_image(png, finish_map_picture(pic, legend));
+    files.commit();
 }
 
 }  // namespace monoscan::io

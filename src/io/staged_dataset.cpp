@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/staged_folder.hpp"
 
 namespace monoscan::io {
 namespace fs = std::filesystem;
@@ -49,6 +51,7 @@ StagedDataset::StagedDataset(fs::path target) : target_(std::move(target)) {
                                     "', which a dataset written there would replace; give a new "
                                     "folder");
     }
+    remove_stale_staging(target_);
     staging_ = sibling(target_, "partial");
     fs::remove_all(staging_, ec);
     if (!fs::create_directories(staging_, ec) || ec)
