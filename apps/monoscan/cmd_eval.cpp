@@ -50,6 +50,7 @@ struct FrameEval {
     bool scored = false;  // the frame has labels
     pipeline::FrameTruth truth;
     std::vector<pipeline::PatchOutcome> patches;
+    std::vector<cv::Rect> wrong;  // the misclassified patches, for the overlay
 };
 
 }  // namespace
@@ -87,7 +88,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     EvalReport report;
     report.json_path = o.json.empty() ? o.scans / "metrics.json" : o.json;
     report.picture_dir = o.json.empty() ? o.scans : o.json.parent_path();
-    if (o.pictures) fs::create_directories(report.picture_dir / "overlays");
+    // Every frame's labels and patches first: a bad file stops eval before it writes anything.
     std::vector<FrameEval> frames(scans.size());
     io::Progress progress("eval", scans.size(), quiet);
     std::mutex progress_mutex;
@@ -97,29 +98,20 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         FrameEval& f = frames[k];
         f.truth = io::load_frame_labels(dataset, rec);
         f.scored = f.truth.known;
-        if (f.scored && (model || o.pictures)) {
-            const cv::Mat image = io::load_frame_image(dataset, rec);
-            std::vector<cv::Rect> wrong;
-            if (model) {
-                auto& scanner = *scanners.local();
-                scanner.scan(image, rec.stamp);
-                const int size = scanner.config().search.patch_size;
-                bool around_truth = false;
-                for (const auto& p : pipeline::evaluation_patches(
-                         f.truth, cam.width, cam.height, size, scanner.config().patches_per_group,
-                         s.frame, around_truth)) {
-                    const auto label = pipeline::true_patch_label(f.truth, p.x, p.y, size);
-                    if (!label) continue;
-                    const bool predicted = scanner.patch_traversable(p.x, p.y);
-                    f.patches.push_back({*label, predicted});
-                    if (*label != predicted) wrong.emplace_back(p.x, p.y, size, size);
-                }
+        if (f.scored && model) {
+            auto& scanner = *scanners.local();
+            scanner.scan(io::load_frame_image(dataset, rec), rec.stamp);
+            const int size = scanner.config().search.patch_size;
+            bool around_truth = false;
+            for (const auto& p : pipeline::evaluation_patches(f.truth, cam.width, cam.height, size,
+                                                              scanner.config().patches_per_group,
+                                                              s.frame, around_truth)) {
+                const auto label = pipeline::true_patch_label(f.truth, p.x, p.y, size);
+                if (!label) continue;
+                const bool predicted = scanner.patch_traversable(p.x, p.y);
+                f.patches.push_back({*label, predicted});
+                if (*label != predicted) f.wrong.emplace_back(p.x, p.y, size, size);
             }
-            if (o.pictures)
-                io::write_image_atomic(
-                    report.picture_dir / "overlays" / io::frame_file_name(s.frame, ".png"),
-                    io::eval_overlay(image, f.truth.columns.boundary_row, s.columns, s.boundary,
-                                     wrong));
         }
         const std::lock_guard lock(progress_mutex);
         progress.tick();
@@ -147,6 +139,19 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         throw Error(scans_file, 0,
                     "no scanned frame in the selection has ground truth (for frames "
                     "without it, scan --pictures shows what was found)");
+    if (o.pictures) {
+        fs::create_directories(report.picture_dir / "overlays");
+        tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
+            if (!frames[k].scored) return;
+            const io::ScanRecord& s = scans[k];
+            const cv::Mat image =
+                io::load_frame_image(dataset, dataset.frames[static_cast<std::size_t>(s.frame)]);
+            io::write_image_atomic(
+                report.picture_dir / "overlays" / io::frame_file_name(s.frame, ".png"),
+                io::eval_overlay(image, frames[k].truth.columns.boundary_row, s.columns, s.boundary,
+                                 frames[k].wrong));
+        });
+    }
     report.metrics = io::metrics_json(report.result, config, dataset.root, o.scans);
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
     if (o.pictures) io::write_error_histograms(report.result, report.picture_dir);

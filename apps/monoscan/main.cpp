@@ -32,6 +32,7 @@ std::string plain(std::string text) {
 std::string unknown_command(const CLI::App& app, int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
+        if (arg == "--threads") ++i;  // the one option before the command that takes a value
         if (arg.empty() || arg[0] == '-') continue;
         for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
             if (sub->get_name() == arg) return "";

@@ -94,7 +94,9 @@ TEST(SlamCli, BadInputGetsOneLineOrADocumentedSkip) {
             q(write_log("huge.log", 5, [](int k, double x) { return k == 3 ? 1e300 : x; })) +
             " --out " + q(out));
     EXPECT_EQ(r.code, 1);
-    EXPECT_NE(r.err.find("scan 3"), std::string::npos) << r.err;
+    // refused by the reader, at the line, with the limit
+    EXPECT_NE(r.err.find("huge.log:4"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("position limit"), std::string::npos) << r.err;
     // A jump of 1000 m: skipped and counted.
     r = run("slam --log " +
             q(write_log("jump.log", 8, [](int k, double x) { return k >= 4 ? x + 1000 : x; })) +
