@@ -1,5 +1,5 @@
 #pragma once
-// An output folder written as a whole (scan's scans.jsonl, scans.carmen, patches.jsonl and
+// An output folder written as a whole (scan's scans.jsonl, scans.carmen and
 // pictures/): every file goes into a hidden sibling folder first and commit() moves the entries
 // into place together, so an interrupted or failed run leaves the target as it was. An entry of
 // the same name is replaced whole (a pictures/ folder never mixes two runs' pictures); the
