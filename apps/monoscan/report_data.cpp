@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
+#include "io/eval_pictures.hpp"
 #include "io/frame_data.hpp"
 #include "io/html_report.hpp"
 #include "io/images.hpp"
@@ -31,7 +32,7 @@
 
 namespace monoscan::cli {
 // Helpers in a named namespace: the unity build puts this file beside the other commands',
-// whose anonymous-namespace helpers (fixed, symmetric_limit, ...) would clash.
+// whose anonymous-namespace helpers (fixed, ...) would clash.
 namespace report_detail {
 
 namespace fs = std::filesystem;
@@ -93,19 +94,6 @@ void check_scans_fit(const std::vector<io::ScanRecord>& scans, const io::Dataset
     }
 }
 
-// The histogram's half-width: the 98th percentile of |error|, at least `floor_limit`, as
-// `monoscan eval` draws its PNG histograms.
-double symmetric_limit(const std::vector<float>& errors, double floor_limit) {
-    std::vector<float> a;
-    for (const float e : errors)
-        if (std::isfinite(e)) a.push_back(std::abs(e));
-    if (a.empty()) return floor_limit;
-    std::sort(a.begin(), a.end());
-    const std::size_t k =
-        std::min(a.size() - 1, static_cast<std::size_t>(0.98 * static_cast<double>(a.size())));
-    return std::max(floor_limit, static_cast<double>(a[k]));
-}
-
 std::vector<io::ReportMetric> metrics(const EvaluationResult& r) {
     const auto count = [](std::size_t n) { return static_cast<double>(n); };
     // PixelLaser 3.2-3.3 and Fig. 5: 4.24 px and 91.2 cm mean, 4.1 cm median (test set B); the
@@ -129,28 +117,12 @@ std::vector<io::ReportMetric> metrics(const EvaluationResult& r) {
 }
 
 std::vector<io::ReportFigure> histograms(const EvaluationResult& r) {
-    io::HistogramStyle px;
-    px.bins = 41;
-    px.lo = -symmetric_limit(r.boundary_errors_px, 10.0);
-    px.hi = -px.lo;
-    px.title = "Boundary error per ray";
-    px.xlabel = "found - true boundary row (pixels)";
-    px.ylabel = "rays";
-    px.notes = {"rays: " + std::to_string(r.boundary_px.count),
-                "mean |e|: " + fixed(r.boundary_px.mean, 2) + " px",
-                "median |e|: " + fixed(r.boundary_px.median, 2) + " px"};
-    io::HistogramStyle m = px;
-    m.lo = -symmetric_limit(r.range_errors_m, 0.25);
-    m.hi = -m.lo;
-    m.title = "Range error per beam";
-    m.xlabel = "found - true range (metres)";
-    m.ylabel = "beams";
-    m.notes = {"beams: " + std::to_string(r.range_m.count),
-               "mean |e|: " + fixed(100 * r.range_m.mean, 1) + " cm",
-               "median |e|: " + fixed(100 * r.range_m.median, 1) + " cm"};
-    return {{"PixelLaser Fig. 5, left", io::svg_histogram(r.boundary_errors_px, px),
+    io::ErrorHistogramStyles styles = io::error_histogram_styles(r);  // as eval draws them
+    styles.boundary_px.title = "Boundary error per ray";  // the figure's caption names Fig. 5
+    styles.range_m.title = "Range error per beam";
+    return {{"PixelLaser Fig. 5, left", io::svg_histogram(r.boundary_errors_px, styles.boundary_px),
              "Positive: the search stopped below the true boundary (on the floor)."},
-            {"PixelLaser Fig. 5, right", io::svg_histogram(r.range_errors_m, m),
+            {"PixelLaser Fig. 5, right", io::svg_histogram(r.range_errors_m, styles.range_m),
              "Positive: the scan sees the obstacle farther than it is."}};
 }
 

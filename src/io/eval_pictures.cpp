@@ -34,7 +34,7 @@ double symmetric_limit(const std::vector<float>& errors, double floor_limit) {
 
 }  // namespace
 
-void write_error_histograms(const pipeline::EvaluationResult& r, const fs::path& dir) {
+ErrorHistogramStyles error_histogram_styles(const pipeline::EvaluationResult& r) {
     HistogramStyle px;
     px.bins = 41;
     px.lo = -symmetric_limit(r.boundary_errors_px, 10.0);
@@ -45,7 +45,6 @@ void write_error_histograms(const pipeline::EvaluationResult& r, const fs::path&
     px.notes = {"rays: " + std::to_string(r.boundary_px.count),
                 "mean |e|: " + fixed(r.boundary_px.mean, 2) + " px",
                 "median |e|: " + fixed(r.boundary_px.median, 2) + " px"};
-    write_image_atomic(dir / "histogram_boundary_px.png", draw_histogram(r.boundary_errors_px, px));
     HistogramStyle m = px;
     m.lo = -symmetric_limit(r.range_errors_m, 0.25);
     m.hi = -m.lo;
@@ -55,7 +54,15 @@ void write_error_histograms(const pipeline::EvaluationResult& r, const fs::path&
     m.notes = {"beams: " + std::to_string(r.range_m.count),
                "mean |e|: " + fixed(100 * r.range_m.mean, 1) + " cm",
                "median |e|: " + fixed(100 * r.range_m.median, 1) + " cm"};
-    write_image_atomic(dir / "histogram_range_m.png", draw_histogram(r.range_errors_m, m));
+    return {px, m};
+}
+
+void write_error_histograms(const pipeline::EvaluationResult& r, const fs::path& dir) {
+    const ErrorHistogramStyles styles = error_histogram_styles(r);
+    write_image_atomic(dir / "histogram_boundary_px.png",
+                       draw_histogram(r.boundary_errors_px, styles.boundary_px));
+    write_image_atomic(dir / "histogram_range_m.png",
+                       draw_histogram(r.range_errors_m, styles.range_m));
 }
 
 cv::Mat eval_overlay(const cv::Mat& image, std::span<const float> true_rows,

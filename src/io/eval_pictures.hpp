@@ -8,9 +8,18 @@
 
 #include <opencv2/core.hpp>
 
+#include "io/plots.hpp"
 #include "pipeline/evaluation.hpp"
 
 namespace monoscan::io {
+
+/// The two histograms of PixelLaser Fig. 5 (boundary error per ray, range error per beam): bins
+/// spanning the 98th percentile of |error| (at least 10 px and 0.25 m), axis labels, and the
+/// count, mean and median as notes; `eval`'s PNGs and the HTML report's SVGs draw the same.
+struct ErrorHistogramStyles {
+    HistogramStyle boundary_px, range_m;
+};
+ErrorHistogramStyles error_histogram_styles(const pipeline::EvaluationResult& result);
 
 /// histogram_boundary_px.png and histogram_range_m.png in `dir`, written atomically.
 void write_error_histograms(const pipeline::EvaluationResult& result,
