@@ -1,0 +1,1 @@
+monoscan_add_tests(cluster SOURCES network_input_test.cpp feature_map_test.cpp)
