@@ -14,7 +14,7 @@ target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan repo
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
-target_sources(monoscan PRIVATE cmd_label.cpp label_server.cpp)
+target_sources(monoscan PRIVATE cmd_label.cpp label_server.cpp label_suggestion.cpp)
 set_source_files_properties(label_server.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(monoscan PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 target_link_libraries(monoscan PRIVATE monoscan::pipeline monoscan::localization monoscan::planning

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <utility>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -101,17 +102,10 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         if (f.scored && model) {
             auto& scanner = *scanners.local();
             scanner.scan(io::load_frame_image(dataset, rec), rec.stamp);
-            const int size = scanner.config().search.patch_size;
-            bool around_truth = false;
-            for (const auto& p : pipeline::evaluation_patches(f.truth, cam.width, cam.height, size,
-                                                              scanner.config().patches_per_group,
-                                                              s.frame, around_truth)) {
-                const auto label = pipeline::true_patch_label(f.truth, p.x, p.y, size);
-                if (!label) continue;
-                const bool predicted = scanner.patch_traversable(p.x, p.y);
-                f.patches.push_back({*label, predicted});
-                if (*label != predicted) f.wrong.emplace_back(p.x, p.y, size, size);
-            }
+            auto scores =
+                pipeline::score_frame_patches(scanner, f.truth, cam.width, cam.height, s.frame);
+            f.patches = std::move(scores.outcomes);
+            f.wrong = std::move(scores.wrong);
         }
         const std::lock_guard lock(progress_mutex);
         progress.tick();

@@ -11,10 +11,10 @@
 namespace monoscan::cli {
 
 void register_label(CLI::App& app, const GlobalOptions& global) {
-    auto* cmd = app.add_subcommand(
-        "label",
-        "label images in the browser (brush, fill, undo, zoom): masks 255 floor / 0 obstacle / "
-        "128 unknown, and with --camera a dataset for train");
+    auto* cmd = app.add_subcommand("label",
+                                   "label images in the browser (brush, fill, suggest, undo, "
+                                   "zoom): masks 255 floor / 0 obstacle / "
+                                   "128 unknown, and with --camera a dataset for train");
     auto o = std::make_shared<LabelOptions>();
     cmd->add_option("--images", o->images, "images to label (a glob, quoted: 'dir/*.jpg')")
         ->required();
@@ -24,6 +24,9 @@ void register_label(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--camera", o->camera,
                     "camera YAML (intrinsics and mounting): every save rebuilds <out>/dataset "
                     "from the labelled images");
+    cmd->add_option("--model", o->model,
+                    "PixelLaser model: its boundary is the suggested mask (needs --camera; "
+                    "without --model the flood-fill floor is suggested)");
     cmd->add_option("--range-max", o->range_max_m, "the dataset's range_max (metres)")
         ->capture_default_str()
         ->check(greater_than(0));

@@ -16,13 +16,13 @@
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
 #include "io/map_picture.hpp"
-#include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/text.hpp"
 #include "localization/mcl.hpp"
 #include "localization/odometry_noise.hpp"
+#include "localization/tracking_score.hpp"
 #include "mapping/scan_cut.hpp"
 
 namespace monoscan::cli {
@@ -138,36 +138,22 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     const io::MapPicture base = io::map_picture(map.grid, 1.0);
     std::vector<Eigen::Vector2d> track;
     auto draw_step = [&](int step, const std::optional<Pose2>& truth, const Pose2& estimate) {
-        io::MapPicture pic = base;
-        pic.image = base.image.clone();
         std::vector<Pose2> poses;
         std::vector<double> weights;
         for (const auto& p : mcl.particles()) {
             poses.push_back(p.pose);
             weights.push_back(p.weight);
         }
-        io::draw_polyline(pic.image, pic.view, pic.scale, track, {200, 120, 0}, 1);
-        io::draw_particles(pic.image, pic.view, pic.scale, poses, weights);
-        if (truth) io::draw_pose(pic.image, pic.view, pic.scale, *truth, {255, 0, 0}, 0.2);
-        io::draw_pose(pic.image, pic.view, pic.scale, estimate, {255, 0, 255}, 0.2);
-        if (!track.empty())
-            io::draw_start_end(pic.image, pic.view, pic.scale, track.front(),
-                               {estimate.x, estimate.y}, {0, 160, 0}, {255, 0, 255}, 4);
-        auto legend = io::map_legend_cells();
-        legend.insert(legend.end(), {{cv::Scalar(0, 255, 0), "particle, likeliest"},
-                                     {cv::Scalar(0, 0, 255), "particle, least likely"},
-                                     {cv::Scalar(255, 0, 0), "true pose"},
-                                     {cv::Scalar(255, 0, 255), "estimate (square: now)"},
-                                     {cv::Scalar(0, 160, 0), "start of the track"}});
         std::filesystem::path file = o.png;
         file += "_step" + std::to_string(step) + ".png";
-        io::write_image_atomic(file, io::finish_map_picture(pic, legend));
+        io::write_image_atomic(
+            file, io::particle_step_picture(base, track, poses, weights, truth, estimate));
     };
 
     std::ostringstream csv;
     csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
-    double error_sum = 0.0, heading_sum = 0.0;
-    int counted = 0, jumps = 0, no_beams = 0, no_returns = 0, converged_at = -1;
+    localization::TrackingScore score({.skip = o.skip});
+    int jumps = 0, no_beams = 0, no_returns = 0;
     bool converged = false;
     io::Progress progress("localize", static_cast<std::size_t>(last - first), global.quiet);
     for (int i = first; i < last; ++i) {
@@ -192,16 +178,7 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
         converged = r.converged;
         csv << s.index << ',' << scan.stamp << ',' << r.estimate.x << ',' << r.estimate.y << ','
             << r.estimate.theta << '\n';
-        if (s.reference) {
-            const double e =
-                std::hypot(r.estimate.x - s.reference->x, r.estimate.y - s.reference->y);
-            if (converged_at < 0 && r.converged && e < 0.2) converged_at = step;
-            if (step >= o.skip) {
-                error_sum += e;
-                heading_sum += std::abs(normalize_angle(r.estimate.theta - s.reference->theta));
-                ++counted;
-            }
-        }
+        if (s.reference) score.add(step, r.estimate, *s.reference, r.converged);
         track.emplace_back(r.estimate.x, r.estimate.y);
         if (png_steps.count(step)) draw_step(step, s.reference, r.estimate);
     }
@@ -214,15 +191,16 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     if (no_returns)
         std::cout << "note: " << no_returns
                   << " scans without any return within range (free rays only)\n";
-    if (counted > 0)
+    const localization::TrackingScoreResult t = score.result();
+    if (t.counted > 0)
         std::cout << "error after the first " << o.skip << " scans: mean position "
-                  << error_sum / counted << " m, mean |heading| "
-                  << heading_sum / counted * 180.0 / std::numbers::pi << " deg over " << counted
+                  << t.mean_position_m << " m, mean |heading| "
+                  << t.mean_heading_rad * 180.0 / std::numbers::pi << " deg over " << t.counted
                   << " scans\n";
     if (have_reference)
         std::cout << "converged (spread < " << config.converged_spread_m
                   << " m and error < 0.2 m) at scan "
-                  << (converged_at < 0 ? std::string("never") : std::to_string(converged_at))
+                  << (t.converged_at < 0 ? std::string("never") : std::to_string(t.converged_at))
                   << '\n';
     std::cout << "status: " << (converged ? "converged" : "lost (particles spread out)") << '\n';
 }

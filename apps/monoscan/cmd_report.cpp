@@ -23,6 +23,9 @@ void register_report(CLI::App& app, const GlobalOptions& global) {
                     "trajectory CSV (index,stamp,x,y,theta) of localize or slam, drawn beside "
                     "the dataset's true poses");
     cmd->add_option("--map", o->map, "map_server YAML drawn under the trajectories");
+    cmd->add_option("--model", o->model,
+                    "the model the scans were made with: also PixelLaser 2.1's patch accuracy "
+                    "(as eval --model; scans each frame again)");
     cmd->add_option("--out", o->out, "report folder")->capture_default_str();
     cmd->add_option("--max-frames", o->max_frames,
                     "frames in the viewer, evenly spread over the scans")

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <span>
@@ -12,11 +13,15 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
+#include "commands.hpp"
 #include "core/error.hpp"
+#include "core/mask.hpp"
 #include "importers.hpp"
 #include "io/label_page.hpp"
 #include "io/label_store.hpp"
+#include "label_suggestion.hpp"
 
 // Last: httplib.h's system headers break Eigen's templates when they come first.
 #include <httplib.h>
@@ -67,12 +72,16 @@ void rebuild_dataset(const LabelOptions& o, const io::LabelStore& store) {
 
 void serve_labels(const LabelOptions& o, bool quiet,
                   const std::function<void(const std::string& url)>& on_listen) {
+    if (!o.model.empty() && o.camera.empty())
+        throw UsageError("--model needs --camera (the model scans with the camera's geometry)");
     const io::LabelStore store(expand_glob(o.images), o.out);
     const std::string token = random_token();
     std::size_t max_pixels = 0;
     for (const auto& im : store.images())
         max_pixels = std::max(max_pixels, static_cast<std::size_t>(im.width) * im.height);
-    std::mutex saving;  // one save (mask + dataset) at a time
+    std::mutex saving;                          // one save (mask + dataset) at a time
+    std::unique_ptr<LabelSuggester> suggester;  // checked before the server starts
+    if (!o.camera.empty()) suggester = std::make_unique<LabelSuggester>(o.camera, o.model);
 
     httplib::Server server;
     server.set_payload_max_length(max_pixels + 1024);
@@ -111,6 +120,21 @@ void serve_labels(const LabelOptions& o, bool quiet,
             return;
         }
         res.set_content(std::string(bytes->begin(), bytes->end()), "application/octet-stream");
+    });
+    server.Get(R"(/api/suggest/(.+))", [&](const httplib::Request& req, httplib::Response& res) {
+        const io::LabelImage* im = store.find(req.matches[1].str());
+        if (!im) return text(res, 404, "not one of the images being labelled");
+        if (!suggester) return text(res, 404, "no suggestion: start label with --camera");
+        const cv::Mat bgr = cv::imread(im->path.string(), cv::IMREAD_COLOR);
+        if (bgr.empty()) return text(res, 500, im->path.string() + ": cannot read the image");
+        try {
+            const Mask mask = suggester->suggest(bgr);
+            res.set_header("X-Suggestion", suggester->method());
+            res.set_content(std::string(mask.data.begin(), mask.data.end()),
+                            "application/octet-stream");
+        } catch (const std::invalid_argument& e) {
+            return text(res, 409, im->name + ": " + e.what());
+        }
     });
     server.Put(R"(/api/mask/(.+))", [&](const httplib::Request& req, httplib::Response& res) {
         const io::LabelImage* im = store.find(req.matches[1].str());

@@ -5,7 +5,8 @@
 // know it gets 403. Uploads larger than the largest image's mask get 413; image names that are
 // not one of the images being labelled (a path, "../") get 404. With a camera file, every save
 // rebuilds
-// `<out>/dataset` from the labelled images (import images: ready for `monoscan train`).
+// `<out>/dataset` from the labelled images (import images: ready for `monoscan train`), and
+// GET /api/suggest/<image> gives a first mask to correct (label_suggestion.hpp).
 
 #include <cstddef>
 #include <filesystem>
@@ -18,8 +19,11 @@ struct LabelOptions {
     std::string images;            ///< glob of the images to label
     std::filesystem::path out;     ///< masks/, images/ (labelled copies), dataset/
     std::filesystem::path camera;  ///< camera YAML for the dataset, or "" (masks only)
-    double range_max_m = 5.0;      ///< the dataset's scan limit
-    int port = 0;                  ///< 0 = any free port
+    /// PixelLaser model whose boundary is the suggestion (needs camera), or "": with a camera the
+    /// flood-fill floor is suggested, without one nothing is.
+    std::filesystem::path model;
+    double range_max_m = 5.0;  ///< the dataset's scan limit
+    int port = 0;              ///< 0 = any free port
 };
 
 /// Serves until a POST /api/quit (the page's or a script's) or the process ends. `on_listen`

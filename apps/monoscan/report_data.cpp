@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <set>
 #include <span>
@@ -19,16 +20,20 @@
 #include "io/dataset.hpp"
 #include "io/eval_pictures.hpp"
 #include "io/frame_data.hpp"
+#include "io/frame_labels.hpp"
 #include "io/html_report.hpp"
 #include "io/images.hpp"
 #include "io/map_server.hpp"
+#include "io/pixellaser_model.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/scans_jsonl.hpp"
 #include "io/svg_plot.hpp"
 #include "io/text.hpp"
 #include "io/trajectory_csv.hpp"
-#include "scan/boundary_to_scan.hpp"
+#include "jobs.hpp"
+#include "pipeline/frame_truth.hpp"
+#include "pipeline/patch_evaluation.hpp"
 
 namespace monoscan::cli {
 // Helpers in a named namespace: the unity build puts this file beside the other commands',
@@ -43,27 +48,6 @@ std::string fixed(double v, int digits) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
     return buf;
-}
-
-// Where a ray without a boundary claims floor up to: the top of the scanner's search, the
-// horizon row (0 when it is above the image), as `monoscan eval` sets it.
-double missed_row(const CameraModel& camera) {
-    try {
-        return std::max(0, scan::beam_columns(camera, 0, 0).horizon_row);
-    } catch (const std::invalid_argument&) {
-        return 0.0;
-    }
-}
-
-// The per-column truth `monoscan eval` scores against: the truth CSV, else one derived from
-// the mask; nullopt when the frame has neither.
-std::optional<pipeline::ColumnReference> frame_truth(const io::Dataset& d,
-                                                     const io::FrameRecord& f) {
-    if (const auto t = io::load_frame_truth(d, f))
-        return pipeline::ColumnReference{t->boundary_row, t->floor_range_m, t->thin};
-    if (const auto m = io::load_frame_mask(d, f))
-        return pipeline::reference_from_mask(*m, d.info.camera, d.info.range_max_m);
-    return std::nullopt;
 }
 
 // Scans of another dataset would be scored against the wrong frames without any error: the
@@ -98,7 +82,7 @@ std::vector<io::ReportMetric> metrics(const EvaluationResult& r) {
     const auto count = [](std::size_t n) { return static_cast<double>(n); };
     // PixelLaser 3.2-3.3 and Fig. 5: 4.24 px and 91.2 cm mean, 4.1 cm median (test set B); the
     // median boundary error is "far lower" than the mean, without a number.
-    return {
+    std::vector<io::ReportMetric> rows{
         {"frames", "frames scored", static_cast<double>(r.frames), 1, 0, "", "28 images"},
         {"columns", "rays scored for the boundary", count(r.boundary_px.count), 1, 0, "", "2107"},
         {"boundary_px_mean", "boundary error, mean", r.boundary_px.mean, 1, 2, "px", "4.24 px"},
@@ -114,6 +98,13 @@ std::vector<io::ReportMetric> metrics(const EvaluationResult& r) {
          "", ""},
         {"range_invalid", "beams with an invalid range", count(r.range_invalid), 1, 0, "", ""},
     };
+    // PixelLaser 3.1, Fig. 3: "over 90% recognition" of its patches on every test set.
+    if (r.patches > 0) {
+        rows.push_back({"patch_accuracy", "patch classification accuracy", r.patch_accuracy, 100, 1,
+                        "%", "> 90 %"});
+        rows.push_back({"patches", "patches scored", count(r.patches), 1, 0, "", ""});
+    }
+    return rows;
 }
 
 std::vector<io::ReportFigure> histograms(const EvaluationResult& r) {
@@ -219,9 +210,15 @@ ReportSummary write_report_impl(const ReportOptions& o, bool quiet) {
     if (!o.map.empty()) io::require_file(o.map);
 
     const CameraModel& cam = dataset.info.camera;
+    // With the model the scans were made with, the patch sample too (as `eval --model`).
+    std::unique_ptr<pipeline::PixelLaserScanner> scanner;
+    if (!o.model.empty())
+        scanner = make_scanner(io::load_pixellaser_model(o.model), o.model, dataset,
+                               scans.empty() ? 0 : static_cast<int>(scans.front().columns.size()));
+
     pipeline::EvaluationConfig config;  // as `monoscan eval` configures it
     config.range_max_m = dataset.info.range_max_m;
-    config.missed_row_px = missed_row(cam);
+    config.missed_row_px = pipeline::search_region_top(cam);
     pipeline::ScanEvaluator evaluator(config);
 
     // The frames in the viewer: at most max_frames, evenly spread from the first to the last.
@@ -237,17 +234,26 @@ ReportSummary write_report_impl(const ReportOptions& o, bool quiet) {
     for (std::size_t i = 0; i < n; ++i) {
         const auto& s = scans[i];
         const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
-        const auto truth = frame_truth(dataset, rec);
+        const pipeline::FrameTruth labels = io::load_frame_labels(dataset, rec);
+        const pipeline::ColumnReference* truth = labels.known ? &labels.columns : nullptr;
         std::string caption = std::to_string(s.columns.size()) + " beams, no ground truth";
+        cv::Mat bgr;
         if (truth) {
             const pipeline::FrameScanEval fe{
-                s.columns,           s.boundary,           {},         s.scan.ranges,
+                s.columns,           s.boundary,           s.raw_boundary, s.scan.ranges,
                 truth->boundary_row, truth->floor_range_m, truth->thin};
             try {
                 evaluator.add_frame(fe);
             } catch (const std::invalid_argument& e) {
                 throw Error(scans_path.string(), s.line,
                             "frame " + std::to_string(s.frame) + ": " + e.what());
+            }
+            if (scanner) {  // as eval --model: the frame scanned again, its patch sample scored
+                bgr = io::load_frame_image(dataset, rec);
+                scanner->scan(bgr, rec.stamp);
+                evaluator.add_patches(
+                    pipeline::score_frame_patches(*scanner, labels, cam.width, cam.height, s.frame)
+                        .outcomes);
             }
             pipeline::ScanEvaluator one(config);
             one.add_frame(fe);
@@ -260,7 +266,7 @@ ReportSummary write_report_impl(const ReportOptions& o, bool quiet) {
         }
         if (shown.count(i)) {
             const std::string image = "frames/" + io::frame_file_name(s.frame, ".jpg");
-            const cv::Mat bgr = io::load_frame_image(dataset, rec);
+            if (bgr.empty()) bgr = io::load_frame_image(dataset, rec);
             io::write_atomic_with(o.out / image, [&](const fs::path& tmp) {
                 if (!cv::imwrite(tmp.string(), bgr, {cv::IMWRITE_JPEG_QUALITY, 88}))
                     throw Error(tmp.string(), 0, "cannot write the JPEG");
@@ -294,9 +300,10 @@ ReportSummary write_report_impl(const ReportOptions& o, bool quiet) {
     add_error_groups(summary.result, c);
     c.trajectory = trajectory(o, dataset);
     c.notes = {
-        "The numbers are those of 'monoscan eval --json' on the same dataset and scans "
-        "(the same evaluator and settings). Patch accuracy is not shown: it needs the "
-        "patches file that only eval reads.",
+        std::string("The numbers are those of 'monoscan eval --json' on the same dataset and "
+                    "scans (the same evaluator and settings).") +
+            (scanner ? " Patch accuracy: eval --model's, with the same model."
+                     : " Patch accuracy needs the model (report --model, as eval --model)."),
         "The paper's figures are for its own images (test set B, 28 images); they are "
         "beside ours for scale, not as a like-for-like comparison."};
     summary.frames_shown = static_cast<int>(c.frames.size());

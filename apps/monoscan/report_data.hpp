@@ -16,6 +16,7 @@ struct ReportOptions {
     std::filesystem::path scans;    ///< folder with scans.jsonl
     std::filesystem::path slam;     ///< trajectory CSV (index,stamp,x,y,theta), or ""
     std::filesystem::path map;      ///< map_server YAML drawn under the trajectories, or ""
+    std::filesystem::path model;    ///< the scans' model: patch accuracy as eval --model; or ""
     std::filesystem::path out = "report";
     int max_frames = 200;  ///< frames in the viewer (evenly spread over the scanned ones)
 };

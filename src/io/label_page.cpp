@@ -16,7 +16,7 @@ body { font: 14px system-ui, sans-serif; margin: 0; display: flex; flex-directio
 #paint { cursor: crosshair; } #status { margin-left: 12px; color: #333; }
 </style></head><body>
 <div id="bar">
- <button id="tool-brush" class="on">brush (b)</button><button id="tool-fill">fill (f)</button>
+ <button id="tool-brush" class="on">brush (b)</button><button id="tool-fill">fill (f)</button><button id="suggest">suggest (g)</button>
  size <input id="size" type="range" min="1" max="60" value="12">
  tolerance <input id="tolerance" type="range" min="0" max="120" value="30">
  | <button id="label-floor" class="on">floor (1)</button><button id="label-obstacle">obstacle (2)</button>
@@ -112,13 +112,27 @@ $('undo').onclick = () => { if (undo.length) { mask = undo.pop(); redraw(); stat
 $('zoom-in').onclick = () => setZoom(zoom * 1.5);
 $('zoom-out').onclick = () => setZoom(zoom / 1.5);
 $('save').onclick = save;
+// The server's first guess (flood-fill floor, or the model's boundary) replaces the mask; undo
+// brings the painted one back.
+async function suggest() {
+  if (!mask) return;
+  const name = images[index].name;
+  const r = await fetch(q('/api/suggest/' + encodeURIComponent(name)));
+  if (!r.ok) { status('no suggestion: ' + (await r.text())); return; }
+  const b = new Uint8Array(await r.arrayBuffer());
+  if (b.length !== w * h) { status('no suggestion: it has the wrong size'); return; }
+  pushUndo(); mask = b; redraw();
+  document.body.dataset.suggested = name;
+  status('suggested by ' + r.headers.get('X-Suggestion') + ': correct it, then save');
+}
+$('suggest').onclick = suggest;
 $('wrap').addEventListener('wheel', (e) => {
   if (e.ctrlKey) { e.preventDefault(); setZoom(zoom * (e.deltaY < 0 ? 1.25 : 0.8)); }
 }, { passive: false });
 document.addEventListener('keydown', (e) => {
   if (e.ctrlKey && e.key === 'z') { $('undo').click(); e.preventDefault(); return; }
   const act = { b: () => setTool('brush'), f: () => setTool('fill'), 1: () => setLabel('floor'),
-    2: () => setLabel('obstacle'), 3: () => setLabel('unknown'), s: save,
+    2: () => setLabel('obstacle'), 3: () => setLabel('unknown'), s: save, g: suggest,
     '+': () => setZoom(zoom * 1.5), '-': () => setZoom(zoom / 1.5) }[e.key];
   if (act) { act(); e.preventDefault(); }
 });

@@ -139,4 +139,26 @@ void draw_start_end(cv::Mat& image, const mapping::GridGeometry& view, int scale
     cv::rectangle(image, box, end_bgr, cv::FILLED);
 }
 
+cv::Mat particle_step_picture(const MapPicture& base, const std::vector<Eigen::Vector2d>& track,
+                              const std::vector<Pose2>& particles,
+                              const std::vector<double>& weights, const std::optional<Pose2>& truth,
+                              const Pose2& estimate) {
+    MapPicture pic = base;
+    pic.image = base.image.clone();
+    draw_polyline(pic.image, pic.view, pic.scale, track, {200, 120, 0}, 1);
+    draw_particles(pic.image, pic.view, pic.scale, particles, weights);
+    if (truth) draw_pose(pic.image, pic.view, pic.scale, *truth, {255, 0, 0}, 0.2);
+    draw_pose(pic.image, pic.view, pic.scale, estimate, {255, 0, 255}, 0.2);
+    if (!track.empty())
+        draw_start_end(pic.image, pic.view, pic.scale, track.front(), {estimate.x, estimate.y},
+                       {0, 160, 0}, {255, 0, 255}, 4);
+    auto legend = map_legend_cells();
+    legend.insert(legend.end(), {{cv::Scalar(0, 255, 0), "particle, likeliest"},
+                                 {cv::Scalar(0, 0, 255), "particle, least likely"},
+                                 {cv::Scalar(255, 0, 0), "true pose"},
+                                 {cv::Scalar(255, 0, 255), "estimate (square: now)"},
+                                 {cv::Scalar(0, 160, 0), "start of the track"}});
+    return finish_map_picture(pic, legend);
+}
+
 }  // namespace monoscan::io

@@ -5,6 +5,7 @@
 // scale bar and a legend that cover nothing. Draw on `image` with io/map_render's functions,
 // passing `view` and `scale`; then finish_map_picture adds the band.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "core/pose2.hpp"
 #include "mapping/grid_geometry.hpp"
 #include "mapping/log_odds_update.hpp"
 
@@ -43,5 +45,13 @@ cv::Mat finish_map_picture(const MapPicture& picture,
 void draw_start_end(cv::Mat& image, const mapping::GridGeometry& view, int scale,
                     const Eigen::Vector2d& start, const Eigen::Vector2d& end,
                     const cv::Scalar& start_bgr, const cv::Scalar& end_bgr, int radius_px = 6);
+
+/// One particle-filter step over `base` (a copy is drawn on): the estimated track so far, the
+/// particles coloured by weight, the true pose when known and the estimate, the track's start
+/// and the estimate marked, finished with the legend of all of it.
+cv::Mat particle_step_picture(const MapPicture& base, const std::vector<Eigen::Vector2d>& track,
+                              const std::vector<Pose2>& particles,
+                              const std::vector<double>& weights, const std::optional<Pose2>& truth,
+                              const Pose2& estimate);
 
 }  // namespace monoscan::io

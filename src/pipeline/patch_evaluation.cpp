@@ -50,4 +50,20 @@ std::optional<bool> true_patch_label(const FrameTruth& truth, int x, int y, int 
     return static_cast<float>(y) + 0.5f * static_cast<float>(size) >= b;
 }
 
+FramePatchScores score_frame_patches(const PixelLaserScanner& scanner, const FrameTruth& truth,
+                                     int width, int height, int frame) {
+    FramePatchScores scores;
+    const int size = scanner.config().search.patch_size;
+    bool around_truth = false;
+    for (const auto& p : evaluation_patches(
+             truth, width, height, size, scanner.config().patches_per_group, frame, around_truth)) {
+        const auto label = true_patch_label(truth, p.x, p.y, size);
+        if (!label) continue;
+        const bool predicted = scanner.patch_traversable(p.x, p.y);
+        scores.outcomes.push_back({*label, predicted});
+        if (*label != predicted) scores.wrong.emplace_back(p.x, p.y, size, size);
+    }
+    return scores;
+}
+
 }  // namespace monoscan::pipeline

@@ -8,6 +8,9 @@
 #include <optional>
 #include <vector>
 
+#include <opencv2/core/types.hpp>
+
+#include "pipeline/evaluation.hpp"
 #include "pipeline/frame_truth.hpp"
 #include "pipeline/pixellaser.hpp"
 
@@ -24,5 +27,14 @@ std::vector<PatchSample> evaluation_patches(const FrameTruth& truth, int width, 
 /// known pixels; nullopt when fewer than half are known), else by the true boundary at the
 /// patch's centre column (traversable when the patch's centre lies at or below it).
 std::optional<bool> true_patch_label(const FrameTruth& truth, int x, int y, int size);
+
+/// One frame's scored patches: the sample of evaluation_patches with a known true label, each
+/// classified by `scanner`, which must just have scanned this frame (its floor references).
+struct FramePatchScores {
+    std::vector<PatchOutcome> outcomes;
+    std::vector<cv::Rect> wrong;  ///< the misclassified patches (image pixels), for overlays
+};
+FramePatchScores score_frame_patches(const PixelLaserScanner& scanner, const FrameTruth& truth,
+                                     int width, int height, int frame);
 
 }  // namespace monoscan::pipeline

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace monoscan::segment {
 
@@ -46,6 +47,25 @@ std::vector<float> boundary_from_probability(const cv::Mat& probability, float t
         }
     }
     return rows;
+}
+
+Mask mask_from_boundary(const std::vector<int>& columns, const std::vector<float>& rows, int width,
+                        int height) {
+    if (width <= 0 || height <= 0)
+        throw std::invalid_argument("mask_from_boundary: the image size must be positive");
+    if (columns.size() != rows.size())
+        throw std::invalid_argument("mask_from_boundary: columns and rows differ in length");
+    Mask mask(width, height, Mask::kUnknown);
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+        const int c = columns[i];
+        if (c < 0 || c >= width)
+            throw std::invalid_argument("mask_from_boundary: column " + std::to_string(c) +
+                                        " is outside the image");
+        if (std::isnan(rows[i])) continue;
+        for (int r = 0; r < height; ++r)
+            mask.at(r, c) = static_cast<float>(r) > rows[i] ? Mask::kTraversable : Mask::kObstacle;
+    }
+    return mask;
 }
 
 }  // namespace monoscan::segment

@@ -23,4 +23,12 @@ std::vector<float> boundary_from_mask(const Mask& mask);
 /// CV_32FC1; throws std::invalid_argument otherwise or when it is empty.
 std::vector<float> boundary_from_probability(const cv::Mat& probability, float threshold = 0.5f);
 
+/// The inverse of boundary_from_mask, for a scanner's boundary: in column columns[i] the pixels
+/// below rows[i] are traversable and the rest obstacle; a NaN row (no boundary found) leaves
+/// the column unknown, and so does every column not in `columns`. Rows may be fractional (a
+/// pixel counts as below when its row is greater). Throws std::invalid_argument on a bad size,
+/// columns and rows of different lengths, or a column outside the image.
+Mask mask_from_boundary(const std::vector<int>& columns, const std::vector<float>& rows, int width,
+                        int height);
+
 }  // namespace monoscan::segment

@@ -112,6 +112,11 @@ TEST_F(Report, UsageErrors) {
                                "' --out '" + (work_dir() / "labels").string() + "'");
     EXPECT_EQ(none.code, 1);
     EXPECT_NE(none.err.find("nothing*.jpg"), std::string::npos) << none.err;
+    const CmdResult model_alone =
+        run("label --images '" + (work_dir() / "nothing*.jpg").string() + "' --out '" +
+            (work_dir() / "labels").string() + "' --model m.yaml");
+    EXPECT_EQ(model_alone.code, 2);
+    EXPECT_NE(model_alone.err.find("--model needs --camera"), std::string::npos) << model_alone.err;
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // file, starts `monoscan label` on them, checks the server's refusals (no token, a wrong one,
 // a path outside the images being labelled, an oversized and a wrong-sized upload), then in the page fills
 // the floor, paints an obstacle stroke while zoomed in, undoes a stroke, saves, and finds the
-// mask on disk with the expected pixels and the dataset written beside it.
+// mask on disk with the expected pixels and the dataset written beside it; asks for the
+// flood-fill suggestion on the second image and undoes it.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -151,6 +152,17 @@ try {
   await page.waitForSelector('body[data-image="b.ppm"]', { timeout: 15000 });
   check.ok((await page.getAttribute('body', 'data-saved')) === 'a.ppm',
            'saved a.ppm, and the next image (b.ppm) is shown');
+
+  // The suggestion (flood-fill floor: the camera is given) on b.ppm, then undone.
+  await page.click('#suggest');
+  await page.waitForSelector('body[data-suggested="b.ppm"]', { timeout: 15000 });
+  const suggested = await page.evaluate(() => [mask[110 * w + 20], mask[20 * w + 20]]);
+  check.ok(suggested[0] === 255 && suggested[1] === 0,
+           `suggest: floor (20, 110) = ${suggested[0]}, wall (20, 20) = ${suggested[1]}`);
+  await page.click('#undo');
+  check.ok((await page.evaluate(() => mask[110 * w + 20])) === 128, 'undo takes the suggestion back');
+  check.ok((await fetch(`${base}/api/suggest/..%2Fcamera.yaml?token=${token}`)).status === 404,
+           'a suggestion for a path outside the images: 404');
   check.ok(errors.length === 0, 'no console error: ' + JSON.stringify(errors));
 
   // The mask on disk.

@@ -37,9 +37,11 @@ case "$test" in
     run train --dataset "$data" --frames 0:3 --out "$work/report/model.yaml"
     run scan --model "$work/report/model.yaml" --dataset "$data" --columns 16 \
       --out "$work/report/scans"
-    run eval --dataset "$data" --scans "$work/report/scans" --no-pictures \
+    run eval --dataset "$data" --scans "$work/report/scans" --model "$work/report/model.yaml" \
+      --no-pictures \
       --json "$work/report/metrics.json"
-    run report --dataset "$data" --scans "$work/report/scans" --out "$work/report/html"
+    run report --dataset "$data" --scans "$work/report/scans" --model "$work/report/model.yaml" \
+      --out "$work/report/html"
     shot=${MONOSCAN_SCREENSHOT:-$work/report/report.png}
     node "$work/node/report.test.mjs" "$work/report/html" "$work/report/metrics.json" "$shot"
     ;;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -89,6 +90,45 @@ TEST(BoundaryFromProbability, ThresholdAndBadInput) {
     EXPECT_EQ(boundary_from_probability(p, 0.7f)[1], 3.0f);
     EXPECT_THROW(boundary_from_probability(cv::Mat()), std::invalid_argument);
     EXPECT_THROW(boundary_from_probability(cv::Mat(2, 2, CV_8UC1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace monoscan::segment
+
+namespace monoscan::segment {
+namespace {
+
+TEST(MaskFromBoundary, InvertsBoundaryFromMaskOnRandomBoundaries) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> row(-1, 11);  // -1: no boundary (NaN)
+    const int width = 9, height = 12;
+    std::vector<int> columns;
+    std::vector<float> rows;
+    for (int c = 0; c < width; ++c) {
+        columns.push_back(c);
+        const int r = row(rng);
+        rows.push_back(r < 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(r));
+    }
+    const Mask mask = mask_from_boundary(columns, rows, width, height);
+    const std::vector<float> back = boundary_from_mask(mask);
+    for (int c = 0; c < width; ++c) {
+        if (std::isnan(rows[c])) {
+            EXPECT_TRUE(std::isnan(back[c])) << "column " << c;
+            EXPECT_EQ(mask.at(height - 1, c), Mask::kUnknown);
+        } else {
+            EXPECT_EQ(back[c], rows[c]) << "column " << c;
+        }
+    }
+}
+
+TEST(MaskFromBoundary, FractionalRowsColumnsLeftOutAndBadInput) {
+    const Mask mask = mask_from_boundary({1}, {2.5f}, 3, 5);
+    EXPECT_EQ(mask.at(2, 1), Mask::kObstacle);     // row 2 is above 2.5
+    EXPECT_EQ(mask.at(3, 1), Mask::kTraversable);  // row 3 is below it
+    EXPECT_EQ(mask.at(4, 0), Mask::kUnknown);      // column 0 has no beam
+    EXPECT_THROW((void)mask_from_boundary({3}, {1.0f}, 3, 5), std::invalid_argument);
+    EXPECT_THROW((void)mask_from_boundary({0, 1}, {1.0f}, 3, 5), std::invalid_argument);
+    EXPECT_THROW((void)mask_from_boundary({}, {}, 0, 5), std::invalid_argument);
 }
 
 }  // namespace
