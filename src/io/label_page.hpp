@@ -7,11 +7,13 @@
 //
 // The page talks to these routes, each with `?token=<token>`: GET /api/images (JSON list of
 // {name, width, height, labelled}), GET /api/image/<name> (PNG), GET /api/mask/<name> (raw
-// bytes, one label per pixel, row-major; 204 when none yet), PUT /api/mask/<name> (the same).
+// bytes, one label per pixel, row-major; 204 when none yet), PUT /api/mask/<name> (the same),
+// GET /api/suggest/<name> (the same bytes: a first mask to correct; X-Suggestion names how).
 //
 // Hooks for tests: buttons #tool-brush, #tool-fill, #label-floor, #label-obstacle,
-// #label-unknown, #undo, #zoom-in, #zoom-out, #save; the canvas #paint (image pixels, CSS size
-// = pixels x zoom); #status says what happened; body[data-image] names the image shown.
+// #label-unknown, #suggest, #undo, #zoom-in, #zoom-out, #save; the canvas #paint (image pixels,
+// CSS size = pixels x zoom); #status says what happened; body[data-image] names the image shown,
+// body[data-suggested] the last one a suggestion was applied to.
 
 #include <string>
 

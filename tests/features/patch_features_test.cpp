@@ -13,6 +13,7 @@
 
 #include "core/cpu_clones.hpp"
 #include "features/binomial_rows.hpp"
+#include "features/patch_features_reference.hpp"
 
 namespace monoscan::features {
 namespace {
