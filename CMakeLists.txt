@@ -31,6 +31,16 @@ find_package(TBB REQUIRED)                     # parallel loops (renderer, batch
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # k-d trees for the kNN classifier
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)      # SVM with probabilities (DCT classifier)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
+# libtorch (Debian libtorch-dev, CPU): the terrain autoencoder (Zeltner 3.2.2, docs/autoencoder.md).
+# Optional: without it the autoencoder module, its tests and `train --method autoencoder` are left out.
+option(MONOSCAN_WITH_TORCH "Build the libtorch autoencoder (src/autoencoder)" ON)
+if(MONOSCAN_WITH_TORCH)
+  find_package(Torch QUIET)
+  if(NOT Torch_FOUND)
+    message(STATUS "libtorch not found: MONOSCAN_WITH_TORCH turns itself off")
+    set(MONOSCAN_WITH_TORCH OFF)
+  endif()
+endif()
 
 # Modules, each using only modules above it. pipeline composes the algorithms and does no I/O;
 # io, after it, reads and writes every format, the models and metrics of pipeline included.
@@ -42,6 +52,9 @@ add_subdirectory(src/segment)
 add_subdirectory(src/scan)
 add_subdirectory(src/selfsup)  # labels from range sensors (Maier et al. IV-A, IV-D)
 add_subdirectory(src/cluster)  # unsupervised terrain clusters in a feature space (Zeltner)
+if(MONOSCAN_WITH_TORCH)
+  add_subdirectory(src/autoencoder)  # the convolutional autoencoder's features (libtorch)
+endif()
 add_subdirectory(src/mapping)
 add_subdirectory(src/localization)
 add_subdirectory(src/planning)

@@ -34,3 +34,9 @@ set_target_properties(monoscan_video PROPERTIES PREFIX "" OUTPUT_NAME monoscan_v
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 monoscan_set_warnings(monoscan_video)
 add_dependencies(monoscan monoscan_video)
+# train --method autoencoder (Zeltner 3.2.2); the network itself only with libtorch.
+target_sources(monoscan PRIVATE train_autoencoder.cpp)
+if(MONOSCAN_WITH_TORCH)
+  target_link_libraries(monoscan PRIVATE monoscan::autoencoder)
+  target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_TORCH=1)
+endif()

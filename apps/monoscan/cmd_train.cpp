@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/frame_labels.hpp"
 #include "jobs.hpp"
+#include "train_autoencoder.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -14,7 +15,8 @@ using pipeline::PixelLaserModel;
 
 TrainReport run_train(const TrainOptions& o, bool quiet) {
     if (o.method != "knn")
-        throw UsageError("--method '" + o.method + "' is not available (available: knn)");
+        throw UsageError("--method '" + o.method +
+                         "' is not available (available: knn, autoencoder)");
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const auto [first, last] =
         io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
@@ -71,7 +73,9 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder (frames with masks or truth)")
         ->required();
     cmd->add_option("--frames", o->frames, "frames A:B to train on (default: all)");
-    cmd->add_option("--method", o->method, "classifier: knn (PixelLaser's kNN ratio)")
+    cmd->add_option("--method", o->method,
+                    "classifier: knn (PixelLaser's kNN ratio) or autoencoder (Zeltner's "
+                    "unsupervised terrain features; --out is then a folder)")
         ->capture_default_str();
     cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
     cmd->add_option("--features", o->features,
@@ -148,7 +152,13 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback([o, &global, cmd] {
+    auto ae = std::make_shared<AutoencoderTrainOptions>();
+    add_autoencoder_train_options(cmd, *ae);
+    cmd->callback([o, ae, &global, cmd] {
+        if (o->method == "autoencoder") {
+            std::cout << run_train_autoencoder(*o, *ae, global.quiet) << "\n";
+            return;
+        }
         TrainOptions t = *o;
         if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
         const TrainReport r = run_train(t, global.quiet);

@@ -1,0 +1,231 @@
+// `monoscan train --method autoencoder` (Zeltner 3.2.2): prepared colour + depth frames of a
+// dataset -> a trained autoencoder in a model folder.
+
+#include "train_autoencoder.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/frame_data.hpp"
+#include "io/progress.hpp"
+
+#ifdef MONOSCAN_WITH_TORCH
+#include "autoencoder/autoencoder.hpp"
+#include "autoencoder/model_folder.hpp"
+#include "cluster/network_input.hpp"
+#endif
+
+namespace monoscan::cli {
+namespace fs = std::filesystem;
+
+void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& o) {
+    auto* g = train->add_option_group("autoencoder", "with --method autoencoder (Zeltner 3.2.2)");
+    g->add_option("--architecture", o.architecture,
+                  "default (stacks of 2, 3, 3, 3 convolutions with 8, 16, 32, 64 filters) or "
+                  "thesis (64, 64, 256, 512 filters: about 50x slower)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"default", "thesis"}));
+    g->add_option("--filters", o.filters, "filters of each of the four stacks, e.g. 16,16,32,64")
+        ->delimiter(',')
+        ->expected(4);
+    g->add_option("--epochs", o.epochs, "most epochs")
+        ->capture_default_str()
+        ->check(in_range(1, 100000));
+    g->add_option("--patience", o.patience,
+                  "stop after this many epochs without a lower held-out loss")
+        ->capture_default_str()
+        ->check(at_least(1));
+    g->add_option("--test-fraction", o.test_fraction, "share of the frames held out (thesis: 0.22)")
+        ->capture_default_str()
+        ->check(in_range(0.01, 0.9));
+    g->add_option("--crop", o.crop_px,
+                  "train on random square crops of this edge, a multiple of 16 (0 = whole frames)")
+        ->capture_default_str()
+        ->check(at_least(0));
+    g->add_option("--crops-per-frame", o.crops_per_frame, "crops of each training frame per epoch")
+        ->capture_default_str()
+        ->check(at_least(1));
+    g->add_option("--batch", o.batch_size, "crops per AdaDelta step")
+        ->capture_default_str()
+        ->check(in_range(1, 256));
+    g->add_option("--dropout", o.dropout, "input dropout probability (thesis: 0.5)")
+        ->capture_default_str()
+        ->check(in_range(0.0, 0.95));
+    g->add_option("--depth-weight", o.depth_weight, "weight of the depth error (thesis: 10)")
+        ->capture_default_str()
+        ->check(greater_than(0));
+    g->add_option("--learning-rate", o.learning_rate, "AdaDelta's step scale")
+        ->capture_default_str()
+        ->check(greater_than(0));
+}
+
+#ifndef MONOSCAN_WITH_TORCH
+
+std::string run_train_autoencoder(const TrainOptions&, const AutoencoderTrainOptions&, bool) {
+    throw UsageError(
+        "--method autoencoder needs libtorch; this monoscan was built without it "
+        "(MONOSCAN_WITH_TORCH)");
+}
+
+#else
+
+namespace {
+
+struct AeSetup {
+    autoencoder::Architecture architecture;
+    autoencoder::TrainingConfig training;
+};
+
+AeSetup ae_setup_from(const TrainOptions& common, const AutoencoderTrainOptions& o, int channels) {
+    AeSetup s;
+    s.architecture = o.architecture == "thesis" ? autoencoder::Architecture::thesis(channels)
+                                                : autoencoder::Architecture{};
+    s.architecture.channels = channels;
+    if (!o.filters.empty()) s.architecture.filters = o.filters;
+    autoencoder::TrainingConfig& t = s.training;
+    t.max_epochs = o.epochs;
+    t.patience = o.patience;
+    t.test_fraction = o.test_fraction;
+    t.crop_px = o.crop_px;
+    t.crops_per_frame = o.crops_per_frame;
+    t.batch_size = o.batch_size;
+    t.input_dropout = o.dropout;
+    t.depth_weight = o.depth_weight;
+    t.learning_rate = o.learning_rate;
+    t.seed = common.seed;
+    try {
+        s.architecture.validate();
+        t.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    if (t.crop_px % s.architecture.train_multiple_px() != 0) {
+        throw UsageError("--crop must be a multiple of " +
+                         std::to_string(s.architecture.train_multiple_px()) + ", got " +
+                         std::to_string(t.crop_px));
+    }
+    return s;
+}
+
+/// The frame prepared as the thesis's network input: colour and depth in millimetres scaled to
+/// [0, 1] (Zeltner 3.2.2). The dataset format has no infrared image yet: 4 channels.
+cv::Mat ae_prepared_frame(const io::Dataset& ds, const io::FrameRecord& rec) {
+    cluster::RgbdIrImages images;
+    images.colour = io::load_frame_image(ds, rec);
+    const std::optional<cv::Mat> depth = io::load_frame_depth(ds, rec);
+    if (!depth) {
+        throw Error((ds.root / "frames.csv").string(), rec.index + 2,
+                    "frame " + std::to_string(rec.index) +
+                        " has no depth image (the autoencoder trains on colour + depth)");
+    }
+    depth->convertTo(images.depth_mm, CV_16U, ds.info.depth_scale_m * 1000.0);
+    return cluster::prepare_network_input(images);
+}
+
+std::string ae_fixed(double v, int digits) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", digits, v);
+    return text;
+}
+
+}  // namespace
+
+std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderTrainOptions& o,
+                                  bool quiet) {
+    constexpr int kChannels = 4;  // colour + depth; infrared when the dataset gains it
+    const AeSetup s = ae_setup_from(common, o, kChannels);
+    const io::Dataset ds = io::read_dataset(common.dataset);
+    const auto [first, last] =
+        io::parse_frame_range(common.frames, static_cast<int>(ds.frames.size()));
+    if (last - first < 2) {
+        throw Error((ds.root / "frames.csv").string(), 0,
+                    "the autoencoder needs at least 2 frames (one is held out), got " +
+                        std::to_string(last - first));
+    }
+    const int cam_min = std::min(ds.info.camera.width, ds.info.camera.height);
+    if (cam_min < s.architecture.train_multiple_px()) {
+        throw Error((ds.root / "dataset.yaml").string(), 0,
+                    "images of " + std::to_string(cam_min) + " px are smaller than the network's " +
+                        std::to_string(s.architecture.train_multiple_px()) + " px");
+    }
+
+    std::vector<cv::Mat> frames;
+    {
+        io::Progress progress("load frames", static_cast<std::size_t>(last - first), quiet);
+        for (int i = first; i < last; ++i) {
+            frames.push_back(ae_prepared_frame(ds, ds.frames[static_cast<std::size_t>(i)]));
+            progress.tick();
+        }
+    }
+    io::Progress progress("train autoencoder (epochs)", static_cast<std::size_t>(o.epochs), quiet);
+    autoencoder::TrainResult r =
+        autoencoder::train(frames, s.architecture, s.training,
+                           [&progress](const autoencoder::EpochReport&) { progress.tick(); });
+    progress.finish();
+
+    std::ostringstream curve, errors;
+    curve << "epoch,train_loss,test_loss,best\n";
+    for (const auto& e : r.epochs)
+        curve << e.epoch << ',' << e.train_loss << ',' << e.test_loss << ',' << (e.best ? 1 : 0)
+              << '\n';
+    // Zeltner Fig. 4.4: the reconstruction error of every held-out frame, per channel.
+    errors << "frame,rmse_blue,rmse_green,rmse_red,rmse_depth,half_sse_colour,half_sse_depth\n";
+    std::vector<double> depth_rmse, colour_rmse;
+    for (const int i : r.test_frames) {
+        const autoencoder::ChannelErrors e =
+            autoencoder::reconstruction_errors(r.network, frames[static_cast<std::size_t>(i)]);
+        errors << first + i << ',' << e.rmse[0] << ',' << e.rmse[1] << ',' << e.rmse[2] << ','
+               << e.rmse[3] << ',' << e.half_sse[0] + e.half_sse[1] + e.half_sse[2] << ','
+               << e.half_sse[3] << '\n';
+        colour_rmse.push_back((e.rmse[0] + e.rmse[1] + e.rmse[2]) / 3.0);
+        depth_rmse.push_back(e.rmse[3]);
+    }
+
+    autoencoder::ModelInfo info;
+    info.architecture = s.architecture;
+    info.training = s.training;
+    fs::path folder = fs::absolute(common.dataset).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();
+    info.dataset = folder.filename().string();  // no path of this machine in the model
+    info.frames = std::to_string(first) + ":" + std::to_string(last);
+    info.train_frames = static_cast<int>(r.train_frames.size());
+    info.test_frames = static_cast<int>(r.test_frames.size());
+    info.epochs_run = static_cast<int>(r.epochs.size());
+    info.best_epoch = r.best_epoch;
+    info.best_test_loss = r.epochs[static_cast<std::size_t>(r.best_epoch - 1)].test_loss;
+    info.seconds = r.seconds;
+    io::AtomicFileSet files;
+    files.add(common.out / autoencoder::kWeightsFileName,
+              [&r](const fs::path& tmp) { autoencoder::save_weights(r.network, tmp); });
+    files.add_text(common.out / "training.csv", curve.str());
+    files.add_text(common.out / "held_out_errors.csv", errors.str());
+    files.add_text(common.out / autoencoder::kModelFileName, autoencoder::model_yaml(info));
+    files.commit();
+
+    auto mean = [](const std::vector<double>& v) {
+        double s = 0.0;
+        for (const double x : v) s += x;
+        return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+    };
+    return "trained the autoencoder on " + std::to_string(r.train_frames.size()) + " frames (" +
+           std::to_string(r.test_frames.size()) + " held out) in " + ae_fixed(r.seconds, 1) +
+           " s: best epoch " + std::to_string(r.best_epoch) + " of " +
+           std::to_string(r.epochs.size()) + ", held-out loss " + ae_fixed(info.best_test_loss, 5) +
+           " (untrained " + ae_fixed(r.initial_test_loss, 5) + "), held-out RMSE colour " +
+           ae_fixed(mean(colour_rmse), 4) + " depth " + ae_fixed(mean(depth_rmse), 4) + " -> " +
+           common.out.string();
+}
+
+#endif
+
+}  // namespace monoscan::cli

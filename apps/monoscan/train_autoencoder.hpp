@@ -1,0 +1,35 @@
+#pragma once
+// `monoscan train --method autoencoder`: the thesis's convolutional autoencoder (Zeltner 3.2.2,
+// docs/autoencoder.md), trained unsupervised on a dataset's colour and depth frames into a
+// model folder. The options are always there; the training needs MONOSCAN_WITH_TORCH.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "jobs.hpp"
+
+namespace monoscan::cli {
+
+struct AutoencoderTrainOptions {
+    std::string architecture = "default";  ///< default (8, 16, 32, 64 filters) or thesis
+    std::vector<int> filters;              ///< one count per stack; overrides the architecture's
+    int epochs = 40;
+    int patience = 5;
+    double test_fraction = 0.22;
+    int crop_px = 96;
+    int crops_per_frame = 4;
+    int batch_size = 4;
+    double dropout = 0.5;
+    double depth_weight = 10.0;
+    double learning_rate = 1.0;
+};
+
+/// Adds the autoencoder's options to `train` as their own group.
+void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& options);
+/// Trains and writes <out>/model.yaml, autoencoder.pt, training.csv and held_out_errors.csv;
+/// returns the line to print. Throws UsageError without libtorch or on bad settings.
+std::string run_train_autoencoder(const TrainOptions& common,
+                                  const AutoencoderTrainOptions& options, bool quiet);
+
+}  // namespace monoscan::cli
