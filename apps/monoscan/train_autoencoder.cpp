@@ -4,6 +4,7 @@
 #include "train_autoencoder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -212,6 +213,18 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
     files.add_text(common.out / autoencoder::kModelFileName, autoencoder::model_yaml(info));
     files.commit();
 
+    // The encoder's forward pass on one whole frame (the median of three), the figure the
+    // issue's 100 ms target is about; training ran on one thread, and so does this.
+    std::vector<double> encode_ms;
+    for (int k = 0; k < 3; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const cluster::FeatureMap map = r.network.encode(frames[0]);
+        encode_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        if (map.empty()) throw Error(common.out.string(), 0, "the encoder gave no features");
+    }
+    std::sort(encode_ms.begin(), encode_ms.end());
     auto mean = [](const std::vector<double>& v) {
         double s = 0.0;
         for (const double x : v) s += x;
@@ -222,8 +235,9 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
            " s: best epoch " + std::to_string(r.best_epoch) + " of " +
            std::to_string(r.epochs.size()) + ", held-out loss " + ae_fixed(info.best_test_loss, 5) +
            " (untrained " + ae_fixed(r.initial_test_loss, 5) + "), held-out RMSE colour " +
-           ae_fixed(mean(colour_rmse), 4) + " depth " + ae_fixed(mean(depth_rmse), 4) + " -> " +
-           common.out.string();
+           ae_fixed(mean(colour_rmse), 4) + " depth " + ae_fixed(mean(depth_rmse), 4) +
+           "; encoder " + ae_fixed(encode_ms[1], 1) + " ms per " + std::to_string(frames[0].cols) +
+           "x" + std::to_string(frames[0].rows) + " frame on one thread -> " + common.out.string();
 }
 
 #endif
