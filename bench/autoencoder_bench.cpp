@@ -10,6 +10,8 @@
 #include "floor.hpp"
 #include "ratio_reporter.hpp"
 
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 #include "autoencoder/autoencoder.hpp"
@@ -66,6 +68,23 @@ void BM_Autoencoder_Reconstruct_Default_640x480(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Autoencoder_Reconstruct_Default_640x480)->Unit(benchmark::kMillisecond);
+
+// One epoch of training on two 96x96 crops of the frame, one held out: 4 crops of the
+// training crop in one AdaDelta step of batch 4, and the held-out crop's loss.
+void BM_Autoencoder_TrainEpoch_4Crops96(benchmark::State& state) {
+    const cv::Mat& frame = lab_frame();
+    const std::vector<cv::Mat> crops{frame(cv::Rect(0, 288, 96, 96)).clone(),
+                                     frame(cv::Rect(320, 288, 96, 96)).clone()};
+    autoencoder::TrainingConfig config;
+    config.max_epochs = 1;
+    config.test_fraction = 0.5;
+    for (auto _ : state) {
+        const autoencoder::TrainResult r =
+            autoencoder::train(crops, autoencoder::Architecture{}, config);
+        benchmark::DoNotOptimize(r.best_epoch);
+    }
+}
+BENCHMARK(BM_Autoencoder_TrainEpoch_4Crops96)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

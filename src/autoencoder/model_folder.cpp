@@ -51,6 +51,7 @@ std::string model_yaml(const ModelInfo& info) {
     const Architecture& a = info.architecture;
     const TrainingConfig& t = info.training;
     YAML::Emitter out;
+    out.SetDoublePrecision(8);
     out << YAML::BeginMap;
     out << YAML::Key << "method" << YAML::Value << "autoencoder";
     out << YAML::Key << "format" << YAML::Value << 1;

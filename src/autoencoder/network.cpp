@@ -12,8 +12,8 @@
 #include <ATen/TensorOperators.h>
 #include <ATen/core/Tensor.h>
 #include <ATen/ops/conv2d.h>
-#include <ATen/ops/conv_transpose2d.h>
 #include <ATen/ops/empty.h>
+#include <ATen/ops/flip.h>
 #include <ATen/ops/max_pool2d.h>
 #include <ATen/ops/max_pool2d_with_indices.h>
 #include <ATen/ops/max_unpool2d.h>
@@ -145,7 +145,12 @@ at::Tensor ConvAutoencoder::Impl::forward(const at::Tensor& input) const {
         if (indices[s].defined()) x = at::max_unpool2d(x, indices[s], sizes[s]);
         const auto& stack = stacks[s];
         for (std::size_t k = stack.size(); k-- > 0;) {
-            x = at::conv_transpose2d(x, stack[k].weight, stack[k].decoder_bias, {1, 1}, {1, 1});
+            // The transposed 3x3 convolution (stride 1, padding 1) is the convolution with the
+            // same filters flipped and their in/out roles swapped; written so, because
+            // libtorch's CPU conv_transpose2d is 20x slower than its conv2d here.
+            const at::Tensor& w = stack[k].weight;
+            x = at::conv2d(x, w.flip({2, 3}).transpose(0, 1), stack[k].decoder_bias, {1, 1},
+                           {1, 1});
             // The last layer is linear: our choice (the thesis does not say), so the output
             // can reach 0 exactly and is not clipped below it by a dead ReLU.
             if (s != 0 || k != 0) x = at::relu(x);
