@@ -36,9 +36,13 @@ void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& o) 
                   "thesis (64, 64, 256, 512 filters: about 50x slower)")
         ->capture_default_str()
         ->check(CLI::IsMember({"default", "thesis"}));
-    g->add_option("--filters", o.filters, "filters of each of the four stacks, e.g. 16,16,32,64")
-        ->delimiter(',')
-        ->expected(4);
+    g->add_option("--filters", o.filters, "filters of each stack, e.g. 16,16,32,64")
+        ->delimiter(',');
+    g->add_option("--convs", o.convs,
+                  "convolutions in each stack, e.g. 1,1,1,1 (default: 2,3,3,3, the thesis's)")
+        ->delimiter(',');
+    g->add_flag("--no-pool-last", o.no_pool_last,
+                "no pooling after the last stack: the decoder starts from the features");
     g->add_option("--epochs", o.epochs, "most epochs")
         ->capture_default_str()
         ->check(in_range(1, 100000));
@@ -93,6 +97,8 @@ AeSetup ae_setup_from(const TrainOptions& common, const AutoencoderTrainOptions&
                                                 : autoencoder::Architecture{};
     s.architecture.channels = channels;
     if (!o.filters.empty()) s.architecture.filters = o.filters;
+    if (!o.convs.empty()) s.architecture.convs_per_stack = o.convs;
+    if (o.no_pool_last) s.architecture.pool_last_stack = false;
     autoencoder::TrainingConfig& t = s.training;
     t.max_epochs = o.epochs;
     t.patience = o.patience;
@@ -180,16 +186,21 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
         curve << e.epoch << ',' << e.train_loss << ',' << e.test_loss << ',' << (e.best ? 1 : 0)
               << '\n';
     // Zeltner Fig. 4.4: the reconstruction error of every held-out frame, per channel.
-    errors << "frame,rmse_blue,rmse_green,rmse_red,rmse_depth,half_sse_colour,half_sse_depth\n";
-    std::vector<double> depth_rmse, colour_rmse;
+    // std_*: the input's standard deviation, the RMSE of the best constant output.
+    errors << "frame,rmse_blue,rmse_green,rmse_red,rmse_depth,half_sse_colour,half_sse_depth,"
+              "std_blue,std_green,std_red,std_depth\n";
+    std::vector<double> depth_rmse, colour_rmse, depth_sd, colour_sd;
     for (const int i : r.test_frames) {
         const autoencoder::ChannelErrors e =
             autoencoder::reconstruction_errors(r.network, frames[static_cast<std::size_t>(i)]);
         errors << first + i << ',' << e.rmse[0] << ',' << e.rmse[1] << ',' << e.rmse[2] << ','
                << e.rmse[3] << ',' << e.half_sse[0] + e.half_sse[1] + e.half_sse[2] << ','
-               << e.half_sse[3] << '\n';
+               << e.half_sse[3] << ',' << e.stddev[0] << ',' << e.stddev[1] << ',' << e.stddev[2]
+               << ',' << e.stddev[3] << '\n';
         colour_rmse.push_back((e.rmse[0] + e.rmse[1] + e.rmse[2]) / 3.0);
         depth_rmse.push_back(e.rmse[3]);
+        colour_sd.push_back((e.stddev[0] + e.stddev[1] + e.stddev[2]) / 3.0);
+        depth_sd.push_back(e.stddev[3]);
     }
 
     autoencoder::ModelInfo info;
@@ -236,8 +247,10 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
            std::to_string(r.epochs.size()) + ", held-out loss " + ae_fixed(info.best_test_loss, 5) +
            " (untrained " + ae_fixed(r.initial_test_loss, 5) + "), held-out RMSE colour " +
            ae_fixed(mean(colour_rmse), 4) + " depth " + ae_fixed(mean(depth_rmse), 4) +
-           "; encoder " + ae_fixed(encode_ms[1], 1) + " ms per " + std::to_string(frames[0].cols) +
-           "x" + std::to_string(frames[0].rows) + " frame on one thread -> " + common.out.string();
+           " (a constant output: colour " + ae_fixed(mean(colour_sd), 4) + " depth " +
+           ae_fixed(mean(depth_sd), 4) + "); encoder " + ae_fixed(encode_ms[1], 1) + " ms per " +
+           std::to_string(frames[0].cols) + "x" + std::to_string(frames[0].rows) +
+           " frame on one thread -> " + common.out.string();
 }
 
 #endif

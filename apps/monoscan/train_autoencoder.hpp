@@ -4,6 +4,7 @@
 // model folder. The options are always there; the training needs MONOSCAN_WITH_TORCH.
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,8 @@ namespace monoscan::cli {
 struct AutoencoderTrainOptions {
     std::string architecture = "default";  ///< default (8, 16, 32, 64 filters) or thesis
     std::vector<int> filters;              ///< one count per stack; overrides the architecture's
+    std::vector<int> convs;                ///< convolutions per stack; overrides the architecture's
+    bool no_pool_last = false;             ///< drop the last stack's pooling (Architecture)
     int epochs = 40;
     int patience = 5;
     double test_fraction = 0.22;

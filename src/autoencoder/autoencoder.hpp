@@ -122,6 +122,9 @@ struct EpochReport {
 struct ChannelErrors {
     std::vector<double> rmse;      ///< root mean square error per channel, values in [0, 1]
     std::vector<double> half_sse;  ///< caffe's Euclidean loss per channel: 1/2 sum of squares
+    /// Standard deviation of each input channel: the RMSE of the best constant output, the
+    /// baseline a network that learned nothing but the mean reaches.
+    std::vector<double> stddev;
 };
 [[nodiscard]] ChannelErrors reconstruction_errors(const ConvAutoencoder& network,
                                                   const cv::Mat& prepared);

@@ -254,6 +254,9 @@ ChannelErrors reconstruction_errors(const ConvAutoencoder& network, const cv::Ma
         const double norm = cv::norm(a[c], b[c], cv::NORM_L2);
         e.rmse.push_back(norm / std::sqrt(n));
         e.half_sse.push_back(0.5 * norm * norm);  // caffe's EuclideanLoss of one image
+        cv::Scalar mean, sd;
+        cv::meanStdDev(a[c], mean, sd);
+        e.stddev.push_back(sd[0]);
     }
     return e;
 }

@@ -88,3 +88,13 @@ target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FI
 add_dependencies(test_apps_catalogue monoscan)
 monoscan_set_warnings(test_apps_catalogue)
 monoscan_register_tests(test_apps_catalogue SHARDS 4)
+
+# `monoscan train --method autoencoder` end to end (docs/autoencoder.md); without libtorch it
+# checks the refusal.
+add_executable(test_apps_autoencoder autoencoder_cli_test.cpp)
+target_link_libraries(test_apps_autoencoder PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_autoencoder PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
+    MONOSCAN_CLI_WITH_TORCH=$<BOOL:${MONOSCAN_WITH_TORCH}>)
+add_dependencies(test_apps_autoencoder monoscan)
+monoscan_set_warnings(test_apps_autoencoder)
+monoscan_register_tests(test_apps_autoencoder)

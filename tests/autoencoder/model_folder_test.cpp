@@ -10,7 +10,6 @@
 #include "autoencoder/autoencoder.hpp"
 #include "autoencoder/model_folder.hpp"
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 #include "tiny.hpp"
 
 namespace monoscan::autoencoder {
@@ -30,12 +29,14 @@ class ModelFolder : public ::testing::Test {
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    /// Writes a model folder the way `train --method autoencoder` does.
+    static void write(const fs::path& file, const std::string& text) {
+        std::ofstream(file, std::ios::binary) << text;
+    }
+    /// Writes a model folder as `train --method autoencoder` does (it does so atomically).
     void save(const ConvAutoencoder& net, const ModelInfo& info) const {
-        io::AtomicFileSet files;
-        files.add_text(dir_ / kModelFileName, model_yaml(info));
-        files.add(dir_ / kWeightsFileName, [&net](const fs::path& tmp) { save_weights(net, tmp); });
-        files.commit();
+        fs::create_directories(dir_);
+        write(dir_ / kModelFileName, model_yaml(info));
+        save_weights(net, dir_ / kWeightsFileName);
     }
     static std::string error_of(const fs::path& dir) {
         try {
@@ -93,7 +94,7 @@ TEST_F(ModelFolder, MissingOrBadFilesAreRefusedNamingTheFile) {
     EXPECT_NE(missing.find("autoencoder.pt"), std::string::npos) << missing;
     EXPECT_NE(missing.find("no such weights file"), std::string::npos) << missing;
 
-    io::write_file_atomic(dir_ / kWeightsFileName, "not a torch archive\n");
+    write(dir_ / kWeightsFileName, "not a torch archive\n");
     const std::string garbage = error_of(dir_);
     EXPECT_NE(garbage.find("autoencoder.pt: not a torch weights file"), std::string::npos)
         << garbage;
@@ -104,12 +105,12 @@ TEST_F(ModelFolder, MissingOrBadFilesAreRefusedNamingTheFile) {
     Architecture other = tiny_architecture();
     other.filters = {4, 4, 6, 7};
     info.architecture = other;
-    io::write_file_atomic(dir_ / kModelFileName, model_yaml(info));
+    write(dir_ / kModelFileName, model_yaml(info));
     EXPECT_NE(error_of(dir_).find("architecture"), std::string::npos) << error_of(dir_);
 
-    io::write_file_atomic(dir_ / kModelFileName, "method: knn\n");
+    write(dir_ / kModelFileName, "method: knn\n");
     EXPECT_NE(error_of(dir_).find("not autoencoder"), std::string::npos) << error_of(dir_);
-    io::write_file_atomic(dir_ / kModelFileName, "method: autoencoder\nchannels: 3\n");
+    write(dir_ / kModelFileName, "method: autoencoder\nchannels: 3\n");
     EXPECT_NE(error_of(dir_).find("model.yaml"), std::string::npos) << error_of(dir_);
 }
 
