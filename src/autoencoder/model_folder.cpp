@@ -1,3 +1,5 @@
+// model.yaml and the torch weights archive of a model folder (model_folder.hpp).
+
 #include "autoencoder/model_folder.hpp"
 
 #include <cstddef>

@@ -1,3 +1,5 @@
+// The network of autoencoder.hpp: its tensors, the encoder and the tied decoder (Zeltner 3.2.2).
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -147,7 +149,8 @@ at::Tensor ConvAutoencoder::Impl::forward(const at::Tensor& input) const {
         for (std::size_t k = stack.size(); k-- > 0;) {
             // The transposed 3x3 convolution (stride 1, padding 1) is the convolution with the
             // same filters flipped and their in/out roles swapped; written so, because
-            // libtorch's CPU conv_transpose2d is 20x slower than its conv2d here.
+            // libtorch's CPU conv_transpose2d made the full pass about 10x slower
+            // (docs/autoencoder.md).
             const at::Tensor& w = stack[k].weight;
             x = at::conv2d(x, w.flip({2, 3}).transpose(0, 1), stack[k].decoder_bias, {1, 1},
                            {1, 1});

@@ -19,6 +19,7 @@
 #include <ATen/core/Tensor.h>
 #include <ATen/ops/cat.h>
 #include <ATen/ops/dropout.h>
+#include <ATen/ops/from_blob.h>
 #include <ATen/ops/ones.h>
 #include <ATen/ops/zeros_like.h>
 #include <c10/core/GradMode.h>
@@ -85,6 +86,7 @@ class AdaDelta {
 };
 
 void check_frames(const std::vector<cv::Mat>& frames, const Architecture& arch) {
+    const int multiple = arch.train_multiple_px();
     if (frames.size() < 2) {
         throw std::invalid_argument("training needs at least 2 frames (one is held out), got " +
                                     std::to_string(frames.size()));
@@ -97,6 +99,16 @@ void check_frames(const std::vector<cv::Mat>& frames, const Architecture& arch) 
                                         std::to_string(f.depth()) + "; the network takes " +
                                         std::to_string(arch.channels) + " float channels");
         }
+        if (f.rows < multiple || f.cols < multiple) {
+            throw std::invalid_argument("frame " + std::to_string(i) + " is " +
+                                        std::to_string(f.cols) + "x" + std::to_string(f.rows) +
+                                        ", smaller than the network's " + std::to_string(multiple) +
+                                        "x" + std::to_string(multiple));
+        }
+        if (!f.isContinuous()) {
+            throw std::invalid_argument("frame " + std::to_string(i) +
+                                        " is not continuous in memory (clone the view)");
+        }
         if (f.size() != frames[0].size()) {
             throw std::invalid_argument("frame " + std::to_string(i) + " is " +
                                         std::to_string(f.cols) + "x" + std::to_string(f.rows) +
@@ -106,12 +118,27 @@ void check_frames(const std::vector<cv::Mat>& frames, const Architecture& arch) 
     }
 }
 
+/// The frame's top-left part with sides a multiple of `multiple`, as a [1, C, H, W] view of the
+/// frame's own memory (no copy: 400 frames of 640x480x4 floats are 2 GB already). Crops and
+/// batches made from it are copies; the frames outlive training.
+at::Tensor view_of(const cv::Mat& frame, int multiple) {
+    CV_Assert(frame.isContinuous() && frame.depth() == CV_32F);  // checked by check_frames
+    const at::Tensor hwc = at::from_blob(const_cast<float*>(frame.ptr<float>()),
+                                         {frame.rows, frame.cols, frame.channels()}, at::kFloat);
+    return hwc.narrow(0, 0, frame.rows / multiple * multiple)
+        .narrow(1, 0, frame.cols / multiple * multiple)
+        .permute({2, 0, 1})
+        .unsqueeze(0);
+}
+
 double test_loss(const ConvAutoencoder::Impl& net, const std::vector<at::Tensor>& inputs,
                  const at::Tensor& weights) {
     const c10::NoGradGuard no_grad;
     double sum = 0.0;
-    for (const at::Tensor& x : inputs)
+    for (const at::Tensor& view : inputs) {
+        const at::Tensor x = view.contiguous();  // one frame at a time, in the usual layout
         sum += weighted_loss(net.forward(x), x, weights).item<double>();
+    }
     return sum / static_cast<double>(inputs.size());
 }
 
@@ -149,10 +176,8 @@ TrainResult train(const std::vector<cv::Mat>& frames, const Architecture& archit
     std::sort(result.train_frames.begin(), result.train_frames.end());
 
     std::vector<at::Tensor> train_inputs, test_inputs;
-    for (const int i : result.train_frames)
-        train_inputs.push_back(net.to_tensor(frames[i], multiple));
-    for (const int i : result.test_frames)
-        test_inputs.push_back(net.to_tensor(frames[i], multiple));
+    for (const int i : result.train_frames) train_inputs.push_back(view_of(frames[i], multiple));
+    for (const int i : result.test_frames) test_inputs.push_back(view_of(frames[i], multiple));
     const auto rows = static_cast<int>(train_inputs[0].size(2));
     const auto cols = static_cast<int>(train_inputs[0].size(3));
     const int crop_h = config.crop_px == 0 ? rows : std::min(config.crop_px, rows);
