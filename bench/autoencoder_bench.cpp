@@ -38,7 +38,6 @@ const cv::Mat& lab_frame() {
 
 void encode(benchmark::State& state, const autoencoder::Architecture& arch) {
     autoencoder::set_threads(1);
-    cv::setNumThreads(1);
     const cv::Mat& frame = lab_frame();
     const autoencoder::ConvAutoencoder net(arch, 1);
     for (auto _ : state) {

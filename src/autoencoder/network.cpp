@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -16,7 +17,6 @@
 #include <ATen/ops/conv2d.h>
 #include <ATen/ops/empty.h>
 #include <ATen/ops/flip.h>
-#include <ATen/ops/max_pool2d.h>
 #include <ATen/ops/max_pool2d_with_indices.h>
 #include <ATen/ops/max_unpool2d.h>
 #include <ATen/ops/randn.h>
@@ -120,7 +120,8 @@ at::Tensor ConvAutoencoder::Impl::encode(const at::Tensor& input) const {
         for (const Layer& l : stacks[s])
             x = at::relu(at::conv2d(x, l.weight, l.bias, {1, 1}, {1, 1}));
         // Zeltner 4.1.3: the features are conv4_3 after ReLU, before the last pooling.
-        if (s + 1 < stacks.size()) x = at::max_pool2d(x, {2, 2}, {2, 2});
+        // The same pooling as training's forward pass (its indices unused here).
+        if (s + 1 < stacks.size()) x = std::get<0>(at::max_pool2d_with_indices(x, {2, 2}, {2, 2}));
     }
     return x;
 }
