@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <opencv2/imgproc.hpp>
+
 namespace monoscan::classify {
 
 PatchGrid PatchGrid::over(int width, int height, int patch_px, int stride_px) {
