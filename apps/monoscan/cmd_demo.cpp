@@ -70,6 +70,7 @@ void run_demo(const DemoOptions& o, bool quiet) {
         fo.dataset = train;
         const pipeline::FeatureStudy study = run_feature_study(fo, quiet);
         to.augment_gain = study.augment_gain;
+        to.lightmap_strength = study.lightmap_strength;
         to.features = suggested_features(study);
         if (to.features.empty()) to.features = "paper";
         if (!study.search.empty()) {

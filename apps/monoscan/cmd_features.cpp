@@ -13,6 +13,7 @@
 #include "io/progress.hpp"
 #include "io/text.hpp"
 #include "jobs.hpp"
+#include "pipeline/illumination.hpp"
 
 namespace monoscan::cli {
 
@@ -45,6 +46,10 @@ std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet) {
     so.frames = std::to_string(a) + ":" + std::to_string(mid);
     so.test_frames = std::to_string(mid) + ":" + std::to_string(end);
     so.hsv_smoothing = t.hsv_smoothing;
+    if (cmd.count("--lightmap") > 0) {  // the study runs on the frames as they will be trained
+        so.lightmap_strength = 0.0;
+        so.given_lightmap = t.lightmap_strength;
+    }
     so.seed = t.seed;
     const pipeline::FeatureStudy study = run_feature_study(so, quiet);
     t.features = suggested_features(study);
@@ -62,13 +67,16 @@ std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet) {
     unless_given("--side-contrast", t.side_contrast, best.side_min_contrast);
     unless_given("--snap-radius", t.snap_radius_px, best.snap_radius_px);
     unless_given("--augment-gain", t.augment_gain, study.augment_gain);
+    unless_given("--lightmap", t.lightmap_strength, study.lightmap_strength);
     unless_given("--floor-rows", t.floor_rows, study.floor_reference_rows);
     unless_given("--beam-edges", t.beam_edges, study.beam_edges);
     unless_given("--grow-references", t.grow_references, study.grow_floor_references);
     return "features: the study chose " + t.features + ", confirm " +
            std::to_string(t.confirm_patches) + ", threshold " + io::format_number(t.threshold) +
-           ", snap radius " + std::to_string(t.snap_radius_px) + " (frames " + so.frames +
-           " against " + so.test_frames + ")";
+           ", snap radius " + std::to_string(t.snap_radius_px) +
+           (t.lightmap_strength > 0.0 ? ", lightmap " + io::format_number(t.lightmap_strength)
+                                      : std::string()) +
+           " (frames " + so.frames + " against " + so.test_frames + ")";
 }
 
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quiet) {
@@ -95,13 +103,14 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     const auto test_frames = io::load_labelled_frames(dataset, test.first, test.second, quiet);
     pipeline::PixelLaserConfig config;
     config.features.hsv_smoothing = o.hsv_smoothing;
-    // One tick per candidate set's search study, on each side of the augmentation choice.
-    io::Progress progress("feature study",
-                          (o.augment_gain == 1.0 ? 1 : 2) * pipeline::FeatureStudy::kForwardStarts,
-                          quiet);
+    config.lightmap_strength = o.given_lightmap;
+    // One tick per candidate set's search study, for each study run: without augmentation,
+    // with it, with illumination normalisation.
+    const int runs = 1 + (o.augment_gain == 1.0 ? 0 : 1) + (o.lightmap_strength == 0.0 ? 0 : 1);
+    io::Progress progress("feature study", runs * pipeline::FeatureStudy::kForwardStarts, quiet);
     try {
-        pipeline::FeatureStudy study = pipeline::feature_study_choosing_augmentation(
-            train_frames, test_frames, config, o.augment_gain, o.seed, given,
+        pipeline::FeatureStudy study = pipeline::feature_study_choosing_light(
+            train_frames, test_frames, config, o.augment_gain, o.lightmap_strength, o.seed, given,
             [&progress] { progress.tick(); });
         study.floor_reference_rows = o.floor_rows;
         study.beam_edges = o.beam_edges;
@@ -141,6 +150,12 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
                     "and keep it where its best search setting does better (1 = never)")
         ->capture_default_str()
         ->check(in_range(1.0, 4.0));
+    cmd->add_option("--lightmap", o->lightmap_strength,
+                    "also run the study on the frames with illumination normalisation of this "
+                    "strength (train --lightmap) and keep it where its best search setting does "
+                    "better (0 = never, the default)")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--floor-rows", o->floor_rows,
                     "the suggestion passes this to train --floor-rows: the patch rows at the "
                     "bottom of each scanned frame that join its floor samples (0 = none, as the "

@@ -33,6 +33,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.search.grow_floor_references = o.grow_references;
     config.augment_gain = o.augment_gain;
     config.augment_keep_noise = o.augment_keep_noise;
+    config.lightmap_strength = o.lightmap_strength;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -91,6 +92,13 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "the darker copies keep the frame's pixel noise, as a frame taken darker does "
                     "(false: it is scaled down with the pixel values)")
         ->default_str(o->augment_keep_noise ? "true" : "false");
+    cmd->add_option("--lightmap", o->lightmap_strength,
+                    "illumination normalisation before the features, training and scanning: "
+                    "each pixel divided by its neighbourhood's light (the grey frame blurred, "
+                    "sigma 25 px) to this power, so a shadowed floor keeps its colour and "
+                    "texture (0 = off, as the paper; 1 = full)")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str()
         ->check(in_range(1, 128));

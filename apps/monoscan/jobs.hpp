@@ -47,6 +47,7 @@ struct TrainOptions {
     bool grow_references = segment::ColumnSearchConfig{}.grow_floor_references;  ///< false = off
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;             ///< 1 = off
     bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
+    double lightmap_strength = pipeline::PixelLaserConfig{}.lightmap_strength;  ///< 0 = off
     std::uint64_t seed = 1;
 };
 struct TrainReport {
@@ -99,6 +100,12 @@ struct FeatureStudyOptions {
     int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     /// The brightness augmentation tried besides none (1 = only none).
     double augment_gain = pipeline::FeatureStudy::kAugmentGainTried;
+    /// The illumination normalisation tried besides none (0 = only none, the default: tried
+    /// by default it was never chosen on the real or simulated frames and cost a third more
+    /// study time; docs/real-rooms.md).
+    double lightmap_strength = 0.0;
+    /// The normalisation of every study run's frames when none is tried (train --lightmap).
+    double given_lightmap = 0.0;
     /// The floor references the suggestion passes to train (0 = none; the study's searches run
     /// without them, see FeatureStudy::kFloorReferenceRows).
     int floor_rows = pipeline::FeatureStudy::kFloorReferenceRows;

@@ -157,6 +157,20 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
                                           : "with " + io::format_number(study.augment_gain))
             << "\n\n";
     }
+    if (!study.lightmap_scores.empty()) {
+        out << "Illumination normalisation (train --lightmap; the best setting's error, the study "
+               "run each way):\n ";
+        for (const auto& a : study.lightmap_scores) {
+            out << (&a == &study.lightmap_scores.front() ? " " : ", ")
+                << (a.strength == 0.0 ? std::string("off") : io::format_number(a.strength)) << " "
+                << fixed(a.search_error_px, 2) << " px";
+        }
+        out << "; the tables above are "
+            << (study.lightmap_strength == 0.0
+                    ? std::string("without it")
+                    : "with " + io::format_number(study.lightmap_strength))
+            << "\n\n";
+    }
     if (!suggestion.empty()) {
         out << (study.given.empty() ? "To train on the suggested set" : "To train on the given set")
             << ": monoscan train --features " << suggestion;
@@ -177,6 +191,8 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
             out << " --hsv-smoothing " << study.hsv_smoothing;
         if (study.augment_gain != pipeline::PixelLaserConfig{}.augment_gain)
             out << " --augment-gain " << io::format_number(study.augment_gain);
+        if (study.lightmap_strength != pipeline::PixelLaserConfig{}.lightmap_strength)
+            out << " --lightmap " << io::format_number(study.lightmap_strength);
         out << " ...\n";
     }
 }

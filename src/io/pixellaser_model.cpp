@@ -67,6 +67,8 @@ const std::vector<SettingField>& setting_fields() {
         int_field("patches_per_group", [](M& m) -> int& { return m.config.patches_per_group; }),
         double_field("augment_gain", [](M& m) -> double& { return m.config.augment_gain; }),
         bool_field("augment_keep_noise", [](M& m) -> bool& { return m.config.augment_keep_noise; }),
+        double_field("lightmap_strength",
+                     [](M& m) -> double& { return m.config.lightmap_strength; }),
         int_field("features.hsv_smoothing",
                   [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),
@@ -118,6 +120,10 @@ const std::vector<SettingField>& setting_fields() {
 bool is_scan_option(const std::string& key) {
     return key == "search.columns" || key == "scan.range_min_m" || key == "scan.range_max_m";
 }
+
+// Settings added to version 2 after its first files were written: a file without one means
+// what the code did before it existed (each is off by default, so the field keeps it).
+bool added_in_version_2(const std::string& key) { return key == "lightmap_strength"; }
 
 // Version 1 files omit the settings added after they were written; each is what the code did
 // before the setting existed.
@@ -190,7 +196,7 @@ PixelLaserModel from_model_file(const ModelFile& file, const std::filesystem::pa
     }
     if (file.version >= 2)  // a version 2 file states every setting: nothing is assumed
         for (std::size_t i = 0; i < fields.size(); ++i)
-            if (!given[i] && !is_scan_option(fields[i].key))
+            if (!given[i] && !is_scan_option(fields[i].key) && !added_in_version_2(fields[i].key))
                 throw Error(p, file.settings.empty() ? 0 : file.settings.front().line - 1,
                             std::string("settings: '") + fields[i].key + "' is missing");
     m.dims = static_cast<int>(file.dims());

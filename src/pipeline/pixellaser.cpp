@@ -13,6 +13,7 @@
 
 #include "camera/noise.hpp"
 #include "classify/roc_auc.hpp"
+#include "pipeline/illumination.hpp"
 
 namespace monoscan::pipeline {
 
@@ -292,6 +293,9 @@ void PixelLaserConfig::validate() const {
     if (!(augment_gain >= 1.0 && augment_gain <= 4.0)) {
         throw std::invalid_argument("augment_gain must be in [1, 4] (1 = off)");
     }
+    if (!(lightmap_strength >= 0.0 && lightmap_strength <= 1.0)) {
+        throw std::invalid_argument("lightmap_strength must be in [0, 1] (0 = off)");
+    }
 }
 
 void PixelLaserModel::validate() const {
@@ -365,9 +369,26 @@ std::vector<PatchSample> sample_training_patches(int width, int height,
     return out;
 }
 
+namespace {
+// train_pixellaser and search_setting_study for frames whose images are already normalised
+// with config.lightmap_strength (the study normalises its frames once).
+PixelLaserModel train_lit(const std::vector<LabelledFrame>& frames, const PixelLaserConfig& config,
+                          std::uint64_t seed);
+std::vector<SearchSettingScore> search_setting_study_lit(const std::vector<LabelledFrame>& train,
+                                                         const std::vector<LabelledFrame>& test,
+                                                         const PixelLaserConfig& config,
+                                                         std::uint64_t seed);
+}  // namespace
+
 PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
                                  const PixelLaserConfig& config, std::uint64_t seed) {
     config.validate();
+    return train_lit(with_illumination(frames, config.lightmap_strength), config, seed);
+}
+
+namespace {
+PixelLaserModel train_lit(const std::vector<LabelledFrame>& frames, const PixelLaserConfig& config,
+                          std::uint64_t seed) {
     for (std::size_t i = 1; i < frames.size(); ++i) {
         if (frames[i].bgr.size() != frames[0].bgr.size()) {
             throw std::invalid_argument("training data: frames differ in size");
@@ -391,6 +412,7 @@ PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
     model.config.search.raw_offset_px = measure_raw_offset(model, frames);
     return model;
 }
+}  // namespace
 
 struct PixelLaserScanner::Impl {
     PixelLaserConfig config;
@@ -403,6 +425,7 @@ struct PixelLaserScanner::Impl {
     std::vector<int> lefts;  // patch left edges of the layout's columns
     Result result;
     cv::Mat frame;  // header of the last scanned frame (for patch_score)
+    cv::Mat lit;    // the frame after illumination normalisation (lightmap_strength > 0)
     bool have_frame = false;
 
     static segment::ColumnSearchConfig search_config(const PixelLaserModel& m,
@@ -467,11 +490,13 @@ const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, dou
     // Features only for the patches the search can visit (the strips of its columns), lazily
     // from the bottom: the search extends them upward as needed.
     const int s = m.config.search.patch_size;
-    m.extractor.prepare_strips(bgr, m.camera.height - s, s, m.lefts);
-    m.frame = bgr;
+    // The frame as the model was trained on it (illumination normalised or as it is).
+    const cv::Mat& image = normalise_illumination(bgr, m.config.lightmap_strength, m.lit);
+    m.extractor.prepare_strips(image, m.camera.height - s, s, m.lefts);
+    m.frame = image;
     m.have_frame = true;
     // PixelLaser 2.4: bottom-up column search with edge snapping.
-    m.searcher.search(bgr, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
+    m.searcher.search(image, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
     // PixelLaser 2.5: boundary rows -> ranges.
     m.result.scan =
         m.fit ? scan::boundary_to_scan(m.result.boundary, m.layout, *m.fit, m.config.scan, stamp)
@@ -507,11 +532,15 @@ std::size_t PixelLaserScanner::classified_patches() const {
     return impl_->searcher.classified_patches();
 }
 
-FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
-                           const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
-                           std::uint64_t seed, const std::vector<features::Feature>& search_set,
+FeatureStudy feature_study(const std::vector<LabelledFrame>& train_in,
+                           const std::vector<LabelledFrame>& test_in,
+                           const PixelLaserConfig& config, std::uint64_t seed,
+                           const std::vector<features::Feature>& search_set,
                            const StudyProgress& progress) {
     config.validate();
+    // The frames once normalised (lightmap_strength), then every step of the study uses them.
+    const std::vector<LabelledFrame> train = with_illumination(train_in, config.lightmap_strength);
+    const std::vector<LabelledFrame> test = with_illumination(test_in, config.lightmap_strength);
     features::FeatureSet all = features::FeatureSet::all();
     all.hsv_smoothing = config.features.hsv_smoothing;
     const int s = config.search.patch_size;
@@ -529,6 +558,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     FeatureStudy study;
     study.hsv_smoothing = all.hsv_smoothing;
     study.augment_gain = config.augment_gain;
+    study.lightmap_strength = config.lightmap_strength;
     study.given = search_set;
     study.train_patches = (tr.trav.size() + tr.untrav.size()) / d;
     study.test_patches = (te.trav.size() + te.untrav.size()) / d;
@@ -626,7 +656,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
     tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
         PixelLaserConfig with_set = config;
         with_set.features.features = candidates[c];
-        searches[c] = search_setting_study(train, test, with_set, seed);
+        searches[c] = search_setting_study_lit(train, test, with_set, seed);
         report(1);
     });
     std::size_t winner = 0;
@@ -679,7 +709,7 @@ void add_search_scores(const std::vector<LabelledFrame>& train,
                        std::uint64_t seed, std::vector<SearchSettingScore>& scores) {
     if (scores.size() != FeatureStudy::kSearchSettings)
         throw std::logic_error("add_search_scores: one score per setting of the grid");
-    const PixelLaserModel base = train_pixellaser(train, config, seed);
+    const PixelLaserModel base = train_lit(train, config, seed);
     // One classifier per threshold (the k-d trees are the same; the threshold is a member).
     std::vector<classify::KnnRatioClassifier> classifiers;
     for (const double t : FeatureStudy::kThresholdGrid) {
@@ -757,6 +787,17 @@ std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledF
                                                      const std::vector<LabelledFrame>& test,
                                                      const PixelLaserConfig& config,
                                                      std::uint64_t seed) {
+    config.validate();
+    return search_setting_study_lit(with_illumination(train, config.lightmap_strength),
+                                    with_illumination(test, config.lightmap_strength), config,
+                                    seed);
+}
+
+namespace {
+std::vector<SearchSettingScore> search_setting_study_lit(const std::vector<LabelledFrame>& train,
+                                                         const std::vector<LabelledFrame>& test,
+                                                         const PixelLaserConfig& config,
+                                                         std::uint64_t seed) {
     if (test.empty()) throw std::invalid_argument("search study: no test frames");
     for (std::size_t i = 0; i < test.size(); ++i) check_frame(test[i], i);
     std::vector<SearchSettingScore> out;
@@ -795,5 +836,6 @@ std::vector<SearchSettingScore> search_setting_study(const std::vector<LabelledF
     });
     return out;
 }
+}  // namespace
 
 }  // namespace monoscan::pipeline

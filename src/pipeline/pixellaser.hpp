@@ -48,6 +48,14 @@ struct PixelLaserConfig {
     /// camera's tone curve; false scales the noise down with the values (models from before this
     /// setting). The brighter copies' noise is scaled up either way: noise cannot be taken out.
     bool augment_keep_noise = true;
+    /// Beyond the paper (0 = off, as the paper): illumination normalisation before the
+    /// features. Every frame, training and scanned alike, is scaled pixel by pixel against its
+    /// lightmap (Plagemann et al. IV's damping, camera::lightmap_damping: the grey frame blurred
+    /// with sigma 25 px) to this power, so a shadowed or dimly lit floor keeps about the colour
+    /// means and Laws energies of the lit floor (the Laws responses are linear, so dividing the
+    /// frame by a smooth light divides them by it too). 1 divides by the local light fully.
+    /// The study chooses it per environment (feature_study_choosing_light).
+    double lightmap_strength = 0.0;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
@@ -215,6 +223,16 @@ struct FeatureStudy {
         double search_error_px = 0.0;
     };
     std::vector<AugmentScore> augment_scores;
+    /// PixelLaserConfig::lightmap_strength of its frames (0 = none).
+    double lightmap_strength = 0.0;
+    /// feature_study_choosing_light: the two-fold error of the best study without
+    /// illumination normalisation (augmented or not) and with the strength tried, in that
+    /// order (empty when it was not tried).
+    struct LightmapScore {
+        double strength = 0.0;
+        double search_error_px = 0.0;
+    };
+    std::vector<LightmapScore> lightmap_scores;
     static constexpr int kMaxForwardFeatures = 8;
     /// Forward selections grown, from the best pairs, for the candidates.
     static constexpr std::size_t kForwardStarts = 4;

@@ -428,6 +428,21 @@ TEST_F(Cli, SearchRulesAreRecordedInTheModel) {
     }
 }
 
+TEST_F(Cli, LightmapIsRecordedInTheModel) {
+    // train --lightmap records the illumination normalisation and the scan applies it; a
+    // version 2 file written before the setting existed (without it) reads as none.
+    const Trained lit = train_recording("lit.yaml", "--lightmap 1", "lightmap_strength: 1");
+    const Trained plain = train_recording("unlit.yaml", "", "lightmap_strength: 0");
+    EXPECT_NE(scan_output(lit.file, "scans.jsonl"), scan_output(plain.file, "scans.jsonl"));
+    const fs::path without =
+        edit_setting(plain.file, "  lightmap_strength: 0\n", "", "unlit-v2-old.yaml").first;
+    EXPECT_EQ(scan_output(without, "scans.jsonl"), scan_output(plain.file, "scans.jsonl"));
+    const CmdResult bad = run("train --dataset '" + data().string() + "' --lightmap 2 --out '" +
+                              (work_dir() / "m.yaml").string() + "'");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--lightmap: must be in [0, 1], got 2"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, AugmentGainIsRecordedInTheModel) {
     const Trained plain = train_recording("plain.yaml", "", "augment_gain: 1");
     const Trained augmented =

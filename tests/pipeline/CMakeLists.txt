@@ -1,1 +1,1 @@
-monoscan_add_tests(pipeline SOURCES pixellaser_test.cpp evaluation_test.cpp selfsup_online_test.cpp flood_scanner_test.cpp SHARDS 2)
+monoscan_add_tests(pipeline SOURCES pixellaser_test.cpp illumination_test.cpp evaluation_test.cpp selfsup_online_test.cpp flood_scanner_test.cpp SHARDS 2)
