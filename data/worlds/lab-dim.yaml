@@ -1,7 +1,8 @@
 # lab-dim: the lab (worlds/lab.yaml, the same room and furniture) under uneven light: two lamps
 # at the west end and little ambient light, so the floor is bright there, dim in the east and in
 # deep shadow behind the furniture (the simulator's counterpart of the shadowed real floors of
-# docs/real-rooms.md).
+# docs/real-rooms.md). Not a built-in world (those in worlds/ are compiled in and every world
+# loop of the tests renders them): `monoscan sim --world data/worlds/lab-dim.yaml`.
 name: lab-dim
 description: The lab lit from its west end only, with deep shadows and a dim east end.
 materials:
