@@ -82,7 +82,7 @@ cylinders:
   - {center: [6.8, 3.3], radius: 0.025, height: 1.3, material: steel}
 lights:
   # The lab under uneven light (docs/real-rooms.md): little ambient and two lamps at the west
-  # end only, so the floor darkens fourfold from west to east and the obstacles cast deep
+  # end only, so the floor darkens from west to east and the obstacles cast deep
   # shadows, as the real basement's and dining room's floors do.
   ambient: 0.05
   points:
