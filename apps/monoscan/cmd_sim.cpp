@@ -27,6 +27,7 @@
 #include "sim/contact_sheet.hpp"
 #include "sim/random.hpp"
 #include "sim/renderer.hpp"
+#include "sim/rgbd_ir.hpp"
 #include "sim/sensors.hpp"
 #include "sim/trajectory.hpp"
 
@@ -158,6 +159,18 @@ void run_sim(const SimOptions& o, bool quiet) {
     dataset.info.depth_scale_m = 0.001;
     dataset.info.laser_log = "laser.carmen";
     dataset.info.omni = renderer.omni_ring();
+    std::optional<cv::Rect> colour_fov;  // RGB-D + IR worlds: the colour camera's smaller view
+    if (world.rgbd_ir) {
+        colour_fov = sim::colour_fov(*world.rgbd_ir, cv::Size(cam.width, cam.height));
+        dataset.info.colour_fov = {colour_fov->x, colour_fov->y, colour_fov->width,
+                                   colour_fov->height};
+        for (std::size_t m = 0; m < world.materials.size(); ++m) {
+            const sim::Material& mat = world.materials[m];
+            dataset.info.materials.push_back(
+                {static_cast<int>(m) + 1, mat.name,
+                 static_cast<int>(m) == world.floor_material || mat.vegetation, mat.vegetation});
+        }
+    }
     io::CarmenLog log;
     sim::Odometry odometry;
     sim::Rng odom_rng(sim::mix64(o.seed ^ 0x0d0du));
@@ -187,6 +200,17 @@ void run_sim(const SimOptions& o, bool quiet) {
         rec.mask = "masks/" + io::frame_file_name(i, ".png");
         rec.depth = "depth/" + io::frame_file_name(i, ".png");
         rec.truth = "truth/" + io::frame_file_name(i, ".csv");
+        if (colour_fov) {  // infrared, materials and the depth with the fan blowing
+            sim::black_outside(frame.image, *colour_fov);
+            rec.infrared = "infrared/" + io::frame_file_name(i, ".png");
+            rec.material = "material/" + io::frame_file_name(i, ".png");
+            rec.depth_fan = "depth_fan/" + io::frame_file_name(i, ".png");
+            io::write_image_atomic(out / rec.infrared, frame.infrared);
+            io::write_image_atomic(out / rec.material, frame.material);
+            io::write_image_atomic(out / rec.depth_fan,
+                                   sim::fan_depth(frame.depth_mm, frame.material, world,
+                                                  *world.rgbd_ir, sim::mix64(frame_seed ^ 0xfa9u)));
+        }
         io::write_image_atomic(out / rec.image, frame.image);
         const cv::Mat mask(frame.mask.height, frame.mask.width, CV_8UC1, frame.mask.data.data());
         io::write_image_atomic(out / rec.mask, mask);

@@ -127,5 +127,7 @@ void register_report(CLI::App& app, const GlobalOptions& global);
 void register_label(CLI::App& app, const GlobalOptions& global);
 void register_flood(CLI::App& app, const GlobalOptions& global);
 void register_walls(CLI::App& app, const GlobalOptions& global);
+void register_cluster(CLI::App& app, const GlobalOptions& global);
+void register_fan_test(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace monoscan::cli

@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
     register_label(app, global);
     register_flood(app, global);
     register_walls(app, global);
+    register_cluster(app, global);
+    register_fan_test(app, global);
 
     // Our errors say what is wrong in one line; OpenCV's own warnings would come before it.
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);

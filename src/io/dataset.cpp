@@ -22,6 +22,11 @@ constexpr int kVersion = 1;
 constexpr const char* kFramesHeader =
     "index,stamp,image,mask,depth,truth,odom_x,odom_y,odom_theta,gt_x,gt_y,gt_theta";
 constexpr std::size_t kFrameColumns = 12;
+// The optional RGB-D + infrared columns, written only when some frame has one of them.
+constexpr const char* kFramesHeaderRgbdIr =
+    "index,stamp,image,mask,depth,truth,odom_x,odom_y,odom_theta,gt_x,gt_y,gt_theta,infrared,"
+    "material,depth_fan";
+constexpr std::size_t kFrameColumnsRgbdIr = 15;
 constexpr const char* kTruthHeader = "column,boundary_row,floor_range_m";
 constexpr const char* kTruthHeaderThin = "column,boundary_row,floor_range_m,thin";
 
@@ -134,6 +139,31 @@ camera::OmniConfig parse_omni(const YAML::Node& node, const std::string& file) {
     return omni;
 }
 
+std::vector<DatasetMaterial> parse_materials(const YAML::Node& node, const std::string& file) {
+    if (!node.IsSequence())
+        throw Error(file, yaml_line(node), "materials: expected a list of {id, name, ...}");
+    std::vector<DatasetMaterial> list;
+    for (const YAML::Node& item : node) {
+        const int line = yaml_line(item);
+        if (!item.IsMap() || !item["id"] || !item["name"])
+            throw Error(file, line, "materials: each entry needs id and name");
+        DatasetMaterial m;
+        const double id = yaml_number(item["id"], file, "materials.id");
+        if (!(id >= 1 && id <= 255) || id != static_cast<int>(id))
+            throw Error(file, line, "materials.id: must be an integer in 1..255");
+        m.id = static_cast<int>(id);
+        m.name = yaml_string(item["name"], file, "materials.name");
+        try {
+            m.traversable = item["traversable"] && item["traversable"].as<bool>();
+            m.moves = item["moves"] && item["moves"].as<bool>();
+        } catch (const YAML::Exception&) {
+            throw Error(file, line, "materials: traversable and moves must be true or false");
+        }
+        list.push_back(m);
+    }
+    return list;
+}
+
 DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
     const std::string file = path.string();
     const YAML::Node doc = load_yaml_file(file);
@@ -181,6 +211,17 @@ DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
                 throw Error(file, line, "laser_log: file not found: " + info.laser_log);
         } else if (key == "omni") {
             info.omni = parse_omni(value, file);
+        } else if (key == "colour_fov") {
+            const std::vector<double> r = yaml_numbers(value, file, key);
+            if (r.size() != 4)
+                throw Error(file, line, "colour_fov: expected [x, y, width, height]");
+            std::array<int, 4> fov{};
+            for (std::size_t k = 0; k < 4; ++k) fov[k] = static_cast<int>(r[k]);
+            if (fov[0] < 0 || fov[1] < 0 || fov[2] < 1 || fov[3] < 1)
+                throw Error(file, line, "colour_fov: expected [x, y, width, height], sizes >= 1");
+            info.colour_fov = fov;
+        } else if (key == "materials") {
+            info.materials = parse_materials(value, file);
         } else {
             throw Error(file, line, "unknown key '" + key + "'");
         }
@@ -237,6 +278,20 @@ std::string dataset_yaml_text(const DatasetInfo& info) {
         out << YAML::Key << "rows" << YAML::Value << info.omni->rows;
         out << YAML::EndMap;
     }
+    if (info.colour_fov) {
+        out << YAML::Key << "colour_fov" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (int v : *info.colour_fov) out << v;
+        out << YAML::EndSeq;
+    }
+    if (!info.materials.empty()) {
+        out << YAML::Key << "materials" << YAML::Value << YAML::BeginSeq;
+        for (const DatasetMaterial& m : info.materials)
+            out << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << m.id
+                << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "traversable"
+                << YAML::Value << m.traversable << YAML::Key << "moves" << YAML::Value << m.moves
+                << YAML::EndMap;
+        out << YAML::EndSeq;
+    }
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";
 }
@@ -267,16 +322,18 @@ std::vector<FrameRecord> parse_frames_csv(const fs::path& path, const fs::path& 
     LineReader reader(path);
     const std::string& file = reader.file();
     std::string line;
-    if (!reader.next(line) || trim(line) != kFramesHeader)
+    if (!reader.next(line) || (trim(line) != kFramesHeader && trim(line) != kFramesHeaderRgbdIr))
         throw Error(file, 1, std::string("expected the header line '") + kFramesHeader + "'");
+    const bool rgbd_ir = trim(line) == kFramesHeaderRgbdIr;
+    const std::size_t n_columns = rgbd_ir ? kFrameColumnsRgbdIr : kFrameColumns;
     std::vector<FrameRecord> frames;
     while (reader.next(line)) {
         const int n = reader.line_number();
         if (trim(line).empty()) continue;
         std::vector<std::string_view> fields = split(line, ',');
-        if (fields.size() != kFrameColumns)
+        if (fields.size() != n_columns)
             throw Error(file, n,
-                        "expected " + std::to_string(kFrameColumns) + " columns, got " +
+                        "expected " + std::to_string(n_columns) + " columns, got " +
                             std::to_string(fields.size()) + " (truncated line?)");
         for (auto& f : fields) f = trim(f);
         FrameRecord frame;
@@ -301,6 +358,14 @@ std::vector<FrameRecord> parse_frames_csv(const fs::path& path, const fs::path& 
         check_listed_file(root, frame.mask, file, n, "mask");
         check_listed_file(root, frame.depth, file, n, "depth");
         check_listed_file(root, frame.truth, file, n, "truth");
+        if (rgbd_ir) {
+            frame.infrared = std::string(fields[12]);
+            frame.material = std::string(fields[13]);
+            frame.depth_fan = std::string(fields[14]);
+            check_listed_file(root, frame.infrared, file, n, "infrared");
+            check_listed_file(root, frame.material, file, n, "material");
+            check_listed_file(root, frame.depth_fan, file, n, "depth_fan");
+        }
         frames.push_back(std::move(frame));
     }
     if (frames.empty()) throw Error(file, 0, "no frames");
@@ -315,7 +380,10 @@ void check_path_cell(const std::string& value, int index, const char* column) {
 
 std::string frames_csv_text(const std::vector<FrameRecord>& frames) {
     std::ostringstream out;
-    out << kFramesHeader << '\n';
+    bool rgbd_ir = false;
+    for (const FrameRecord& f : frames)
+        rgbd_ir = rgbd_ir || !f.infrared.empty() || !f.material.empty() || !f.depth_fan.empty();
+    out << (rgbd_ir ? kFramesHeaderRgbdIr : kFramesHeader) << '\n';
     const auto pose_cells = [&](const std::optional<Pose2>& pose) {
         if (!pose) return std::string(",,");
         return format_number(pose->x) + "," + format_number(pose->y) + "," +
@@ -336,9 +404,14 @@ std::string frames_csv_text(const std::vector<FrameRecord>& frames) {
         check_path_cell(f.mask, f.index, "mask");
         check_path_cell(f.depth, f.index, "depth");
         check_path_cell(f.truth, f.index, "truth");
+        check_path_cell(f.infrared, f.index, "infrared");
+        check_path_cell(f.material, f.index, "material");
+        check_path_cell(f.depth_fan, f.index, "depth_fan");
         out << f.index << ',' << format_number(f.stamp) << ',' << f.image << ',' << f.mask << ','
             << f.depth << ',' << f.truth << ',' << pose_cells(f.odom) << ','
-            << pose_cells(f.gt_pose) << '\n';
+            << pose_cells(f.gt_pose);
+        if (rgbd_ir) out << ',' << f.infrared << ',' << f.material << ',' << f.depth_fan;
+        out << '\n';
     }
     return out.str();
 }

@@ -3,6 +3,7 @@
 // limits, units, sensors) plus the frame table `frames.csv`, with images, masks, depth images
 // and per-column ground truth in files beside them (paths relative to the folder).
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -25,6 +26,18 @@ struct FrameRecord {
     std::string truth;             ///< per-column ground truth CSV (see ColumnTruth)
     std::optional<Pose2> odom;     ///< wheel odometry, odometry frame
     std::optional<Pose2> gt_pose;  ///< true pose T_world_robot
+    // Optional columns (RGB-D + infrared datasets; absent in older frames.csv files):
+    std::string infrared;   ///< 16-bit active infrared PNG, registered to the depth image
+    std::string material;   ///< 8-bit PNG: DatasetInfo::materials id per pixel, 0 = none
+    std::string depth_fan;  ///< 16-bit depth PNG taken with the robot's fan blowing
+};
+
+/// One entry of a material image's legend (simulated datasets).
+struct DatasetMaterial {
+    int id = 0;                ///< the pixel value, 1..255
+    std::string name;          ///< e.g. "tall_grass"
+    bool traversable = false;  ///< the floor and vegetation are; walls, rocks, trunks are not
+    bool moves = false;        ///< sways in an air stream (vegetation)
 };
 
 /// Ground truth per image column (one entry per column, index = column).
@@ -56,6 +69,10 @@ struct DatasetInfo {
     /// Set for an omnidirectional camera: the mirror ring and panorama of its images
     /// (camera::OmniUnwarper); the ground truth's columns are the panorama's columns.
     std::optional<camera::OmniConfig> omni;
+    /// The colour camera's field of view in the image's pixels (x, y, width, height) when it is
+    /// smaller than the depth/IR one (Kinect v2); unset = the whole image.
+    std::optional<std::array<int, 4>> colour_fov;
+    std::vector<DatasetMaterial> materials;  ///< the legend of the `material` images
 };
 
 struct Dataset {

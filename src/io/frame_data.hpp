@@ -19,6 +19,12 @@ std::optional<Mask> load_frame_mask(const Dataset& dataset, const FrameRecord& f
 /// The frame's depth image (CV_16UC1, units of depth_scale_m), or nullopt.
 std::optional<cv::Mat> load_frame_depth(const Dataset& dataset, const FrameRecord& frame);
 /// The frame's per-column ground truth (one entry per image column), or nullopt.
+/// The optional RGB-D + infrared columns (docs/dataset-format.md): the 16-bit infrared image,
+/// the 8-bit material image and the fan-on depth image, each checked against the camera's size;
+/// nullopt when the frame has none.
+std::optional<cv::Mat> load_frame_infrared(const Dataset& dataset, const FrameRecord& frame);
+std::optional<cv::Mat> load_frame_material(const Dataset& dataset, const FrameRecord& frame);
+std::optional<cv::Mat> load_frame_depth_fan(const Dataset& dataset, const FrameRecord& frame);
 std::optional<ColumnTruth> load_frame_truth(const Dataset& dataset, const FrameRecord& frame);
 
 }  // namespace monoscan::io

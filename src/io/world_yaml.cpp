@@ -109,7 +109,9 @@ void read_materials(WorldReader& r, const YAML::Node& node, sim::World& w) {
         m.name = kv.first.as<std::string>();
         const std::string item = "materials." + m.name;
         const YAML::Node& v = kv.second;
-        r.only_keys(v, item, {"type", "color", "color2", "scale", "contrast", "roughness"});
+        r.only_keys(v, item,
+                    {"type", "color", "color2", "scale", "contrast", "roughness", "vegetation",
+                     "ir_reflectance"});
         if (!v["type"]) r.fail(v, item, "missing type");
         const auto type = v["type"].as<std::string>();
         const auto kind = sim::material_kind_from_name(type);
@@ -123,6 +125,14 @@ void read_materials(WorldReader& r, const YAML::Node& node, sim::World& w) {
         m.scale_m = r.number_or(v, item, "scale", m.scale_m);
         m.contrast = r.number_or(v, item, "contrast", m.contrast);
         m.roughness = r.number_or(v, item, "roughness", m.roughness);
+        m.ir_reflectance = r.number_or(v, item, "ir_reflectance", m.ir_reflectance);
+        if (const YAML::Node veg = v["vegetation"]) {
+            try {
+                m.vegetation = veg.as<bool>();
+            } catch (const YAML::Exception&) {
+                r.fail(veg, item, "vegetation must be true or false");
+            }
+        }
         r.remember(item, kv.first);
         w.materials.push_back(m);
     }
@@ -160,6 +170,22 @@ void read_camera(WorldReader& r, const YAML::Node& v, CameraModel& cam) {
     cam.mounting.yaw_rad = r.number_or(v, item, "yaw_deg", cam.mounting.yaw_rad / kDeg) * kDeg;
     cam.mounting.x_m = r.number_or(v, item, "x_m", cam.mounting.x_m);
     cam.mounting.y_m = r.number_or(v, item, "y_m", cam.mounting.y_m);
+}
+
+void read_rgbd_ir(WorldReader& r, const YAML::Node& v, sim::RgbdIrSensor& k) {
+    const std::string item = "rgbd_ir";
+    if (!v.IsMap()) r.fail(v, item, "must be a map (rgbd_ir: {colour_margin: [x, y], ...})");
+    r.only_keys(v, item,
+                {"colour_margin", "ir_gain", "fan_sway_m", "fan_falloff_m", "fan_patch_px"});
+    if (v["colour_margin"]) {
+        const auto m = r.numbers(v["colour_margin"], item, "colour_margin", 2);
+        k.colour_margin_x = m[0];
+        k.colour_margin_y = m[1];
+    }
+    k.ir_gain = r.number_or(v, item, "ir_gain", k.ir_gain);
+    k.fan_sway_m = r.number_or(v, item, "fan_sway_m", k.fan_sway_m);
+    k.fan_falloff_m = r.number_or(v, item, "fan_falloff_m", k.fan_falloff_m);
+    k.fan_patch_px = r.number_or(v, item, "fan_patch_px", k.fan_patch_px);
 }
 
 void read_render(WorldReader& r, const YAML::Node& v, sim::RenderConfig& c) {
@@ -226,7 +252,7 @@ sim::World parse_node(WorldReader& r, const YAML::Node& root) {
     sim::World w;
     r.only_keys(root, "world",
                 {"name", "description", "materials", "floor", "walls", "boxes", "cylinders",
-                 "lights", "ceiling", "camera", "render", "start", "waypoints"});
+                 "lights", "ceiling", "camera", "render", "start", "waypoints", "rgbd_ir"});
     w.name = root["name"] ? root["name"].as<std::string>() : std::string("unnamed");
     if (root["description"]) w.description = root["description"].as<std::string>();
     read_materials(r, root["materials"], w);
@@ -300,6 +326,12 @@ sim::World parse_node(WorldReader& r, const YAML::Node& root) {
     if (const YAML::Node c = root["render"]) {
         read_render(r, c, w.render);
         r.remember("render", c);
+    }
+    if (const YAML::Node k = root["rgbd_ir"]) {  // a Kinect v2-like sensor (docs/worlds.md)
+        sim::RgbdIrSensor sensor;
+        read_rgbd_ir(r, k, sensor);
+        w.rgbd_ir = sensor;
+        r.remember("rgbd_ir", k);
     }
     if (const YAML::Node s = root["start"]) {
         r.only_keys(s, "start", {"pose"});

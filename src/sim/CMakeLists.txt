@@ -22,5 +22,5 @@ const BuiltinWorld kBuiltinWorlds[] = {
 
 monoscan_add_module(sim
   SOURCES world.cpp scene.cpp texture.cpp lighting.cpp renderer.cpp sensors.cpp trajectory.cpp
-          contact_sheet.cpp builtin_worlds.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds_data.cpp
+          contact_sheet.cpp rgbd_ir.cpp builtin_worlds.cpp ${CMAKE_CURRENT_BINARY_DIR}/builtin_worlds_data.cpp
   PUBLIC_DEPS monoscan::core monoscan::camera TBB::tbb)

@@ -86,6 +86,7 @@ struct Renderer::Trace {
     cv::Mat radiance;  ///< CV_32FC3, BGR, linear
     Mask mask, footprint;
     cv::Mat depth;
+    cv::Mat material, infrared;  ///< CV_8UC1 and (RGB-D + IR worlds) CV_16UC1
     std::vector<double> row_luma;
 };
 
@@ -242,6 +243,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
     for (int v = row_begin; v < row_end; ++v) {
         auto* rad = out.radiance.ptr<cv::Vec3f>(v);
         auto* depth = with_truth ? out.depth.ptr<std::uint16_t>(v) : nullptr;
+        auto* material = with_truth ? out.material.ptr<std::uint8_t>(v) : nullptr;
+        auto* infrared = with_truth && world.rgbd_ir ? out.infrared.ptr<std::uint16_t>(v) : nullptr;
         double row_luma = 0.0;
         for (int u = 0; u < camera_.width; ++u) {
             const auto idx = static_cast<std::size_t>(v) * camera_.width + u;
@@ -251,6 +254,8 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
                 if (!with_truth) continue;
                 out.mask.at(v, u) = out.footprint.at(v, u) = Mask::kUnknown;
                 depth[u] = 0;
+                material[u] = 0;
+                if (infrared != nullptr) infrared[u] = 0;
                 continue;
             }
             const Eigen::Vector3d d(c * r.x() - s * r.y(), s * r.x() + c * r.y(), r.z());
@@ -327,6 +332,27 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
                     static_cast<std::uint16_t>(std::clamp(round_half_away(z * 1000.0), 1L, 65535L));
             }
             depth[u] = mm;
+            // The material seen (index + 1; 0 = ceiling or nothing), and the Kinect's active
+            // infrared: its emitter sits at the camera, so the return falls off with the square
+            // of the distance and grows with the surface's IR reflectance and incidence.
+            int seen_material = -1;
+            if (hit.surface == Surface::kFloor) {
+                seen_material = world.floor_material;
+            } else if (hit.prism >= 0) {
+                seen_material = scene_.prisms()[static_cast<std::size_t>(hit.prism)].material;
+            }
+            material[u] = static_cast<std::uint8_t>(seen_material + 1);
+            if (infrared != nullptr) {
+                double ir = 0.0;
+                if (seen_material >= 0 && hit.t > 0.0) {
+                    const Material& m = world.materials[static_cast<std::size_t>(seen_material)];
+                    const double rho = m.ir_reflectance >= 0.0
+                                           ? m.ir_reflectance
+                                           : (m.color[0] + m.color[1] + m.color[2]) / 3.0;
+                    ir = world.rgbd_ir->ir_gain * rho * cos_incidence / (hit.t * hit.t);
+                }
+                infrared[u] = static_cast<std::uint16_t>(std::clamp(ir, 0.0, 1.0) * 65535.0 + 0.5);
+            }
         }
         out.row_luma[static_cast<std::size_t>(v)] = row_luma;
     }
@@ -340,6 +366,8 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     trace.mask = Mask(w, h);
     trace.footprint = Mask(w, h);
     trace.depth.create(h, w, CV_16UC1);
+    trace.material.create(h, w, CV_8UC1);
+    if (scene_.world().rgbd_ir) trace.infrared.create(h, w, CV_16UC1);
     trace.row_luma.assign(static_cast<std::size_t>(h), 0.0);
     const std::vector<float> clear = clear_bearings(T_world_robot);
     for_blocks(h, 8, config_.parallel, [&](int r0, int r1) {
@@ -507,6 +535,8 @@ RenderedFrame Renderer::render(const Pose2& T_world_robot, double time_s, std::u
     frame.mask = std::move(trace.mask);
     frame.footprint_mask = std::move(trace.footprint);
     frame.depth_mm = trace.depth;
+    frame.material = trace.material;
+    frame.infrared = trace.infrared;
     return frame;
 }
 

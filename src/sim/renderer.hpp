@@ -58,6 +58,8 @@ struct RenderedFrame {
     Mask mask;            ///< what each pixel's ray meets (see above)
     Mask footprint_mask;  ///< like mask, but floor under an overhang (table top, seat) is 0
     cv::Mat depth_mm;     ///< CV_16UC1, millimetres, 0 = no reading
+    cv::Mat material;     ///< CV_8UC1, World::materials index + 1 of the surface; 0 = none
+    cv::Mat infrared;     ///< CV_16UC1 active IR (World::rgbd_ir worlds only, else empty)
     std::vector<float> boundary_row;          ///< per column
     std::vector<float> floor_range_m;         ///< per column
     std::vector<Eigen::Vector2d> foot_robot;  ///< obstacle foot, robot frame; NaN when none

@@ -121,6 +121,23 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
             return WorldProblem{item, "contrast must be in [0, 1]"};
         if (!(m.roughness >= 0.0 && m.roughness <= 1.0))
             return WorldProblem{item, "roughness must be in [0, 1]"};
+        if (!(m.ir_reflectance <= 1.0) || !std::isfinite(m.ir_reflectance))
+            return WorldProblem{item, "ir_reflectance must be in [0, 1] (or < 0: from colour)"};
+    }
+    if (w.materials.size() > 254)
+        return WorldProblem{"materials", "at most 254 materials (the material image is 8-bit)"};
+    if (const auto& k = w.rgbd_ir) {
+        if (!(k->colour_margin_x >= 0.0 && k->colour_margin_x < 0.5 && k->colour_margin_y >= 0.0 &&
+              k->colour_margin_y < 0.5))
+            return WorldProblem{"rgbd_ir", "colour_margin must be in [0, 0.5) on each axis"};
+        if (!(k->ir_gain > 0.0 && k->ir_gain < 1e6))
+            return WorldProblem{"rgbd_ir", "ir_gain must be positive"};
+        if (!(k->fan_sway_m >= 0.0 && k->fan_sway_m <= 1.0))
+            return WorldProblem{"rgbd_ir", "fan_sway_m must be in [0, 1] m"};
+        if (!(k->fan_falloff_m > 0.0 && k->fan_falloff_m <= 100.0))
+            return WorldProblem{"rgbd_ir", "fan_falloff_m must be in (0, 100] m"};
+        if (!(k->fan_patch_px >= 1.0 && k->fan_patch_px <= 1000.0))
+            return WorldProblem{"rgbd_ir", "fan_patch_px must be in [1, 1000]"};
     }
     if (bad_material(w.floor_material)) return WorldProblem{"floor", "unknown floor material"};
 

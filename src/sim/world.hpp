@@ -37,6 +37,11 @@ struct Material {
     double scale_m = 0.1;          ///< characteristic texture size (blotches, planks, tiles)
     double contrast = 0.3;         ///< relative amplitude of the texture, 0 = flat
     double roughness = 0.8;        ///< 1 = purely diffuse, 0 = glossy (adds a highlight)
+    /// Tall grass, bushes (Zeltner 3.2.4's pseudo-obstacles): solid to depth and colour, but
+    /// traversable, and they sway when a fan blows on them (sim/rgbd_ir.hpp).
+    bool vegetation = false;
+    /// Reflectance in the Kinect's near infrared, 0..1; < 0 = the mean of `color`.
+    double ir_reflectance = -1.0;
 };
 
 /// A wall: a segment from `from` to `to` extruded to `height_m`, `thickness_m` thick.
@@ -113,6 +118,22 @@ struct RenderConfig {
     void validate() const;
 };
 
+/// A Kinect v2-like RGB-D + infrared sensor (Zeltner 3.1.2; sim/rgbd_ir.hpp). When a world has
+/// one, `monoscan sim` also writes an infrared image, the material of every pixel and a second
+/// depth image with the robot's fan blowing; the colour image is black outside its smaller
+/// field of view.
+struct RgbdIrSensor {
+    /// The colour camera's field of view inside the depth/IR one, as the fraction of the image
+    /// cut off on each side (left/right, top/bottom). Kinect v2: the colour image registered to
+    /// the depth grid leaves bands without colour.
+    double colour_margin_x = 0.0;
+    double colour_margin_y = 0.08;
+    double ir_gain = 0.6;            ///< IR irradiance scale: reflectance * cos / (z/1 m)^2 * gain
+    double fan_sway_m = 0.04;        ///< vegetation displacement at the fan (distance 0)
+    double fan_falloff_m = 1.5;      ///< displacement falls off as exp(-distance / falloff)
+    double fan_patch_px = 6.0;       ///< size of the independently moving leaf patches, pixels
+};
+
 struct World {
     std::string name;  ///< e.g. "lab"
     std::string description;
@@ -125,6 +146,7 @@ struct World {
     double ambient = 0.25;                   ///< irradiance from everywhere (bounced light)
     std::optional<double> ceiling_height_m;  ///< a ceiling seen where rays rise above the walls
     Rgb ceiling_color{0.8f, 0.8f, 0.78f};
+    std::optional<RgbdIrSensor> rgbd_ir;  ///< set: infrared, materials and fan depth too
 
     CameraModel camera = default_camera();  ///< the robot's camera unless overridden
     RenderConfig render;

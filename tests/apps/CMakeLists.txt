@@ -88,3 +88,13 @@ target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FI
 add_dependencies(test_apps_catalogue monoscan)
 monoscan_set_warnings(test_apps_catalogue)
 monoscan_register_tests(test_apps_catalogue SHARDS 4)
+
+# `monoscan cluster` and `monoscan fan-test` end to end on a tiny garden run (docs/cluster.md).
+add_executable(test_apps_cluster cluster_cli_test.cpp)
+target_link_libraries(test_apps_cluster PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+                      GTest::gtest GTest::gtest_main)
+target_include_directories(test_apps_cluster PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(test_apps_cluster PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_cluster monoscan)
+monoscan_set_warnings(test_apps_cluster)
+monoscan_register_tests(test_apps_cluster)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -131,6 +132,42 @@ TEST(Dataset, RoundTrip) {
     EXPECT_EQ(read_text(root / "dataset.yaml"), yaml);
     EXPECT_EQ(read_text(root / "frames.csv"), csv);
     EXPECT_EQ(csv.substr(0, csv.find('\n') + 1), kHeader);
+}
+
+TEST(Dataset, RgbdIrColumnsColourViewAndMaterialsRoundTrip) {
+    const fs::path root = scratch_dir();
+    Dataset written = small_dataset(root);
+    written.info.colour_fov = std::array<int, 4>{0, 1, 8, 4};
+    written.info.materials = {{1, "lawn", true, false}, {2, "tall_grass", true, true},
+                              {3, "rock", false, false}};
+    written.frames[0].infrared = "infrared/0.png";
+    written.frames[0].material = "material/0.png";
+    written.frames[0].depth_fan = "depth_fan/0.png";
+    for (const auto* p : {&written.frames[0].infrared, &written.frames[0].material,
+                          &written.frames[0].depth_fan})
+        write_png(root / *p);
+    write_dataset(written);
+    const std::string csv = read_text(root / "frames.csv");
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              std::string(kHeader).substr(0, std::string(kHeader).size() - 1) +
+                  ",infrared,material,depth_fan");
+    const Dataset read = read_dataset(root);
+    ASSERT_TRUE(read.info.colour_fov);
+    EXPECT_EQ((*read.info.colour_fov)[1], 1);
+    EXPECT_EQ((*read.info.colour_fov)[3], 4);
+    ASSERT_EQ(read.info.materials.size(), 3u);
+    EXPECT_EQ(read.info.materials[1].name, "tall_grass");
+    EXPECT_TRUE(read.info.materials[1].moves);
+    EXPECT_FALSE(read.info.materials[2].traversable);
+    EXPECT_EQ(read.frames[0].depth_fan, "depth_fan/0.png");
+    EXPECT_EQ(read.frames[1].infrared, "");
+    const std::string yaml = read_text(root / "dataset.yaml");
+    write_dataset(read);
+    EXPECT_EQ(read_text(root / "dataset.yaml"), yaml);
+    EXPECT_EQ(read_text(root / "frames.csv"), csv);
+    // A listed file that is missing is named with its column.
+    fs::remove(root / "depth_fan/0.png");
+    expect_error([&] { (void)read_dataset(root); }, "frames.csv", 2, "depth_fan: file not found");
 }
 
 TEST(Dataset, OmnidirectionalRingRoundTrip) {

@@ -10,7 +10,7 @@ namespace {
 
 TEST(BuiltinWorlds, TheFourShipped) {
     const auto names = builtin_world_names();
-    for (const char* n : {"corridors", "hall", "lab", "playpen"})
+    for (const char* n : {"corridors", "hall", "lab", "playpen", "garden"})
         EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
     EXPECT_FALSE(builtin_world_yaml("atlantis"));
 }

@@ -1,0 +1,129 @@
+// `monoscan cluster`: unsupervised terrain clusters from RGB-D (+ infrared) frames (Zeltner 3.2):
+// prepared input -> feature encoder -> a ClusterBuilder -> lookup table from geometry and the
+// fan test -> per-frame traversability masks, cluster pictures, the cluster-id and occupancy
+// grids, and with the simulator's materials metrics.json (docs/cluster.md).
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cluster/cell_stats_encoder.hpp"
+#include "cluster/cluster_builder.hpp"
+#include "cluster_outputs.hpp"
+#include "cluster_run.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/dataset.hpp"
+#include "io/occupancy_map_io.hpp"
+#include "io/progress.hpp"
+
+namespace monoscan::cli {
+namespace {
+namespace fs = std::filesystem;
+
+/// The one place the feature encoder is chosen. The autoencoder (module autoencoder) is not
+/// part of this build; `--model` says so.
+std::unique_ptr<cluster::FeatureEncoder> make_encoder(const ClusterRunOptions& o, int channels) {
+    if (!o.model.empty()) throw Error(o.model.string(), 0, "this build has no autoencoder");
+    if (o.encoder == "cells") return std::make_unique<cluster::CellStatsEncoder>(channels, 8);
+    throw UsageError("--encoder must be cells (or give --model for the autoencoder)");
+}
+
+void run_cluster(ClusterRunOptions o, bool quiet) {
+    const auto builder = cluster::builder_from_name(o.builder_name);
+    const auto search = cluster::search_from_name(o.search_name);
+    if (!builder) throw UsageError("--builder must be fixed, averaging, kmeans or simple");
+    if (!search) throw UsageError("--search must be fd, bd, bcs or bas");
+    o.cluster.builder = *builder;
+    o.cluster.search = *search;
+    try {
+        o.cluster.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const io::Dataset dataset = io::read_dataset(o.dataset);
+    ClusterRun run(dataset, o);  // checks every frame's files before any work
+    const auto encoder = make_encoder(o, run.channels());
+    auto clusters = cluster::make_cluster_builder(o.cluster);
+
+    io::Progress progress("cluster", run.order().size(), quiet);
+    for (const int i : run.order()) {
+        run.add_frame(i, *encoder, *clusters);
+        progress.tick();
+    }
+    progress.finish();
+    const cluster::ClusterLookup lookup = run.decide();
+
+    fs::create_directories(o.out);
+    ClusterMapper mapper(0.05);
+    run.write_frames(o.out, lookup, mapper);
+    io::write_file_atomic(o.out / "lookup.csv", run.lookup_csv(lookup));
+    if (!mapper.empty()) {
+        const mapping::Grid<int> ids = mapper.id_grid();
+        mapping::MappingConfig map_config;
+        io::write_occupancy_map(o.out / "occupancy", mapper.occupancy(ids, lookup), map_config);
+        io::write_image_atomic(o.out / "cluster_grid.png", id_grid_picture(ids));
+    }
+    nlohmann::json metrics = run.metrics(lookup, *clusters);
+    metrics["stability"] = run.stability(*encoder, *clusters);  // after: it labels again
+    metrics["encoder"] = o.model.empty() ? o.encoder : "autoencoder";
+    io::write_file_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
+    std::cout << "clustered " << run.order().size() << " frames with "
+              << cluster::builder_name(o.cluster.builder) << "/"
+              << cluster::search_name(o.cluster.search) << ": " << metrics["clusters"]
+              << " clusters";
+    if (metrics.contains("purity"))
+        std::cout << ", purity " << metrics["purity"] << ", nmi " << metrics["nmi"];
+    if (metrics.contains("grass_drivable"))
+        std::cout << ", grass drivable " << metrics["grass_drivable"] << ", rigid obstacle "
+                  << metrics["rigid_obstacle"];
+    std::cout << " -> " << o.out.string() << "\n";
+}
+
+}  // namespace
+
+void register_cluster(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "cluster",
+        "unsupervised terrain clusters from RGB-D(+IR) frames (Zeltner; docs/cluster.md)");
+    auto o = std::make_shared<ClusterRunOptions>();
+    cmd->add_option("--dataset", o->dataset, "dataset folder with colour and depth")
+        ->required()
+        ->check(non_empty_path());
+    cmd->add_option("--out", o->out, "output folder")->required()->check(non_empty_path());
+    cmd->add_option("--model", o->model, "trained autoencoder folder (monoscan train)");
+    cmd->add_option("--encoder", o->encoder, "feature encoder without a model: cells")
+        ->capture_default_str();
+    cmd->add_option("--builder", o->builder_name, "fixed, averaging, kmeans or simple")
+        ->capture_default_str();
+    cmd->add_option("--search", o->search_name, "fd, bd, bcs or bas (Table 3.1 says which)")
+        ->capture_default_str();
+    cmd->add_option("--frames", o->frames, "frame range A:B (Python slice)");
+    cmd->add_flag("--reverse", o->reverse, "process the frames in reverse order");
+    cmd->add_option("--k", o->cluster.init_k, "k-means clusters (init, kmeans builder)")
+        ->capture_default_str()
+        ->check(in_range(1, 1000));
+    cmd->add_option("--distance-limit", o->cluster.distance_limit, "simple: radius limit")
+        ->capture_default_str()
+        ->check(greater_than(0.0));
+    cmd->add_option("--similarity-limit", o->cluster.similarity_limit,
+                    "simple/kmeans with bcs, bas: similarity lower bound")
+        ->capture_default_str()
+        ->check(bounds_check(0.0, true, 1.0));
+    cmd->add_option("--min-hits", o->cluster.min_hits, "simple: rejection limit")
+        ->capture_default_str()
+        ->check(in_range(0, 1000000));
+    cmd->add_option("--fan-device", o->fan_device,
+                    "serial device of the fan (default: the simulated fan)");
+    cmd->add_option("--fan-reply", o->fan_reply, "read the fan's answers from this file");
+    cmd->add_option("--figure-frames", o->figure_frames, "frames in figure.png")
+        ->capture_default_str()
+        ->check(in_range(0, 20));
+    cmd->callback([o, &global] { run_cluster(*o, global.quiet); });
+}
+
+}  // namespace monoscan::cli
