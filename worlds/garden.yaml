@@ -45,6 +45,6 @@ lights:
     - {position: [3.5, 3.5, 6.0], intensity: 14.0, radius: 0.6}
 camera: {width: 320, height: 240, hfov_deg: 70, k1: 0.0, height_m: 0.7, pitch_deg: 20}
 render: {depth_min_m: 0.5, depth_max_m: 4.5, range_max_m: 5.0}
-rgbd_ir: {colour_margin: [0.0, 0.08], ir_gain: 0.6, fan_sway_m: 0.04, fan_falloff_m: 1.5, fan_patch_px: 6}
+rgbd_ir: {colour_margin: [0.0, 0.08], ir_gain: 0.6, fan_sway_m: 0.08, fan_falloff_m: 1.5, fan_patch_px: 8}
 start: {pose: [0.9, 0.6, 60]}
 waypoints: [[0.9, 0.6], [2.9, 1.6], [4.0, 2.6], [6.0, 2.2], [6.1, 4.0], [4.0, 5.9], [2.0, 6.2], [0.6, 4.8], [2.0, 3.4], [0.6, 2.0]]

@@ -57,11 +57,14 @@ cv::Mat cluster_figure(const std::vector<cv::Mat>& images, const std::vector<cv:
         throw std::invalid_argument("cluster_figure: one picture per image expected");
     std::vector<cv::Mat> columns;
     for (std::size_t i = 0; i < images.size(); ++i) {
-        cv::Mat column;
-        cv::vconcat(images[i], pictures[i], column);
+        // Half size: the figure goes into docs; cluster colours stay unblended.
+        cv::Mat image, picture, column;
+        cv::resize(images[i], image, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+        cv::resize(pictures[i], picture, image.size(), 0.0, 0.0, cv::INTER_NEAREST);
+        cv::vconcat(image, picture, column);
         columns.push_back(column);
         if (i + 1 < images.size())
-            columns.emplace_back(column.rows, 4, CV_8UC3, cv::Scalar::all(255));
+            columns.emplace_back(column.rows, 2, CV_8UC3, cv::Scalar::all(255));
     }
     cv::Mat figure;
     cv::hconcat(columns, figure);

@@ -21,7 +21,7 @@ namespace monoscan::cli {
 cv::Mat pixel_ids(const cv::Mat& labels, int cell_px, const cv::Rect& fov, cv::Size size);
 /// A colour per id (black for -1), the same in every picture of a run.
 cv::Mat cluster_picture(const cv::Mat& ids);
-/// Frames side by side, the input above its clusters (the thesis's figure layout).
+/// Frames side by side at half size, the input above its clusters (the thesis's figure layout).
 cv::Mat cluster_figure(const std::vector<cv::Mat>& images, const std::vector<cv::Mat>& pictures);
 
 /// The cluster-id grid: the world's floor cut into cells, each holding the id most of the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -113,10 +114,14 @@ void ClusterRun::add_frame(int i, const cluster::FeatureEncoder& encoder,
     }
     cluster::add_evidence(evidence_, labels, cell_px_, fov_, geometry, f.depth_mm, moving,
                           options_.lookup);
-    // Truth per cell: the simulator's materials, else the depth-derived floor labels.
-    const cv::Mat truth = material_truth_ && !f.material.empty()
-                              ? cluster::cell_majority(f.material, cell_px_, fov_, 0)
-                              : cluster::cell_majority(geometry, cell_px_, fov_, 128);
+    // Truth per cell: the simulator's materials, else the dataset's mask (import rgbd derives
+    // it from the depth's floor plane), else the ground-plane labels of the geometry above.
+    const std::optional<Mask> mask =
+        io::load_frame_mask(dataset_, dataset_.frames[static_cast<std::size_t>(i)]);
+    const cv::Mat truth =
+        material_truth_ && !f.material.empty()
+            ? cluster::cell_majority(f.material, cell_px_, fov_, 0)
+            : cluster::cell_majority(mask ? io::mask_to_mat(*mask) : geometry, cell_px_, fov_, 128);
     for (int r = 0; r < std::min(labels.rows, truth.rows); ++r)
         for (int c = 0; c < std::min(labels.cols, truth.cols); ++c) {
             cell_ids_.push_back(labels.at<std::int32_t>(r, c));
@@ -160,8 +165,13 @@ void ClusterRun::write_frames(const fs::path& out, const cluster::ClusterLookup&
         if (!f.material.empty()) {
             for (int y = fov_.y; y < fov_.y + labels.rows * cell_px_; ++y)
                 for (int x = fov_.x; x < fov_.x + labels.cols * cell_px_; ++x) {
+                    // Scored where the depth camera sees the surface within the network's
+                    // range: without a reading there is nothing to classify.
+                    const std::uint16_t d = f.depth_mm.at<std::uint16_t>(y, x);
+                    if (d == 0 || d > options_.movement.max_depth_mm) continue;
                     const std::uint8_t m = f.material.at<std::uint8_t>(y, x);
                     const std::uint8_t v = mask.at<std::uint8_t>(y, x);
+                    if (m != 0) ++by_material_[m][v == 0 ? 0 : v == 255 ? 2 : 1];
                     if (moves[m]) ++grass_, grass_drivable_ += v == 255 ? 1 : 0;
                     if (m != 0 && rigid[m]) ++rigid_, rigid_obstacle_ += v == 0 ? 1 : 0;
                     if (floor[m]) ++floor_, floor_drivable_ += v == 255 ? 1 : 0;
@@ -198,7 +208,7 @@ nlohmann::json ClusterRun::metrics(const cluster::ClusterLookup& lookup,
     j["search"] = cluster::search_name(builder.config().search);
     j["clusters"] = s.clusters;
     j["ids_created"] = builder.ids_created();
-    j["truth"] = material_truth_ ? "materials" : "depth floor labels";
+    j["truth"] = material_truth_ ? "materials" : "floor labels (mask, else ground plane)";
     j["purity"] = s.purity;
     j["nmi"] = s.nmi;
     auto share = [](long long part, long long whole) {
@@ -209,6 +219,14 @@ nlohmann::json ClusterRun::metrics(const cluster::ClusterLookup& lookup,
         j["grass_drivable"] = share(grass_drivable_, grass_);
         j["rigid_obstacle"] = share(rigid_obstacle_, rigid_);
         j["floor_drivable"] = share(floor_drivable_, floor_);
+        // Per material, where its pixels went: obstacle, unknown, drivable.
+        for (const io::DatasetMaterial& m : dataset_.info.materials) {
+            const auto it = by_material_.find(m.id);
+            if (it == by_material_.end()) continue;
+            j["materials"][m.name] = {{"obstacle", it->second[0]},
+                                      {"unknown", it->second[1]},
+                                      {"drivable", it->second[2]}};
+        }
     }
     j["fan_tests"] = fan_tests_;
     j["fan_unknown"] = fan_unknown_;

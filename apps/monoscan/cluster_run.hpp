@@ -3,6 +3,7 @@
 // colour, depth, infrared, material and fan-on depth; encoding, clustering, the geometry and
 // fan-test evidence; then the per-frame outputs and the metrics.
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -24,8 +25,8 @@ namespace monoscan::cli {
 struct ClusterRunOptions {
     std::filesystem::path dataset, out, model, fan_device, fan_reply;
     std::string encoder = "cells";
-    std::string builder_name = "simple";  // the best of the garden table (docs/cluster.md)
-    std::string search_name = "bd";
+    std::string builder_name = "kmeans";  // the best of the garden table (docs/cluster.md)
+    std::string search_name = "fd";
     std::string frames;  // A:B
     bool reverse = false;
     int figure_frames = 6;
@@ -80,6 +81,7 @@ class ClusterRun {
     int fan_tests_ = 0, fan_unknown_ = 0;
     long long grass_ = 0, grass_drivable_ = 0, rigid_ = 0, rigid_obstacle_ = 0;
     long long floor_ = 0, floor_drivable_ = 0;
+    std::map<int, std::array<long long, 3>> by_material_;  ///< id -> mask 0, 128, 255 pixels
 };
 
 }  // namespace monoscan::cli

@@ -117,6 +117,14 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--min-hits", o->cluster.min_hits, "simple: rejection limit")
         ->capture_default_str()
         ->check(in_range(0, 1000000));
+    cmd->add_option("--fan-reach-mm", o->lookup.fan_reach_mm,
+                    "pixels farther than this do not count in the fan test")
+        ->capture_default_str()
+        ->check(in_range(1, 65535));
+    cmd->add_option("--moving-share", o->lookup.moving_share,
+                    "share of a candidate's tested pixels that must move for drivable")
+        ->capture_default_str()
+        ->check(bounds_check(0.0, true, 1.0));
     cmd->add_option("--fan-device", o->fan_device,
                     "serial device of the fan (default: the simulated fan)");
     cmd->add_option("--fan-reply", o->fan_reply, "read the fan's answers from this file");

@@ -27,12 +27,14 @@ struct ClusterEvidence {
 struct LookupConfig {
     /// A cluster with at least this share of its pixels off the ground is an obstacle candidate.
     double candidate_share = 0.5;
-    /// A candidate with at least this share of its tested pixels moving is a pseudo-obstacle.
-    double moving_share = 0.2;
+    /// A candidate with at least this share of its tested pixels moving is a pseudo-obstacle
+    /// (rigid clusters move on well under 1 % of their pixels: sensor noise after the erosion).
+    double moving_share = 0.1;
     long long min_pixels = 64;  ///< fewer seen: unknown
     long long min_tested = 64;  ///< fewer tested: the candidate stays unknown
-    int fan_reach_mm = 2500;    ///< farther pixels do not count as tested (the air stream
-                                ///< falls off with distance; the thesis tests up close)
+    /// Farther pixels do not count as tested: the air stream falls off with distance and the
+    /// depth noise grows (garden table, docs/cluster.md: 2 m, 3 m and 4 m tried).
+    int fan_reach_mm = 3000;
     void validate() const;      ///< throws std::invalid_argument naming the field
 };
 

@@ -26,6 +26,14 @@ const fs::path& tiny_garden() {
     return dir;
 }
 
+TEST(ClusterCli, BothCommandsHaveHelp) {
+    for (const char* cmd : {"cluster", "fan-test"}) {
+        const CmdResult r = run(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
+        EXPECT_NE(r.out.find("--out"), std::string::npos) << cmd;
+    }
+}
+
 TEST(ClusterCli, SimWritesInfraredMaterialsAndTheFanDepth) {
     const fs::path d = tiny_garden();
     EXPECT_TRUE(fs::exists(d / "infrared" / "000003.png"));
