@@ -17,9 +17,10 @@ namespace {
 const fs::path& tiny_garden() {
     static const fs::path dir = [] {
         const fs::path d = work_dir() / "garden";
-        const CmdResult r = run("sim --world garden --frames 4 --rate 1 --size 160x120 --no-sweep "
-                                "--sheet-frames 0 --out '" +
-                                d.string() + "'");
+        const CmdResult r =
+            run("sim --world garden --frames 4 --rate 1 --size 160x120 --no-sweep "
+                "--sheet-frames 0 --out '" +
+                d.string() + "'");
         EXPECT_EQ(r.code, 0) << r.err;
         return d;
     }();
@@ -48,19 +49,19 @@ TEST(ClusterCli, SimWritesInfraredMaterialsAndTheFanDepth) {
 
 TEST(ClusterCli, ClustersWritesMasksPicturesGridsAndMetrics) {
     const fs::path out = work_dir() / "cl";
-    const CmdResult r = run("cluster --dataset '" + tiny_garden().string() + "' --out '" +
-                            out.string() + "'");
+    const CmdResult r =
+        run("cluster --dataset '" + tiny_garden().string() + "' --out '" + out.string() + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("clustered 4 frames"), std::string::npos) << r.out;
-    for (const char* f : {"masks/000003.png", "clusters/000003.png", "cluster_ids/000003.png",
-                          "lookup.csv", "occupancy.yaml", "occupancy.pgm", "cluster_grid.png",
-                          "figure.png"})
+    for (const char* f :
+         {"masks/000003.png", "clusters/000003.png", "cluster_ids/000003.png", "lookup.csv",
+          "occupancy.yaml", "occupancy.pgm", "cluster_grid.png", "figure.png"})
         EXPECT_TRUE(fs::exists(out / f)) << f;
     const cv::Mat mask = cv::imread((out / "masks" / "000000.png").string(), cv::IMREAD_UNCHANGED);
     EXPECT_EQ(mask.size(), cv::Size(160, 120));
     const auto m = nlohmann::json::parse(slurp(out / "metrics.json"));
-    for (const char* key : {"purity", "nmi", "clusters", "grass_drivable", "rigid_obstacle",
-                            "stability"})
+    for (const char* key :
+         {"purity", "nmi", "clusters", "grass_drivable", "rigid_obstacle", "stability"})
         EXPECT_TRUE(m.contains(key)) << key;
     EXPECT_EQ(m.at("truth"), "materials");
     EXPECT_GT(m.at("purity").get<double>(), 0.3);
@@ -100,8 +101,8 @@ TEST(ClusterCli, AFrameWithoutDepthIsNamed) {
 
 TEST(ClusterCli, FanTestFindsMovementAndAFanThatDoesNotAnswerIsUnknown) {
     const fs::path out = work_dir() / "fan";
-    const CmdResult ok = run("fan-test --dataset '" + tiny_garden().string() + "' --frame 0 --out '" +
-                             out.string() + "'");
+    const CmdResult ok = run("fan-test --dataset '" + tiny_garden().string() +
+                             "' --frame 0 --out '" + out.string() + "'");
     ASSERT_EQ(ok.code, 0) << ok.err;
     EXPECT_TRUE(fs::exists(out / "moving.png"));
     EXPECT_EQ(nlohmann::json::parse(slurp(out / "fan_test.json")).at("status"), "ok");
@@ -119,8 +120,9 @@ TEST(ClusterCli, FanTestNamesADepthImageOfAnotherSize) {
     const fs::path d = tiny_garden();
     const fs::path small = work_dir() / "small_depth.png";
     cv::imwrite(small.string(), cv::Mat(10, 10, CV_16UC1, cv::Scalar(1000)));
-    const CmdResult r = run("fan-test --off '" + (d / "depth" / "000000.png").string() + "' --on '" +
-                            small.string() + "' --out '" + (work_dir() / "fs").string() + "'");
+    const CmdResult r =
+        run("fan-test --off '" + (d / "depth" / "000000.png").string() + "' --on '" +
+            small.string() + "' --out '" + (work_dir() / "fs").string() + "'");
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("small_depth.png"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("10x10"), std::string::npos) << r.err;

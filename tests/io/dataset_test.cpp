@@ -138,13 +138,13 @@ TEST(Dataset, RgbdIrColumnsColourViewAndMaterialsRoundTrip) {
     const fs::path root = scratch_dir();
     Dataset written = small_dataset(root);
     written.info.colour_fov = std::array<int, 4>{0, 1, 8, 4};
-    written.info.materials = {{1, "lawn", true, false}, {2, "tall_grass", true, true},
-                              {3, "rock", false, false}};
+    written.info.materials = {
+        {1, "lawn", true, false}, {2, "tall_grass", true, true}, {3, "rock", false, false}};
     written.frames[0].infrared = "infrared/0.png";
     written.frames[0].material = "material/0.png";
     written.frames[0].depth_fan = "depth_fan/0.png";
-    for (const auto* p : {&written.frames[0].infrared, &written.frames[0].material,
-                          &written.frames[0].depth_fan})
+    for (const auto* p :
+         {&written.frames[0].infrared, &written.frames[0].material, &written.frames[0].depth_fan})
         write_png(root / *p);
     write_dataset(written);
     const std::string csv = read_text(root / "frames.csv");

@@ -56,8 +56,8 @@ TEST(RgbdIr, VegetationMovesUnderTheFanRigidMaterialOnlyByNoise) {
     cv::Mat depth(60, 60, CV_16UC1, cv::Scalar(1000));
     cv::Mat material(60, 60, CV_8UC1, cv::Scalar(3));  // rock
     material(cv::Rect(0, 0, 30, 60)).setTo(2);         // tall grass on the left
-    depth(cv::Rect(30, 0, 30, 30)).setTo(3000);         // farther rock
-    depth.at<std::uint16_t>(59, 59) = 0;                // a hole
+    depth(cv::Rect(30, 0, 30, 30)).setTo(3000);        // farther rock
+    depth.at<std::uint16_t>(59, 59) = 0;               // a hole
     const cv::Mat on = fan_depth(depth, material, w, s, 7);
     EXPECT_EQ(cv::countNonZero(on != fan_depth(depth, material, w, s, 7)), 0);  // seeded
     EXPECT_GT(cv::countNonZero(on != fan_depth(depth, material, w, s, 8)), 0);
