@@ -35,7 +35,7 @@ struct LookupConfig {
     /// Farther pixels do not count as tested: the air stream falls off with distance and the
     /// depth noise grows (garden table, docs/cluster.md: 2 m, 3 m and 4 m tried).
     int fan_reach_mm = 3000;
-    void validate() const;      ///< throws std::invalid_argument naming the field
+    void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 class ClusterLookup {

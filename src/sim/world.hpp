@@ -128,10 +128,10 @@ struct RgbdIrSensor {
     /// the depth grid leaves bands without colour.
     double colour_margin_x = 0.0;
     double colour_margin_y = 0.08;
-    double ir_gain = 0.6;            ///< IR irradiance scale: reflectance * cos / (z/1 m)^2 * gain
-    double fan_sway_m = 0.04;        ///< vegetation displacement at the fan (distance 0)
-    double fan_falloff_m = 1.5;      ///< displacement falls off as exp(-distance / falloff)
-    double fan_patch_px = 6.0;       ///< size of the independently moving leaf patches, pixels
+    double ir_gain = 0.6;        ///< IR irradiance scale: reflectance * cos / (z/1 m)^2 * gain
+    double fan_sway_m = 0.04;    ///< vegetation displacement at the fan (distance 0)
+    double fan_falloff_m = 1.5;  ///< displacement falls off as exp(-distance / falloff)
+    double fan_patch_px = 6.0;   ///< size of the independently moving leaf patches, pixels
 };
 
 struct World {
