@@ -98,3 +98,13 @@ target_compile_definitions(test_apps_autoencoder PRIVATE MONOSCAN_BIN="$<TARGET_
 add_dependencies(test_apps_autoencoder monoscan)
 monoscan_set_warnings(test_apps_autoencoder)
 monoscan_register_tests(test_apps_autoencoder)
+
+# `monoscan cluster` and `monoscan fan-test` end to end on a tiny garden run (docs/cluster.md).
+add_executable(test_apps_cluster cluster_cli_test.cpp)
+target_link_libraries(test_apps_cluster PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
+                      GTest::gtest GTest::gtest_main)
+target_include_directories(test_apps_cluster PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(test_apps_cluster PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_cluster monoscan)
+monoscan_set_warnings(test_apps_cluster)
+monoscan_register_tests(test_apps_cluster)
