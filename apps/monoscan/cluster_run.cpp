@@ -16,6 +16,7 @@
 #include "io/fan_serial.hpp"
 #include "io/frame_data.hpp"
 #include "io/images.hpp"
+#include "io/network_frames.hpp"
 #include "io/ply_points.hpp"
 #include "selfsup/image_labels.hpp"
 
@@ -34,28 +35,10 @@ ClusterRun::ClusterRun(const io::Dataset& dataset, const ClusterRunOptions& opti
     options_.movement.validate();
     const auto [first, last] =
         io::parse_frame_range(options.frames, static_cast<int>(dataset.frames.size()));
-    int with_ir = 0;
-    for (int i = first; i < last; ++i) {
-        const io::FrameRecord& f = dataset.frames[static_cast<std::size_t>(i)];
-        if (f.depth.empty())
-            throw Error(csv_name(dataset), i + 2,
-                        "frame " + std::to_string(i) +
-                            " has no depth image (clustering needs colour and depth)");
-        with_ir += f.infrared.empty() ? 0 : 1;
-        order_.push_back(i);
-    }
-    if (with_ir != 0 && with_ir != last - first)
-        throw Error(csv_name(dataset), 0,
-                    "some frames have an infrared image and some do not (all or none)");
-    channels_ = with_ir != 0 ? 5 : 4;  // Zeltner 3.2.2; real RGB-D without IR: four channels
+    channels_ = io::network_channels(dataset, first, last);  // checks depth, infrared all or none
+    for (int i = first; i < last; ++i) order_.push_back(i);
     if (options.reverse) std::reverse(order_.begin(), order_.end());
-    const CameraModel& cam = dataset.info.camera;
-    fov_ = cv::Rect(0, 0, cam.width, cam.height);
-    if (const auto& r = dataset.info.colour_fov)
-        fov_ = cv::Rect((*r)[0], (*r)[1], (*r)[2], (*r)[3]);
-    if ((fov_ & cv::Rect(0, 0, cam.width, cam.height)) != fov_)
-        throw Error((dataset.root / "dataset.yaml").string(), 0,
-                    "colour_fov lies outside the image");
+    fov_ = io::network_input_config(dataset).common_fov;
     material_truth_ = !dataset.info.materials.empty();
     if (options.fan_device.empty())
         fan_ = std::make_unique<cluster::SimulatedFan>();
@@ -66,7 +49,10 @@ ClusterRun::ClusterRun(const io::Dataset& dataset, const ClusterRunOptions& opti
 ClusterRun::Loaded ClusterRun::load(int i) const {
     const io::FrameRecord& f = dataset_.frames[static_cast<std::size_t>(i)];
     Loaded out;
-    out.colour = io::load_frame_image(dataset_, f);
+    cluster::RgbdIrImages images = io::load_network_images(dataset_, f);
+    out.colour = images.colour;
+    out.depth_mm = images.depth_mm;
+    out.infrared = images.infrared;
     // Depth in millimetres, as the thesis's preparation expects.
     const double to_mm = dataset_.info.depth_scale_m / 0.001;
     auto to_millimetres = [&](const cv::Mat& d) {
@@ -74,8 +60,6 @@ ClusterRun::Loaded ClusterRun::load(int i) const {
         d.convertTo(mm, CV_16UC1, to_mm);
         return mm;
     };
-    out.depth_mm = to_millimetres(*io::load_frame_depth(dataset_, f));
-    if (auto ir = io::load_frame_infrared(dataset_, f)) out.infrared = *ir;
     if (auto m = io::load_frame_material(dataset_, f)) out.material = *m;
     if (auto d = io::load_frame_depth_fan(dataset_, f)) out.depth_fan = to_millimetres(*d);
     return out;

@@ -21,14 +21,30 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 
+#ifdef MONOSCAN_WITH_TORCH
+#include "autoencoder/model_folder.hpp"
+#endif
+
 namespace monoscan::cli {
 namespace {
 namespace fs = std::filesystem;
 
-/// The one place the feature encoder is chosen. The autoencoder (module autoencoder) is not
-/// part of this build; `--model` says so.
+/// The one place the feature encoder is chosen: the autoencoder a `train --method autoencoder`
+/// made (--model), or the cells stand-in.
 std::unique_ptr<cluster::FeatureEncoder> make_encoder(const ClusterRunOptions& o, int channels) {
-    if (!o.model.empty()) throw Error(o.model.string(), 0, "this build has no autoencoder");
+    if (!o.model.empty()) {
+#ifdef MONOSCAN_WITH_TORCH
+        std::unique_ptr<cluster::FeatureEncoder> network = autoencoder::load_encoder(o.model);
+        if (network->channels() != channels)
+            throw Error(o.model.string(), 0,
+                        "the network takes " + std::to_string(network->channels()) +
+                            " channels, the dataset's frames give " + std::to_string(channels) +
+                            (channels == 5 ? " (colour, depth, infrared)" : " (colour, depth)"));
+        return network;
+#else
+        throw Error(o.model.string(), 0, "this build has no autoencoder (libtorch)");
+#endif
+    }
     if (o.encoder == "cells") return std::make_unique<cluster::CellStatsEncoder>(channels, 8);
     throw UsageError("--encoder must be cells (or give --model for the autoencoder)");
 }

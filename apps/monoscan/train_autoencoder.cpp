@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/frame_data.hpp"
+#include "io/network_frames.hpp"
 #include "io/progress.hpp"
 
 #ifdef MONOSCAN_WITH_TORCH
@@ -124,21 +125,6 @@ AeSetup ae_setup_from(const TrainOptions& common, const AutoencoderTrainOptions&
     return s;
 }
 
-/// The frame prepared as the thesis's network input: colour and depth in millimetres scaled to
-/// [0, 1] (Zeltner 3.2.2). The dataset format has no infrared image yet: 4 channels.
-cv::Mat ae_prepared_frame(const io::Dataset& ds, const io::FrameRecord& rec) {
-    cluster::RgbdIrImages images;
-    images.colour = io::load_frame_image(ds, rec);
-    const std::optional<cv::Mat> depth = io::load_frame_depth(ds, rec);
-    if (!depth) {
-        throw Error((ds.root / "frames.csv").string(), rec.index + 2,
-                    "frame " + std::to_string(rec.index) +
-                        " has no depth image (the autoencoder trains on colour + depth)");
-    }
-    depth->convertTo(images.depth_mm, CV_16U, ds.info.depth_scale_m * 1000.0);
-    return cluster::prepare_network_input(images);
-}
-
 std::string ae_fixed(double v, int digits) {
     char text[64];
     std::snprintf(text, sizeof text, "%.*f", digits, v);
@@ -149,11 +135,12 @@ std::string ae_fixed(double v, int digits) {
 
 std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderTrainOptions& o,
                                   bool quiet) {
-    constexpr int kChannels = 4;  // colour + depth; infrared when the dataset gains it
-    const AeSetup s = ae_setup_from(common, o, kChannels);
     const io::Dataset ds = io::read_dataset(common.dataset);
     const auto [first, last] =
         io::parse_frame_range(common.frames, static_cast<int>(ds.frames.size()));
+    // Zeltner 3.2.2: colour, depth and infrared; four channels where the dataset has no infrared.
+    const AeSetup s = ae_setup_from(common, o, io::network_channels(ds, first, last));
+    const cluster::NetworkInputConfig input = io::network_input_config(ds);
     if (last - first < 2) {
         throw Error((ds.root / "frames.csv").string(), 0,
                     "the autoencoder needs at least 2 frames (one is held out), got " +
@@ -170,7 +157,8 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
     {
         io::Progress progress("load frames", static_cast<std::size_t>(last - first), quiet);
         for (int i = first; i < last; ++i) {
-            frames.push_back(ae_prepared_frame(ds, ds.frames[static_cast<std::size_t>(i)]));
+            frames.push_back(cluster::prepare_network_input(
+                io::load_network_images(ds, ds.frames[static_cast<std::size_t>(i)]), input));
             progress.tick();
         }
     }

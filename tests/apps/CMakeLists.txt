@@ -104,7 +104,8 @@ add_executable(test_apps_cluster cluster_cli_test.cpp)
 target_link_libraries(test_apps_cluster PRIVATE nlohmann_json::nlohmann_json ${OpenCV_LIBS}
                       GTest::gtest GTest::gtest_main)
 target_include_directories(test_apps_cluster PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(test_apps_cluster PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+target_compile_definitions(test_apps_cluster PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>"
+    MONOSCAN_CLI_WITH_TORCH=$<BOOL:${MONOSCAN_WITH_TORCH}>)
 add_dependencies(test_apps_cluster monoscan)
 monoscan_set_warnings(test_apps_cluster)
 monoscan_register_tests(test_apps_cluster)

@@ -79,9 +79,32 @@ TEST(ClusterCli, TableThreeOneAndTheAutoencoderAreChecked) {
     EXPECT_NE(table.err.find("Table 3.1"), std::string::npos) << table.err;
     const CmdResult model = run(base + " --model '" + (work_dir() / "m").string() + "'");
     EXPECT_EQ(model.code, 1);
-    EXPECT_NE(model.err.find("this build has no autoencoder"), std::string::npos) << model.err;
+    // With libtorch: the missing model folder is named; without: the build says it has none.
+    EXPECT_NE(
+        model.err.find(MONOSCAN_CLI_WITH_TORCH ? (work_dir() / "m").string()
+                                               : std::string("this build has no autoencoder")),
+        std::string::npos)
+        << model.err;
     EXPECT_EQ(lines(model.err), 1);
 }
+
+#if MONOSCAN_CLI_WITH_TORCH
+// The thesis's chain end to end: the autoencoder trained on the garden's five channels, then its
+// features clustered.
+TEST(ClusterCli, ClustersTheFeaturesOfATrainedAutoencoder) {
+    const fs::path model = work_dir() / "garden-ae";
+    const CmdResult train = run("train --method autoencoder --dataset '" + tiny_garden().string() +
+                                "' --out '" + model.string() + "' --epochs 1 --crop 32");
+    ASSERT_EQ(train.code, 0) << train.err;
+    const fs::path out = work_dir() / "garden-ae-clusters";
+    const CmdResult r = run("cluster --dataset '" + tiny_garden().string() + "' --model '" +
+                            model.string() + "' --out '" + out.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string metrics = slurp(out / "metrics.json");
+    EXPECT_NE(metrics.find("\"encoder\": \"autoencoder\""), std::string::npos) << metrics;
+    EXPECT_NE(metrics.find("\"purity\""), std::string::npos) << metrics;
+}
+#endif
 
 TEST(ClusterCli, AFrameWithoutDepthIsNamed) {
     const fs::path copy = work_dir() / "garden-nodepth";
