@@ -113,6 +113,7 @@ void run_flood(const FloodOptions& o, bool quiet) {
     }
     progress.finish();
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
+    log.odometry = io::carmen_odometry(log.lasers, "monoscan");  // for readers of ODOM lines
     io::write_carmen(o.out / "scans.carmen", log);
     io::write_walls_jsonl(o.out / "walls.jsonl", walls);
     std::cout << "flood: " << (last - first) << " frames, " << records.front().scan.size()

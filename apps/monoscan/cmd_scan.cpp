@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -78,6 +79,10 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         laser.logger_timestamp = rec.stamp;
         log.lasers.push_back(laser);
     }
+    log.odometry = io::carmen_odometry(log.lasers, "monoscan");  // for readers of ODOM lines
+    if (!records.empty())
+        if (const std::string w = io::gmapping_beam_count_warning(records.front().scan); !w.empty())
+            std::cerr << "warning: scans.carmen: " << w << "\n";
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
     io::write_carmen(o.out / "scans.carmen", log);
 

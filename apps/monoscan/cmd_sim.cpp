@@ -159,6 +159,8 @@ void run_sim(const SimOptions& o, bool quiet) {
     dataset.info.laser_log = "laser.carmen";
     dataset.info.omni = renderer.omni_ring();
     io::CarmenLog log;
+    std::vector<Pose2> odom_poses;  // ODOM lines, with their velocities, once all are known
+    std::vector<double> odom_stamps;
     sim::Odometry odometry;
     sim::Rng odom_rng(sim::mix64(o.seed ^ 0x0d0du));
     const sim::SweepConfig sweep;
@@ -213,11 +215,8 @@ void run_sim(const SimOptions& o, bool quiet) {
         scan.host = "monoscan-sim";
         scan.logger_timestamp = stamp;
         log.lasers.push_back(std::move(scan));
-        io::CarmenOdom od;
-        od.pose = odom;
-        od.timestamp = od.logger_timestamp = stamp;
-        od.host = "monoscan-sim";
-        log.odometry.push_back(od);
+        odom_poses.push_back(odom);
+        odom_stamps.push_back(stamp);
 
         if (n_sheet > 0 && static_cast<int>(sheet.size()) < n_sheet &&
             i == (static_cast<int>(sheet.size()) * (o.frames - 1)) / std::max(1, n_sheet - 1)) {
@@ -228,6 +227,11 @@ void run_sim(const SimOptions& o, bool quiet) {
         }
         progress.tick();
     }
+    log.odometry = io::carmen_odometry(odom_poses, odom_stamps, "monoscan-sim");
+    if (!log.lasers.empty())
+        if (const std::string w = io::gmapping_beam_count_warning(log.lasers.front().scan);
+            !w.empty())
+            std::cerr << "warning: laser.carmen: " << w << "\n";
     io::write_carmen(out / "laser.carmen", log);
     io::write_dataset(dataset);
     if (!sheet.empty()) {

@@ -203,6 +203,7 @@ void run_gp_scan(const GpScanOptions& o, bool quiet) {
     }
     progress.finish();
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
+    log.odometry = io::carmen_odometry(log.lasers, "monoscan");  // for readers of ODOM lines
     io::write_carmen(o.out / "scans.carmen", log);
     std::cout << "wrote " << records.size() << " scans of " << beams.columns.size() << " beams to "
               << o.out.string() << " (features + prediction "

@@ -26,10 +26,14 @@
 // fov / resolution + 1 is an error. ROBOTLASER1 lines carry their own start angle, resolution
 // and maximum range.
 //
-// The writer emits, before the messages, PARAM lines stating field of view, angular resolution
-// (both in degrees) and maximum range for each old-style laser present, so readers such as
-// GMapping need not guess them from the beam count, then every message in the log's order
-// (lasers and odometry merged by timestamp, file order among equal stamps).
+// The writer writes ranges in millimetres (%.3f), a no-return beam (+inf) as
+// no_return_reading(range_max) (strictly above the maximum range, as real logs do, so that
+// GMapping, which ignores robot_front_laser_max and drops only readings above its own 80 m
+// limit, drops it too), and an invalid beam (NaN) as 0. It emits, before the messages, PARAM lines
+// stating field of view, angular resolution (both in degrees) and maximum range for each old-style
+// laser present, so readers such as GMapping need not guess them from the beam count, then every
+// message in the log's order (lasers and odometry merged by timestamp, file order among equal
+// stamps).
 
 #include <filesystem>
 #include <map>
@@ -95,5 +99,34 @@ CarmenLog read_carmen(const std::filesystem::path& path, const CarmenReadOptions
 /// old-style lasers of one kind differ in geometry (use Kind::kRobotLaser1 for those), when a
 /// field of view would be under 6.3 or over 360 degrees, or on non-finite poses or stamps.
 void write_carmen(const std::filesystem::path& path, const CarmenLog& log);
+
+/// GMapping's default maximum range (its -maxrange), metres: it drops readings above it.
+inline constexpr double kGmappingMaxRangeM = 80.0;
+
+/// The reading written for a beam with no return: max(range_max, 80 m) + 1.91 m, i.e. 81.91
+/// for any laser of up to 80 m, the value freiburg and csail logs use (intel: 81.83). It is
+/// above range_max, so read_carmen gives +inf back, and above GMapping's default limit.
+double no_return_reading(double range_max_m);
+
+/// The angular resolution (degrees) GMapping's CARMEN reader imposes on FLASER lines of
+/// `beams` beams whatever PARAM says (180/181: 1, 360/361 and 540/541: 0.5, 682/683 and 769:
+/// 360/1024), or 0 when it takes laser_front_laser_resolution.
+double gmapping_fixed_resolution_deg(std::size_t beams);
+
+/// "" when GMapping lays the FLASER beams of `scan` (as written by write_carmen) at the
+/// angles monoscan meant; otherwise a one-line warning naming the beam count and what GMapping
+/// does with it. Only the fixed counts above are warned about.
+std::string gmapping_beam_count_warning(const RangeScan& scan);
+
+/// ODOM messages for odometry `poses` at `stamps` (same length, stamps increasing), with the
+/// translational velocity (m/s, negative when driving backwards) and rotational velocity
+/// (rad/s) of the interval that ends at each message; the first message takes the first
+/// interval's. Throws std::invalid_argument when the lengths differ.
+std::vector<CarmenOdom> carmen_odometry(const std::vector<Pose2>& poses,
+                                        const std::vector<double>& stamps, const std::string& host);
+/// ODOM messages at the lasers' stamps with their robot (odometry) poses, as above: the lines
+/// `scan`, `flood` and `gp scan` write beside the FLASER lines of scans.carmen.
+std::vector<CarmenOdom> carmen_odometry(const std::vector<CarmenLaser>& lasers,
+                                        const std::string& host);
 
 }  // namespace monoscan::io

@@ -318,7 +318,9 @@ TEST(Carmen, OffCentreAndReversedScansArePaddedKeepingEveryAngle) {
     for (std::size_t i = 0; i < l.scan.size(); ++i) {
         // Beam i of the original, at angle 0.5 - 0.01 i, is beam 100 - i of the file.
         EXPECT_NEAR(b.angle(100 - i), l.scan.angle(i), 1e-9);
-        EXPECT_EQ(b.ranges[100 - i], l.scan.ranges[i]);
+        // Ranges are written in millimetres.
+        EXPECT_EQ(b.ranges[100 - i],
+                  static_cast<float>(std::round(l.scan.ranges[i] * 1000.0) / 1000.0));
     }
 }
 
