@@ -88,3 +88,12 @@ target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FI
 add_dependencies(test_apps_catalogue monoscan)
 monoscan_set_warnings(test_apps_catalogue)
 monoscan_register_tests(test_apps_catalogue SHARDS 4)
+
+# The CARMEN logs of `sim` and `scan` read by GMapping's rules map the lab (issue 39).
+add_executable(test_apps_gmapping gmapping_rules_test.cpp)
+target_link_libraries(test_apps_gmapping PRIVATE monoscan::drive monoscan::io GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(test_apps_gmapping PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_gmapping monoscan)
+monoscan_set_warnings(test_apps_gmapping)
+monoscan_register_tests(test_apps_gmapping)
