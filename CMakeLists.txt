@@ -17,6 +17,12 @@ option(MONOSCAN_WERROR "Treat warnings as errors (CI)" OFF)
 option(MONOSCAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(MONOSCAN_TEST_PER_CASE
        "One CTest entry (and process) per test case instead of per test executable" OFF)
+# The Python module (python/, docs/python.md): on where pybind11 and numpy are found. It links
+# the static module libraries into a shared object, so they are then built position-independent.
+option(MONOSCAN_WITH_PYTHON "Build the Python module (pybind11, numpy)" ON)
+if(MONOSCAN_WITH_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/monoscan.cmake)
 
@@ -51,6 +57,9 @@ add_subdirectory(src/pipeline)
 add_subdirectory(src/io)        # every file format, pipeline's models and metrics included
 add_subdirectory(src/drive)  # closed-loop driving in the simulator (uses pipeline)
 add_subdirectory(apps/monoscan)
+if(MONOSCAN_WITH_PYTHON)
+  add_subdirectory(python)  # the Python module (docs/python.md), where pybind11 is found
+endif()
 
 if(MONOSCAN_BUILD_TESTS)
   enable_testing()
