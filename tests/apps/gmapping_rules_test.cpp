@@ -32,13 +32,16 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include "cli_harness.hpp"
+#include "core/pose2.hpp"
 #include "core/range_scan.hpp"
 #include "drive/true_map.hpp"
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
 #include "io/world_yaml.hpp"
+#include "mapping/config.hpp"
 #include "mapping/grid_geometry.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"

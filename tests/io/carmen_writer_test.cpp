@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/pose2.hpp"
+#include "core/range_scan.hpp"
 #include "core/units.hpp"
 #include "io/carmen.hpp"
 #include "io_test_util.hpp"
