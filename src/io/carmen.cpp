@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -328,18 +329,31 @@ void append_pose(std::string& out, const Pose2& p) {
     append(out, p.theta);
 }
 
-// A reading for a range: +inf -> the maximum range, NaN -> 0 (see the reader).
+// A reading for a range, in millimetres (`%.3f`, as CARMEN's own logger writes them): a
+// 1081-beam line stays under 8,000 characters, which GMapping's line buffers hold.
+//  - +inf -> no_return_reading(range_max): strictly above both the maximum range (so this
+//    reader gives +inf back) and GMapping's default limit of 80 m (so GMapping drops the beam
+//    instead of drawing a wall at range_max);
+//  - NaN -> 0 (no valid reading);
+//  - a finite range is rounded to the millimetre, but never onto range_max or 0, which would
+//    read back as +inf or NaN: such a value is moved one millimetre inwards.
 void append_reading(std::string& out, float range, double range_max) {
     out += ' ';
     if (std::isnan(range)) {
         out += '0';
-    } else if (range == INFINITY) {
-        out += format_number(range_max);
-    } else if (range < 0) {
-        throw std::invalid_argument("write_carmen: negative range");
-    } else {
-        out += format_number(range);
+        return;
     }
+    if (range < 0) throw std::invalid_argument("write_carmen: negative range");
+    double mm = range == INFINITY ? std::ceil(no_return_reading(range_max) * 1000.0)
+                                  : std::round(static_cast<double>(range) * 1000.0);
+    if (range != INFINITY) {
+        if (static_cast<double>(range) < range_max && mm / 1000.0 >= range_max)
+            mm = std::ceil(range_max * 1000.0) - 1.0;
+        mm = std::max(mm, 1.0);
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", mm / 1000.0);
+    out += text;
 }
 
 void append_tail(std::string& out, double stamp, const std::string& host, double logger) {
