@@ -31,6 +31,11 @@ find_package(TBB REQUIRED)                     # parallel loops (renderer, batch
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # k-d trees for the kNN classifier
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)      # SVM with probabilities (DCT classifier)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
+# Optional: the ROS 1 node and rosbag input/output (docs/ros.md); turns itself off without ROS.
+option(MONOSCAN_WITH_ROS "Build monoscan_node and rosbag support (Debian's ROS 1 packages)" ON)
+if(MONOSCAN_WITH_ROS)
+  include(cmake/ros.cmake)
+endif()
 
 # Modules, each using only modules above it. pipeline composes the algorithms and does no I/O;
 # io, after it, reads and writes every format, the models and metrics of pipeline included.
@@ -50,6 +55,10 @@ add_subdirectory(src/sim)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/io)        # every file format, pipeline's models and metrics included
 add_subdirectory(src/drive)  # closed-loop driving in the simulator (uses pipeline)
+if(MONOSCAN_WITH_ROS)
+  add_subdirectory(src/ros1)  # ROS 1 messages, the node, bags (C++17: cmake/ros.cmake)
+  add_subdirectory(apps/monoscan_node)
+endif()
 add_subdirectory(apps/monoscan)
 
 if(MONOSCAN_BUILD_TESTS)

@@ -1,4 +1,4 @@
-foreach(module core camera features classify segment scan mapping localization planning slam sim io pipeline drive apps selfsup cluster browser)
+foreach(module core camera features classify segment scan mapping localization planning slam sim io pipeline drive apps selfsup cluster browser ros1)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -34,3 +34,9 @@ set_target_properties(monoscan_video PROPERTIES PREFIX "" OUTPUT_NAME monoscan_v
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 monoscan_set_warnings(monoscan_video)
 add_dependencies(monoscan monoscan_video)
+# import rosbag and scan --rosbag-out with MONOSCAN_WITH_ROS (docs/ros.md; bags in src/ros1).
+if(MONOSCAN_WITH_ROS)
+  target_sources(monoscan PRIVATE import_rosbag.cpp)
+  target_link_libraries(monoscan PRIVATE monoscan::ros1)
+  target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_ROS=1)
+endif()

@@ -91,6 +91,25 @@ void register_import(CLI::App& app, const GlobalOptions& global) {
     v->add_option("--range-max", video->range_max_m, "metres, the dataset's range_max")
         ->capture_default_str();
     v->callback([video, &global] { print(import_video(*video, global.quiet), video->out); });
+
+#ifdef MONOSCAN_WITH_ROS
+    auto bag = std::make_shared<RosbagImportOptions>();
+    auto* b = cmd->add_subcommand(
+        "rosbag", "a ROS 1 bag: images (+ camera_info, odometry, a LaserScan laser log)");
+    b->add_option("--bag", bag->bag, "bag file")->required();
+    b->add_option("--image-topic", bag->image_topic, "sensor_msgs/Image topic")->required();
+    b->add_option("--camera-info-topic", bag->camera_info_topic,
+                  "sensor_msgs/CameraInfo topic: the intrinsics when --camera is not given");
+    b->add_option("--odom-topic", bag->odom_topic,
+                  "nav_msgs/Odometry topic, interpolated to the image stamps");
+    b->add_option("--scan-topic", bag->scan_topic,
+                  "sensor_msgs/LaserScan topic: the dataset's laser log (laser.carmen)");
+    b->add_option("--camera", bag->camera, "camera YAML with intrinsics and mounting");
+    b->add_option("--out", bag->out, "dataset folder to write")->required();
+    b->add_option("--range-max", bag->range_max_m, "metres, the dataset's range_max")
+        ->capture_default_str();
+    b->callback([bag, &global] { print(import_rosbag(*bag, global.quiet), bag->out); });
+#endif
 }
 
 }  // namespace monoscan::cli

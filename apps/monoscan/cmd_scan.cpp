@@ -18,6 +18,9 @@
 #include "io/scans_jsonl.hpp"
 #include "io/staged_folder.hpp"
 #include "jobs.hpp"
+#ifdef MONOSCAN_WITH_ROS
+#include "ros1/bag_io.hpp"
+#endif
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -80,6 +83,13 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
     }
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
     io::write_carmen(o.out / "scans.carmen", log);
+#ifdef MONOSCAN_WITH_ROS
+    if (!o.rosbag_out.empty()) {  // docs/ros.md: topic /scan, frame base_link (the robot's)
+        std::vector<RangeScan> scans;
+        for (const auto& r : records) scans.push_back(r.scan);
+        ros1::write_scans_bag(scans, o.rosbag_out, "/scan", "base_link");
+    }
+#endif
 
     ScanReport r;
     r.frames = last - first;
@@ -102,6 +112,11 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     cmd->add_flag("--pictures", o->pictures,
                   "also write pictures/<frame>.png: the boundary over the image and the scan "
                   "from above");
+#ifdef MONOSCAN_WITH_ROS
+    cmd->add_option("--rosbag-out", o->rosbag_out,
+                    "also write the scans as sensor_msgs/LaserScan on /scan into this ROS bag")
+        ->check(non_empty_path());
+#endif
     cmd->callback([o, &global] {
         // Every output, pictures included, is staged and moved into place together
         // (docs/robustness.md): a killed run leaves the earlier scans whole.

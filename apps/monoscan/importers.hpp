@@ -88,4 +88,19 @@ struct VideoImportOptions {
 /// (index / frame rate).
 ImportReport import_video(const VideoImportOptions& options, bool quiet);
 
+/// `import rosbag` (built with MONOSCAN_WITH_ROS; import_rosbag.cpp, docs/ros.md): the
+/// images of a bag topic as frames stamped with their header stamps, the odometry of an
+/// Odometry topic interpolated to those stamps, a LaserScan topic as the dataset's laser log.
+struct RosbagImportOptions {
+    std::filesystem::path bag;
+    std::string image_topic;        ///< sensor_msgs/Image
+    std::string camera_info_topic;  ///< sensor_msgs/CameraInfo: intrinsics ("" = --camera's)
+    std::string odom_topic;         ///< nav_msgs/Odometry ("" = none)
+    std::string scan_topic;         ///< sensor_msgs/LaserScan ("" = none)
+    std::filesystem::path camera;   ///< camera YAML: intrinsics and mounting ("" = camera_info)
+    std::filesystem::path out;
+    double range_max_m = 5.0;
+};
+ImportReport import_rosbag(const RosbagImportOptions& options, bool quiet);
+
 }  // namespace monoscan::cli

@@ -2,9 +2,11 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/scanner_setup.hpp"
 #include "jobs.hpp"
 
 namespace monoscan::cli {
@@ -29,35 +31,18 @@ features::FeatureSet parse_features_option(const std::string& text) {
 }
 
 void check_camera_sees_floor(const io::Dataset& dataset) {
-    try {
-        dataset.info.camera.validate();
-        (void)scan::beam_columns(dataset.info.camera, 8, 20);
-    } catch (const std::invalid_argument& e) {
-        throw Error((dataset.root / "dataset.yaml").string(), 0,
-                    std::string("camera: ") + e.what());
-    }
+    io::check_camera_sees_floor(dataset.info.camera, (dataset.root / "dataset.yaml").string());
 }
 
 std::unique_ptr<pipeline::PixelLaserScanner> make_scanner(pipeline::PixelLaserModel model,
                                                           const std::filesystem::path& model_path,
                                                           const io::Dataset& dataset, int columns) {
-    const CameraModel& cam = dataset.info.camera;
-    check_camera_sees_floor(dataset);
-    if (model.image_width != 0 &&
-        (model.image_width != cam.width || model.image_height != cam.height))
-        throw Error(model_path.string(), 0,
-                    "model was trained on " + std::to_string(model.image_width) + "x" +
-                        std::to_string(model.image_height) + " images, the dataset's camera is " +
-                        std::to_string(cam.width) + "x" + std::to_string(cam.height));
-    // The beam count and range limits are the scan's, not the training's.
-    model.config.search.columns = columns;
-    model.config.scan.range_min_m = dataset.info.range_min_m;
-    model.config.scan.range_max_m = dataset.info.range_max_m;
-    try {
-        return std::make_unique<pipeline::PixelLaserScanner>(model, cam);
-    } catch (const std::invalid_argument& e) {
-        throw Error((dataset.root / "dataset.yaml").string(), 0, e.what());
-    }
+    io::ScannerSetup setup;
+    setup.columns = columns;
+    setup.range_min_m = dataset.info.range_min_m;
+    setup.range_max_m = dataset.info.range_max_m;
+    return io::make_pixellaser_scanner(std::move(model), model_path, dataset.info.camera,
+                                       (dataset.root / "dataset.yaml").string(), setup);
 }
 
 }  // namespace monoscan::cli

@@ -63,6 +63,7 @@ struct ScanOptions {
     std::string columns = "32";  ///< N or "all"
     std::filesystem::path out;
     bool pictures = false;  ///< also <out>/pictures/<frame>.png: boundary over image + scan plot
+    std::filesystem::path rosbag_out;  ///< also the scans as LaserScans in this bag ("" = none)
 };
 struct ScanReport {
     int frames = 0;
