@@ -27,10 +27,10 @@ std::string intrinsics_difference(const CameraModel& a, const CameraModel& b) {
     if (a.width != b.width || a.height != b.height)
         return std::to_string(a.width) + "x" + std::to_string(a.height) + " against " +
                std::to_string(b.width) + "x" + std::to_string(b.height);
-    const double d = std::max({std::abs(a.fx - b.fx), std::abs(a.fy - b.fy),
-                               std::abs(a.cx - b.cx), std::abs(a.cy - b.cy)});
-    return d <= 0.5 ? "" : "focal length or principal point differ by " + io::format_number(d) +
-                               " px";
+    const double d = std::max({std::abs(a.fx - b.fx), std::abs(a.fy - b.fy), std::abs(a.cx - b.cx),
+                               std::abs(a.cy - b.cy)});
+    return d <= 0.5 ? ""
+                    : "focal length or principal point differ by " + io::format_number(d) + " px";
 }
 
 /// The odometry at each of `at` where it lies inside the odometry's time span (no
@@ -80,21 +80,21 @@ ImportReport import_rosbag(const RosbagImportOptions& o, bool quiet) {
     io::Progress progress("import", meta.images, quiet);
     double last_stamp = -1.0;
     std::size_t out_of_order = 0;
-    ros1::for_each_bag_image(o.bag, o.image_topic,
-                             [&](std::size_t k, double stamp, const cv::Mat& bgr) {
-        if (bgr.cols != cam.width || bgr.rows != cam.height)
-            throw Error(o.bag.string(), 0,
-                        o.image_topic + " message " + std::to_string(k) + " is " +
-                            std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
-                            ", the camera (" + camera_source + ") is " +
-                            std::to_string(cam.width) + "x" + std::to_string(cam.height));
-        io::FrameRecord rec = write_frame_image(d, bgr, static_cast<int>(d.frames.size()));
-        rec.stamp = stamp;
-        out_of_order += stamp < last_stamp;
-        last_stamp = stamp;
-        d.frames.push_back(rec);
-        progress.tick();
-    });
+    ros1::for_each_bag_image(
+        o.bag, o.image_topic, [&](std::size_t k, double stamp, const cv::Mat& bgr) {
+            if (bgr.cols != cam.width || bgr.rows != cam.height)
+                throw Error(o.bag.string(), 0,
+                            o.image_topic + " message " + std::to_string(k) + " is " +
+                                std::to_string(bgr.cols) + "x" + std::to_string(bgr.rows) +
+                                ", the camera (" + camera_source + ") is " +
+                                std::to_string(cam.width) + "x" + std::to_string(cam.height));
+            io::FrameRecord rec = write_frame_image(d, bgr, static_cast<int>(d.frames.size()));
+            rec.stamp = stamp;
+            out_of_order += stamp < last_stamp;
+            last_stamp = stamp;
+            d.frames.push_back(rec);
+            progress.tick();
+        });
     progress.finish();
 
     std::vector<double> stamps;
@@ -139,8 +139,7 @@ ImportReport import_rosbag(const RosbagImportOptions& o, bool quiet) {
     report.frames = static_cast<int>(d.frames.size());
     report.camera = cam;
     std::ostringstream note;
-    note << o.bag.filename().string() << ": " << d.frames.size() << " images on "
-         << o.image_topic;
+    note << o.bag.filename().string() << ": " << d.frames.size() << " images on " << o.image_topic;
     if (!o.odom_topic.empty())
         note << ", " << meta.odom_stamps.size() << " odometry messages (" << with_odom
              << " frames with odometry)";

@@ -2,6 +2,7 @@
 //   rosrun-free: monoscan_node _model:=model.yaml _camera:=camera.yaml image:=/camera/image_raw
 
 #include <exception>
+#include <iostream>
 
 #include <ros/ros.h>
 
@@ -12,7 +13,8 @@ int main(int argc, char** argv) {
     try {
         monoscan::ros1::ScanNode node(ros::NodeHandle(), ros::NodeHandle("~"));
         ros::spin();
-        ROS_INFO_STREAM(node.summary());
+        // After ros::spin the node is shut down and rosconsole may drop messages: plain stdout.
+        std::cout << node.summary() << std::endl;
     } catch (const std::exception& e) {
         ROS_FATAL_STREAM("monoscan_node: " << e.what());
         return 1;

@@ -13,9 +13,9 @@
 namespace monoscan::io {
 
 struct ScannerSetup {
-    int columns = 32;           ///< beams per scan; 0 = one per image column
-    double range_min_m = 0.0;   ///< finite ranges below are invalid (NaN)
-    double range_max_m = 5.0;   ///< beyond this a beam is +inf
+    int columns = 32;          ///< beams per scan; 0 = one per image column
+    double range_min_m = 0.0;  ///< finite ranges below are invalid (NaN)
+    double range_max_m = 5.0;  ///< beyond this a beam is +inf
 };
 
 /// Throws monoscan::Error naming `camera_source` (the file the camera came from, e.g.

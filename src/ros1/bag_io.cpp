@@ -50,8 +50,8 @@ std::size_t check_topic(const rosbag::Bag& b, const fs::path& bag, const std::st
         std::string list;
         for (const auto& t : all) list += (list.empty() ? "" : ", ") + t;
         throw Error(bag.string(), 0,
-                    "no " + type + " messages on topic " + topic + " (the bag has: " +
-                        (list.empty() ? std::string("no topics") : list) + ")");
+                    "no " + type + " messages on topic " + topic +
+                        " (the bag has: " + (list.empty() ? std::string("no topics") : list) + ")");
     }
     return n;
 }
@@ -88,7 +88,8 @@ BagMetadata read_bag_metadata(const fs::path& bag, const BagTopics& topics) {
         rosbag::View all(b);
         std::set<std::string> seen;
         for (const rosbag::ConnectionInfo* c : all.getConnections())
-            if (seen.insert(c->topic).second) m.topics.push_back(c->topic + " (" + c->datatype + ")");
+            if (seen.insert(c->topic).second)
+                m.topics.push_back(c->topic + " (" + c->datatype + ")");
     }
     if (!topics.image.empty())
         m.images = check_topic(b, bag, topics.image, "sensor_msgs/Image", m.topics);

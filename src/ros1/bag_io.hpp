@@ -34,11 +34,12 @@ struct BagTopics {
 };
 
 struct BagMetadata {
-    std::size_t images = 0;                  ///< messages on the image topic
-    std::optional<CameraModel> camera_info;  ///< the first CameraInfo's intrinsics (mounting default)
-    std::vector<double> odom_stamps;         ///< seconds, in bag order
+    std::size_t images = 0;  ///< messages on the image topic
+    std::optional<CameraModel>
+        camera_info;                  ///< the first CameraInfo's intrinsics (mounting default)
+    std::vector<double> odom_stamps;  ///< seconds, in bag order
     std::vector<Pose2> odom_poses;
-    std::vector<RangeScan> scans;  ///< stamps from the headers, sigmas empty
+    std::vector<RangeScan> scans;     ///< stamps from the headers, sigmas empty
     std::vector<std::string> topics;  ///< every topic of the bag, "name (type)", for messages
 };
 
@@ -50,9 +51,8 @@ BagMetadata read_bag_metadata(const std::filesystem::path& bag, const BagTopics&
 /// Calls on_image(index, header stamp in seconds, BGR image) for each message of the image
 /// topic, in bag order. Throws monoscan::Error naming the bag, the topic and the message's index
 /// on an encoding that is not taken or truncated data.
-void for_each_bag_image(
-    const std::filesystem::path& bag, const std::string& topic,
-    const std::function<void(std::size_t, double, const cv::Mat&)>& on_image);
+void for_each_bag_image(const std::filesystem::path& bag, const std::string& topic,
+                        const std::function<void(std::size_t, double, const cv::Mat&)>& on_image);
 
 /// A dataset's frames as a bag: per frame an Image (bgr8) on topics.image and a CameraInfo on
 /// topics.camera_info, both in frame `camera_frame`, and where the frame has odometry an

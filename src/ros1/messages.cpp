@@ -27,8 +27,7 @@ sensor_msgs::LaserScan to_laser_scan(const RangeScan& scan, const ::ros::Time& s
     m.angle_max = static_cast<float>(scan.angle_max());
     // REP 117 readers compute beam i's angle as angle_min + i * angle_increment and expect it
     // to end at angle_max: the increment is taken from the float limits so the two agree.
-    m.angle_increment =
-        n > 1 ? (m.angle_max - m.angle_min) / static_cast<float>(n - 1) : 0.0f;
+    m.angle_increment = n > 1 ? (m.angle_max - m.angle_min) / static_cast<float>(n - 1) : 0.0f;
     m.time_increment = 0.0f;  // every beam of a camera scan is seen at the same instant
     m.scan_time = 0.0f;
     m.range_min = static_cast<float>(scan.range_min);
@@ -144,9 +143,9 @@ sensor_msgs::CameraInfo to_camera_info(const CameraModel& camera, const ::ros::T
 std::string camera_info_mismatch(const sensor_msgs::CameraInfo& info, const CameraModel& camera) {
     if (static_cast<int>(info.width) != camera.width ||
         static_cast<int>(info.height) != camera.height)
-        return "camera_info is " + std::to_string(info.width) + "x" +
-               std::to_string(info.height) + ", the model's camera is " +
-               std::to_string(camera.width) + "x" + std::to_string(camera.height);
+        return "camera_info is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
+               ", the model's camera is " + std::to_string(camera.width) + "x" +
+               std::to_string(camera.height);
     const double k[4] = {info.K[0], info.K[4], info.K[2], info.K[5]};
     const double c[4] = {camera.fx, camera.fy, camera.cx, camera.cy};
     const char* names[4] = {"fx", "fy", "cx", "cy"};
@@ -158,8 +157,7 @@ std::string camera_info_mismatch(const sensor_msgs::CameraInfo& info, const Came
         const double mine = i < camera.distortion.size() ? camera.distortion[i] : 0.0;
         if (!(std::abs(info.D[i] - mine) <= 1e-3))
             return "camera_info distortion term " + std::to_string(i) + " " +
-                   std::to_string(info.D[i]) + " differs from the camera's " +
-                   std::to_string(mine);
+                   std::to_string(info.D[i]) + " differs from the camera's " + std::to_string(mine);
     }
     return "";
 }

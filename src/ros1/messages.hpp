@@ -12,14 +12,14 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
-#include <opencv2/core.hpp>
 #include <ros/time.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
 
 #include "core/camera_model.hpp"
 #include "core/pose2.hpp"
@@ -58,8 +58,8 @@ sensor_msgs::CameraInfo to_camera_info(const CameraModel& camera, const ::ros::T
 /// distortion terms it gives within 1e-3 of the camera's), else one line naming what differs.
 std::string camera_info_mismatch(const sensor_msgs::CameraInfo& info, const CameraModel& camera);
 /// A camera with the CameraInfo's size and intrinsics (plumb_bob or rational_polynomial whose
-/// terms past the fifth are 0; zero skew) and the given mounting. Throws monoscan::Error naming `source`
-/// when the intrinsics are impossible or the distortion model is another.
+/// terms past the fifth are 0; zero skew) and the given mounting. Throws monoscan::Error naming
+/// `source` when the intrinsics are impossible or the distortion model is another.
 CameraModel camera_from_info(const sensor_msgs::CameraInfo& info, const CameraMounting& mounting,
                              const std::string& source);
 
@@ -70,8 +70,8 @@ CameraMounting mounting_from_transform(const Eigen::Isometry3d& T_base_optical);
 
 /// A local grid (io::local_grid) as OccupancyGrid: the same cells, origin at its lower-left
 /// corner, rows from the bottom (as both).
-nav_msgs::OccupancyGrid to_occupancy_grid(const io::LocalGrid& grid,
-                                          const ::ros::Time& stamp, const std::string& frame_id);
+nav_msgs::OccupancyGrid to_occupancy_grid(const io::LocalGrid& grid, const ::ros::Time& stamp,
+                                          const std::string& frame_id);
 
 /// The planar pose of an odometry message (x, y, yaw of its orientation).
 Pose2 pose_from_odometry(const nav_msgs::Odometry& message);

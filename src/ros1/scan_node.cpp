@@ -1,5 +1,7 @@
 #include "ros1/scan_node.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,13 +10,13 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/Geometry>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
+#include <Eigen/Geometry>
 
 #include "core/error.hpp"
 #include "io/dataset.hpp"
@@ -32,6 +34,13 @@ double percentile(std::vector<double> v, double q) {
     const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
     return v[k];
+}
+
+/// CPU time of the calling thread: what a frame costs on one core, however busy the machine.
+double thread_cpu_ms() {
+    timespec t{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
 Eigen::Isometry3d to_eigen(const geometry_msgs::Transform& t) {
@@ -118,8 +127,8 @@ ScanNode::ScanNode(::ros::NodeHandle nh, ::ros::NodeHandle private_nh)
 ScanNode::~ScanNode() = default;
 
 void ScanNode::update_subscriptions() {
-    const bool wanted = scan_pub_.getNumSubscribers() > 0 ||
-                        (map_pub_ && map_pub_.getNumSubscribers() > 0);
+    const bool wanted =
+        scan_pub_.getNumSubscribers() > 0 || (map_pub_ && map_pub_.getNumSubscribers() > 0);
     if (wanted == subscribed_) return;
     subscribed_ = wanted;
     if (wanted) {
@@ -148,9 +157,10 @@ void ScanNode::resolve_mounting(const std::string& optical_frame) {
     mounting_ = file_mounting_;
     std::string source = camera_source_;
     if (settings_.use_tf && optical_frame.empty()) {
-        ROS_WARN_STREAM("monoscan_node: images have no frame_id, so no tf can give the "
-                        "mounting; using the mounting of "
-                        << camera_source_);
+        ROS_WARN_STREAM(
+            "monoscan_node: images have no frame_id, so no tf can give the "
+            "mounting; using the mounting of "
+            << camera_source_);
     } else if (settings_.use_tf) {
         std::string why;
         if (tf_buffer_->canTransform(settings_.base_frame, optical_frame, ::ros::Time(0),
@@ -160,11 +170,10 @@ void ScanNode::resolve_mounting(const std::string& optical_frame) {
             mounting_ = mounting_from_transform(to_eigen(t.transform));
             source = "tf " + settings_.base_frame + " -> " + optical_frame;
         } else {
-            ROS_WARN_STREAM("monoscan_node: no tf " << settings_.base_frame << " -> "
-                                                    << optical_frame << " within "
-                                                    << settings_.tf_timeout_s << " s (" << why
-                                                    << "); using the mounting of "
-                                                    << camera_source_);
+            ROS_WARN_STREAM("monoscan_node: no tf "
+                            << settings_.base_frame << " -> " << optical_frame << " within "
+                            << settings_.tf_timeout_s << " s (" << why
+                            << "); using the mounting of " << camera_source_);
         }
     }
     CameraMounting scanner_mounting = mounting_;
@@ -224,6 +233,7 @@ void ScanNode::on_image(const ::ros::MessageEvent<sensor_msgs::Image const>& eve
 
 void ScanNode::process(const ::ros::MessageEvent<sensor_msgs::Image const>& event) {
     const ::ros::Time receipt = event.getReceiptTime();
+    const double cpu0 = thread_cpu_ms();
     const sensor_msgs::Image& image = *event.getConstMessage();
     if (scan_pub_.getNumSubscribers() == 0 && !(map_pub_ && map_pub_.getNumSubscribers() > 0)) {
         update_subscriptions();  // the last subscriber left: no work
@@ -255,10 +265,12 @@ void ScanNode::process(const ::ros::MessageEvent<sensor_msgs::Image const>& even
     scan_pub_.publish(to_laser_scan(scan, image.header.stamp, frame));
     ++counters_.published;
     if (map_pub_ && map_pub_.getNumSubscribers() > 0)
-        map_pub_.publish(to_occupancy_grid(
-            io::local_grid(scan, settings_.local_map_resolution_m), image.header.stamp, frame));
-    if (counters_.latency_ms.size() < 1000000)
+        map_pub_.publish(to_occupancy_grid(io::local_grid(scan, settings_.local_map_resolution_m),
+                                           image.header.stamp, frame));
+    if (counters_.latency_ms.size() < 1000000) {
         counters_.latency_ms.push_back((::ros::Time::now() - receipt).toSec() * 1e3);
+        counters_.cpu_ms.push_back(thread_cpu_ms() - cpu0);
+    }
 }
 
 std::string ScanNode::summary() const {
@@ -267,9 +279,10 @@ std::string ScanNode::summary() const {
     s << "monoscan_node: scanned " << counters_.published << " of " << counters_.received
       << " frames taken (" << counters_.rejected << " refused)";
     if (!l.empty())
-        s << "; latency from receipt to publication: median " << percentile(l, 0.5)
-          << " ms, 90% " << percentile(l, 0.9) << " ms, max " << *std::max_element(l.begin(), l.end())
-          << " ms";
+        s << "; latency from receipt to publication: median " << percentile(l, 0.5) << " ms, 90% "
+          << percentile(l, 0.9) << " ms, max " << *std::max_element(l.begin(), l.end())
+          << " ms; CPU time per frame: median " << percentile(counters_.cpu_ms, 0.5) << " ms, 90% "
+          << percentile(counters_.cpu_ms, 0.9) << " ms";
     return s.str();
 }
 

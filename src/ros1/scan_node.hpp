@@ -46,9 +46,9 @@ struct NodeSettings {
     std::string camera;   ///< ~camera: camera YAML with intrinsics and mount keys, or
     std::string dataset;  ///< ~dataset: a dataset folder whose camera and range limits are used
     int columns = 32;     ///< ~columns: beams per scan, 0 = one per image column (scan --columns)
-    double range_min_m = -1;  ///< ~range_min: metres; < 0 = the dataset's, else 0
-    double range_max_m = -1;  ///< ~range_max: metres; < 0 = the dataset's, else 5
-    std::string frame_id;     ///< ~frame_id: "" = "<image frame>_floor" (see above)
+    double range_min_m = -1;               ///< ~range_min: metres; < 0 = the dataset's, else 0
+    double range_max_m = -1;               ///< ~range_max: metres; < 0 = the dataset's, else 5
+    std::string frame_id;                  ///< ~frame_id: "" = "<image frame>_floor" (see above)
     std::string base_frame = "base_link";  ///< ~base_frame: the robot frame, on the floor
     bool use_tf = true;                    ///< ~use_tf: look the mounting up in tf
     double tf_timeout_s = 1.0;             ///< ~tf_timeout: seconds to wait at the first frame
@@ -67,6 +67,8 @@ struct NodeCounters {
     std::size_t rejected = 0;   ///< images refused (encoding, size, camera_info mismatch)
     /// Per published scan, ms from the image's receipt by the node to its scan's publication.
     std::vector<double> latency_ms;
+    /// Per published scan, the CPU time (ms) its callback took: the cost of a frame on one core.
+    std::vector<double> cpu_ms;
 };
 
 class ScanNode {

@@ -14,10 +14,10 @@
 
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
-#include <opencv2/core.hpp>
 #include <rosbag/bag.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
+#include <opencv2/core.hpp>
 
 #include "io/atomic_file.hpp"
 #include "io/carmen.hpp"
@@ -42,7 +42,8 @@ std::string slurp(const fs::path& p) {
 }
 const fs::path& work() {
     static const fs::path w = [] {
-        const fs::path p = fs::temp_directory_path() / ("monoscan_bag_test_" + std::to_string(::getpid()));
+        const fs::path p =
+            fs::temp_directory_path() / ("monoscan_bag_test_" + std::to_string(::getpid()));
         fs::remove_all(p);
         fs::create_directories(p);
         return p;
@@ -90,7 +91,8 @@ TEST(Bag, DatasetWrittenAsBagImportsBackTheSame) {
     write_dataset_bag(d, bag, {"/cam/image_raw", "/cam/camera_info", "/odom", ""}, "cam");
     const Cmd r = monoscan("import rosbag --bag '" + bag.string() +
                            "' --image-topic /cam/image_raw --camera-info-topic /cam/camera_info "
-                           "--odom-topic /odom --out '" + (work() / "back").string() + "'");
+                           "--odom-topic /odom --out '" +
+                           (work() / "back").string() + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     const io::Dataset back = io::read_dataset(work() / "back");
     ASSERT_EQ(back.frames.size(), d.frames.size());
@@ -136,20 +138,22 @@ TEST(Bag, OdometryIsInterpolatedToImageStampsAndScansBecomeTheLaserLog) {
             s.angle_increment = 3.0f / 30;
             s.range_min = 0.1f;
             s.range_max = 8.0f;
-            for (int i = 0; i < 31; ++i) s.ranges.push_back(1.0f + 0.125f * static_cast<float>(i + k));
+            for (int i = 0; i < 31; ++i)
+                s.ranges.push_back(1.0f + 0.125f * static_cast<float>(i + k));
             b.write("/scan", s.header.stamp, s);
         }
     }
     const fs::path camera = work() / "camera.yaml";
     {
-        std::ofstream(camera) << "image_width: 64\nimage_height: 48\ncamera_matrix: [50, 0, 31.5, 0, "
-                                 "50, 23.5, 0, 0, 1]\ndistortion_coefficients: [0, 0, 0, 0, 0]\n"
-                                 "mount_height_m: 0.4\nmount_pitch_deg: 20\n";
+        std::ofstream(camera)
+            << "image_width: 64\nimage_height: 48\ncamera_matrix: [50, 0, 31.5, 0, "
+               "50, 23.5, 0, 0, 1]\ndistortion_coefficients: [0, 0, 0, 0, 0]\n"
+               "mount_height_m: 0.4\nmount_pitch_deg: 20\n";
     }
     const Cmd r = monoscan("import rosbag --bag '" + bag.string() +
                            "' --image-topic /camera/image --odom-topic /odom --scan-topic /scan "
-                           "--camera '" + camera.string() + "' --out '" +
-                           (work() / "robot").string() + "'");
+                           "--camera '" +
+                           camera.string() + "' --out '" + (work() / "robot").string() + "'");
     ASSERT_EQ(r.code, 0) << r.err;
     const io::Dataset d = io::read_dataset(work() / "robot");
     ASSERT_EQ(d.frames.size(), 3u);
@@ -197,9 +201,9 @@ TEST(Bag, MissingTopicIsOneLineNamingTheBagAndWhatItHas) {
     EXPECT_EQ(fake.code, 1);
     EXPECT_NE(fake.err.find("not a readable bag"), std::string::npos) << fake.err;
     // Neither a camera file nor camera_info: wrong usage.
-    const Cmd usage = monoscan("import rosbag --bag '" + bag.string() +
-                               "' --image-topic /cam/image_raw --out '" +
-                               (work() / "nothing").string() + "'");
+    const Cmd usage =
+        monoscan("import rosbag --bag '" + bag.string() + "' --image-topic /cam/image_raw --out '" +
+                 (work() / "nothing").string() + "'");
     EXPECT_EQ(usage.code, 2) << usage.err;
 }
 

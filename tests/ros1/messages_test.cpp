@@ -26,7 +26,9 @@ RangeScan sample_scan(std::size_t n) {
     s.range_min = 0.2;
     s.range_max = 5.0;
     for (std::size_t i = 0; i < n; ++i) {
-        s.ranges.push_back(i % 5 == 0 ? kInf : i % 7 == 0 ? kNaN : 0.5f + 0.01f * static_cast<float>(i));
+        s.ranges.push_back(i % 5 == 0   ? kInf
+                           : i % 7 == 0 ? kNaN
+                                        : 0.5f + 0.01f * static_cast<float>(i));
         s.sigmas.push_back(std::isfinite(s.ranges.back()) ? 0.02f * static_cast<float>(i) : kNaN);
     }
     return s;
@@ -210,10 +212,10 @@ TEST(LocalMap, OneScanMarksItsHitsAndClearsInFront) {
         const int cy = static_cast<int>(std::floor((y - m.info.origin.position.y) / 0.05));
         return static_cast<int>(m.data[static_cast<std::size_t>(cy) * m.info.width + cx]);
     };
-    EXPECT_GT(at(2.02, 0.0), 50);        // the obstacle
-    EXPECT_LT(at(1.0, 0.0), 50);         // seen free
+    EXPECT_GT(at(2.02, 0.0), 50);  // the obstacle
+    EXPECT_LT(at(1.0, 0.0), 50);   // seen free
     EXPECT_GE(at(1.0, 0.0), 0);
-    EXPECT_EQ(at(-1.0, 0.0), -1);        // behind the camera: never observed
+    EXPECT_EQ(at(-1.0, 0.0), -1);  // behind the camera: never observed
     EXPECT_EQ(m.header.frame_id, "base_link");
     EXPECT_FLOAT_EQ(m.info.resolution, 0.05f);
 }

@@ -49,8 +49,8 @@ std::string slurp(const fs::path& p) {
 }
 
 int run(const std::string& args, const fs::path& log) {
-    const std::string cmd = "'" + std::string(MONOSCAN_BIN) + "' -q " + args + " >'" +
-                            log.string() + "' 2>&1";
+    const std::string cmd =
+        "'" + std::string(MONOSCAN_BIN) + "' -q " + args + " >'" + log.string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -120,8 +120,8 @@ class Node : public ::testing::Test {
                       work_ / "sim.log"),
                   0)
             << slurp(work_ / "sim.log");
-        ASSERT_EQ(run("train --dataset '" + data.string() + "' --frames 0:2 --features paper --out '" +
-                          model.string() + "'",
+        ASSERT_EQ(run("train --dataset '" + data.string() +
+                          "' --frames 0:2 --features paper --out '" + model.string() + "'",
                       work_ / "train.log"),
                   0)
             << slurp(work_ / "train.log");
@@ -145,12 +145,12 @@ class Node : public ::testing::Test {
         spinner_ = std::make_unique<::ros::AsyncSpinner>(1);
         spinner_->start();
         node_log_ = work_ / "node.log";
-        node_ = master_->spawn({MONOSCAN_NODE_BIN, "__name:=monoscan_node", "_model:=" + model.string(),
-                                "_dataset:=" + data.string(), "_columns:=" + std::to_string(kBeams),
-                                "_frame_id:=base_link", "_tf_timeout:=0.3",
-                                "image:=" + kImageTopic, "camera_info:=" + kInfoTopic,
-                                "scan:=" + kScanTopic},
-                               node_log_);
+        node_ =
+            master_->spawn({MONOSCAN_NODE_BIN, "__name:=monoscan_node", "_model:=" + model.string(),
+                            "_dataset:=" + data.string(), "_columns:=" + std::to_string(kBeams),
+                            "_frame_id:=base_link", "_tf_timeout:=0.3", "image:=" + kImageTopic,
+                            "camera_info:=" + kInfoTopic, "scan:=" + kScanTopic},
+                           node_log_);
         image_pub_ = nh_->advertise<sensor_msgs::Image>(kImageTopic, 100);
         info_pub_ = nh_->advertise<sensor_msgs::CameraInfo>(kInfoTopic, 1, true);
         // The node is up when it advertises its scan topic (after loading the model).
@@ -175,6 +175,8 @@ class Node : public ::testing::Test {
             const std::string log = slurp(node_log_);
             if (std::regex_search(log, m, std::regex("scanned [^\\n]*")))
                 std::cout << "[ node     ] " << m.str() << "\n";
+            else
+                ADD_FAILURE() << "no summary line in the node's log:\n" << log;
         }
         image_pub_.shutdown();
         info_pub_.shutdown();
@@ -196,6 +198,9 @@ class Node : public ::testing::Test {
     }
     /// Subscribes `inbox` to the scans and waits until the node has subscribed the images.
     static ::ros::Subscriber subscribe(ScanInbox& inbox) {
+        // The previous test's subscriber has gone: wait until the node has let go of the images,
+        // so the count below is of the new subscription, not of the one being torn down.
+        EXPECT_TRUE(wait_until([] { return image_pub_.getNumSubscribers() == 0; }, 10.0));
         auto sub = nh_->subscribe(kScanTopic, 200, &ScanInbox::on_scan, &inbox);
         EXPECT_TRUE(wait_until([] { return image_pub_.getNumSubscribers() == 1; }, 10.0))
             << "the node did not subscribe to the images once the scan had a subscriber";
@@ -296,14 +301,14 @@ TEST_F(Node, BadInputIsLoggedAndTheNodeKeepsRunning) {
     };
     const auto bad_frame_is_dropped = [&](sensor_msgs::Image image) {
         image_pub_.publish(image);
-        return inbox.wait_for(image.header.stamp, 1.0) == nullptr;
+        return inbox.wait_for(image.header.stamp, 0.5) == nullptr;
     };
     auto mono16 = frame_image(1, ::ros::Time(200.0));
     mono16.encoding = "mono16";
     EXPECT_TRUE(bad_frame_is_dropped(mono16));
     EXPECT_TRUE(good_frame_scans(201.0));
-    sensor_msgs::Image small = ros1::to_image_message(cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)),
-                                                      ::ros::Time(202.0), kOpticalFrame);
+    sensor_msgs::Image small = ros1::to_image_message(
+        cv::Mat(240, 320, CV_8UC3, cv::Scalar(90, 90, 90)), ::ros::Time(202.0), kOpticalFrame);
     EXPECT_TRUE(bad_frame_is_dropped(small));
     EXPECT_TRUE(good_frame_scans(203.0));
     auto info = camera_info();
@@ -332,24 +337,25 @@ TEST_F(Node, DropsFramesUnderOverloadNeverQueuesThem) {
     std::vector<sensor_msgs::Image> burst;
     for (int k = 0; k < kBurst; ++k) burst.push_back(frame_image(k, ::ros::Time(300.0 + k)));
     for (const auto& image : burst) image_pub_.publish(image);
-    const auto scans = inbox.settle(2.0, 60.0);
+    // The newest frame is never the one dropped: wait for it, then for anything after it.
+    EXPECT_NE(inbox.wait_for(burst.back().header.stamp, 30.0), nullptr) << slurp(node_log_);
+    const auto scans = inbox.settle(0.5, 10.0);
     ASSERT_GE(scans.size(), 1u);
     EXPECT_LT(scans.size(), static_cast<std::size_t>(kBurst / 2))
         << "the node scanned most of a burst it could not keep up with: frames were queued";
     for (std::size_t i = 1; i < scans.size(); ++i)
         EXPECT_GT(scans[i].header.stamp, scans[i - 1].header.stamp) << "out of order";
-    // The newest frame is never the one dropped.
     EXPECT_EQ(scans.back().header.stamp, ::ros::Time(300.0 + kBurst - 1));
 }
 
 TEST_F(Node, ScanRosbagOutHoldsTheCommandsScans) {
     const fs::path bag = work_ / "scans.bag";
-    ASSERT_EQ(run("scan --model '" + (work_ / "model.yaml").string() + "' --dataset '" +
-                      dataset_->root.string() + "' --columns " + std::to_string(kBeams) +
-                      " --out '" + (work_ / "scans2").string() + "' --rosbag-out '" +
-                      bag.string() + "'",
-                  work_ / "scan2.log"),
-              0)
+    ASSERT_EQ(
+        run("scan --model '" + (work_ / "model.yaml").string() + "' --dataset '" +
+                dataset_->root.string() + "' --columns " + std::to_string(kBeams) + " --out '" +
+                (work_ / "scans2").string() + "' --rosbag-out '" + bag.string() + "'",
+            work_ / "scan2.log"),
+        0)
         << slurp(work_ / "scan2.log");
     const ros1::BagMetadata m = ros1::read_bag_metadata(bag, {"", "", "", "/scan"});
     ASSERT_EQ(m.scans.size(), cli_scans_.size());

@@ -76,13 +76,11 @@ RosMaster::RosMaster(const fs::path& log_dir) {
 }
 
 void RosMaster::wait_until_up(double timeout_s) const {
-    const auto until =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (!ros::master::check()) {
         if (std::chrono::steady_clock::now() > until)
             throw std::runtime_error("roscore did not answer at " + uri_ + " within " +
-                                     std::to_string(timeout_s) + " s (see " + log_.string() +
-                                     ")");
+                                     std::to_string(timeout_s) + " s (see " + log_.string() + ")");
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
 }
@@ -113,8 +111,7 @@ pid_t RosMaster::spawn(const std::vector<std::string>& argv, const fs::path& log
 int stop_process(pid_t pid, double timeout_s) {
     ::kill(pid, SIGINT);
     int status = 0;
-    const auto until =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     while (::waitpid(pid, &status, WNOHANG) != pid) {
         if (std::chrono::steady_clock::now() > until) {
             ::kill(pid, SIGKILL);
