@@ -36,7 +36,7 @@ monoscan_set_warnings(monoscan_video)
 add_dependencies(monoscan monoscan_video)
 # import rosbag and scan --rosbag-out with MONOSCAN_WITH_ROS (docs/ros.md; bags in src/ros1).
 if(MONOSCAN_WITH_ROS)
-  target_sources(monoscan PRIVATE import_rosbag.cpp)
+  target_sources(monoscan PRIVATE import_rosbag.cpp cmd_export.cpp)
   target_link_libraries(monoscan PRIVATE monoscan::ros1)
   target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_ROS=1)
 endif()

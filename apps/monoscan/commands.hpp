@@ -127,5 +127,6 @@ void register_report(CLI::App& app, const GlobalOptions& global);
 void register_label(CLI::App& app, const GlobalOptions& global);
 void register_flood(CLI::App& app, const GlobalOptions& global);
 void register_walls(CLI::App& app, const GlobalOptions& global);
+void register_export(CLI::App& app, const GlobalOptions& global);  // with MONOSCAN_WITH_ROS
 
 }  // namespace monoscan::cli

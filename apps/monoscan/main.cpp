@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
     register_label(app, global);
     register_flood(app, global);
     register_walls(app, global);
+#ifdef MONOSCAN_WITH_ROS
+    register_export(app, global);  // export rosbag (docs/ros.md)
+#endif
 
     // Our errors say what is wrong in one line; OpenCV's own warnings would come before it.
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
