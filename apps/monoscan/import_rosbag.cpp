@@ -1,6 +1,8 @@
 // `monoscan import rosbag`: the images, camera_info, odometry and laser scans of a ROS 1 bag as
 // a dataset folder (built with MONOSCAN_WITH_ROS; the bag is read by src/ros1/bag_io).
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -205,6 +206,34 @@ TEST(Bag, MissingTopicIsOneLineNamingTheBagAndWhatItHas) {
         monoscan("import rosbag --bag '" + bag.string() + "' --image-topic /cam/image_raw --out '" +
                  (work() / "nothing").string() + "'");
     EXPECT_EQ(usage.code, 2) << usage.err;
+}
+
+TEST(Bag, CommandsHaveHelp) {
+    for (const char* cmd : {"import rosbag", "export rosbag", "scan"}) {
+        const Cmd r = monoscan(std::string(cmd) + " --help");
+        EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
+        EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;
+    }
+    EXPECT_NE(monoscan("scan --help").out.find("--rosbag-out"), std::string::npos);
+    EXPECT_NE(monoscan("import rosbag --help").out.find("--odom-topic"), std::string::npos);
+}
+
+TEST(Bag, ExportRosbagWritesTheDatasetsFrames) {
+    const io::Dataset d = noise_dataset(work() / "export", 3);
+    const fs::path bag = work() / "export.bag";
+    const Cmd r =
+        monoscan("export rosbag --dataset '" + d.root.string() + "' --out '" + bag.string() + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const BagMetadata m =
+        read_bag_metadata(bag, {"/camera/image_raw", "/camera/camera_info", "/odom", ""});
+    EXPECT_EQ(m.images, 3u);
+    ASSERT_TRUE(m.camera_info.has_value());
+    EXPECT_EQ(m.camera_info->width, 64);
+    ASSERT_EQ(m.odom_poses.size(), 3u);
+    EXPECT_NEAR(m.odom_poses[2].y, d.frames[2].odom->y, 1e-12);
+    const Cmd missing = monoscan("export rosbag --dataset '" + (work() / "none").string() +
+                                 "' --out '" + bag.string() + "'");
+    EXPECT_EQ(missing.code, 1) << missing.err;
 }
 
 }  // namespace

@@ -5,12 +5,15 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -340,6 +343,8 @@ TEST_F(Node, DropsFramesUnderOverloadNeverQueuesThem) {
     // The newest frame is never the one dropped: wait for it, then for anything after it.
     EXPECT_NE(inbox.wait_for(burst.back().header.stamp, 30.0), nullptr) << slurp(node_log_);
     const auto scans = inbox.settle(0.5, 10.0);
+    std::cout << "[ burst    ] " << kBurst << " frames sent at once -> " << scans.size()
+              << " scans\n";
     ASSERT_GE(scans.size(), 1u);
     EXPECT_LT(scans.size(), static_cast<std::size_t>(kBurst / 2))
         << "the node scanned most of a burst it could not keep up with: frames were queued";
