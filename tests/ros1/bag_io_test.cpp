@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -41,15 +42,22 @@ std::string slurp(const fs::path& p) {
     s << in.rdbuf();
     return s.str();
 }
+/// This process's scratch folder, removed when the process ends.
 const fs::path& work() {
-    static const fs::path w = [] {
-        const fs::path p =
+    struct Scratch {
+        fs::path path =
             fs::temp_directory_path() / ("monoscan_bag_test_" + std::to_string(::getpid()));
-        fs::remove_all(p);
-        fs::create_directories(p);
-        return p;
-    }();
-    return w;
+        Scratch() {
+            fs::remove_all(path);
+            fs::create_directories(path);
+        }
+        ~Scratch() {
+            std::error_code ignored;
+            fs::remove_all(path, ignored);
+        }
+    };
+    static const Scratch scratch;
+    return scratch.path;
 }
 Cmd monoscan(const std::string& args) {
     const fs::path out = work() / "stdout.txt", err = work() / "stderr.txt";
