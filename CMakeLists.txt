@@ -47,6 +47,11 @@ if(MONOSCAN_WITH_TORCH)
     set(MONOSCAN_WITH_TORCH OFF)
   endif()
 endif()
+# Optional: the ROS 1 node and rosbag input/output (docs/ros.md); turns itself off without ROS.
+option(MONOSCAN_WITH_ROS "Build monoscan_node and rosbag support (Debian's ROS 1 packages)" ON)
+if(MONOSCAN_WITH_ROS)
+  include(cmake/ros.cmake)
+endif()
 
 # Modules, each using only modules above it. pipeline composes the algorithms and does no I/O;
 # io, after it, reads and writes every format, the models and metrics of pipeline included.
@@ -69,6 +74,10 @@ add_subdirectory(src/sim)
 add_subdirectory(src/pipeline)
 add_subdirectory(src/io)        # every file format, pipeline's models and metrics included
 add_subdirectory(src/drive)  # closed-loop driving in the simulator (uses pipeline)
+if(MONOSCAN_WITH_ROS)
+  add_subdirectory(src/ros1)  # ROS 1 messages, the node, bags (C++17: cmake/ros.cmake)
+  add_subdirectory(apps/monoscan_node)
+endif()
 add_subdirectory(apps/monoscan)
 if(MONOSCAN_WITH_PYTHON)
   add_subdirectory(python)  # the Python module (docs/python.md), where pybind11 is found

@@ -129,5 +129,6 @@ void register_flood(CLI::App& app, const GlobalOptions& global);
 void register_walls(CLI::App& app, const GlobalOptions& global);
 void register_cluster(CLI::App& app, const GlobalOptions& global);
 void register_fan_test(CLI::App& app, const GlobalOptions& global);
+void register_export(CLI::App& app, const GlobalOptions& global);  // with MONOSCAN_WITH_ROS
 
 }  // namespace monoscan::cli
