@@ -8,6 +8,7 @@ add_executable(monoscan
   cmd_slam.cpp slam_input.cpp cmd_selfsup.cpp
   cmd_gp.cpp gp_jobs.cpp cmd_flood.cpp cmd_walls.cpp)
 target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan report
+target_sources(monoscan PRIVATE scan_dispatch.cpp)  # train --method gp, scan --method flood
 # monoscan label: a local web server, cpp-httplib (Debian libcpp-httplib-dev: a shared library
 # whose pkg-config file gives the defines its ABI was built with); its header is kept out of the
 # unity batches.

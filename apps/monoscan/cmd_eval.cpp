@@ -7,6 +7,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "camera/omni.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -19,6 +20,7 @@
 #include "io/scans_jsonl.hpp"
 #include "jobs.hpp"
 #include "pipeline/patch_evaluation.hpp"
+#include "scan/gp_range.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -68,11 +70,24 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     std::erase_if(scans,
                   [&](const io::ScanRecord& s) { return s.frame < first || s.frame >= last; });
     const CameraModel& cam = dataset.info.camera;
-    for (const auto& s : scans) {  // every check before any work
+    // An omnidirectional dataset's scans (a GP model's, Plagemann et al.) have a beam per
+    // panorama column and its truth is per panorama column: scored for range only.
+    const int panorama_width =
+        dataset.info.omni ? camera::OmniUnwarper(*dataset.info.omni).size().width : 0;
+    if (panorama_width > 0 && !o.model.empty())
+        throw UsageError("--model: an omnidirectional dataset's scans are scored for range only");
+    const bool pictures = o.pictures && panorama_width == 0;  // overlays need image columns
+    for (const auto& s : scans) {                             // every check before any work
         const std::string where = "frame " + std::to_string(s.frame) + ": ";
         if (s.frame >= static_cast<int>(dataset.frames.size()))
             throw Error(scans_file, s.line, where + "not in the dataset");
-        check_beams_fit_the_images(s.columns, cam, scans_file, s.line, where);
+        if (panorama_width > 0) {
+            for (const int c : s.columns)
+                if (c < 0 || c >= panorama_width)
+                    throw Error(scans_file, s.line, where + "a column outside the panorama");
+        } else {
+            check_beams_fit_the_images(s.columns, cam, scans_file, s.line, where);
+        }
         io::check_scan_is_of_frame(s, dataset.frames[static_cast<std::size_t>(s.frame)], scans_file,
                                    (o.dataset / "frames.csv").string());
     }
@@ -96,7 +111,17 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         const io::ScanRecord& s = scans[k];
         const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
         FrameEval& f = frames[k];
-        f.truth = io::load_frame_labels(dataset, rec);
+        if (panorama_width > 0) {
+            if (!rec.truth.empty()) {
+                io::ColumnTruth t =
+                    io::read_column_truth(dataset.resolve(rec.truth), panorama_width);
+                f.truth.known = true;
+                f.truth.columns.boundary_row = std::move(t.boundary_row);
+                f.truth.columns.floor_range_m = std::move(t.floor_range_m);
+            }
+        } else {
+            f.truth = io::load_frame_labels(dataset, rec);
+        }
         f.scored = f.truth.known;
         if (f.scored && model) {
             auto& scanner = *scanners.local();
@@ -122,10 +147,15 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     config.range_max_m = dataset.info.range_max_m;
     config.missed_row_px = pipeline::search_region_top(cam);
     pipeline::ScanEvaluator evaluator(config);
+    scan::RangeErrorStats range_stats;  // Plagemann V-A's RMSE and the sigmas' calibration
     for (std::size_t k = 0; k < scans.size(); ++k) {  // in frame order: the same sums each run
         if (!frames[k].scored) continue;
         const io::ScanRecord& s = scans[k];
         const auto& truth = frames[k].truth.columns;
+        std::vector<float> true_per_beam;
+        for (const int c : s.columns)
+            true_per_beam.push_back(truth.floor_range_m.at(static_cast<std::size_t>(c)));
+        range_stats.add(s.scan, true_per_beam, config.range_max_m);
         try {
             evaluator.add_frame({s.columns, s.boundary, s.raw_boundary, s.scan.ranges,
                                  truth.boundary_row, truth.floor_range_m, truth.thin});
@@ -139,7 +169,7 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         throw Error(scans_file, 0,
                     "no scanned frame in the selection has ground truth (for frames "
                     "without it, scan --pictures shows what was found)");
-    if (o.pictures) {
+    if (pictures) {
         fs::create_directories(report.picture_dir / "overlays");
         tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
             if (!frames[k].scored) return;
@@ -153,8 +183,18 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         });
     }
     report.metrics = io::metrics_json(report.result, config, dataset.root, o.scans);
+    // Over every beam with a true range, +inf on either side as range_max (as `gp eval`);
+    // null without any such beam, the shares null without any beam with a sigma.
+    const auto or_null = [](bool known, double v) { return known ? nlohmann::json(v) : nullptr; };
+    report.metrics["range_m_rmse"] = or_null(range_stats.count > 0, range_stats.rmse());
+    report.metrics["range_within_1sigma"] =
+        or_null(range_stats.with_sigma > 0, range_stats.within1());
+    report.metrics["range_within_2sigma"] =
+        or_null(range_stats.with_sigma > 0, range_stats.within2());
+    report.metrics["range_rmse_beams"] = range_stats.count;
+    report.metrics["range_sigma_beams"] = range_stats.with_sigma;
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
-    if (o.pictures) io::write_error_histograms(report.result, report.picture_dir);
+    if (pictures) io::write_error_histograms(report.result, report.picture_dir);
     return report;
 }
 

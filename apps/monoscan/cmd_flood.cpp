@@ -2,7 +2,7 @@
 // cameras" 5): floor by Canny edges and a floating flood fill, its boundary per column, the
 // scan, and the frame's wall segments. Writes what `monoscan scan` writes (scans.jsonl,
 // scans.carmen), so eval, map and localize take its scans, plus walls.jsonl. `monoscan scan
-// --method flood` is meant to dispatch here (docs/flood.md).
+// --method flood` dispatches here (scan_dispatch.cpp; docs/flood.md).
 
 #include <algorithm>
 #include <array>
@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/statistics.hpp"
+#include "flood_jobs.hpp"
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
 #include "io/images.hpp"
@@ -27,19 +28,6 @@
 #include "pipeline/flood_scanner.hpp"
 
 namespace monoscan::cli {
-namespace {
-
-struct FloodOptions {
-    std::filesystem::path dataset, out;
-    std::string frames;
-    std::string columns = "all";
-    double cell_m = 0.05;
-    double fill_range = segment::FloodFillConfig{}.fill_range;
-    double fill_factor = segment::FloodFillConfig{}.fill_range_factor;
-    int blur_px = segment::FloodFillConfig{}.blur_px;
-    double min_wall_m = segment::WallConfig{}.min_length_m;
-    bool pictures = false;
-};
 
 void run_flood(const FloodOptions& o, bool quiet) {
     int beams = 0;
@@ -126,8 +114,6 @@ void run_flood(const FloodOptions& o, bool quiet) {
                       << segment::flood_status_name(static_cast<segment::FloodStatus>(s))
                       << " (their flagged beams are NaN, not free; see walls.jsonl)\n";
 }
-
-}  // namespace
 
 void register_flood(CLI::App& app, const GlobalOptions& global) {
     auto* cmd = app.add_subcommand(

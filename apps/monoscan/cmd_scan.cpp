@@ -18,6 +18,7 @@
 #include "io/scans_jsonl.hpp"
 #include "io/staged_folder.hpp"
 #include "jobs.hpp"
+#include "scan_dispatch.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -92,7 +93,9 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     auto* cmd =
         app.add_subcommand("scan", "turn images into range scans (scans.jsonl, scans.carmen)");
     auto o = std::make_shared<ScanOptions>();
-    cmd->add_option("--model", o->model, "model file from 'monoscan train'")->required();
+    cmd->add_option("--model", o->model, "model file from 'monoscan train' (kNN or GP)");
+    auto method = std::make_shared<ScanMethodFlags>();
+    add_scan_method_options(cmd, *method);
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
     cmd->add_option("--frames", o->frames, "frames A:B to scan (default: all)");
     cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
@@ -102,7 +105,8 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     cmd->add_flag("--pictures", o->pictures,
                   "also write pictures/<frame>.png: the boundary over the image and the scan "
                   "from above");
-    cmd->callback([o, &global] {
+    cmd->callback([o, method, &global, cmd] {
+        if (scan_by_other_method(*cmd, *o, *method, global.quiet)) return;  // scan_dispatch.cpp
         // Every output, pictures included, is staged and moved into place together
         // (docs/robustness.md): a killed run leaves the earlier scans whole.
         io::StagedFolder staged(o->out);

@@ -2,11 +2,14 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,11 +19,13 @@
 #include "io/atomic_file.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
+#include "io/walls_jsonl.hpp"
 #include "localization/trajectory_error.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
+#include "slam/wall_run_metrics.hpp"
 #include "slam_input.hpp"
 
 namespace monoscan::cli {
@@ -40,6 +45,7 @@ struct SlamOptions {
 void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     if (o.method != "rbpf" && o.method != "coreslam")
         throw UsageError("--method must be rbpf or coreslam");
+    if (o.rbpf.walls.enabled && o.method != "rbpf") throw UsageError("--walls needs --method rbpf");
     slam::RbpfConfig rc = o.rbpf;
     slam::CoreSlamConfig cc = o.core;
     rc.seed = cc.seed = o.seed;
@@ -61,18 +67,35 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
         std::cout << "note: no PARAM laser_front_laser_fov / _resolution in the log: CARMEN's "
                      "180-degree laser is assumed (docs/slam.md)\n";
 
+    // --walls on a dataset's scans from `flood`: the walls of each frame's floor contour
+    // (walls.jsonl, Taylor et al. 5.2), else lines through each scan's points.
+    std::map<int, std::vector<segment::WallSegment>> frame_walls;
+    const std::filesystem::path walls_file = o.input.scans / "walls.jsonl";
+    const bool contour_walls =
+        rc.walls.enabled && !o.input.scans.empty() && std::filesystem::exists(walls_file);
+    if (contour_walls)
+        for (auto& w : io::read_walls_jsonl(walls_file))
+            frame_walls[w.frame] = std::move(w.segments);
     slam::GridSlam rbpf(o.method == "rbpf" ? rc : slam::RbpfConfig{});
     slam::CoreSlam core(cc);
     std::vector<Pose2> poses;
-    int jumps = 0, few = 0;
+    int jumps = 0, few = 0, corrected = 0;
+    double largest_correction_rad = 0.0;
+    const std::vector<segment::WallSegment> no_walls;
     io::Progress progress("slam", scans.size(), global.quiet);
     for (std::size_t i = 0; i < scans.size(); ++i) {
         progress.tick();
         try {
             if (o.method == "rbpf") {
-                const slam::SlamUpdate u = rbpf.update(odometry[i], scans[i].scan);
+                const auto w = frame_walls.find(scans[i].index);
+                const slam::SlamUpdate u = rbpf.update(
+                    odometry[i], scans[i].scan, Pose2(),
+                    contour_walls ? (w != frame_walls.end() ? &w->second : &no_walls) : nullptr);
                 jumps += u.status == slam::SlamStatus::kOdometryJump;
                 few += u.status == slam::SlamStatus::kFewBeams;
+                corrected += u.walls_applied && u.wall_correction_max_rad > 0.0;
+                largest_correction_rad =
+                    std::max(largest_correction_rad, u.wall_correction_max_rad);
             } else {
                 const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
                 jumps += u.odometry_jump;
@@ -127,6 +150,13 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
               << " and " << o.out.string() << ".yaml/.pgm/.png\n";
     if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
     if (few) std::cout << "warning: " << few << " scans with too few returns to match\n";
+    if (rc.walls.enabled)
+        std::cout << "walls: headings corrected on " << corrected << " of " << scans.size()
+                  << " scans, at most " << std::setprecision(3)
+                  << largest_correction_rad * 180.0 / std::numbers::pi << " deg per scan"
+                  << (rbpf.wall_axis() ? "" : " (no wall long enough to set the axes)")
+                  << (contour_walls ? "; walls from walls.jsonl" : "; walls from the scans' points")
+                  << "\n";
     std::cout << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
               << ", peak memory " << usage.ru_maxrss / 1024 << " MB"
               << (o.method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count())
@@ -137,6 +167,15 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
         const auto odom_ate = localization::absolute_trajectory_error(odometry, input.reference);
         std::cout << std::setprecision(4) << "ATE RMSE: " << slam_ate.rmse_m << " m (max "
                   << slam_ate.max_m << " m); odometry alone " << odom_ate.rmse_m << " m\n";
+        // Headings with both trajectories started at the first reference pose (nothing fitted).
+        const auto heading = [&](const std::vector<Pose2>& est) {
+            return slam::trajectory_error(slam::anchor_trajectory(est, input.reference.front()),
+                                          input.reference);
+        };
+        const auto sh = heading(poses), oh = heading(odometry);
+        std::cout << "heading error: mean " << sh.heading_mean_deg << " deg (max "
+                  << sh.heading_max_deg << " deg); odometry alone " << oh.heading_mean_deg
+                  << " deg\n";
     }
     if (!o.compare.empty()) {
         const io::LoadedMap truth = io::read_occupancy_map(o.compare);
@@ -179,6 +218,17 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--fill-gap", o->rbpf.match.fill_gap_m,
                     "map points between neighbouring returns closer than this, metres (rbpf)")
         ->capture_default_str();
+    cmd->add_flag("--walls", o->rbpf.walls.enabled,
+                  "Manhattan heading correction per particle from the scans' wall segments "
+                  "(Taylor et al. 5.2; rbpf)");
+    cmd->add_option("--wall-max-step", o->rbpf.walls.max_correction_deg,
+                    "--walls: largest heading change per particle and scan, degrees")
+        ->capture_default_str()
+        ->check(in_range(0.001, 45));
+    cmd->add_option("--wall-gain", o->rbpf.walls.heading.gain,
+                    "--walls: share of the walls' mean deviation applied per scan")
+        ->capture_default_str()
+        ->check(in_range(0.001, 1));
     cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
     cmd->add_option("--odom-noise", o->input.odom_noise,
                     "a1,a2_deg_per_m,a3,a4: make odometry from the reference poses with the "

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/frame_labels.hpp"
 #include "jobs.hpp"
+#include "scan_dispatch.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -14,7 +15,7 @@ using pipeline::PixelLaserModel;
 
 TrainReport run_train(const TrainOptions& o, bool quiet) {
     if (o.method != "knn")
-        throw UsageError("--method '" + o.method + "' is not available (available: knn)");
+        throw UsageError("--method '" + o.method + "' is not available (available: knn, gp)");
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const auto [first, last] =
         io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
@@ -71,8 +72,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder (frames with masks or truth)")
         ->required();
     cmd->add_option("--frames", o->frames, "frames A:B to train on (default: all)");
-    cmd->add_option("--method", o->method, "classifier: knn (PixelLaser's kNN ratio)")
+    cmd->add_option("--method", o->method,
+                    "knn (PixelLaser's kNN ratio) or gp (a Gaussian-process range function "
+                    "from image columns, Plagemann et al.; docs/gp.md)")
         ->capture_default_str();
+    auto gp = std::make_shared<TrainGpFlags>();
+    add_train_gp_options(cmd, *gp);
     cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
     cmd->add_option("--features", o->features,
                     "feature set: 'auto' (the feature study's choice on the training frames, with "
@@ -148,7 +153,8 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str()
         ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback([o, &global, cmd] {
+    cmd->callback([o, gp, &global, cmd] {
+        if (train_by_other_method(*cmd, *o, *gp, global.quiet)) return;  // scan_dispatch.cpp
         TrainOptions t = *o;
         if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
         const TrainReport r = run_train(t, global.quiet);

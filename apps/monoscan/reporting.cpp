@@ -69,8 +69,13 @@ void print_metrics(std::ostream& out, const json& m) {
             << fixed(m.at("missed_row_px").get<double>(), 0) << ")\n";
     out << "range error cm         mean " << num("range_m_mean", 100, 1) << "  median "
         << num("range_m_median", 100, 1) << "  over " << m.at("range_beams")
-        << " beams within range_max " << m.at("range_max_m") << " m\n"
-        << "patch accuracy         " << num("patch_accuracy", 100, 1) << " % of " << m.at("patches")
+        << " beams within range_max " << m.at("range_max_m") << " m\n";
+    if (m.contains("range_m_rmse"))
+        out << "range rmse m           " << num("range_m_rmse", 1, 3) << "  over "
+            << m.at("range_rmse_beams") << " beams (+inf as range_max); within 1 / 2 sigma "
+            << num("range_within_1sigma", 100, 1) << " / " << num("range_within_2sigma", 100, 1)
+            << " % of " << m.at("range_sigma_beams") << "\n";
+    out << "patch accuracy         " << num("patch_accuracy", 100, 1) << " % of " << m.at("patches")
         << " patches\n";
     const auto& c = m.at("confusion");
     out << "confusion (rows true)  trav->trav " << c[0][0] << "  trav->obst " << c[0][1]

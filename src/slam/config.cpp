@@ -57,6 +57,7 @@ void RbpfConfig::validate() const {
     require(positive(max_odom_jump_m), "max_odom_jump_m", "must be > 0");
     require(positive(max_odom_jump_rad), "max_odom_jump_rad", "must be > 0");
     require(positive(max_extent_m), "max_extent_m", "must be > 0");
+    walls.validate();
 }
 
 void CoreSlamConfig::validate() const {

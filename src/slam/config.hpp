@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "slam/manhattan_heading.hpp"
+
 namespace monoscan::slam {
 
 /// The scan likelihood against a particle's map (slam/scan_matcher.hpp) and the hill climb
@@ -67,6 +69,8 @@ struct RbpfConfig {
     /// input); poses beyond it are rejected as input errors.
     double max_extent_m = 5000.0;
     std::uint64_t seed = 1;  ///< the same seed gives the same run (any thread count)
+    /// Taylor et al. 5.2's Manhattan heading correction per particle (off by default).
+    RbpfWallConfig walls;
 
     void validate() const;
 };

@@ -25,6 +25,17 @@ void ManhattanConfig::validate() const {
             "must be >= 0");
 }
 
+void RbpfWallConfig::validate() const {
+    heading.validate();
+    lines.validate();
+    config_check::require(max_correction_deg > 0 && max_correction_deg <= 45, "RbpfWallConfig.",
+                          "max_correction_deg", "must be in (0, 45]");
+}
+
+double clamp_correction(double correction_rad, double limit_rad) {
+    return std::clamp(correction_rad, -limit_rad, limit_rad);
+}
+
 double axis_deviation(double wall_angle_rad, double axis_rad) {
     // Walls have no direction and the axes repeat every quarter turn.
     double d = std::fmod(wall_angle_rad - axis_rad, kQuarter);

@@ -33,6 +33,23 @@ struct ManhattanConfig {
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
+/// The heading correction inside grid SLAM (`slam --walls`, RbpfConfig::walls): Taylor et
+/// al.'s wall constraints applied per particle inside the RBPF (issue: "fused into grid SLAM"),
+/// with walls extracted from each scan's points (segment::walls_from_scan), laser or camera.
+struct RbpfWallConfig {
+    bool enabled = false;
+    ManhattanConfig heading;
+    segment::WallConfig lines;
+    /// No particle's heading moves by more than this per scan (the paper applies the whole
+    /// deviation; one mismatched wall then turns every particle at once, while the scan matcher
+    /// can only pull a particle back by its proposal's reach).
+    double max_correction_deg = 1.0;
+    void validate() const;  ///< throws std::invalid_argument naming the field
+};
+
+/// `correction_rad` limited to +-limit_rad (limit_rad >= 0).
+double clamp_correction(double correction_rad, double limit_rad);
+
 struct HeadingCorrection {
     double correction_rad = 0.0;  ///< add to the heading
     double support_m = 0.0;       ///< total length of the walls counted

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
 
 namespace monoscan::slam {
 
@@ -45,12 +48,25 @@ GridSlam::GridSlam(const RbpfConfig& config) : config_(config), likelihood_(conf
                       Particle{Pose2(), 0.0, empty, -1});
 }
 
-SlamUpdate GridSlam::update(const Pose2& odom, const RangeScan& scan, const Pose2& T_robot_sensor) {
+SlamUpdate GridSlam::update(const Pose2& odom, const RangeScan& scan, const Pose2& T_robot_sensor,
+                            const std::vector<segment::WallSegment>* walls) {
     if (!(std::abs(odom.x) <= config_.max_extent_m && std::abs(odom.y) <= config_.max_extent_m &&
           std::isfinite(odom.theta)))
         throw std::invalid_argument("GridSlam: odometry pose is not finite or beyond max_extent_m");
     likelihood_.set_scan(scan, T_robot_sensor);
     SlamUpdate result;
+    if (config_.walls.enabled && walls) {
+        walls_ = *walls;
+        result.walls = static_cast<int>(walls_.size());
+    } else if (config_.walls.enabled) {
+        // Taylor et al. 5.2 on a scan: lines through its points (segment::walls_from_scan),
+        // turned from the sensor's frame into the robot's (only directions and lengths count).
+        walls_ = segment::walls_from_scan(scan, config_.walls.lines).segments;
+        const Eigen::Rotation2Dd R(T_robot_sensor.theta);
+        const Eigen::Vector2d t(T_robot_sensor.x, T_robot_sensor.y);
+        for (auto& w : walls_) w.a = R * w.a + t, w.b = R * w.b + t;
+        result.walls = static_cast<int>(walls_.size());
+    }
     result.beams_used = static_cast<int>(likelihood_.beam_count());
     const bool match =
         likelihood_.beam_count() >= static_cast<std::size_t>(config_.match.min_beams);
@@ -69,6 +85,7 @@ SlamUpdate GridSlam::update(const Pose2& odom, const RangeScan& scan, const Pose
         }
         last_odom_ = odom;
         ++step_;
+        if (config_.walls.enabled) update_wall_axis(odom);
         result.status = SlamStatus::kFirstScan;
         result.best_pose = odom;
         result.neff = static_cast<double>(particles_.size());
@@ -92,13 +109,21 @@ SlamUpdate GridSlam::update(const Pose2& odom, const RangeScan& scan, const Pose
     motion.sd_rot2 = n.rot_from_rot * r2 + n.rot_from_trans * t;
     motion.sd_trans = n.trans_from_trans * t + n.trans_from_rot * (r1 + r2);
 
+    // The axes are refined with the best particle's previous pose moved by odometry.
+    const bool correct =
+        config_.walls.enabled &&
+        update_wall_axis(localization::apply_delta(particles_[best_particle()].pose, motion.delta));
+    result.walls_applied = correct;
+    wall_corrections_.assign(particles_.size(), 0.0);
     std::vector<long> evaluations(particles_.size(), 0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, particles_.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t i = range.begin(); i != range.end(); ++i)
-                              evaluations[i] = step_particle(i, motion, match,
-                                                             base + static_cast<std::int32_t>(i));
+                              evaluations[i] = step_particle(
+                                  i, motion, match, base + static_cast<std::int32_t>(i), correct);
                       });
+    result.wall_correction_max_rad =
+        *std::max_element(wall_corrections_.begin(), wall_corrections_.end());
     result.evaluations = std::accumulate(evaluations.begin(), evaluations.end(), 0L);
     ++step_;
 
@@ -122,7 +147,31 @@ SlamUpdate GridSlam::update(const Pose2& odom, const RangeScan& scan, const Pose
     return result;
 }
 
-long GridSlam::step_particle(std::size_t i, const Motion& motion, bool match, std::int32_t node) {
+bool GridSlam::update_wall_axis(const Pose2& pose) {
+    const ManhattanConfig& mc = config_.walls.heading;
+    if (!wall_axis_) {
+        // Taylor et al. 5: the first view's longest wall sets the axes.
+        wall_axis_ = axis_from_longest_wall(pose, walls_, mc);
+        wall_settle_m_ = 0.0;
+        if (wall_axis_)
+            for (const auto& w : walls_) wall_settle_m_ = std::max(wall_settle_m_, w.length());
+        return false;
+    }
+    if (wall_settle_m_ >= mc.axis_settle_m) return !walls_.empty();
+    // Settling, as ManhattanHeading::update: near the start the filter has hardly drifted, so
+    // the walls' deviation is the first wall's own error; the axes take the running
+    // length-weighted mean.
+    const HeadingCorrection c = manhattan_correction(*wall_axis_, pose, walls_, mc);
+    if (c.applied) {
+        const double total = wall_settle_m_ + c.support_m;
+        wall_axis_ = *wall_axis_ - c.correction_rad / mc.gain * (c.support_m / total);
+        wall_settle_m_ = total;
+    }
+    return false;
+}
+
+long GridSlam::step_particle(std::size_t i, const Motion& motion, bool match, std::int32_t node,
+                             bool correct_heading) {
     Particle& p = particles_[i];
     std::mt19937_64 rng(mix(config_.seed ^ mix(step_ * 1000003ULL + i)));
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -188,6 +237,21 @@ long GridSlam::step_particle(std::size_t i, const Motion& motion, bool match, st
     p.pose = Pose2(centre.x + mu[0] + sx * normal(rng), centre.y + mu[1] + sy * normal(rng),
                    centre.theta + mu[2] + st * normal(rng));
     p.log_weight += log_eta;  // eq. 18
+    if (correct_heading) {
+        // Taylor et al. 5.2 steps 4-7 with this particle's pose: its walls against the shared
+        // axes. Applied after the weight (the paper corrects the pose estimate, not its
+        // likelihood) and before the scan goes into the particle's map, so that the map is
+        // built square. The paper leaves the per-frame size open; we bound it (see
+        // RbpfWallConfig::max_correction_deg).
+        const HeadingCorrection c =
+            manhattan_correction(*wall_axis_, p.pose, walls_, config_.walls.heading);
+        if (c.applied) {
+            const double limit = config_.walls.max_correction_deg * std::numbers::pi / 180.0;
+            const double before = p.pose.theta;
+            p.pose.theta = normalize_angle(before + clamp_correction(c.correction_rad, limit));
+            wall_corrections_[i] = std::abs(normalize_angle(p.pose.theta - before));
+        }
+    }
     history_[static_cast<std::size_t>(node)] = {p.pose, p.node};
     p.node = node;
     likelihood_.insert(p.map, p.pose);

@@ -12,6 +12,10 @@
 //   5. insert the scan into the particle's map at the new pose.
 // Then it resamples (low variance) only when N_eff = 1 / sum w^2 drops below
 // resample_neff_fraction * N (IV-B, selective resampling).
+// With config.walls enabled (`slam --walls`), Taylor et al.'s Manhattan heading correction
+// (slam/manhattan_heading.hpp) is applied per particle between steps 3 and 5: the scan's wall
+// segments, taken into the world with the particle's own pose, turn its heading toward the
+// shared cardinal axes by at most walls.max_correction_deg, before the scan is mapped.
 // Particles are processed in parallel (TBB); each draws from its own generator seeded by
 // (seed, scan, particle), so a seed gives the same result with any number of threads.
 
@@ -24,8 +28,10 @@
 #include "core/range_scan.hpp"
 #include "localization/config.hpp"
 #include "localization/motion_model.hpp"
+#include "segment/wall_segments.hpp"
 #include "slam/config.hpp"
 #include "slam/distance_map.hpp"
+#include "slam/manhattan_heading.hpp"
 #include "slam/scan_matcher.hpp"
 
 namespace monoscan::slam {
@@ -44,6 +50,12 @@ struct SlamUpdate {
     bool resampled = false;
     int beams_used = 0;
     long evaluations = 0;  ///< likelihood evaluations of all particles (scan matching cost)
+    /// With config.walls: the scan's wall segments, whether the particles' headings were
+    /// corrected (false before the axes are set and settled), and the largest heading change
+    /// the correction made to any particle (radians, >= 0, <= walls.max_correction_deg).
+    int walls = 0;
+    bool walls_applied = false;
+    double wall_correction_max_rad = 0.0;
 };
 
 class GridSlam {
@@ -55,8 +67,11 @@ class GridSlam {
     /// the previous update is used; the first one is the map frame's origin pose). `scan` is
     /// seen from T_robot_sensor. Throws std::invalid_argument for a non-finite or absurd
     /// odometry pose (beyond config.max_extent_m) or an inconsistent scan.
+    /// With config.walls, `walls` (robot frame) are the scan's wall segments, e.g. of a camera
+    /// frame's floor contour (FloodScanResult::walls); nullptr: extracted from the scan's points.
     SlamUpdate update(const Pose2& odom, const RangeScan& scan,
-                      const Pose2& T_robot_sensor = Pose2());
+                      const Pose2& T_robot_sensor = Pose2(),
+                      const std::vector<segment::WallSegment>* walls = nullptr);
 
     std::size_t particle_count() const { return particles_.size(); }
     /// Index of the particle with the largest weight.
@@ -71,6 +86,8 @@ class GridSlam {
     std::size_t memory_bytes() const;
     int resample_count() const { return resamples_; }
     const RbpfConfig& config() const { return config_; }
+    /// With config.walls: the cardinal axes (radians, modulo a quarter turn), once set.
+    std::optional<double> wall_axis() const { return wall_axis_; }
 
   private:
     struct Particle {
@@ -90,8 +107,12 @@ class GridSlam {
     };
     /// Moves, matches, weighs and maps particle i for scan number step_; the pose goes to
     /// history_[node]. Returns the likelihood evaluations it made.
-    long step_particle(std::size_t i, const Motion& motion, bool match, std::int32_t node);
+    long step_particle(std::size_t i, const Motion& motion, bool match, std::int32_t node,
+                       bool correct_heading);
     void resample();
+    /// Sets the axes from the first walls, refines them while settling (as ManhattanHeading,
+    /// with the best particle's pose); true once the particles' headings are to be corrected.
+    bool update_wall_axis(const Pose2& pose);
 
     RbpfConfig config_;
     localization::LocalizationConfig sampler_;  ///< the motion model in variance form
@@ -101,6 +122,10 @@ class GridSlam {
     std::optional<Pose2> last_odom_;
     std::uint64_t step_ = 0;
     int resamples_ = 0;
+    std::vector<segment::WallSegment> walls_;  ///< this scan's, robot frame
+    std::optional<double> wall_axis_;
+    double wall_settle_m_ = 0.0;
+    std::vector<double> wall_corrections_;  ///< per particle, this scan's |heading change|
 };
 
 }  // namespace monoscan::slam

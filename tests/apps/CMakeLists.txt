@@ -88,3 +88,12 @@ target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FI
 add_dependencies(test_apps_catalogue monoscan)
 monoscan_set_warnings(test_apps_catalogue)
 monoscan_register_tests(test_apps_catalogue SHARDS 4)
+
+# train --method gp, scan with a GP model or --method flood, and eval's range keys end to end.
+add_executable(test_apps_dispatch dispatch_cli_test.cpp)
+target_link_libraries(test_apps_dispatch PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(test_apps_dispatch PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_dispatch monoscan)
+monoscan_set_warnings(test_apps_dispatch)
+monoscan_register_tests(test_apps_dispatch)

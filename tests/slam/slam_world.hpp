@@ -41,12 +41,13 @@ inline std::vector<Segment> make_corridor() {
     return w;
 }
 
-/// Exact ranges from `pose` (the first wall along each beam), 180 degrees.
-inline RangeScan cast(const std::vector<Segment>& world, const Pose2& pose, int beams = 181,
-                      double range_max = 20.0) {
+/// Exact ranges from `pose` (the first wall along each beam) over a field of view centred on
+/// the heading.
+inline RangeScan cast_fov(const std::vector<Segment>& world, const Pose2& pose, int beams,
+                          double fov_rad, double range_max) {
     RangeScan s;
-    s.angle_min = -std::numbers::pi / 2;
-    s.angle_increment = std::numbers::pi / (beams - 1);
+    s.angle_min = -fov_rad / 2;
+    s.angle_increment = fov_rad / (beams - 1);
     s.range_min = 0.05;
     s.range_max = range_max;
     const Eigen::Vector2d o(pose.x, pose.y);
@@ -67,6 +68,12 @@ inline RangeScan cast(const std::vector<Segment>& world, const Pose2& pose, int 
                                              : std::numeric_limits<float>::infinity());
     }
     return s;
+}
+
+/// Exact ranges from `pose`, 180 degrees.
+inline RangeScan cast(const std::vector<Segment>& world, const Pose2& pose, int beams = 181,
+                      double range_max = 20.0) {
+    return cast_fov(world, pose, beams, std::numbers::pi, range_max);
 }
 
 /// A loop around the L-shaped wall, about 0.25 m and 10 degrees between poses, back to the
