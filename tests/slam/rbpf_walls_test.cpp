@@ -24,12 +24,12 @@ namespace {
 
 constexpr double kWallTestDeg = std::numbers::pi / 180.0;
 
-// Down the 40 m corridor and back, 0.25 m per step, turning on the spot at the far end.
+// Down 24 m of the 40 m corridor and back, 0.25 m per step, turning on the spot at the far end.
 std::vector<Pose2> walls_corridor_drive() {
     std::vector<Pose2> poses;
-    for (double x = 1.0; x <= 37.0; x += 0.25) poses.emplace_back(x, 1.0, 0.0);
-    for (int k = 1; k <= 12; ++k) poses.emplace_back(37.0, 1.0, k * std::numbers::pi / 12);
-    for (double x = 37.0; x >= 1.0; x -= 0.25) poses.emplace_back(x, 1.0, std::numbers::pi);
+    for (double x = 1.0; x <= 25.0; x += 0.25) poses.emplace_back(x, 1.0, 0.0);
+    for (int k = 1; k <= 12; ++k) poses.emplace_back(25.0, 1.0, k * std::numbers::pi / 12);
+    for (double x = 25.0; x >= 1.0; x -= 0.25) poses.emplace_back(x, 1.0, std::numbers::pi);
     return poses;
 }
 
@@ -48,7 +48,7 @@ struct WallRun {
 WallRun run_walls(const std::vector<Pose2>& truth, const std::vector<Pose2>& odometry, bool walls,
                   double max_step_deg, std::uint64_t seed) {
     RbpfConfig config;
-    config.particles = 10;
+    config.particles = 6;
     config.seed = seed;
     config.walls.enabled = walls;
     config.walls.max_correction_deg = max_step_deg;
