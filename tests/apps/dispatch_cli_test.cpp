@@ -101,6 +101,36 @@ TEST(DispatchCli, TrainGpPcaWithSmoothing) {
     EXPECT_TRUE(eval_json(scans, "6:8").at("range_m_rmse").is_number());
 }
 
+TEST(DispatchCli, EvalScoresPanoramaScansForRange) {
+    // An omnidirectional dataset: GP scans have a beam per panorama column, scored against the
+    // panorama's truth (the same numbers as gp eval).
+    const fs::path d = work_dir() / "omni", model = work_dir() / "omni.json",
+                   scans = work_dir() / "omni-scans", j = work_dir() / "omni-eval.json";
+    ASSERT_EQ(
+        run("sim --world lab --omni --out " + q(d) + " --frames 4 --no-sweep --sheet-frames 0")
+            .code,
+        0);
+    ASSERT_EQ(run("train --method gp --dataset " + q(d) + " --frames 0:3 --out " + q(model)).code,
+              0);
+    ASSERT_EQ(
+        run("scan --model " + q(model) + " --dataset " + q(d) + " --frames 3:4 --out " + q(scans))
+            .code,
+        0);
+    const CmdResult e = run("eval --dataset " + q(d) + " --scans " + q(scans) + " --json " + q(j));
+    ASSERT_EQ(e.code, 0) << e.err;
+    const json m = json::parse(slurp(j));
+    const CmdResult g = run("gp eval --dataset " + q(d) + " --scans " + q(scans));
+    ASSERT_EQ(g.code, 0) << g.err;
+    const json gm = json::parse(g.out);
+    EXPECT_NEAR(m.at("range_m_rmse").get<double>(), gm.at("range_m_rmse").get<double>(), 1e-9);
+    EXPECT_NEAR(m.at("range_within_2sigma").get<double>(),
+                gm.at("range_within_2sigma").get<double>(), 1e-9);
+    EXPECT_EQ(m.at("range_rmse_beams").get<long>(), gm.at("beams").get<long>());
+    // Patches need image columns: --model is refused on panorama scans.
+    EXPECT_EQ(run("eval --dataset " + q(d) + " --scans " + q(scans) + " --model " + q(model)).code,
+              2);
+}
+
 TEST(DispatchCli, ScanMethodFloodNeedsNoModel) {
     const fs::path scans = work_dir() / "flood-scans";
     const CmdResult s = run("scan --method flood --dataset " + q(lab()) + " --out " + q(scans));
