@@ -91,7 +91,7 @@ TEST(DispatchCli, TrainGpThenScanDetectsTheModelAndEvalScoresItsSigmas) {
 TEST(DispatchCli, TrainGpPcaWithSmoothing) {
     const fs::path model = work_dir() / "gp-pca.json", scans = work_dir() / "gp-pca-scans";
     const CmdResult t = run("train --method gp --gp-features pca --gbp --dataset " + q(lab()) +
-                            " --frames 0:6 --out " + q(model));
+                            " --frames 0:4 --out " + q(model));
     ASSERT_EQ(t.code, 0) << t.err;
     EXPECT_NE(t.out.find("trained pca+gbp"), std::string::npos) << t.out;
     ASSERT_EQ(run("scan --model " + q(model) + " --dataset " + q(lab()) + " --frames 6:8 --out " +
@@ -107,13 +107,13 @@ TEST(DispatchCli, EvalScoresPanoramaScansForRange) {
     const fs::path d = work_dir() / "omni", model = work_dir() / "omni.json",
                    scans = work_dir() / "omni-scans", j = work_dir() / "omni-eval.json";
     ASSERT_EQ(
-        run("sim --world lab --omni --out " + q(d) + " --frames 4 --no-sweep --sheet-frames 0")
+        run("sim --world lab --omni --out " + q(d) + " --frames 3 --no-sweep --sheet-frames 0")
             .code,
         0);
-    ASSERT_EQ(run("train --method gp --dataset " + q(d) + " --frames 0:3 --out " + q(model)).code,
+    ASSERT_EQ(run("train --method gp --dataset " + q(d) + " --frames 0:2 --out " + q(model)).code,
               0);
     ASSERT_EQ(
-        run("scan --model " + q(model) + " --dataset " + q(d) + " --frames 3:4 --out " + q(scans))
+        run("scan --model " + q(model) + " --dataset " + q(d) + " --frames 2:3 --out " + q(scans))
             .code,
         0);
     const CmdResult e = run("eval --dataset " + q(d) + " --scans " + q(scans) + " --json " + q(j));
