@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/statistics.hpp"
+#include "io/atomic_file.hpp"
 #include "flood_jobs.hpp"
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
