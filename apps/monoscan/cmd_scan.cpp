@@ -22,6 +22,7 @@
 #ifdef MONOSCAN_WITH_ROS
 #include "ros1/bag_io.hpp"
 #endif
+#include "scan_dispatch.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -107,7 +108,9 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
     auto* cmd =
         app.add_subcommand("scan", "turn images into range scans (scans.jsonl, scans.carmen)");
     auto o = std::make_shared<ScanOptions>();
-    cmd->add_option("--model", o->model, "model file from 'monoscan train'")->required();
+    cmd->add_option("--model", o->model, "model file from 'monoscan train' (kNN or GP)");
+    auto method = std::make_shared<ScanMethodFlags>();
+    add_scan_method_options(cmd, *method);
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
     cmd->add_option("--frames", o->frames, "frames A:B to scan (default: all)");
     cmd->add_option("--columns", o->columns, "image columns (beams) per scan: N or all")
@@ -122,7 +125,8 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
                     "also write the scans as sensor_msgs/LaserScan on /scan into this ROS bag")
         ->check(non_empty_path());
 #endif
-    cmd->callback([o, &global] {
+    cmd->callback([o, method, &global, cmd] {
+        if (scan_by_other_method(*cmd, *o, *method, global.quiet)) return;  // scan_dispatch.cpp
         // Every output, pictures included, is staged and moved into place together
         // (docs/robustness.md): a killed run leaves the earlier scans whole.
         io::StagedFolder staged(o->out);

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/frame_labels.hpp"
 #include "jobs.hpp"
+#include "scan_dispatch.hpp"
 #include "train_autoencoder.hpp"
 
 namespace monoscan::cli {
@@ -16,7 +17,7 @@ using pipeline::PixelLaserModel;
 TrainReport run_train(const TrainOptions& o, bool quiet) {
     if (o.method != "knn")
         throw UsageError("--method '" + o.method +
-                         "' is not available (available: knn, autoencoder)");
+                         "' is not available (available: knn, gp, autoencoder)");
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const auto [first, last] =
         io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
@@ -75,9 +76,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         ->required();
     cmd->add_option("--frames", o->frames, "frames A:B to train on (default: all)");
     cmd->add_option("--method", o->method,
-                    "classifier: knn (PixelLaser's kNN ratio) or autoencoder (Zeltner's "
+                    "knn (PixelLaser's kNN ratio), gp (a Gaussian-process range function "
+                    "from image columns, Plagemann et al.; docs/gp.md) or autoencoder (Zeltner's "
                     "unsupervised terrain features; --out is then a folder)")
         ->capture_default_str();
+    auto gp = std::make_shared<TrainGpFlags>();
+    add_train_gp_options(cmd, *gp);
     cmd->add_option("--out", o->out, "model file to write (YAML)")->required();
     cmd->add_option("--features", o->features,
                     "feature set: 'auto' (the feature study's choice on the training frames, with "
@@ -162,11 +166,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     auto ae = std::make_shared<AutoencoderTrainOptions>();
     add_autoencoder_train_options(cmd, *ae);
-    cmd->callback([o, ae, &global, cmd] {
+    cmd->callback([o, gp, ae, &global, cmd] {
         if (o->method == "autoencoder") {
             std::cout << run_train_autoencoder(*o, *ae, global.quiet) << "\n";
             return;
         }
+        if (train_by_other_method(*cmd, *o, *gp, global.quiet)) return;  // scan_dispatch.cpp
         TrainOptions t = *o;
         if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
         const TrainReport r = run_train(t, global.quiet);

@@ -118,3 +118,12 @@ target_compile_definitions(test_apps_gmapping PRIVATE MONOSCAN_BIN="$<TARGET_FIL
 add_dependencies(test_apps_gmapping monoscan)
 monoscan_set_warnings(test_apps_gmapping)
 monoscan_register_tests(test_apps_gmapping)
+
+# train --method gp, scan with a GP model or --method flood, and eval's range keys end to end.
+add_executable(test_apps_dispatch dispatch_cli_test.cpp)
+target_link_libraries(test_apps_dispatch PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                      GTest::gtest_main)
+target_compile_definitions(test_apps_dispatch PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_dispatch monoscan)
+monoscan_set_warnings(test_apps_dispatch)
+monoscan_register_tests(test_apps_dispatch)
