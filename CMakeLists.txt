@@ -20,7 +20,11 @@ option(MONOSCAN_TEST_PER_CASE
 # The Python module (python/, docs/python.md): on where pybind11 and numpy are found. It links
 # the static module libraries into a shared object, so they are then built position-independent.
 option(MONOSCAN_WITH_PYTHON "Build the Python module (pybind11, numpy)" ON)
-if(MONOSCAN_WITH_PYTHON)
+# libtorch (Debian libtorch-dev, CPU): the terrain autoencoder (Zeltner 3.2.2, docs/autoencoder.md),
+# in a module the CLI loads on first use (apps/monoscan/autoencoder_module.hpp), which links the
+# static module libraries as well. Optional: without it the autoencoder is left out.
+option(MONOSCAN_WITH_TORCH "Build the libtorch autoencoder (src/autoencoder)" ON)
+if(MONOSCAN_WITH_PYTHON OR MONOSCAN_WITH_TORCH)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
@@ -37,9 +41,6 @@ find_package(TBB REQUIRED)                     # parallel loops (renderer, batch
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # k-d trees for the kNN classifier
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)      # SVM with probabilities (DCT classifier)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
-# libtorch (Debian libtorch-dev, CPU): the terrain autoencoder (Zeltner 3.2.2, docs/autoencoder.md).
-# Optional: without it the autoencoder module, its tests and `train --method autoencoder` are left out.
-option(MONOSCAN_WITH_TORCH "Build the libtorch autoencoder (src/autoencoder)" ON)
 if(MONOSCAN_WITH_TORCH)
   find_package(Torch QUIET)
   if(NOT Torch_FOUND)

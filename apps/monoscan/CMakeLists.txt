@@ -36,11 +36,21 @@ set_target_properties(monoscan_video PROPERTIES PREFIX "" OUTPUT_NAME monoscan_v
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 monoscan_set_warnings(monoscan_video)
 add_dependencies(monoscan monoscan_video)
-# train --method autoencoder (Zeltner 3.2.2); the network itself only with libtorch.
-target_sources(monoscan PRIVATE train_autoencoder.cpp)
+# train --method autoencoder and cluster --model (Zeltner 3.2.2). libtorch is in a module that
+# those two load on first use (autoencoder_module.hpp): linked into the binary it would cost
+# every command 0.9 s and 160 MB at start. The module is built only with libtorch; it links the
+# library's modules itself, so they are position-independent code (CMakeLists.txt).
+target_sources(monoscan PRIVATE train_autoencoder.cpp autoencoder_loader.cpp)
 if(MONOSCAN_WITH_TORCH)
-  target_link_libraries(monoscan PRIVATE monoscan::autoencoder)
-  target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_TORCH=1)
+  add_library(monoscan_autoencoder_module MODULE autoencoder_module.cpp train_autoencoder.cpp)
+  target_link_libraries(monoscan_autoencoder_module PRIVATE monoscan::autoencoder monoscan::io
+                        CLI11::CLI11)
+  target_compile_definitions(monoscan_autoencoder_module PRIVATE MONOSCAN_AUTOENCODER_MODULE=1)
+  set_target_properties(monoscan_autoencoder_module PROPERTIES PREFIX "" OUTPUT_NAME
+                        monoscan_autoencoder LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                        CXX_VISIBILITY_PRESET hidden)
+  monoscan_set_warnings(monoscan_autoencoder_module)
+  add_dependencies(monoscan monoscan_autoencoder_module)
 endif()
 # import rosbag and scan --rosbag-out with MONOSCAN_WITH_ROS (docs/ros.md; bags in src/ros1).
 if(MONOSCAN_WITH_ROS)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "autoencoder_module.hpp"
 #include "cluster/cell_stats_encoder.hpp"
 #include "cluster/cluster_builder.hpp"
 #include "cluster_outputs.hpp"
@@ -21,10 +22,6 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 
-#ifdef MONOSCAN_WITH_TORCH
-#include "autoencoder/model_folder.hpp"
-#endif
-
 namespace monoscan::cli {
 namespace {
 namespace fs = std::filesystem;
@@ -33,17 +30,15 @@ namespace fs = std::filesystem;
 /// made (--model), or the cells stand-in.
 std::unique_ptr<cluster::FeatureEncoder> make_encoder(const ClusterRunOptions& o, int channels) {
     if (!o.model.empty()) {
-#ifdef MONOSCAN_WITH_TORCH
-        std::unique_ptr<cluster::FeatureEncoder> network = autoencoder::load_encoder(o.model);
+        const AutoencoderModuleApi* module = autoencoder_module();
+        if (!module) throw Error(o.model.string(), 0, "this build has no autoencoder (libtorch)");
+        std::unique_ptr<cluster::FeatureEncoder> network = module->load_encoder(o.model);
         if (network->channels() != channels)
             throw Error(o.model.string(), 0,
                         "the network takes " + std::to_string(network->channels()) +
                             " channels, the dataset's frames give " + std::to_string(channels) +
                             (channels == 5 ? " (colour, depth, infrared)" : " (colour, depth)"));
         return network;
-#else
-        throw Error(o.model.string(), 0, "this build has no autoencoder (libtorch)");
-#endif
     }
     if (o.encoder == "cells") return std::make_unique<cluster::CellStatsEncoder>(channels, 8);
     throw UsageError("--encoder must be cells (or give --model for the autoencoder)");

@@ -14,6 +14,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "autoencoder_module.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -21,7 +22,7 @@
 #include "io/network_frames.hpp"
 #include "io/progress.hpp"
 
-#ifdef MONOSCAN_WITH_TORCH
+#ifdef MONOSCAN_AUTOENCODER_MODULE
 #include "autoencoder/autoencoder.hpp"
 #include "autoencoder/model_folder.hpp"
 #include "cluster/network_input.hpp"
@@ -29,6 +30,8 @@
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
+
+#ifndef MONOSCAN_AUTOENCODER_MODULE  // the options are the binary's, the training the module's
 
 void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& o) {
     auto* g = train->add_option_group("autoencoder", "with --method autoencoder (Zeltner 3.2.2)");
@@ -75,15 +78,16 @@ void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& o) 
         ->check(greater_than(0));
 }
 
-#ifndef MONOSCAN_WITH_TORCH
-
-std::string run_train_autoencoder(const TrainOptions&, const AutoencoderTrainOptions&, bool) {
+std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderTrainOptions& o,
+                                  bool quiet) {
+    if (const AutoencoderModuleApi* module = autoencoder_module())
+        return module->train(common, o, quiet);
     throw UsageError(
         "--method autoencoder needs libtorch; this monoscan was built without it "
         "(MONOSCAN_WITH_TORCH)");
 }
 
-#else
+#else  // the module: the training with libtorch
 
 namespace {
 
