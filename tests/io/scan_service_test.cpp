@@ -21,18 +21,6 @@
 namespace monoscan::io {
 namespace {
 
-CameraModel small_camera() {
-    CameraModel cam;
-    cam.width = 160;
-    cam.height = 120;
-    cam.fx = cam.fy = 130.0;
-    cam.cx = 79.5;
-    cam.cy = 59.5;
-    cam.mounting.height_m = 0.3;
-    cam.mounting.pitch_rad = 0.35;
-    return cam;
-}
-
 /// A model trained on two synthetic scenes, written to `path`; the model itself.
 pipeline::PixelLaserModel trained_model(const std::filesystem::path& path) {
     std::vector<pipeline::LabelledFrame> frames;
@@ -52,7 +40,7 @@ TEST(FileScanner, ScansExactlyAsTheLibrarysScannerSetUpForScan) {
     const pipeline::PixelLaserModel model = trained_model(dir / "model.yaml");
     FileScanner::Settings s;
     s.model = dir / "model.yaml";
-    s.camera = small_camera();
+    s.camera = monoscan::testing::scene_camera();
     s.camera_source = "camera.yaml";
     s.columns = 21;
     s.range_min_m = 0.1;
@@ -63,7 +51,7 @@ TEST(FileScanner, ScansExactlyAsTheLibrarysScannerSetUpForScan) {
     by_hand.config.search.columns = 21;
     by_hand.config.scan.range_min_m = 0.1;
     by_hand.config.scan.range_max_m = 4.0;
-    pipeline::PixelLaserScanner reference(by_hand, small_camera());
+    pipeline::PixelLaserScanner reference(by_hand, monoscan::testing::scene_camera());
     for (int k = 0; k < 3; ++k) {
         const auto scene = monoscan::testing::make_scene(160, 120, 50.0 + 3 * k, 9.0, 40 + k);
         const RangeScan& a = scanner.scan(scene.bgr, 2.5 + k);
@@ -83,7 +71,7 @@ TEST(FileScanner, ScansExactlyAsTheLibrarysScannerSetUpForScan) {
     // further away.
     const auto scene = monoscan::testing::make_scene(160, 120, 50.0, 9.0, 40);
     const RangeScan low = scanner.scan(scene.bgr, 0.0);
-    CameraMounting higher = small_camera().mounting;
+    CameraMounting higher = monoscan::testing::scene_camera().mounting;
     higher.height_m = 0.45;
     scanner.set_mounting(higher);
     EXPECT_DOUBLE_EQ(scanner.camera().mounting.height_m, 0.45);
@@ -102,7 +90,7 @@ TEST(FileScanner, ErrorsNameTheModelOrTheCameraFile) {
     trained_model(dir / "model.yaml");
     FileScanner::Settings s;
     s.model = dir / "model.yaml";
-    s.camera = small_camera();
+    s.camera = monoscan::testing::scene_camera();
     s.camera.width = 320;
     s.camera.cx = 159.5;
     s.camera_source = "cam.yaml";
@@ -113,7 +101,7 @@ TEST(FileScanner, ErrorsNameTheModelOrTheCameraFile) {
         EXPECT_EQ(e.file(), (dir / "model.yaml").string());
         EXPECT_NE(std::string(e.what()).find("trained on 160x120"), std::string::npos);
     }
-    s.camera = small_camera();
+    s.camera = monoscan::testing::scene_camera();
     s.camera.mounting.pitch_rad = -1.2;  // looks at the sky: no floor rows
     try {
         FileScanner scanner(s);

@@ -82,18 +82,6 @@ TEST(Illumination, ASmoothShadowOnOneSurfaceIsDividedOut) {
     EXPECT_NEAR(s1[1] / s0[1], m1[1] / m0[1], 0.1 * m1[1] / m0[1]);
 }
 
-CameraModel lit_test_camera() {
-    CameraModel cam;
-    cam.width = 160;
-    cam.height = 120;
-    cam.fx = cam.fy = 130.0;
-    cam.cx = 79.5;
-    cam.cy = 59.5;
-    cam.mounting.height_m = 0.3;
-    cam.mounting.pitch_rad = 0.35;
-    return cam;
-}
-
 std::vector<LabelledFrame> lit_test_frames(unsigned first_seed, int count) {
     std::vector<LabelledFrame> out;
     for (int i = 0; i < count; ++i) {
@@ -126,7 +114,7 @@ TEST(Illumination, TrainerAndScannerNormaliseTheSameWay) {
     const auto test = testing::make_scene(160, 120, 52.0, 12.0, 99);
     cv::Mat lit;
     normalise_illumination(test.bgr, 1.0, lit);
-    PixelLaserScanner sa(a, lit_test_camera()), sb(b, lit_test_camera());
+    PixelLaserScanner sa(a, testing::scene_camera()), sb(b, testing::scene_camera());
     const auto ra = sa.scan(test.bgr, 1.0);
     const auto rb = sb.scan(lit, 1.0);
     ASSERT_EQ(ra.boundary.rows.size(), 160u);

@@ -15,18 +15,6 @@
 namespace monoscan::pipeline {
 namespace {
 
-CameraModel small_camera() {
-    CameraModel cam;
-    cam.width = 160;
-    cam.height = 120;
-    cam.fx = cam.fy = 130.0;
-    cam.cx = 79.5;
-    cam.cy = 59.5;
-    cam.mounting.height_m = 0.3;
-    cam.mounting.pitch_rad = 0.35;
-    return cam;
-}
-
 std::vector<LabelledFrame> frames(unsigned first_seed, int count) {
     std::vector<LabelledFrame> out;
     for (int i = 0; i < count; ++i) {
@@ -153,7 +141,7 @@ TEST(PixelLaser, DarkerCopiesKeepTheFramesNoise) {
 }
 
 TEST(PixelLaser, EndToEndOnSyntheticFrames) {
-    const CameraModel cam = small_camera();
+    const CameraModel cam = testing::scene_camera();
     PixelLaserConfig config;
     config.search.columns = 0;  // every column
     config.scan.range_max_m = 10.0;
@@ -672,18 +660,18 @@ TEST(PixelLaser, BadInputIsRejected) {
     // A model whose samples come from another feature set.
     PixelLaserModel other = model;
     other.config.features = features::FeatureSet::parse("red_mean,green_mean");
-    EXPECT_THROW(PixelLaserScanner(other, small_camera()), std::invalid_argument);
+    EXPECT_THROW(PixelLaserScanner(other, testing::scene_camera()), std::invalid_argument);
     // A camera whose horizon leaves no floor in the image.
-    CameraModel up = small_camera();
+    CameraModel up = testing::scene_camera();
     up.mounting.pitch_rad = -0.8;
     EXPECT_THROW(PixelLaserScanner(model, up), std::invalid_argument);
     // A camera of another size than the training frames.
-    CameraModel big = small_camera();
+    CameraModel big = testing::scene_camera();
     big.width = 320;
     big.cx = 159.5;
     EXPECT_THROW(PixelLaserScanner(model, big), std::invalid_argument);
     // An image of the wrong size.
-    PixelLaserScanner scanner(model, small_camera());
+    PixelLaserScanner scanner(model, testing::scene_camera());
     EXPECT_THROW(scanner.scan(cv::Mat(60, 80, CV_8UC3), 0.0), std::invalid_argument);
     EXPECT_THROW(scanner.patch_score(0, 0), std::invalid_argument);  // before scan()
     PixelLaserConfig bad;

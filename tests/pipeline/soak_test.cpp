@@ -40,14 +40,7 @@ int soak_frames() {
 }
 
 TEST(Soak, ResidentMemoryStaysFlatOverThousandsOfFrames) {
-    CameraModel cam;
-    cam.width = 160;
-    cam.height = 120;
-    cam.fx = cam.fy = 130.0;
-    cam.cx = 79.5;
-    cam.cy = 59.5;
-    cam.mounting.height_m = 0.3;
-    cam.mounting.pitch_rad = 0.35;
+    const CameraModel cam = testing::scene_camera();
     std::vector<LabelledFrame> train, test;
     for (int i = 0; i < 24; ++i) {
         const auto s = testing::make_scene(160, 120, 40.0 + 2.5 * i, 8.0 + i % 5, 100u + i);

@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/camera_model.hpp"
+
 namespace monoscan::testing {
 
 struct SyntheticScene {
@@ -42,6 +44,19 @@ inline SyntheticScene make_scene(int width, int height, double base_row, double 
         }
     }
     return s;
+}
+
+/// The camera the pipeline and io tests scan 160 x 120 scenes with: 0.3 m high, pitched 0.35 rad.
+inline CameraModel scene_camera() {
+    CameraModel cam;
+    cam.width = 160;
+    cam.height = 120;
+    cam.fx = cam.fy = 130.0;
+    cam.cx = 79.5;
+    cam.cy = 59.5;
+    cam.mounting.height_m = 0.3;
+    cam.mounting.pitch_rad = 0.35;
+    return cam;
 }
 
 }  // namespace monoscan::testing
