@@ -97,8 +97,9 @@ if(MONOSCAN_BUILD_BENCH)
 endif()
 
 # Fuzz targets (fuzz/, docs/robustness.md): libFuzzer programs with -DMONOSCAN_BUILD_FUZZ=ON
-# and clang (scripts/fuzz); with the tests, replays of their committed corpus.
+# and clang (scripts/fuzz); with the sanitized tests, replays of their committed corpus (without
+# the sanitizers a replay finds only crashes, which the sanitized one finds too).
 option(MONOSCAN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz)" OFF)
-if(MONOSCAN_BUILD_FUZZ OR MONOSCAN_BUILD_TESTS)
+if(MONOSCAN_BUILD_FUZZ OR (MONOSCAN_BUILD_TESTS AND MONOSCAN_SANITIZE))
   add_subdirectory(fuzz)
 endif()

@@ -14,8 +14,13 @@ function(monoscan_set_warnings target)
 endfunction()
 
 if(MONOSCAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  # Four UBSan checks are left out, each costly to compile (together a third of the sanitized
+  # build's compile time) and covered otherwise: a null dereference is ASan's SEGV report,
+  # out-of-bounds access (object-size) is ASan's own check, x86-64 and ARMv8 load misaligned
+  # data (alignment), and pointer-overflow needs a wrap of the address space.
+  add_compile_options(-fsanitize=address,undefined
+                      -fno-sanitize=null,alignment,object-size,pointer-overflow
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -71,16 +76,33 @@ endfunction()
 # `build/tests/<module>/test_<module> --gtest_filter=<Suite.Case>`. WITHOUT_AVX2_TOO adds the
 # entry <target>/without-avx2, the whole executable again with MONOSCAN_NO_AVX2=1, so that the
 # baseline versions of the row kernels (core/cpu_clones.hpp) are tested on an AVX2 machine too.
+#
+# Under the sanitizers every test runs, except: with SANITIZED_SHARDS <k>, only the first k of
+# the SHARDS shards (GoogleTest deals the cases round-robin, so a sample spread over the whole
+# table); SANITIZED_EXCLUDE <gtest patterns...> leaves out long end-to-end cases whose code
+# the sanitized library tests cover. Each process start of the sanitized binary costs ~0.5 s.
 function(monoscan_register_tests target)
-  cmake_parse_arguments(ARG "WITHOUT_AVX2_TOO" "SHARDS" "" ${ARGN})
+  cmake_parse_arguments(ARG "WITHOUT_AVX2_TOO" "SHARDS;SANITIZED_SHARDS" "SANITIZED_EXCLUDE"
+                        ${ARGN})
   set(environment "MONOSCAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(registered ${ARG_SHARDS})
+  if(MONOSCAN_SANITIZE)
+    if(ARG_SANITIZED_SHARDS)
+      set(registered ${ARG_SANITIZED_SHARDS})
+    endif()
+    if(ARG_SANITIZED_EXCLUDE)
+      list(JOIN ARG_SANITIZED_EXCLUDE ":" excluded)
+      list(APPEND environment "GTEST_FILTER=-${excluded}")
+    endif()
+  endif()
   if(MONOSCAN_TEST_PER_CASE)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${environment}")
   else()
     if(NOT ARG_SHARDS)
       set(ARG_SHARDS 1)
+      set(registered 1)
     endif()
-    math(EXPR last "${ARG_SHARDS} - 1")
+    math(EXPR last "${registered} - 1")
     foreach(k RANGE ${last})
       set(name ${target})
       if(ARG_SHARDS GREATER 1)

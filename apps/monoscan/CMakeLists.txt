@@ -1,9 +1,20 @@
+# The scan and eval jobs are compiled once for both the binary and the Python module
+# (python/CMakeLists.txt), which links them (position-independent with it: CMakeLists.txt).
+add_library(monoscan_cli_jobs OBJECT cmd_scan.cpp cmd_eval.cpp job_inputs.cpp reporting.cpp)
+target_link_libraries(monoscan_cli_jobs PUBLIC monoscan::pipeline monoscan::io CLI11::CLI11
+                      TBB::tbb)
+target_compile_options(monoscan_cli_jobs PRIVATE -ffunction-sections -fdata-sections)
+# Hidden, as the module's own code is: a shared object's exported functions are never left out.
+set_target_properties(monoscan_cli_jobs PROPERTIES CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+monoscan_set_warnings(monoscan_cli_jobs)
+
 add_executable(monoscan
-  main.cpp
-  cmd_sim.cpp cmd_train.cpp cmd_scan.cpp cmd_eval.cpp cmd_features.cpp cmd_fit_range.cpp
+  main.cpp $<TARGET_OBJECTS:monoscan_cli_jobs>
+  cmd_sim.cpp cmd_train.cpp cmd_features.cpp cmd_fit_range.cpp
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
-  job_inputs.cpp reporting.cpp importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
+  importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp
   cmd_slam.cpp slam_input.cpp cmd_selfsup.cpp
   cmd_gp.cpp gp_jobs.cpp cmd_flood.cpp cmd_walls.cpp)

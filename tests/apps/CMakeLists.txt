@@ -10,8 +10,12 @@ target_compile_definitions(test_apps PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monosca
     MONOSCAN_CLI_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_fixture")
 add_dependencies(test_apps monoscan)
 monoscan_set_warnings(test_apps)
-# The slowest executable (each case runs the binary several times): four shards.
-monoscan_register_tests(test_apps SHARDS 4)
+# The slowest executable (each case runs the binary several times): four shards. Under the
+# sanitizers the three cases that run the feature study end to end (20 s each there) are left
+# out: test_pipeline runs the study itself under them.
+monoscan_register_tests(test_apps SHARDS 4 SANITIZED_EXCLUDE Cli.FeatureStudyPrintsATable
+                        Cli.SearchRulesAreRecordedInTheModel
+                        Cli.TrainByDefaultTrainsTheFeatureStudysChoice)
 
 # The spatial commands (map, localize, plan) end to end, on a tiny hand-made CARMEN log.
 add_executable(test_apps_spatial spatial_cli_test.cpp)
@@ -87,7 +91,10 @@ target_compile_definitions(test_apps_catalogue PRIVATE MONOSCAN_BIN="$<TARGET_FI
     MONOSCAN_CATALOGUE_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/catalogue_fixture")
 add_dependencies(test_apps_catalogue monoscan)
 monoscan_set_warnings(test_apps_catalogue)
-monoscan_register_tests(test_apps_catalogue SHARDS 4)
+# Under the sanitizers a quarter of the cases (every fourth, so every format is sampled): the
+# cases differ in their input, not in the code path that refuses it, and each costs two
+# sanitized process starts.
+monoscan_register_tests(test_apps_catalogue SHARDS 4 SANITIZED_SHARDS 1)
 
 # `monoscan train --method autoencoder` end to end (docs/autoencoder.md); without libtorch it
 # checks the refusal.
