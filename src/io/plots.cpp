@@ -231,6 +231,23 @@ ScanPlotFrame scan_plot_frame(int size_px, double range_max_m) {
     return f;
 }
 
+std::vector<std::vector<std::size_t>> surface_runs(const RangeScan& scan) {
+    std::vector<std::vector<std::size_t>> runs;
+    bool open = false;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+        if (!scan.is_hit(i)) {
+            open = false;
+            continue;
+        }
+        if (!open || std::abs(scan.ranges[i] - scan.ranges[i - 1]) >
+                         0.1 + 0.05 * std::min(scan.ranges[i], scan.ranges[i - 1]))
+            runs.emplace_back();
+        runs.back().push_back(i);
+        open = true;
+    }
+    return runs;
+}
+
 cv::Mat draw_scan(const RangeScan& scan, int size_px) {
     if (size_px < 64) throw std::invalid_argument("draw_scan: size below 64 pixels");
     if (!(scan.range_max > 0) || !std::isfinite(scan.range_max))
@@ -260,26 +277,13 @@ cv::Mat draw_scan(const RangeScan& scan, int size_px) {
             if (scan.is_free(i))
                 cv::line(img, robot, px(scan.range_max, scan.angle(i)), cv::Scalar(170, 230, 170),
                          1, cv::LINE_AA);
-        std::vector<cv::Point> run;
         const cv::Scalar red(0, 0, 255);
-        const auto flush = [&] {
+        for (const auto& beams : surface_runs(scan)) {
+            std::vector<cv::Point> run;
+            for (const std::size_t i : beams) run.push_back(px(scan.ranges[i], scan.angle(i)));
             if (run.size() > 1) cv::polylines(img, run, false, red, 1, cv::LINE_AA);
             for (const auto& p : run) cv::circle(img, p, 2, red, cv::FILLED, cv::LINE_AA);
-            run.clear();
-        };
-        // Neighbouring hits are joined only where their ranges are close (one surface); a jump
-        // from a leg to the wall behind it stays a gap, as a laser scan plot shows it.
-        for (std::size_t i = 0; i < scan.size(); ++i) {
-            if (!scan.is_hit(i)) {
-                flush();
-                continue;
-            }
-            if (!run.empty() && std::abs(scan.ranges[i] - scan.ranges[i - 1]) >
-                                    0.1 + 0.05 * std::min(scan.ranges[i], scan.ranges[i - 1]))
-                flush();
-            run.push_back(px(scan.ranges[i], scan.angle(i)));
         }
-        flush();
     }
     cv::circle(img, robot, 4, kBlack, cv::FILLED, cv::LINE_AA);
     draw_legend(img, {{cv::Scalar(0, 0, 255), "obstacle"}, {cv::Scalar(170, 230, 170), "free"}});

@@ -3,6 +3,7 @@
 // over its frame, tinted patches, a legend). Every function returns a new 8-bit BGR image and
 // leaves its inputs alone; write it with io::write_image_atomic.
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <vector>
@@ -66,6 +67,11 @@ struct ScanPlotFrame {
 };
 /// The frame of a size x size scan plot that shows ranges up to range_max.
 ScanPlotFrame scan_plot_frame(int size_px, double range_max_m);
+
+/// The scan's hits in runs of neighbouring beams that see one surface (beam indices, in order):
+/// a non-hit beam or a jump in range of more than 0.1 m + 5 % of the nearer range starts a new
+/// run, so a leg and the wall behind it stay apart, as a laser scan plot shows them.
+std::vector<std::vector<std::size_t>> surface_runs(const RangeScan& scan);
 
 /// A top-down plot of a scan (the robot at the bottom centre, forward up, ROS bearings counter-
 /// clockwise from forward): range rings every metre, the field of view, free beams (+inf) as

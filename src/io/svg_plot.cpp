@@ -262,27 +262,17 @@ std::string svg_scan(const RangeScan& scan, int size_px) {
                 const auto p = at(scan.range_max, scan.angle(i));
                 s << svg_line(f.robot.x, f.robot.y, p.x, p.y, "#aae6aa");
             }
-        // Neighbouring hits joined where their ranges are close (one surface), as draw_scan.
-        std::string run;
-        const auto flush = [&] {
-            if (run.find(' ') != std::string::npos)
-                s << "<polyline fill=\"none\" stroke=\"#ff0000\" points=\"" << run << "\"/>";
-            run.clear();
-        };
-        for (std::size_t i = 0; i < scan.size(); ++i) {
-            if (!scan.is_hit(i)) {
-                flush();
-                continue;
+        for (const auto& beams : surface_runs(scan)) {
+            std::string run;
+            for (const std::size_t i : beams) {
+                const auto p = at(scan.ranges[i], scan.angle(i));
+                run += (run.empty() ? "" : " ") + svg_number(p.x, 1) + "," + svg_number(p.y, 1);
+                s << "<circle class=\"hit\" cx=\"" << svg_number(p.x, 1) << "\" cy=\""
+                  << svg_number(p.y, 1) << "\" r=\"2\" fill=\"#ff0000\"/>";
             }
-            if (!run.empty() && std::abs(scan.ranges[i] - scan.ranges[i - 1]) >
-                                    0.1 + 0.05 * std::min(scan.ranges[i], scan.ranges[i - 1]))
-                flush();
-            const auto p = at(scan.ranges[i], scan.angle(i));
-            run += (run.empty() ? "" : " ") + svg_number(p.x, 1) + "," + svg_number(p.y, 1);
-            s << "<circle class=\"hit\" cx=\"" << svg_number(p.x, 1) << "\" cy=\""
-              << svg_number(p.y, 1) << "\" r=\"2\" fill=\"#ff0000\"/>";
+            if (beams.size() > 1)
+                s << "<polyline fill=\"none\" stroke=\"#ff0000\" points=\"" << run << "\"/>";
         }
-        flush();
     }
     s << "<polygon points=\"" << svg_number(f.robot.x) << "," << svg_number(f.robot.y - 9) << " "
       << svg_number(f.robot.x - 6) << "," << svg_number(f.robot.y + 5) << " "

@@ -141,6 +141,21 @@ TEST(DrawScan, HitsAreRedFreeBeamsGreenAndInvalidBeamsLeftOut) {
     EXPECT_EQ(none[1], none[2]);
 }
 
+// Runs break at a beam that is not a hit and at a jump of more than 0.1 m + 5 % of the nearer
+// range (2.0 -> 2.15 is one surface, 2.15 -> 3.0 is a leg before a wall).
+TEST(SurfaceRuns, BreakAtGapsAndAtJumps) {
+    RangeScan scan = three_beams();
+    const float inf = std::numeric_limits<float>::infinity();
+    scan.angle_increment = -0.05;
+    scan.ranges = {2.0f, 2.15f, 3.0f, 3.05f, inf, 1.0f, std::numeric_limits<float>::quiet_NaN(),
+                   1.0f};
+    const auto runs = surface_runs(scan);
+    const std::vector<std::vector<std::size_t>> expected = {{0, 1}, {2, 3}, {5}, {7}};
+    EXPECT_EQ(runs, expected);
+    scan.ranges = {inf, inf};
+    EXPECT_TRUE(surface_runs(scan).empty());
+}
+
 TEST(DrawScan, RefusesWhatItCannotDraw) {
     RangeScan scan = three_beams();
     EXPECT_THROW(draw_scan(scan, 32), std::invalid_argument);
