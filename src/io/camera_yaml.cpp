@@ -28,32 +28,6 @@ constexpr std::array<MountKey, 6> kMountKeys{{
     {"mount_y_m", &CameraMounting::y_m, 1.0},
 }};
 
-// Keys OpenCV's calibration sample (and ROS camera_info files) write that monoscan does not
-// use: accepted so that their files load, ignored.
-const std::set<std::string>& ignored_keys() {
-    static const std::set<std::string> keys{"calibration_time",
-                                            "nframes",
-                                            "nr_of_frames",
-                                            "board_width",
-                                            "board_height",
-                                            "square_size",
-                                            "aspectRatio",
-                                            "fix_aspect_ratio",
-                                            "flags",
-                                            "calibration_flags",
-                                            "fisheye_model",
-                                            "avg_reprojection_error",
-                                            "per_view_reprojection_errors",
-                                            "extrinsic_parameters",
-                                            "image_points",
-                                            "grid_points",
-                                            "camera_name",
-                                            "distortion_model",
-                                            "rectification_matrix",
-                                            "projection_matrix"};
-    return keys;
-}
-
 std::string one_line(std::string text) {
     for (char& c : text)
         if (c == '\n' || c == '\r') c = ' ';
@@ -125,6 +99,30 @@ std::vector<double> node_values(const cv::FileNode& node, const std::string& fil
 }
 
 }  // namespace
+
+const std::set<std::string>& calibration_extra_keys() {
+    static const std::set<std::string> keys{"calibration_time",
+                                            "nframes",
+                                            "nr_of_frames",
+                                            "board_width",
+                                            "board_height",
+                                            "square_size",
+                                            "aspectRatio",
+                                            "fix_aspect_ratio",
+                                            "flags",
+                                            "calibration_flags",
+                                            "fisheye_model",
+                                            "avg_reprojection_error",
+                                            "per_view_reprojection_errors",
+                                            "extrinsic_parameters",
+                                            "image_points",
+                                            "grid_points",
+                                            "camera_name",
+                                            "distortion_model",
+                                            "rectification_matrix",
+                                            "projection_matrix"};
+    return keys;
+}
 
 std::span<const MountKey> mount_keys() { return kMountKeys; }
 
@@ -236,7 +234,7 @@ CameraModel read_camera_yaml(const fs::path& path) {
                 K = node_values(node, file, line, key);
             } else if (key == "distortion_coefficients") {
                 D = node_values(node, file, line, key);
-            } else if (ignored_keys().count(key) == 0) {
+            } else if (calibration_extra_keys().count(key) == 0) {
                 bool known = false;
                 for (const MountKey& m : kMountKeys) {
                     if (key != m.name) continue;

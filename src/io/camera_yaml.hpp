@@ -15,6 +15,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -64,6 +65,12 @@ struct MountKey {
     double to_field;
 };
 std::span<const MountKey> mount_keys();
+
+/// Keys OpenCV's calibration sample and ROS camera_info files write that carry nothing monoscan
+/// models (how the calibration was made; a mono camera's rectification, the identity, and its
+/// projection, the camera matrix): both readers accept and ignore them, so those files load.
+/// Keys a reader does use (the ROS reader's distortion_model) are matched before this list.
+const std::set<std::string>& calibration_extra_keys();
 
 /// Sets the intrinsics from a row-major 3x3 camera matrix and OpenCV distortion terms, with the
 /// checks described above. Throws monoscan::Error(file, line, ...) when they do not fit.

@@ -20,29 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Keys that carry nothing monoscan models (the rectified projection of a mono camera is the
-// camera matrix; rectification is the identity) or that say how a calibration was made.
-const std::set<std::string>& plain_ignored_keys() {
-    static const std::set<std::string> keys{"camera_name",
-                                            "rectification_matrix",
-                                            "projection_matrix",
-                                            "calibration_time",
-                                            "nframes",
-                                            "board_width",
-                                            "board_height",
-                                            "square_size",
-                                            "aspectRatio",
-                                            "fix_aspect_ratio",
-                                            "flags",
-                                            "calibration_flags",
-                                            "fisheye_model",
-                                            "per_view_reprojection_errors",
-                                            "extrinsic_parameters",
-                                            "image_points",
-                                            "grid_points"};
-    return keys;
-}
-
 // A matrix as ROS writes it ({rows, cols, data}), with OpenCV's dt, or a flat list.
 std::vector<double> plain_values(const YAML::Node& node, const std::string& file,
                                  const std::string& what) {
@@ -128,7 +105,7 @@ PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
             if (v != std::floor(v) || v < 0 || v > 1e9)
                 throw Error(file, line, key + ": expected a whole number >= 0");
             out.record.nr_of_frames = static_cast<int>(v);
-        } else if (plain_ignored_keys().count(key) == 0) {
+        } else if (calibration_extra_keys().count(key) == 0) {
             bool known = false;
             for (const MountKey& m : mount_keys()) {
                 if (key != m.name) continue;
