@@ -76,6 +76,14 @@ void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& o) 
     g->add_option("--learning-rate", o.learning_rate, "AdaDelta's step scale")
         ->capture_default_str()
         ->check(greater_than(0));
+    g->add_option("--adadelta-eps", o.adadelta_eps, "AdaDelta's epsilon (caffe's example: 1e-6)")
+        ->capture_default_str()
+        ->check(in_range(1e-12, 0.1));
+    g->add_flag("--per-value-loss", o.per_value_loss,
+                "scale the loss per value instead of per image as caffe does (gradients ~1e4x "
+                "smaller: AdaDelta's epsilon then dominates)");
+    g->add_flag("--no-mean-init", o.no_mean_init,
+                "start the output bias at 0, not at each channel's training mean");
 }
 
 std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderTrainOptions& o,
@@ -114,6 +122,9 @@ AeSetup ae_setup_from(const TrainOptions& common, const AutoencoderTrainOptions&
     t.input_dropout = o.dropout;
     t.depth_weight = o.depth_weight;
     t.learning_rate = o.learning_rate;
+    t.adadelta_eps = o.adadelta_eps;
+    t.per_image_loss = !o.per_value_loss;
+    t.output_bias_at_mean = !o.no_mean_init;
     t.seed = common.seed;
     try {
         s.architecture.validate();
@@ -179,21 +190,38 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
               << '\n';
     // Zeltner Fig. 4.4: the reconstruction error of every held-out frame, per channel.
     // std_*: the input's standard deviation, the RMSE of the best constant output.
-    errors << "frame,rmse_blue,rmse_green,rmse_red,rmse_depth,half_sse_colour,half_sse_depth,"
-              "std_blue,std_green,std_red,std_depth\n";
-    std::vector<double> depth_rmse, colour_rmse, depth_sd, colour_sd;
+    const std::vector<std::string> names{"blue", "green", "red", "depth", "infrared"};
+    const auto channels = static_cast<std::size_t>(s.architecture.channels);
+    errors << "frame";
+    for (const char* what : {"rmse_", "std_"})
+        for (std::size_t c = 0; c < channels; ++c) errors << ',' << what << names[c];
+    errors << ",half_sse_colour,half_sse_depth" << (channels == 5 ? ",half_sse_infrared" : "")
+           << '\n';
+    std::vector<double> depth_rmse, colour_rmse, depth_sd, colour_sd, ir_rmse, ir_sd;
     for (const int i : r.test_frames) {
         const autoencoder::ChannelErrors e =
             autoencoder::reconstruction_errors(r.network, frames[static_cast<std::size_t>(i)]);
-        errors << first + i << ',' << e.rmse[0] << ',' << e.rmse[1] << ',' << e.rmse[2] << ','
-               << e.rmse[3] << ',' << e.half_sse[0] + e.half_sse[1] + e.half_sse[2] << ','
-               << e.half_sse[3] << ',' << e.stddev[0] << ',' << e.stddev[1] << ',' << e.stddev[2]
-               << ',' << e.stddev[3] << '\n';
+        errors << first + i;
+        for (const auto* v : {&e.rmse, &e.stddev})
+            for (std::size_t c = 0; c < channels; ++c) errors << ',' << (*v)[c];
+        errors << ',' << e.half_sse[0] + e.half_sse[1] + e.half_sse[2] << ',' << e.half_sse[3];
+        if (channels == 5) errors << ',' << e.half_sse[4];
+        errors << '\n';
         colour_rmse.push_back((e.rmse[0] + e.rmse[1] + e.rmse[2]) / 3.0);
         depth_rmse.push_back(e.rmse[3]);
         colour_sd.push_back((e.stddev[0] + e.stddev[1] + e.stddev[2]) / 3.0);
         depth_sd.push_back(e.stddev[3]);
+        if (channels == 5) {
+            ir_rmse.push_back(e.rmse[4]);
+            ir_sd.push_back(e.stddev[4]);
+        }
     }
+    // The first AdaDelta steps per layer: where the gradient and the update are (diagnosis).
+    std::ostringstream steps;
+    steps << "step,stack,conv,weight_rms,grad_rms,update_rms\n";
+    for (const autoencoder::StepStats& st : r.first_steps)
+        steps << st.step << ',' << st.stack + 1 << ',' << st.conv + 1 << ',' << st.weight_rms << ','
+              << st.grad_rms << ',' << st.update_rms << '\n';
 
     autoencoder::ModelInfo info;
     info.architecture = s.architecture;
@@ -213,6 +241,7 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
               [&r](const fs::path& tmp) { autoencoder::save_weights(r.network, tmp); });
     files.add_text(common.out / "training.csv", curve.str());
     files.add_text(common.out / "held_out_errors.csv", errors.str());
+    files.add_text(common.out / "first_steps.csv", steps.str());
     files.add_text(common.out / autoencoder::kModelFileName, autoencoder::model_yaml(info));
     files.commit();
 
@@ -239,10 +268,12 @@ std::string run_train_autoencoder(const TrainOptions& common, const AutoencoderT
            std::to_string(r.epochs.size()) + ", held-out loss " + ae_fixed(info.best_test_loss, 5) +
            " (untrained " + ae_fixed(r.initial_test_loss, 5) + "), held-out RMSE colour " +
            ae_fixed(mean(colour_rmse), 4) + " depth " + ae_fixed(mean(depth_rmse), 4) +
+           (ir_rmse.empty() ? "" : " infrared " + ae_fixed(mean(ir_rmse), 4)) +
            " (a constant output: colour " + ae_fixed(mean(colour_sd), 4) + " depth " +
-           ae_fixed(mean(depth_sd), 4) + "); encoder " + ae_fixed(encode_ms[1], 1) + " ms per " +
-           std::to_string(frames[0].cols) + "x" + std::to_string(frames[0].rows) +
-           " frame on one thread -> " + common.out.string();
+           ae_fixed(mean(depth_sd), 4) +
+           (ir_sd.empty() ? "" : " infrared " + ae_fixed(mean(ir_sd), 4)) + "); encoder " +
+           ae_fixed(encode_ms[1], 1) + " ms per " + std::to_string(frames[0].cols) + "x" +
+           std::to_string(frames[0].rows) + " frame on one thread -> " + common.out.string();
 }
 
 #endif

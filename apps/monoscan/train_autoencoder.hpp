@@ -26,11 +26,15 @@ struct AutoencoderTrainOptions {
     double dropout = 0.5;
     double depth_weight = 10.0;
     double learning_rate = 1.0;
+    double adadelta_eps = 1e-6;
+    bool per_value_loss = false;  ///< TrainingConfig::per_image_loss = false
+    bool no_mean_init = false;    ///< TrainingConfig::output_bias_at_mean = false
 };
 
 /// Adds the autoencoder's options to `train` as their own group.
 void add_autoencoder_train_options(CLI::App* train, AutoencoderTrainOptions& options);
-/// Trains and writes <out>/model.yaml, autoencoder.pt, training.csv and held_out_errors.csv;
+/// Trains and writes <out>/model.yaml, autoencoder.pt, training.csv, held_out_errors.csv and
+/// first_steps.csv;
 /// returns the line to print. Throws UsageError without libtorch or on bad settings.
 std::string run_train_autoencoder(const TrainOptions& common,
                                   const AutoencoderTrainOptions& options, bool quiet);

@@ -69,6 +69,22 @@ struct TrainingConfig {
     double adadelta_rho = 0.95;
     double adadelta_eps = 1e-6;
     double learning_rate = 1.0;
+    /// The scale of the loss whose gradient AdaDelta sees. Zeltner (3.1) writes 1/(2N) with N
+    /// the pixels, but its numbers (8810 per image, 4.1.1) are caffe's EuclideanLoss, which
+    /// divides the sum of squares by 2 and the batch size only: true (the default) does the
+    /// same, so a gradient is about a whole crop's worth of values. false averages over every
+    /// value as well, which makes the gradients ~1e4 times smaller; AdaDelta is scale-free only
+    /// while its epsilon is small against the squared gradient, and with such gradients
+    /// epsilon dominates and each step is about the raw gradient: the network then learns
+    /// nothing but each channel's mean in a few hundred steps (docs/autoencoder.md).
+    /// The reported losses are per value either way.
+    bool per_image_loss = true;
+    /// Starts the last (linear) decoder layer's bias at each channel's mean over the training
+    /// frames, so the untrained network outputs about the best constant and the filters learn
+    /// the rest. Our choice (the thesis names no initialisation): AdaDelta's first steps are
+    /// about sqrt(eps / (1 - rho)) = 4.5e-3 per parameter, so a bias that starts at 0 needs
+    /// a hundred steps or more just to reach a channel mean of 0.5.
+    bool output_bias_at_mean = true;
     std::uint64_t seed = 1;  ///< weights, split, crop positions, dropout
     /// Intra-op threads while training (1: the same seed gives the same weights).
     int threads = 1;
@@ -111,6 +127,15 @@ class ConvAutoencoder final : public cluster::FeatureEncoder {
     std::unique_ptr<Impl> impl_;
 };
 
+/// One of the first optimisation steps, per convolution layer (to see where learning stalls):
+/// root mean squares of the filter bank, of its gradient, and of the update AdaDelta applied.
+struct StepStats {
+    int step = 0;   ///< 1-based
+    int stack = 0;  ///< 0-based
+    int conv = 0;   ///< 0-based within the stack
+    double weight_rms = 0.0, grad_rms = 0.0, update_rms = 0.0;
+};
+
 struct EpochReport {
     int epoch = 0;            ///< 1-based
     double train_loss = 0.0;  ///< mean weighted loss of the epoch's batches (with dropout)
@@ -137,7 +162,9 @@ struct TrainResult {
     bool stopped_early = false;                  ///< `patience` epochs without improvement ended it
     std::vector<int> train_frames, test_frames;  ///< indices into the frames given
     double seconds = 0.0;                        ///< wall time of the training
+    std::vector<StepStats> first_steps;          ///< the first kDiagnosticSteps steps, every layer
 };
+inline constexpr int kDiagnosticSteps = 3;
 
 /// Trains a network on prepared frames (cluster::prepare_network_input; all of one size and
 /// type, at least 2 so one can be held out). Zeltner 3.2.2: AdaDelta on the Euclidean loss

@@ -86,6 +86,9 @@ std::string model_yaml(const ModelInfo& info) {
     out << YAML::Key << "adadelta_rho" << YAML::Value << t.adadelta_rho;
     out << YAML::Key << "adadelta_eps" << YAML::Value << t.adadelta_eps;
     out << YAML::Key << "learning_rate" << YAML::Value << t.learning_rate;
+    out << YAML::Key << "loss_scale" << YAML::Value
+        << (t.per_image_loss ? "per_image" : "per_value");
+    out << YAML::Key << "output_bias_at_mean" << YAML::Value << t.output_bias_at_mean;
     out << YAML::Key << "seed" << YAML::Value << t.seed;
     out << YAML::Key << "threads" << YAML::Value << t.threads;
     out << YAML::Key << "epochs_run" << YAML::Value << info.epochs_run;

@@ -20,7 +20,9 @@
 #include <ATen/ops/cat.h>
 #include <ATen/ops/dropout.h>
 #include <ATen/ops/from_blob.h>
+#include <ATen/ops/mean.h>
 #include <ATen/ops/ones.h>
+#include <ATen/ops/zeros.h>
 #include <ATen/ops/zeros_like.h>
 #include <c10/core/GradMode.h>
 #include <opencv2/core.hpp>
@@ -66,8 +68,10 @@ class AdaDelta {
             if (p.grad().defined()) p.mutable_grad().zero_();
         }
     }
-    void step() {
+    /// One update; with `update_rms`, the root mean square of each parameter's update.
+    void step(std::vector<double>* update_rms = nullptr) {
         const c10::NoGradGuard no_grad;
+        if (update_rms) update_rms->assign(params_.size(), 0.0);
         for (std::size_t i = 0; i < params_.size(); ++i) {
             const at::Tensor& g = params_[i].grad();
             if (!g.defined()) continue;
@@ -77,8 +81,10 @@ class AdaDelta {
                 (delta_avg_[i] + eps_).sqrt_().div_((square_avg_[i] + eps_).sqrt_()).mul_(g);
             delta_avg_[i].mul_(rho_).addcmul_(delta, delta, 1.0 - rho_);
             params_[i].sub_(delta, lr_);
+            if (update_rms) (*update_rms)[i] = lr_ * rms(delta);
         }
     }
+    static double rms(const at::Tensor& t) { return (t * t).mean().sqrt().item<double>(); }
 
   private:
     std::vector<at::Tensor> params_, square_avg_, delta_avg_;
@@ -131,6 +137,28 @@ at::Tensor view_of(const cv::Mat& frame, int multiple) {
         .unsqueeze(0);
 }
 
+/// Appends one StepStats per convolution layer; `update` is AdaDelta's per parameter, in the
+/// order of Impl::parameters() (weight, bias, decoder bias of every layer).
+void record_step(const ConvAutoencoder::Impl& net, const std::vector<double>& update, int step,
+                 std::vector<StepStats>& out) {
+    const c10::NoGradGuard no_grad;
+    auto rms = [](const at::Tensor& t) { return (t * t).mean().sqrt().item<double>(); };
+    std::size_t i = 0;
+    for (std::size_t s = 0; s < net.stacks.size(); ++s) {
+        for (std::size_t k = 0; k < net.stacks[s].size(); ++k, i += 3) {
+            const at::Tensor& w = net.stacks[s][k].weight;
+            StepStats st;
+            st.step = step;
+            st.stack = static_cast<int>(s);
+            st.conv = static_cast<int>(k);
+            st.weight_rms = rms(w);
+            st.grad_rms = w.grad().defined() ? rms(w.grad()) : 0.0;
+            st.update_rms = i < update.size() ? update[i] : 0.0;
+            out.push_back(st);
+        }
+    }
+}
+
 double test_loss(const ConvAutoencoder::Impl& net, const std::vector<at::Tensor>& inputs,
                  const at::Tensor& weights) {
     const c10::NoGradGuard no_grad;
@@ -158,7 +186,8 @@ TrainResult train(const std::vector<cv::Mat>& frames, const Architecture& archit
     const auto start = std::chrono::steady_clock::now();
     set_threads(config.threads);  // one thread: the same seed gives the same weights
 
-    TrainResult result{ConvAutoencoder(architecture, config.seed), {}, 0, 0.0, false, {}, {}, 0.0};
+    TrainResult result{
+        ConvAutoencoder(architecture, config.seed), {}, 0, 0.0, false, {}, {}, 0.0, {}};
     ConvAutoencoder::Impl& net = result.network.impl();
     std::mt19937_64 rng(config.seed);
 
@@ -188,10 +217,19 @@ TrainResult train(const std::vector<cv::Mat>& frames, const Architecture& archit
     at::Tensor weights = at::ones({1, architecture.channels, 1, 1}, at::kFloat);
     weights.select(1, 3).fill_(config.depth_weight);
 
+    if (config.output_bias_at_mean) {
+        // The channel means of the training frames (output_bias_at_mean, our choice).
+        const c10::NoGradGuard no_grad;
+        at::Tensor sum = at::zeros({architecture.channels}, at::kFloat);
+        for (const at::Tensor& v : train_inputs) sum += v.mean(at::IntArrayRef{0, 2, 3});
+        net.stacks[0][0].decoder_bias.copy_(sum / static_cast<double>(train_inputs.size()));
+    }
     result.initial_test_loss = test_loss(net, test_inputs, weights);
     AdaDelta solver(net.parameters(), config.adadelta_rho, config.adadelta_eps,
                     config.learning_rate);
     std::vector<at::Tensor> best;
+    int layers = 0, steps = 0;
+    for (const int n : architecture.convs_per_stack) layers += n;
     double best_loss = HUGE_VAL;
     int since_best = 0;
     for (int epoch = 1; epoch <= config.max_epochs; ++epoch) {
@@ -231,8 +269,19 @@ TrainResult train(const std::vector<cv::Mat>& frames, const Architecture& archit
                 config.input_dropout > 0.0 ? at::dropout(batch, config.input_dropout, true) : batch;
             solver.zero_grad();
             const at::Tensor loss = weighted_loss(net.forward(noisy), batch, weights);
-            loss.backward();
-            solver.step();
+            // caffe's EuclideanLoss scale (per_image_loss): the per-value mean times the values
+            // of one crop, i.e. 1/(2 batch) of the sum; the reported loss stays per value.
+            const double scale =
+                config.per_image_loss ? static_cast<double>(batch[0].numel()) : 1.0;
+            (scale == 1.0 ? loss : loss * scale).backward();
+            if (static_cast<int>(result.first_steps.size()) < kDiagnosticSteps * layers) {
+                std::vector<double> update;
+                solver.step(&update);
+                record_step(net, update, steps + 1, result.first_steps);
+            } else {
+                solver.step();
+            }
+            ++steps;
             loss_sum += loss.item<double>();
             ++batches;
         }

@@ -93,6 +93,50 @@ TEST(AutoencoderTraining, RefusesBadFramesAndSettings) {
     EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
+// The sanity check of learning: a two-layer network (one pooling) on one frame, held out as
+// itself, must get well below the constant output (each channel's standard deviation).
+TEST(AutoencoderTraining, ATwoLayerNetworkOverfitsOneFrame) {
+    const cv::Mat frame = tiny_frames(1, 32, 32, 4, 21)[0];
+    Architecture arch;
+    arch.convs_per_stack = {1, 1};
+    arch.filters = {8, 8};
+    TrainingConfig config = tiny_training(150);
+    config.input_dropout = 0.0;
+    config.crop_px = 0;  // whole frames: one step per epoch
+    const TrainResult r = train({frame, frame}, arch, config);
+    const ChannelErrors e = reconstruction_errors(r.network, frame);
+    for (std::size_t c = 0; c < 4; ++c) EXPECT_LT(e.rmse[c], 0.5 * e.stddev[c]) << "channel " << c;
+    // Per value, the gradients are 32 * 32 * 4 times smaller: AdaDelta's epsilon dominates and
+    // the same steps learn much less (the diagnosis of docs/autoencoder.md).
+    config.per_image_loss = false;
+    const TrainResult slow = train({frame, frame}, arch, config);
+    const double best = r.epochs[static_cast<std::size_t>(r.best_epoch - 1)].test_loss;
+    const double slow_best = slow.epochs[static_cast<std::size_t>(slow.best_epoch - 1)].test_loss;
+    EXPECT_LT(best, 0.5 * slow_best);
+}
+
+// AdaDelta's first step: E[g^2] = (1 - rho) g^2, so |dx| = sqrt(eps / ((1 - rho) g^2 + eps)) |g|,
+// about sqrt(eps / (1 - rho)) (4.5e-3 for caffe's 0.95 and 1e-6) once g^2 >> eps, and about |g|
+// when g^2 << eps.
+TEST(AutoencoderTraining, RecordsTheFirstStepsPerLayer) {
+    const std::vector<cv::Mat> frames = tiny_frames(3, 16, 16, 4, 4);
+    TrainingConfig config = tiny_training(2);
+    const TrainResult r = train(frames, tiny_architecture(), config);
+    ASSERT_EQ(r.first_steps.size(), static_cast<std::size_t>(kDiagnosticSteps * 4));
+    const double full = std::sqrt(config.adadelta_eps / (1.0 - config.adadelta_rho));
+    for (const StepStats& s : r.first_steps) {
+        EXPECT_GT(s.weight_rms, 0.0);
+        EXPECT_GT(s.grad_rms, 0.0);
+        EXPECT_GT(s.update_rms, 0.0);
+        if (s.step == 1) {
+            EXPECT_LE(s.update_rms, full * 1.001);
+            EXPECT_GT(s.update_rms, 0.2 * full) << "stack " << s.stack << " conv " << s.conv;
+        }
+    }
+    EXPECT_EQ(r.first_steps.front().step, 1);
+    EXPECT_EQ(r.first_steps.back().step, kDiagnosticSteps);
+}
+
 TEST(AutoencoderTraining, ChannelErrorsAreRmseAndCaffesHalfSumOfSquares) {
     const ConvAutoencoder net(tiny_architecture(), 3);
     const cv::Mat x = tiny_frames(1, 16, 32, 4, 3)[0];
