@@ -10,7 +10,10 @@
 #include "floor.hpp"
 #include "ratio_reporter.hpp"
 
+#include <cstdlib>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include <opencv2/core.hpp>
 
@@ -36,14 +39,25 @@ const cv::Mat& lab_frame() {
     return prepared;
 }
 
+/// Minor page faults of the process so far: each one is a page of fresh memory the kernel had
+/// to map (and zero); the encoder's time on this machine follows them (docs/autoencoder.md).
+long minor_faults() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_minflt;
+}
+
 void encode(benchmark::State& state, const autoencoder::Architecture& arch) {
     autoencoder::set_threads(1);
     const cv::Mat& frame = lab_frame();
     const autoencoder::ConvAutoencoder net(arch, 1);
+    const long faults = minor_faults();
     for (auto _ : state) {
         const cluster::FeatureMap map = net.encode(frame);
         benchmark::DoNotOptimize(map.values.data());
     }
+    state.counters["faults"] = benchmark::Counter(static_cast<double>(minor_faults() - faults),
+                                                  benchmark::Counter::kAvgIterations);
     state.counters["cells"] = static_cast<double>(net.encode(frame).cells());
 }
 
@@ -61,10 +75,13 @@ void BM_Autoencoder_Reconstruct_Default_640x480(benchmark::State& state) {
     autoencoder::set_threads(1);
     const cv::Mat& frame = lab_frame();
     const autoencoder::ConvAutoencoder net(autoencoder::Architecture{}, 1);
+    const long faults = minor_faults();
     for (auto _ : state) {
         const cv::Mat out = net.reconstruct(frame);
         benchmark::DoNotOptimize(out.data);
     }
+    state.counters["faults"] = benchmark::Counter(static_cast<double>(minor_faults() - faults),
+                                                  benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_Autoencoder_Reconstruct_Default_640x480)->Unit(benchmark::kMillisecond);
 
@@ -87,4 +104,10 @@ BENCHMARK(BM_Autoencoder_TrainEpoch_4Crops96)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-int main(int argc, char** argv) { return monoscan::bench::run_with_ratios(argc, argv); }
+int main(int argc, char** argv) {
+    // As the CLI's autoencoder module does; MONOSCAN_BENCH_MALLOC_DEFAULT=1 leaves glibc's
+    // defaults, to see what the fresh memory costs.
+    if (std::getenv("MONOSCAN_BENCH_MALLOC_DEFAULT") == nullptr)
+        (void)monoscan::autoencoder::keep_freed_memory();
+    return monoscan::bench::run_with_ratios(argc, argv);
+}

@@ -94,6 +94,14 @@ struct TrainingConfig {
 /// Sets libtorch's intra-op thread count for every network in the process (>= 1).
 void set_threads(int threads);
 
+/// Makes glibc's malloc keep freed memory for reuse (mmap threshold 32 MB, trim threshold
+/// 512 MB) instead of handing each activation buffer back to the kernel: otherwise every pass
+/// over a 640x480 frame maps ~40 MB afresh, ~9600 page faults that cost the default encoder
+/// 155 ms CPU instead of 41 ms on this machine (docs/autoencoder.md, "Speed"). Process-wide,
+/// so the program calls it (the CLI's autoencoder module on loading, the benchmark), not the
+/// network. Returns false where it is not glibc or malloc refused.
+bool keep_freed_memory();
+
 class ConvAutoencoder final : public cluster::FeatureEncoder {
   public:
     /// A network with He-initialised filters (from `seed`) and zero biases.

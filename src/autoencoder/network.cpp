@@ -10,6 +10,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <ATen/Context.h>
 #include <ATen/Parallel.h>
 #include <ATen/TensorOperators.h>
@@ -20,7 +24,6 @@
 #include <ATen/ops/max_pool2d_with_indices.h>
 #include <ATen/ops/max_unpool2d.h>
 #include <ATen/ops/randn.h>
-#include <ATen/ops/relu.h>
 #include <ATen/ops/zeros.h>
 #include <c10/core/GradMode.h>
 #include <opencv2/core.hpp>
@@ -64,6 +67,18 @@ void Architecture::validate() const {
     for (const int f : filters) {
         if (f < 1 || f > 4096) throw std::invalid_argument("Architecture.filters: 1 to 4096 each");
     }
+}
+
+bool keep_freed_memory() {
+#if defined(__GLIBC__)
+    // 32 MB is the largest mmap threshold mallopt takes on 64-bit glibc; the default network's
+    // largest activation (8 x 640 x 480 floats, 9.8 MB) and its pooling indices lie below it.
+    const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024) == 1;
+    const bool trim_ok = mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024) == 1;
+    return mmap_ok && trim_ok;
+#else
+    return false;
+#endif
 }
 
 void set_threads(int threads) {
@@ -117,8 +132,12 @@ at::Tensor ConvAutoencoder::Impl::encode(const at::Tensor& input) const {
     at::Tensor x = input;
     for (std::size_t s = 0; s < stacks.size(); ++s) {
         // Zeltner 3.2.2: "3x3 input window, a stride 1 and padding of 1", each conv + ReLU.
-        for (const Layer& l : stacks[s])
-            x = at::relu(at::conv2d(x, l.weight, l.bias, {1, 1}, {1, 1}));
+        // ReLU in place on the convolution's fresh output: one activation buffer per layer
+        // instead of two (the pass is bound by fresh memory, docs/autoencoder.md "Speed").
+        for (const Layer& l : stacks[s]) {
+            x = at::conv2d(x, l.weight, l.bias, {1, 1}, {1, 1});
+            x.relu_();
+        }
         // Zeltner 4.1.3: the features are conv4_3 after ReLU, before the last pooling.
         // The same pooling as training's forward pass (its indices unused here).
         if (s + 1 < stacks.size()) x = std::get<0>(at::max_pool2d_with_indices(x, {2, 2}, {2, 2}));
@@ -132,8 +151,12 @@ at::Tensor ConvAutoencoder::Impl::forward(const at::Tensor& input) const {
     std::vector<std::vector<std::int64_t>> sizes(n);
     at::Tensor x = input;
     for (std::size_t s = 0; s < n; ++s) {
-        for (const Layer& l : stacks[s])
-            x = at::relu(at::conv2d(x, l.weight, l.bias, {1, 1}, {1, 1}));
+        // In place is safe for autograd: the convolution's backward needs its input, not
+        // its output, and relu_ keeps its result for its own backward.
+        for (const Layer& l : stacks[s]) {
+            x = at::conv2d(x, l.weight, l.bias, {1, 1}, {1, 1});
+            x.relu_();
+        }
         if (s + 1 < n || arch.pool_last_stack) {
             sizes[s] = {x.size(2), x.size(3)};
             auto [pooled, where] = at::max_pool2d_with_indices(x, {2, 2}, {2, 2});
@@ -157,7 +180,7 @@ at::Tensor ConvAutoencoder::Impl::forward(const at::Tensor& input) const {
                            {1, 1});
             // The last layer is linear: our choice (the thesis does not say), so the output
             // can reach 0 exactly and is not clipped below it by a dead ReLU.
-            if (s != 0 || k != 0) x = at::relu(x);
+            if (s != 0 || k != 0) x.relu_();
         }
     }
     return x;

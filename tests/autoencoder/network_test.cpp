@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <sys/resource.h>
+
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
@@ -31,6 +33,33 @@ TEST(Autoencoder, OneFeatureVectorPerEightByEightCell) {
     // The border pixels that make no whole cell change nothing.
     const cluster::FeatureMap cut = net.encode(frame(cv::Rect(0, 0, 32, 24)).clone());
     EXPECT_EQ(cut.values, map.values);
+}
+
+long minor_faults() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_minflt;
+}
+
+// The cause of the encoder's 146-176 ms (docs/autoencoder.md, "Speed"): glibc handed every
+// activation buffer back to the kernel, so each pass page-faulted all of them in anew. With
+// keep_freed_memory() later passes over the same frame reuse the earlier ones' memory.
+TEST(Autoencoder, LaterPassesReuseTheEarlierPassesMemory) {
+#if defined(__GLIBC__)
+    ASSERT_TRUE(keep_freed_memory());
+    const ConvAutoencoder net(Architecture{}, 1);  // the default network: 8 filters at full size
+    const cv::Mat frame = tiny_frames(1, 240, 320, 4, 7)[0];
+    (void)net.encode(frame);
+    (void)net.encode(frame);  // the heap has settled after two passes
+    const long before = minor_faults();
+    const cluster::FeatureMap map = net.encode(frame);
+    const long faults = minor_faults() - before;
+    EXPECT_EQ(map.rows, 30);
+    // One 320x240x8 float activation alone is 600 pages of 4 KB.
+    EXPECT_LT(faults, 100) << faults << " page faults in the third pass";
+#else
+    GTEST_SKIP() << "glibc only";
+#endif
 }
 
 TEST(Autoencoder, TheThesisArchitectureGives512FeaturesAtOneEighth) {
