@@ -50,6 +50,9 @@ TEST(AutoencoderCli, TrainsIntoAModelFolderAndTheSameSeedGivesTheSameTraining) {
     EXPECT_GT(fs::file_size(m / "autoencoder.pt"), 1000u);
     EXPECT_EQ(lines(slurp(m / "training.csv")), 3);         // header + 2 epochs
     EXPECT_EQ(lines(slurp(m / "held_out_errors.csv")), 2);  // header + 1 frame
+    // The first 3 AdaDelta steps of each of the 11 convolutions, and the loss scale chosen.
+    EXPECT_EQ(lines(slurp(m / "first_steps.csv")), 1 + 3 * 11);
+    EXPECT_NE(yaml.find("loss_scale: per_image"), std::string::npos) << yaml;
     ASSERT_EQ(train("m2").code, 0);
     EXPECT_EQ(slurp(m / "training.csv"), slurp(work_dir() / "m2" / "training.csv"));
 }
