@@ -19,8 +19,12 @@ using testing::tiny_training;
 TEST(AutoencoderTraining, LowersTheHeldOutLossAndKeepsTheBestEpoch) {
     const std::vector<cv::Mat> frames = tiny_frames(6, 32, 32, 4, 11);
     int calls = 0;
-    const TrainResult r = train(frames, tiny_architecture(), tiny_training(20),
-                                [&calls](const EpochReport&) { ++calls; });
+    TrainingConfig config = tiny_training(20);
+    // From a random output (the output bias at 0), so there is a lot to lower; from the mean
+    // (the default) this tiny network's 40 noisy steps do not beat the start (docs).
+    config.output_bias_at_mean = false;
+    const TrainResult r =
+        train(frames, tiny_architecture(), config, [&calls](const EpochReport&) { ++calls; });
     ASSERT_EQ(r.epochs.size(), 20u);
     EXPECT_EQ(calls, 20);
     EXPECT_EQ(r.test_frames.size(), 1u);  // 22 % of 6, rounded, at least one
@@ -91,6 +95,50 @@ TEST(AutoencoderTraining, RefusesBadFramesAndSettings) {
     bad = config;
     bad.test_fraction = 0.0;
     EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+// The sanity check of learning: a two-layer network (one pooling) on one frame, held out as
+// itself, must get well below the best constant output (each channel at its mean).
+TEST(AutoencoderTraining, ATwoLayerNetworkOverfitsOneFrame) {
+    const cv::Mat frame = tiny_frames(1, 32, 32, 4, 21)[0];
+    Architecture arch;
+    arch.convs_per_stack = {1, 1};
+    arch.filters = {8, 8};
+    TrainingConfig config = tiny_training(150);
+    config.input_dropout = 0.0;
+    config.crop_px = 0;  // whole frames: one step per epoch
+    const TrainResult r = train({frame, frame}, arch, config);
+    const ChannelErrors e = reconstruction_errors(r.network, frame);
+    double net = 0.0, constant = 0.0;
+    for (std::size_t c = 0; c < 4; ++c) {
+        const double w = c == 3 ? config.depth_weight : 1.0;
+        net += w * e.rmse[c] * e.rmse[c];
+        constant += w * e.stddev[c] * e.stddev[c];
+    }
+    EXPECT_LT(net, 0.5 * constant) << "weighted MSE " << net << ", constant " << constant;
+    EXPECT_LT(e.rmse[3], 0.5 * e.stddev[3]);  // depth, weighted 10x, learned best
+}
+
+// AdaDelta's first step: E[g^2] = (1 - rho) g^2, so |dx| = sqrt(eps / ((1 - rho) g^2 + eps)) |g|,
+// about sqrt(eps / (1 - rho)) (4.5e-3 for caffe's 0.95 and 1e-6) once g^2 >> eps, and about |g|
+// when g^2 << eps.
+TEST(AutoencoderTraining, RecordsTheFirstStepsPerLayer) {
+    const std::vector<cv::Mat> frames = tiny_frames(3, 16, 16, 4, 4);
+    TrainingConfig config = tiny_training(2);
+    const TrainResult r = train(frames, tiny_architecture(), config);
+    ASSERT_EQ(r.first_steps.size(), static_cast<std::size_t>(kDiagnosticSteps * 4));
+    const double full = std::sqrt(config.adadelta_eps / (1.0 - config.adadelta_rho));
+    for (const StepStats& s : r.first_steps) {
+        EXPECT_GT(s.weight_rms, 0.0);
+        EXPECT_GT(s.grad_rms, 0.0);
+        EXPECT_GT(s.update_rms, 0.0);
+        if (s.step == 1) {
+            EXPECT_LE(s.update_rms, full * 1.001);
+            EXPECT_GT(s.update_rms, 0.2 * full) << "stack " << s.stack << " conv " << s.conv;
+        }
+    }
+    EXPECT_EQ(r.first_steps.front().step, 1);
+    EXPECT_EQ(r.first_steps.back().step, kDiagnosticSteps);
 }
 
 TEST(AutoencoderTraining, ChannelErrorsAreRmseAndCaffesHalfSumOfSquares) {
