@@ -49,6 +49,7 @@ struct SimOptions {
     bool omni = false;
     int motion_blur = -1, jpeg = -1;
     double blur = -1.0;
+    double shutter_s = -1.0;  // exposure time for motion blur, s (< 0: the world's)
     int laser_beams = 361;
     double laser_fov_deg = 180.0;
     bool no_sweep = false;
@@ -103,6 +104,7 @@ void run_sim(const SimOptions& o, bool quiet) {
     if (o.no_vignetting) rc.vignetting = 0.0;
     if (o.no_auto_exposure) rc.auto_exposure = false;
     if (o.motion_blur >= 0) rc.motion_blur_samples = o.motion_blur;
+    if (o.shutter_s >= 0.0) rc.shutter_s = o.shutter_s;
     if (o.jpeg >= 0) rc.jpeg_quality = o.jpeg;
     if (o.blur >= 0.0) rc.blur_sigma_px = o.blur;
     if (o.omni && !rc.omni) {
@@ -168,7 +170,7 @@ void run_sim(const SimOptions& o, bool quiet) {
             const sim::Material& mat = world.materials[m];
             dataset.info.materials.push_back(
                 {static_cast<int>(m) + 1, mat.name,
-                 static_cast<int>(m) == world.floor_material || mat.vegetation, mat.vegetation});
+                 world.is_floor_material(static_cast<int>(m)) || mat.vegetation, mat.vegetation});
         }
     }
     io::CarmenLog log;
@@ -308,6 +310,9 @@ void register_sim(CLI::App& app, const GlobalOptions& global) {
     cmd->add_flag("--no-auto-exposure", o->no_auto_exposure, "fixed exposure");
     cmd->add_option("--motion-blur", o->motion_blur, "motion blur sub-frames (0 = off)")
         ->check(in_range(0, 64));
+    cmd->add_option("--shutter", o->shutter_s,
+                    "exposure time for --motion-blur, seconds (default: the world's, 0.03)")
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--jpeg", o->jpeg, "JPEG round-trip quality (0 = off)")
         ->check(in_range(0, 100));
     cmd->add_option("--blur", o->blur, "optical blur sigma, pixels (0 = off)")

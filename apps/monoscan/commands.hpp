@@ -129,6 +129,7 @@ void register_flood(CLI::App& app, const GlobalOptions& global);
 void register_walls(CLI::App& app, const GlobalOptions& global);
 void register_cluster(CLI::App& app, const GlobalOptions& global);
 void register_fan_test(CLI::App& app, const GlobalOptions& global);
+void register_travel(CLI::App& app, const GlobalOptions& global);  // Maier et al. Table II
 void register_export(CLI::App& app, const GlobalOptions& global);  // with MONOSCAN_WITH_ROS
 
 }  // namespace monoscan::cli

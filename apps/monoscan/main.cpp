@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     register_walls(app, global);
     register_cluster(app, global);
     register_fan_test(app, global);
+    register_travel(app, global);
 #ifdef MONOSCAN_WITH_ROS
     register_export(app, global);  // export rosbag (docs/ros.md)
 #endif

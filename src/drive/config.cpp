@@ -31,6 +31,7 @@ void DriveConfig::validate() const {
     require(non_negative(wander_drift_rad), "wander_drift_rad", "must be >= 0");
     require(non_negative(memory_s), "memory_s", "must be >= 0");
     require(memory_beams >= 8, "memory_beams", "must be at least 8");
+    require(stop_after_goals >= 0, "stop_after_goals", "must not be negative");
     require(non_negative(speckle_range_m), "speckle_range_m", "must be >= 0");
     require(non_negative(speckle_tolerance_m), "speckle_tolerance_m", "must be >= 0");
     try {

@@ -43,6 +43,9 @@ struct DriveConfig {
     double speckle_range_m = 1.0;
     double speckle_tolerance_m = 0.2;
     std::uint64_t seed = 1;  ///< recovery turns and wander drift
+    /// > 0: stop once this many goals are reached (a trip from start to goal); 0 = drive for
+    /// duration_s.
+    int stop_after_goals = 0;
     /// The reactive controller (planning/avoidance.hpp) that turns each scan into a command.
     planning::PlanningConfig avoidance;
 

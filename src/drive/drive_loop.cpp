@@ -202,6 +202,8 @@ DriveResult drive(const sim::Scene& scene, const Pose2& start, ScanSource& sourc
             const Eigen::Vector2d& g = goals[goal];
             if (std::hypot(g.x() - pose.x, g.y() - pose.y) < config.goal_tolerance_m) {
                 ++result.goals_reached;
+                if (config.stop_after_goals > 0 && result.goals_reached >= config.stop_after_goals)
+                    break;
                 goal = (goal + 1) % goals.size();
             }
             bearing = normalize_angle(

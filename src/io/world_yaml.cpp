@@ -258,9 +258,18 @@ sim::World parse_node(WorldReader& r, const YAML::Node& root) {
     read_materials(r, root["materials"], w);
     const YAML::Node floor = root["floor"];
     if (!floor) r.fail(root, "floor", "missing (floor: {material: <name>})");
-    r.only_keys(floor, "floor", {"material"});
+    r.only_keys(floor, "floor", {"material", "regions"});
     w.floor_material = r.material(floor, "floor", w);
     r.remember("floor", floor);
+    // Patches of another covering (a carpet laid over part of the route).
+    read_list(r, floor, "regions", [&](const YAML::Node& v, const std::string& item) {
+        r.only_keys(v, item, {"min", "max", "material"});
+        sim::FloorRegion fr;
+        fr.min_m = r.vec2(v, item, "min");
+        fr.max_m = r.vec2(v, item, "max");
+        fr.material = r.material(v, item, w);
+        w.floor_regions.push_back(fr);
+    });
 
     read_list(r, root, "walls", [&](const YAML::Node& v, const std::string& item) {
         r.only_keys(v, item, {"from", "to", "height", "thickness", "material"});

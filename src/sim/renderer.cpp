@@ -237,8 +237,6 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
     const Eigen::Vector3d origin(cam_xy.x(), cam_xy.y(), camera_robot_.z());
     const double pixel_angle = pixel_angle_rad_;
     const bool omni = config_.omni.has_value();
-    const Material& floor_material =
-        world.materials[static_cast<std::size_t>(world.floor_material)];
     const RenderConfig& cfg = config_;
     for (int v = row_begin; v < row_end; ++v) {
         auto* rad = out.radiance.ptr<cv::Vec3f>(v);
@@ -274,7 +272,10 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             const std::uint8_t label = mask_label(hit.surface);
             switch (hit.surface) {
                 case Surface::kFloor:
-                    albedo = texture_albedo(floor_material, p.x(), p.y(), footprint, 0u);
+                    albedo = texture_albedo(
+                        world.materials[static_cast<std::size_t>(
+                            world.floor_material_at(p.x(), p.y()))],
+                        p.x(), p.y(), footprint, 0u);
                     e = lights_.floor(p.x(), p.y());
                     break;
                 case Surface::kSide:
@@ -337,7 +338,7 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             // of the distance and grows with the surface's IR reflectance and incidence.
             int seen_material = -1;
             if (hit.surface == Surface::kFloor) {
-                seen_material = world.floor_material;
+                seen_material = world.floor_material_at(p.x(), p.y());
             } else if (hit.prism >= 0) {
                 seen_material = scene_.prisms()[static_cast<std::size_t>(hit.prism)].material;
             }

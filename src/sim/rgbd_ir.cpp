@@ -43,7 +43,7 @@ cv::Mat traversable_truth(const cv::Mat& material, const World& world) {
     check_material(material, world);
     std::vector<std::uint8_t> label(256, Mask::kUnknown);
     for (std::size_t m = 0; m < world.materials.size(); ++m) {
-        const bool floor = static_cast<int>(m) == world.floor_material;
+        const bool floor = world.is_floor_material(static_cast<int>(m));
         label[m + 1] =
             floor || world.materials[m].vegetation ? Mask::kTraversable : Mask::kObstacle;
     }

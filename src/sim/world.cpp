@@ -89,6 +89,20 @@ CameraModel World::default_camera() {
     return cam;
 }
 
+int World::floor_material_at(double x, double y) const {
+    for (auto it = floor_regions.rbegin(); it != floor_regions.rend(); ++it)
+        if (x >= it->min_m.x() && x < it->max_m.x() && y >= it->min_m.y() && y < it->max_m.y())
+            return it->material;
+    return floor_material;
+}
+
+bool World::is_floor_material(int m) const {
+    if (m == floor_material) return true;
+    for (const FloorRegion& r : floor_regions)
+        if (r.material == m) return true;
+    return false;
+}
+
 int World::find_material(const std::string& material_name) const {
     for (std::size_t i = 0; i < materials.size(); ++i)
         if (materials[i].name == material_name) return static_cast<int>(i);
@@ -140,6 +154,15 @@ std::optional<WorldProblem> find_world_problem(const World& w) {
             return WorldProblem{"rgbd_ir", "fan_patch_px must be in [1, 1000]"};
     }
     if (bad_material(w.floor_material)) return WorldProblem{"floor", "unknown floor material"};
+    for (std::size_t i = 0; i < w.floor_regions.size(); ++i) {
+        const FloorRegion& fr = w.floor_regions[i];
+        const std::string item = indexed("regions", i);
+        if (!finite2(fr.min_m) || !finite2(fr.max_m))
+            return WorldProblem{item, "corners must be finite" + within};
+        if (!(fr.min_m.x() < fr.max_m.x() && fr.min_m.y() < fr.max_m.y()))
+            return WorldProblem{item, "min must be below max on both axes"};
+        if (bad_material(fr.material)) return WorldProblem{item, "unknown material"};
+    }
 
     std::vector<Prism> solids;  // boxes and cylinders, for the overlap check
     std::vector<std::string> solid_items;

@@ -71,6 +71,15 @@ struct Cylinder {
     int material = 0;
 };
 
+/// A patch of another floor covering, e.g. a carpet laid over part of the route (the world of
+/// Maier et al. Fig. 7, whose floor changes midway): an axis-aligned rectangle of the plane
+/// z = 0 with its own material. It is still floor: flat, traversable, lit by the floor's light
+/// map; only its colour and texture differ.
+struct FloorRegion {
+    Eigen::Vector2d min_m{0, 0}, max_m{1, 1};  ///< corners, min_m < max_m on both axes
+    int material = 0;                          ///< index into World::materials
+};
+
 struct PointLight {
     Eigen::Vector3d position{0, 0, 2.5};
     double intensity = 2.0;  ///< irradiance on a surface facing it 1 m away, before colour
@@ -139,6 +148,7 @@ struct World {
     std::string description;
     std::vector<Material> materials;
     int floor_material = 0;
+    std::vector<FloorRegion> floor_regions;  ///< later regions lie over earlier ones
     std::vector<Wall> walls;
     std::vector<Box> boxes;
     std::vector<Cylinder> cylinders;
@@ -156,6 +166,11 @@ struct World {
     /// A 640x480 webcam, 60 degrees horizontal field of view, k1 = -0.1, 0.3 m above the floor,
     /// pitched down 15 degrees.
     static CameraModel default_camera();
+    /// The material of the floor at (x, y): the last floor region containing it, else
+    /// floor_material.
+    int floor_material_at(double x, double y) const;
+    /// True when material `m` is the floor's or a floor region's.
+    bool is_floor_material(int m) const;
     /// Index of the material called `name`, or -1.
     int find_material(const std::string& name) const;
 };

@@ -1,0 +1,195 @@
+// `monoscan travel`: one trip of the travel-time experiment of Maier et al. (Table II,
+// docs/selfsup-experiments.md): a robot that stops for a 3-D sweep every 1.3 m, or one that
+// navigates on its self-supervised camera classifier and sweeps only when retraining. The
+// trip lives in drive/travel_time.hpp; scripts/travel-time runs the paired series.
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "drive/camera_scans.hpp"
+#include "drive/travel_time.hpp"
+#include "io/atomic_file.hpp"
+#include "io/progress.hpp"
+#include "io/world_yaml.hpp"
+#include "sim/builtin_worlds.hpp"
+#include "sim/renderer.hpp"
+
+namespace monoscan::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct TravelOptions {
+    std::string world;
+    std::string goal;            // x,y
+    std::string policy = "sweep-every";
+    int obstacles = 0;
+    std::string obstacle_area;   // x0,y0,x1,y1
+    std::uint64_t seed = 1;
+    std::string size = "320x240";
+    double rate_hz = 4.0;
+    double sweep_time_s = 10.0;
+    double sweep_every_m = 1.3;
+    double max_minutes = 5.0;
+    fs::path json;
+};
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t n, const char* option) {
+    std::vector<double> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        std::size_t used = 0;
+        double x = 0.0;
+        try {
+            x = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != item.size() || !std::isfinite(x))
+            throw UsageError(std::string(option) + ": '" + text + "' is not " +
+                             std::to_string(n) + " numbers separated by commas");
+        v.push_back(x);
+    }
+    if (v.size() != n)
+        throw UsageError(std::string(option) + ": '" + text + "' is not " + std::to_string(n) +
+                         " numbers separated by commas");
+    return v;
+}
+
+void run_travel(const TravelOptions& o, const GlobalOptions& global) {
+    const std::vector<double> goal_xy = parse_numbers(o.goal, 2, "--goal");
+    int width = 0, height = 0;
+    char x = 0;
+    std::istringstream size_in(o.size);
+    if (!(size_in >> width >> x >> height) || x != 'x' || width < 32 || height < 24 ||
+        width > 4096 || height > 4096)
+        throw UsageError("--size: '" + o.size + "' is not WxH (32x24 to 4096x4096)");
+    const drive::SweepPolicy policy = o.policy == "sweep-every"
+                                          ? drive::SweepPolicy::kEveryDistance
+                                          : drive::SweepPolicy::kOnTrigger;
+    sim::World world = io::load_world(o.world);
+    const std::string source =
+        sim::builtin_world_yaml(o.world) ? "worlds/" + o.world + ".yaml" : o.world;
+    const Eigen::Vector2d goal(goal_xy[0], goal_xy[1]);
+    if (o.obstacles > 0) {
+        if (o.obstacle_area.empty())
+            throw UsageError("--obstacles needs --obstacle-area x0,y0,x1,y1");
+        const std::vector<double> a = parse_numbers(o.obstacle_area, 4, "--obstacle-area");
+        drive::RandomObstacles ro;
+        ro.count = o.obstacles;
+        ro.lo = {std::min(a[0], a[2]), std::min(a[1], a[3])};
+        ro.hi = {std::max(a[0], a[2]), std::max(a[1], a[3])};
+        ro.keep_clear = {{world.start.x, world.start.y}, goal};
+        ro.seed = o.seed;
+        try {
+            world = drive::with_random_obstacles(std::move(world), ro);
+        } catch (const std::invalid_argument& e) {
+            throw Error(source, 0, e.what());
+        }
+    }
+
+    drive::TravelConfig config;
+    config.drive.rate_hz = o.rate_hz;
+    config.drive.duration_s = 60.0 * o.max_minutes;
+    config.drive.seed = o.seed;
+    config.sweep_time_s = o.sweep_time_s;
+    config.sweep_every_m = o.sweep_every_m;
+    config.seed = o.seed;
+    config.selfsup.scan.range_max_m = world.render.range_max_m;
+    try {
+        config.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    const CameraModel camera = drive::scaled_camera(world.camera, width, height);
+    const sim::Renderer renderer(world, camera, world.render);
+    const int total = static_cast<int>(std::lround(config.drive.duration_s * o.rate_hz));
+    io::Progress progress("travel", static_cast<std::size_t>(total), global.quiet);
+    drive::TravelResult r;
+    try {
+        r = drive::travel(renderer, world.start, goal, policy, config,
+                          [&](int, int) { progress.tick(); });
+    } catch (const std::invalid_argument& e) {
+        throw Error(source, 0, std::string("start: ") + e.what());
+    }
+    progress.finish();
+
+    nlohmann::json j;
+    j["world"] = world.name;
+    j["policy"] = drive::sweep_policy_name(r.policy);
+    j["seed"] = o.seed;
+    j["obstacles"] = o.obstacles;
+    j["image_width"] = width;
+    j["image_height"] = height;
+    j["reached"] = r.reached;
+    j["drive_time_s"] = r.drive_time_s;
+    j["sweeps"] = r.sweeps;
+    j["sweep_time_s"] = config.sweep_time_s;
+    j["travel_time_s"] = r.travel_time_s;
+    j["collisions"] = r.collisions;
+    j["distance_m"] = r.distance_m;
+    j["camera_frames"] = r.camera_frames;
+    j["range_only_frames"] = r.range_only_frames;
+    j["sweep_at_s"] = r.sweep_at_s;
+    const std::string text = j.dump(2) + "\n";
+    if (o.json.empty()) {
+        std::cout << text;
+        return;
+    }
+    io::write_file_atomic(o.json, text);
+    std::cout << drive::sweep_policy_name(r.policy) << " in '" << world.name << "': "
+              << (r.reached ? "reached the goal" : "did not reach the goal") << ", "
+              << r.travel_time_s << " s (" << r.drive_time_s << " s driving, " << r.sweeps
+              << " sweeps), " << r.collisions << " collisions -> " << o.json.string() << "\n";
+}
+
+}  // namespace
+
+void register_travel(CLI::App& app, const GlobalOptions& global) {
+    auto* cmd = app.add_subcommand(
+        "travel", "one trip of the travel-time experiment (sweep every 1.3 m, or camera)");
+    auto o = std::make_shared<TravelOptions>();
+    cmd->add_option("--world", o->world, "built-in world or world file (starts at its start)")
+        ->required();
+    cmd->add_option("--goal", o->goal, "goal x,y, metres")->required();
+    cmd->add_option("--policy", o->policy,
+                    "sweep-every (stop for a sweep every --sweep-every m, drive on the range "
+                    "sensor) or camera-trigger (drive on the camera, sweep when retraining)")
+        ->check(CLI::IsMember({"sweep-every", "camera-trigger"}))
+        ->capture_default_str();
+    cmd->add_option("--obstacles", o->obstacles, "random boxes added to the world (seeded)")
+        ->check(in_range(0, 20))
+        ->capture_default_str();
+    cmd->add_option("--obstacle-area", o->obstacle_area,
+                    "rectangle for their centres, x0,y0,x1,y1 metres");
+    cmd->add_option("--seed", o->seed, "seed: obstacles, sensor noise, recovery turns")
+        ->capture_default_str();
+    cmd->add_option("--size", o->size, "camera image size WxH (same field of view)")
+        ->capture_default_str();
+    cmd->add_option("--rate", o->rate_hz, "camera frames per simulated second")
+        ->check(in_range(0.5, 30.0))
+        ->capture_default_str();
+    cmd->add_option("--sweep-time", o->sweep_time_s, "seconds standing still per 3-D sweep")
+        ->check(in_range(0.0, 600.0))
+        ->capture_default_str();
+    cmd->add_option("--sweep-every", o->sweep_every_m, "sweep-every: metres between sweeps")
+        ->check(greater_than(0.0))
+        ->capture_default_str();
+    cmd->add_option("--max-minutes", o->max_minutes, "give up after this much simulated driving")
+        ->check(greater_than(0.0))
+        ->capture_default_str();
+    cmd->add_option("--json", o->json, "write the result here (default: print it)");
+    cmd->callback([o, &global] { run_travel(*o, global); });
+}
+
+}  // namespace monoscan::cli
