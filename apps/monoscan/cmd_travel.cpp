@@ -30,10 +30,10 @@ namespace fs = std::filesystem;
 
 struct TravelOptions {
     std::string world;
-    std::string goal;            // x,y
+    std::string goal;  // x,y
     std::string policy = "sweep-every";
     int obstacles = 0;
-    std::string obstacle_area;   // x0,y0,x1,y1
+    std::string obstacle_area;  // x0,y0,x1,y1
     std::uint64_t seed = 1;
     std::string size = "320x240";
     double rate_hz = 4.0;
@@ -56,8 +56,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t n, const 
             used = 0;
         }
         if (used != item.size() || !std::isfinite(x))
-            throw UsageError(std::string(option) + ": '" + text + "' is not " +
-                             std::to_string(n) + " numbers separated by commas");
+            throw UsageError(std::string(option) + ": '" + text + "' is not " + std::to_string(n) +
+                             " numbers separated by commas");
         v.push_back(x);
     }
     if (v.size() != n)
@@ -74,9 +74,8 @@ void run_travel(const TravelOptions& o, const GlobalOptions& global) {
     if (!(size_in >> width >> x >> height) || x != 'x' || width < 32 || height < 24 ||
         width > 4096 || height > 4096)
         throw UsageError("--size: '" + o.size + "' is not WxH (32x24 to 4096x4096)");
-    const drive::SweepPolicy policy = o.policy == "sweep-every"
-                                          ? drive::SweepPolicy::kEveryDistance
-                                          : drive::SweepPolicy::kOnTrigger;
+    const drive::SweepPolicy policy = o.policy == "sweep-every" ? drive::SweepPolicy::kEveryDistance
+                                                                : drive::SweepPolicy::kOnTrigger;
     sim::World world = io::load_world(o.world);
     const std::string source =
         sim::builtin_world_yaml(o.world) ? "worlds/" + o.world + ".yaml" : o.world;
@@ -147,8 +146,8 @@ void run_travel(const TravelOptions& o, const GlobalOptions& global) {
         return;
     }
     io::write_file_atomic(o.json, text);
-    std::cout << drive::sweep_policy_name(r.policy) << " in '" << world.name << "': "
-              << (r.reached ? "reached the goal" : "did not reach the goal") << ", "
+    std::cout << drive::sweep_policy_name(r.policy) << " in '" << world.name
+              << "': " << (r.reached ? "reached the goal" : "did not reach the goal") << ", "
               << r.travel_time_s << " s (" << r.drive_time_s << " s driving, " << r.sweeps
               << " sweeps), " << r.collisions << " collisions -> " << o.json.string() << "\n";
 }

@@ -1,5 +1,6 @@
 #include "drive/travel_time.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -30,16 +31,15 @@ class SelfSupScanSource final : public ScanSource {
         const sim::RenderedFrame frame = renderer_.render(
             T_world_robot, time_s, sim::mix64(config_.seed ^ (frame_ * 0x9e37ULL + 1ULL)));
         const auto t0 = std::chrono::steady_clock::now();
-        const pipeline::LabelSource labels =
-            [&](int) -> std::optional<selfsup::ImageLabels> {
+        const pipeline::LabelSource labels = [&](int) -> std::optional<selfsup::ImageLabels> {
             sweep_at_s_.push_back(time_s);
             // Maier et al. IV-A: the sweep's end points label the image (IV-B.1).
             return selfsup::labels_from_points(
                 sim::simulate_sweep(renderer_.scene(), T_world_robot, config_.sweep, rng_),
                 renderer_.camera());
         };
-        pipeline::SelfSupFrame f = runner_.step(static_cast<int>(frame_), frame.image, time_s,
-                                                labels);
+        pipeline::SelfSupFrame f =
+            runner_.step(static_cast<int>(frame_), frame.image, time_s, labels);
         ++frame_;
         if (f.mode == pipeline::FrameMode::kCamera)
             ++camera_frames_;
@@ -138,8 +138,9 @@ sim::World with_random_obstacles(sim::World world, const RandomObstacles& config
     for (const sim::Box& b : world.boxes)
         if (b.z_min_m == 0.0) materials.push_back(b.material);
     if (materials.empty())
-        throw std::invalid_argument("random obstacles: the world has no box standing on the floor "
-                                    "to copy a material from");
+        throw std::invalid_argument(
+            "random obstacles: the world has no box standing on the floor "
+            "to copy a material from");
     sim::Rng rng(sim::mix64(config.seed ^ 0x0b57ULL));
     std::vector<Eigen::Vector2d> placed;
     for (int i = 0; i < config.count; ++i) {
@@ -152,8 +153,9 @@ sim::World with_random_obstacles(sim::World world, const RandomObstacles& config
                         rng.uniform(config.size_min_m, config.size_max_m)};
             b.yaw_rad = rng.uniform(-0.8, 0.8);
             b.height_m = config.height_m;
-            b.material = materials[static_cast<std::size_t>(rng.uniform() * materials.size()) %
-                                   materials.size()];
+            const auto pick =
+                static_cast<std::size_t>(rng.uniform() * static_cast<double>(materials.size()));
+            b.material = materials[std::min(pick, materials.size() - 1)];
             bool far = true;
             for (const Eigen::Vector2d& p : placed)
                 far = far && (p - b.center).norm() >= config.min_gap_m;

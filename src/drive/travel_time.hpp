@@ -39,26 +39,26 @@ enum class SweepPolicy {
 const char* sweep_policy_name(SweepPolicy policy);
 
 struct TravelConfig {
-    DriveConfig drive;            ///< the closed loop; duration_s is the time limit of a trip
-    double sweep_time_s = 10.0;   ///< standing still for one 3-D sweep, seconds (paper: ~10 s)
-    double sweep_every_m = 1.3;   ///< robot A: distance driven between sweeps, metres (paper)
-    sim::SweepConfig sweep;       ///< robot B's sweeps (labels for the classifiers)
+    DriveConfig drive;                ///< the closed loop; duration_s is the time limit of a trip
+    double sweep_time_s = 10.0;       ///< standing still for one 3-D sweep, seconds (paper: ~10 s)
+    double sweep_every_m = 1.3;       ///< robot A: distance driven between sweeps, metres (paper)
+    sim::SweepConfig sweep;           ///< robot B's sweeps (labels for the classifiers)
     pipeline::SelfSupConfig selfsup;  ///< robot B's classifiers and retraining trigger
-    int truth_beams = 64;         ///< robot A: beams of its scans (0 = every image column)
-    std::uint64_t seed = 1;       ///< sensor noise of frames and sweeps
-    void validate() const;        ///< throws std::invalid_argument naming the field
+    int truth_beams = 64;             ///< robot A: beams of its scans (0 = every image column)
+    std::uint64_t seed = 1;           ///< sensor noise of frames and sweeps
+    void validate() const;            ///< throws std::invalid_argument naming the field
 };
 
 struct TravelResult {
     SweepPolicy policy = SweepPolicy::kEveryDistance;
-    bool reached = false;          ///< the goal was reached within drive.duration_s
-    double drive_time_s = 0.0;     ///< moving and turning until the goal (or the limit)
-    int sweeps = 0;                ///< 3-D sweeps taken
-    double travel_time_s = 0.0;    ///< drive_time_s + sweeps * sweep_time_s
-    int collisions = 0;            ///< contacts with obstacles (drive/drive_loop.hpp)
-    double distance_m = 0.0;       ///< path length driven
-    int camera_frames = 0;         ///< B: frames navigated on I_p
-    int range_only_frames = 0;     ///< B: frames navigated on the sweep's labels
+    bool reached = false;            ///< the goal was reached within drive.duration_s
+    double drive_time_s = 0.0;       ///< moving and turning until the goal (or the limit)
+    int sweeps = 0;                  ///< 3-D sweeps taken
+    double travel_time_s = 0.0;      ///< drive_time_s + sweeps * sweep_time_s
+    int collisions = 0;              ///< contacts with obstacles (drive/drive_loop.hpp)
+    double distance_m = 0.0;         ///< path length driven
+    int camera_frames = 0;           ///< B: frames navigated on I_p
+    int range_only_frames = 0;       ///< B: frames navigated on the sweep's labels
     std::vector<double> sweep_at_s;  ///< drive time at each sweep
 };
 

@@ -272,10 +272,9 @@ void Renderer::trace_rows(const Pose2& T_world_robot, const std::vector<float>& 
             const std::uint8_t label = mask_label(hit.surface);
             switch (hit.surface) {
                 case Surface::kFloor:
-                    albedo = texture_albedo(
-                        world.materials[static_cast<std::size_t>(
-                            world.floor_material_at(p.x(), p.y()))],
-                        p.x(), p.y(), footprint, 0u);
+                    albedo = texture_albedo(world.materials[static_cast<std::size_t>(
+                                                world.floor_material_at(p.x(), p.y()))],
+                                            p.x(), p.y(), footprint, 0u);
                     e = lights_.floor(p.x(), p.y());
                     break;
                 case Surface::kSide:

@@ -57,12 +57,14 @@ std::vector<double> retrain_positions(const sim::World& world, double step_m, in
 TEST(RetrainingWorlds, TheTriggerFiresOnTheCarpetAndNotOnLookAlikeObstacles) {
     // Maier et al. Fig. 7: the floor changes at x = 5.5 (the carpet fills the view about 1 m
     // before it); in the look-alike world six more boxes of the known materials appear instead.
-    const std::vector<double> carpet = retrain_positions(retrain_world("retrain-carpet.yaml"), 1.0, 9);
+    const std::vector<double> carpet =
+        retrain_positions(retrain_world("retrain-carpet.yaml"), 1.0, 9);
     ASSERT_FALSE(carpet.empty()) << "no retraining on the carpet";
     EXPECT_GE(carpet.front(), 3.5);
     EXPECT_LE(carpet.front(), 6.5);
     EXPECT_LE(carpet.size(), 2u);
-    const std::vector<double> look = retrain_positions(retrain_world("retrain-lookalike.yaml"), 1.0, 9);
+    const std::vector<double> look =
+        retrain_positions(retrain_world("retrain-lookalike.yaml"), 1.0, 9);
     EXPECT_TRUE(look.empty()) << "retrained at x = " << (look.empty() ? 0.0 : look.front());
 }
 
