@@ -67,7 +67,7 @@ class SelfSupScanSource final : public ScanSource {
     RangeScan scan_;
 };
 
-void require(bool ok, const char* field, const std::string& what) {
+void check_field(bool ok, const char* field, const std::string& what) {
     if (!ok) throw std::invalid_argument(std::string(field) + ": " + what);
 }
 
@@ -81,10 +81,10 @@ void TravelConfig::validate() const {
     drive.validate();
     sweep.validate();
     selfsup.validate();
-    require(std::isfinite(sweep_time_s) && sweep_time_s >= 0.0, "sweep_time_s", "must be >= 0");
-    require(std::isfinite(sweep_every_m) && sweep_every_m > 0.0, "sweep_every_m",
+    check_field(std::isfinite(sweep_time_s) && sweep_time_s >= 0.0, "sweep_time_s", "must be >= 0");
+    check_field(std::isfinite(sweep_every_m) && sweep_every_m > 0.0, "sweep_every_m",
             "must be a positive number");
-    require(truth_beams >= 0, "truth_beams", "must be >= 0");
+    check_field(truth_beams >= 0, "truth_beams", "must be >= 0");
 }
 
 TravelResult travel(const sim::Renderer& renderer, const Pose2& start, const Eigen::Vector2d& goal,
@@ -128,11 +128,11 @@ TravelResult travel(const sim::Renderer& renderer, const Pose2& start, const Eig
 }
 
 sim::World with_random_obstacles(sim::World world, const RandomObstacles& config) {
-    require(config.count >= 0 && config.count <= 100, "count", "must be in [0, 100]");
-    require(config.lo.allFinite() && config.hi.allFinite() && config.lo.x() <= config.hi.x() &&
+    check_field(config.count >= 0 && config.count <= 100, "count", "must be in [0, 100]");
+    check_field(config.lo.allFinite() && config.hi.allFinite() && config.lo.x() <= config.hi.x() &&
                 config.lo.y() <= config.hi.y(),
             "lo/hi", "must be finite with lo <= hi");
-    require(config.size_min_m > 0.0 && config.size_max_m >= config.size_min_m, "size_min_m",
+    check_field(config.size_min_m > 0.0 && config.size_max_m >= config.size_min_m, "size_min_m",
             "must be positive and <= size_max_m");
     std::vector<int> materials;
     for (const sim::Box& b : world.boxes)

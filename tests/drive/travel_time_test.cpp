@@ -3,6 +3,7 @@
 #include "drive/travel_time.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ std::vector<double> retrain_positions(const sim::World& world, double step_m, in
                 sim::simulate_sweep(renderer.scene(), pose, sim::SweepConfig{}, rng), cam);
         };
         const pipeline::SelfSupFrame out = runner.step(i, f.image, i, labels);
+        if (i > 0)
+            std::printf("%s x=%.1f correlation %.3f\n", world.name.c_str(), pose.x,
+                        out.correlation);
         if (i == 0) {
             EXPECT_TRUE(runner.learned()) << world.name << ": the first sweep trains the floor";
             continue;
