@@ -20,6 +20,7 @@
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
 #include "io/world_yaml.hpp"
+#include "planning/config.hpp"
 #include "sim/builtin_worlds.hpp"
 #include "sim/renderer.hpp"
 
@@ -40,7 +41,9 @@ struct TravelOptions {
     double sweep_time_s = 10.0;
     double sweep_every_m = 1.3;
     double max_minutes = 5.0;
-    fs::path json;
+    double goal_gain = 0.3;  // 1.0 (the controller's default) creeps in front of a box (docs)
+    double slow_distance_m = planning::PlanningConfig{}.slow_distance_m;
+    fs::path json, path;
 };
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t n, const char* option) {
@@ -101,6 +104,8 @@ void run_travel(const TravelOptions& o, const GlobalOptions& global) {
     config.drive.rate_hz = o.rate_hz;
     config.drive.duration_s = 60.0 * o.max_minutes;
     config.drive.seed = o.seed;
+    config.drive.avoidance.goal_gain = o.goal_gain;
+    config.drive.avoidance.slow_distance_m = o.slow_distance_m;
     config.sweep_time_s = o.sweep_time_s;
     config.sweep_every_m = o.sweep_every_m;
     config.seed = o.seed;
@@ -140,6 +145,17 @@ void run_travel(const TravelOptions& o, const GlobalOptions& global) {
     j["camera_frames"] = r.camera_frames;
     j["range_only_frames"] = r.range_only_frames;
     j["sweep_at_s"] = r.sweep_at_s;
+    if (!o.path.empty()) {
+        std::ostringstream csv;
+        csv << "t,x,y,theta,collision\n";
+        for (const drive::DriveStep& s : r.steps)
+            csv << s.time_s << ',' << s.pose.x << ',' << s.pose.y << ',' << s.pose.theta << ','
+                << (s.new_contact ? 1 : 0) << '\n';
+        io::write_file_atomic(o.path, csv.str());
+    }
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const sim::Box& b : world.boxes) boxes.push_back({b.center.x(), b.center.y()});
+    j["box_centres"] = boxes;
     const std::string text = j.dump(2) + "\n";
     if (o.json.empty()) {
         std::cout << text;
@@ -187,7 +203,15 @@ void register_travel(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--max-minutes", o->max_minutes, "give up after this much simulated driving")
         ->check(greater_than(0.0))
         ->capture_default_str();
+    cmd->add_option("--goal-gain", o->goal_gain, "turn rate per radian of goal bearing, 1/s")
+        ->check(in_range(0.0, 100.0))
+        ->capture_default_str();
+    cmd->add_option("--slow-distance", o->slow_distance_m,
+                    "obstacles nearer than this in the path slow the robot, metres")
+        ->check(greater_than(0.0))
+        ->capture_default_str();
     cmd->add_option("--json", o->json, "write the result here (default: print it)");
+    cmd->add_option("--path", o->path, "write the driven path here (CSV: t,x,y,theta,collision)");
     cmd->callback([o, &global] { run_travel(*o, global); });
 }
 

@@ -83,7 +83,7 @@ void TravelConfig::validate() const {
     selfsup.validate();
     check_field(std::isfinite(sweep_time_s) && sweep_time_s >= 0.0, "sweep_time_s", "must be >= 0");
     check_field(std::isfinite(sweep_every_m) && sweep_every_m > 0.0, "sweep_every_m",
-            "must be a positive number");
+                "must be a positive number");
     check_field(truth_beams >= 0, "truth_beams", "must be >= 0");
 }
 
@@ -124,16 +124,17 @@ TravelResult travel(const sim::Renderer& renderer, const Pose2& start, const Eig
     r.travel_time_s = r.drive_time_s + r.sweeps * config.sweep_time_s;
     r.collisions = d.collisions;
     r.distance_m = d.distance_m;
+    r.steps = std::move(d.steps);
     return r;
 }
 
 sim::World with_random_obstacles(sim::World world, const RandomObstacles& config) {
     check_field(config.count >= 0 && config.count <= 100, "count", "must be in [0, 100]");
     check_field(config.lo.allFinite() && config.hi.allFinite() && config.lo.x() <= config.hi.x() &&
-                config.lo.y() <= config.hi.y(),
-            "lo/hi", "must be finite with lo <= hi");
+                    config.lo.y() <= config.hi.y(),
+                "lo/hi", "must be finite with lo <= hi");
     check_field(config.size_min_m > 0.0 && config.size_max_m >= config.size_min_m, "size_min_m",
-            "must be positive and <= size_max_m");
+                "must be positive and <= size_max_m");
     std::vector<int> materials;
     for (const sim::Box& b : world.boxes)
         if (b.z_min_m == 0.0) materials.push_back(b.material);

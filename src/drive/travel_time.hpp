@@ -60,6 +60,7 @@ struct TravelResult {
     int camera_frames = 0;           ///< B: frames navigated on I_p
     int range_only_frames = 0;       ///< B: frames navigated on the sweep's labels
     std::vector<double> sweep_at_s;  ///< drive time at each sweep
+    std::vector<DriveStep> steps;    ///< the driven path (drive/drive_loop.hpp)
 };
 
 /// One trip from `start` to `goal` through the renderer's world. Throws std::invalid_argument

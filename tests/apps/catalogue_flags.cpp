@@ -158,6 +158,13 @@ void pixellaser(std::vector<Case>& out) {
     usage(out, "camera_info_step_zero", "camera-info --camera {camera} --step 0", "--step");
 }
 
+void travel(std::vector<Case>& out) {
+    usage(out, "travel_goal_text", "travel --world lab --goal here",
+          "--goal: 'here' is not 2 numbers separated by commas");
+    usage(out, "travel_obstacles_no_area", "travel --world lab --goal 3,3 --obstacles 2",
+          "--obstacles needs --obstacle-area x0,y0,x1,y1");
+}
+
 }  // namespace
 
 std::vector<Case> flag_cases() {
@@ -165,6 +172,7 @@ std::vector<Case> flag_cases() {
     sim(out);
     spatial(out);
     pixellaser(out);
+    travel(out);
     return out;
 }
 
