@@ -103,6 +103,7 @@ TEST(TravelTime, SweepEveryDistanceCountsItsStopsAndTheCameraRobotSweepsLess) {
     const sim::Renderer renderer(world, cam, fast(world.render));
     TravelConfig cfg;
     cfg.drive.duration_s = 40.0;
+    cfg.drive.rate_hz = 2.0;  // half the frames of the default, for test time
     cfg.selfsup.scan.range_max_m = 5.0;
     const Pose2 start(1.0, 2.0, 0.0);
     const Eigen::Vector2d goal(4.6, 2.0);
