@@ -10,6 +10,7 @@ add_executable(monoscan
 target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan report
 target_sources(monoscan PRIVATE cmd_cluster.cpp cluster_run.cpp cluster_outputs.cpp cmd_fan_test.cpp)  # Zeltner
 target_sources(monoscan PRIVATE scan_dispatch.cpp)  # train --method gp, scan --method flood
+target_sources(monoscan PRIVATE selfsup_jobs.cpp selfsup_grid.cpp train_knn_options.cpp)  # train --method selfsup
 # monoscan label: a local web server, cpp-httplib (Debian libcpp-httplib-dev: a shared library
 # whose pkg-config file gives the defines its ABI was built with); its header is kept out of the
 # unity batches.

@@ -19,9 +19,11 @@
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/scans_jsonl.hpp"
+#include "io/selfsup_model.hpp"
 #include "jobs.hpp"
 #include "pipeline/patch_evaluation.hpp"
 #include "scan/gp_range.hpp"
+#include "selfsup_jobs.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -95,7 +97,8 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     // With the model, each frame is scanned again with the scans' beam count, so that its
     // patches are classified in the frame's own state (floor references), as the scan was.
     std::optional<pipeline::PixelLaserModel> model;
-    if (!o.model.empty()) model = io::load_pixellaser_model(o.model);
+    const bool selfsup = !o.model.empty() && io::is_selfsup_model_file(o.model);  // per pixel
+    if (!o.model.empty() && !selfsup) model = io::load_pixellaser_model(o.model);
     const int beams = scans.empty() ? 0 : static_cast<int>(scans.front().columns.size());
     tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
         [&] { return make_scanner(*model, o.model, dataset, beams); });
@@ -186,6 +189,9 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     report.metrics["range_within_2sigma"] =
         or_null(range_stats.with_sigma > 0, range_stats.within2());
     report.metrics["range_rmse_beams"] = range_stats.count;
+    std::vector<int> scanned;
+    for (const auto& s : scans) scanned.push_back(s.frame);
+    if (selfsup) report.metrics.update(selfsup_pixel_metrics(o.model, dataset, scanned, quiet));
     report.metrics["range_sigma_beams"] = range_stats.with_sigma;
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
     if (pictures) io::write_error_histograms(report.result, report.picture_dir);
@@ -202,7 +208,8 @@ void register_eval(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--scans", o->scans, "folder written by 'monoscan scan'")->required();
     cmd->add_option("--model", o->model,
                     "the model the scans were made with: also classify PixelLaser 2.1's patch "
-                    "sample of each frame (patch accuracy and confusion; scans each frame again)");
+                    "sample of each frame (patch accuracy and confusion; scans each frame again); "
+                    "a selfsup model: pixel_confusion and pixel_accuracy of its I_p");
     cmd->add_option("--frames", o->frames, "frames A:B to evaluate (default: all scanned)");
     cmd->add_option("--json", o->json, "metrics file (default: <scans>/metrics.json)");
     auto no_pictures = std::make_shared<bool>(false);

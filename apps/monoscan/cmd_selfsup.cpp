@@ -1,8 +1,8 @@
 // `monoscan selfsup`: run a dataset online as a robot would with Maier et al.'s self-supervised
-// classifiers (docs/selfsup.md): labels from the range sensor, I_p per frame, scans, retraining.
+// classifiers (docs/selfsup.md): labels from the range sensor, I_p per frame, scans, retraining,
+// and with --grid the bird's-eye occupancy grid and a plan on it (IV-E).
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -12,17 +12,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "classify/pixel_confusion.hpp"
 #include "commands.hpp"
-#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
 #include "io/images.hpp"
-#include "io/ply_points.hpp"
 #include "io/probability_picture.hpp"
 #include "io/progress.hpp"
 #include "io/scans_jsonl.hpp"
 #include "pipeline/selfsup_online.hpp"
+#include "selfsup_grid.hpp"
+#include "selfsup_jobs.hpp"
 
 namespace monoscan::cli {
 
@@ -31,26 +30,16 @@ namespace fs = std::filesystem;
 
 struct SelfSupOptions {
     fs::path dataset, out;
-    std::string labels = "auto", frames;
+    std::string labels = "auto", frames, world;
     int pictures_every = 1;
     int relax_iterations = 100, max_patches = 300;
-    bool no_retrain = false;
+    bool no_retrain = false, grid = false;
 };
-
-nlohmann::json confusion_json(const classify::PixelConfusion& c) {
-    const auto r = c.rates();
-    return {
-        {"pixel_confusion", {{c.counts[0][0], c.counts[0][1]}, {c.counts[1][0], c.counts[1][1]}}},
-        {"pixel_confusion_rates", {{r[0][0], r[0][1]}, {r[1][0], r[1][1]}}},
-        {"pixel_accuracy", c.accuracy()},
-        {"unscored_pixels", c.unscored}};
-}
 
 void run_selfsup(const SelfSupOptions& o, bool quiet) {
     const io::Dataset ds = io::read_dataset(o.dataset);
     const CameraModel& cam = ds.info.camera;
-    std::string labels = o.labels;
-    if (labels == "auto") labels = fs::is_directory(ds.root / "sweeps") ? "sweep" : "depth";
+    const std::string labels = resolve_label_kind(ds, o.labels);
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(ds.frames.size()));
     pipeline::SelfSupConfig cfg;
     cfg.classifier.relaxation.max_iterations = o.relax_iterations;
@@ -59,31 +48,13 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     cfg.scan.range_min_m = ds.info.range_min_m;
     cfg.scan.range_max_m = ds.info.range_max_m;
     pipeline::SelfSupRunner runner(cfg, cam);
-
-    // The range sensor: the frame's sweep, depth image or mask, as --labels says.
-    const pipeline::LabelSource source = [&](int i) -> std::optional<selfsup::ImageLabels> {
-        const io::FrameRecord& rec = ds.frames[static_cast<std::size_t>(i)];
-        if (labels == "sweep") {
-            const fs::path ply = ds.root / "sweeps" / io::frame_file_name(i, ".ply");
-            if (!fs::exists(ply)) return std::nullopt;
-            return selfsup::labels_from_points(io::read_ply_points(ply), cam);
-        }
-        if (labels == "depth") {
-            if (rec.depth.empty()) return std::nullopt;
-            return selfsup::labels_from_depth(
-                io::read_depth(ds.resolve(rec.depth), cam.width, cam.height), ds.info.depth_scale_m,
-                cam);
-        }
-        if (rec.mask.empty()) return std::nullopt;
-        selfsup::ImageLabels l;
-        l.ground.status = selfsup::GroundStatus::kOk;
-        l.mask = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
-        return l;
-    };
+    const pipeline::LabelSource source = make_label_source(ds, labels);  // the range sensor
+    std::optional<SelfSupGridOutput> grid;
+    if (o.grid) grid.emplace(ds, o.world);
 
     std::vector<io::ScanRecord> records;
     std::string log;
-    classify::PixelConfusion colour, texture, mean, combined, output;
+    pipeline::SelfSupPixelScores scores;
     int scored = 0, retrainings = 0, camera_frames = 0;
     double ms_total = 0;
     io::Progress progress("selfsup", static_cast<std::size_t>(last - first), quiet);
@@ -96,50 +67,26 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
         if (f.trained_here || !f.event.empty()) {
-            nlohmann::json j{
-                {"frame", i},
-                {"event", f.event},
-                {"model_updated", f.model_updated},
-                {"correlation",
-                 std::isnan(f.correlation) ? nlohmann::json() : nlohmann::json(f.correlation)}};
-            if (f.train) {
-                j["training_error"] = f.train->training_error;
-                j["learnable"] = f.train->learnable;
-                j["svm"] = {{"traversable_patches", f.train->texture.traversable_patches},
-                            {"obstacle_patches", f.train->texture.obstacle_patches},
-                            {"C", f.train->texture.c},
-                            {"gamma", f.train->texture.gamma},
-                            {"cv_accuracy", f.train->texture.cv_accuracy},
-                            {"support_vectors", f.train->texture.support_vectors}};
-            }
-            log += j.dump() + "\n";
+            log += training_event_json(i, f).dump() + "\n";
             retrainings += f.model_updated;
         }
-        // Score every frame the model was not trained on, against the dataset's mask.
         if (f.mode == pipeline::FrameMode::kCamera) {
             ++camera_frames;
             ms_total += ms;
         }
-        // The classifiers are scored whenever there is a model, even while the range sensor
-        // decides (a floor judged unlearnable still gets its Table I row).
-        if (!f.images.relaxed.empty()) {
-            if (!f.trained_here && !rec.mask.empty()) {
-                const Mask truth = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
-                colour.add(f.images.colour, truth);
-                texture.add(f.images.texture, truth);
-                mean.add(f.images.mean, truth);
-                combined.add(f.images.relaxed, truth);
+        // Every frame the model was not trained on is scored against the dataset's mask; the
+        // classifiers whenever there is a model, even while the range sensor decides (a floor
+        // judged unlearnable still gets its Table I row).
+        if (!f.trained_here && !rec.mask.empty()) {
+            const Mask truth = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
+            if (!f.images.relaxed.empty()) {
+                scores.add_stages(f.images, truth);
                 ++scored;
             }
+            scores.output.add(f.probability, truth);
         }
-        if (!f.trained_here && !rec.mask.empty())
-            output.add(f.probability, io::read_mask(ds.resolve(rec.mask), cam.width, cam.height));
-        io::ScanRecord sr;
-        sr.frame = i;
-        sr.scan = f.scan;
-        sr.columns = f.columns;
-        sr.boundary = f.rows;
-        records.push_back(sr);
+        if (grid) grid->add(rec, f.probability);
+        records.push_back({i, f.scan, f.columns, f.rows, {}, 0});
         if (o.pictures_every > 0 && (i - first) % o.pictures_every == 0)
             io::write_image_atomic(o.out / "ip" / io::frame_file_name(i, ".png"),
                                    io::probability_picture(bgr, f.probability));
@@ -148,7 +95,7 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     progress.finish();
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
     io::write_file_atomic(o.out / "retraining.jsonl", log);
-    nlohmann::json m = confusion_json(output);
+    nlohmann::json m = confusion_json(scores.output);
     m["confusion_labels"] = {"traversable", "obstacle"};
     m["labels"] = labels;
     m["frames"] = last - first;
@@ -156,14 +103,12 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     m["scored_frames"] = scored;
     m["trainings"] = retrainings;
     m["ms_per_camera_frame"] = camera_frames ? ms_total / camera_frames : 0.0;
-    m["classifiers"] = {{"colour", confusion_json(colour)},
-                        {"texture", confusion_json(texture)},
-                        {"mean", confusion_json(mean)},
-                        {"combined", confusion_json(combined)}};
+    m["classifiers"] = classifiers_json(scores);
+    if (grid) m["grid"] = grid->write(o.out);
     io::write_file_atomic(o.out / "metrics.json", m.dump(2) + "\n");
     std::cout << "selfsup: " << last - first << " frames (" << camera_frames << " from the camera, "
-              << retrainings << " trainings), pixel accuracy " << output.accuracy() << " -> "
-              << o.out.string() << "\n";
+              << retrainings << " trainings), pixel accuracy " << scores.output.accuracy()
+              << " -> " << o.out.string() << "\n";
 }
 
 }  // namespace
@@ -177,10 +122,10 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder")->required();
     cmd->add_option("--out", o->out, "output folder")->required();
     cmd->add_option("--labels", o->labels,
-                    "training labels: sweep (sweeps/NNNNNN.ply), depth, mask, or auto (sweep "
-                    "when the dataset has sweeps/, else depth)")
+                    "training labels: sweep (sweeps/NNNNNN.ply), depth, mask, truth (the mask, "
+                    "else the truth CSV), or auto (sweep when the dataset has sweeps/, else depth)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"auto", "sweep", "depth", "mask"}));
+        ->check(CLI::IsMember({"auto", "sweep", "depth", "mask", "truth"}));
     cmd->add_option("--frames", o->frames, "frames A:B (default: all)");
     cmd->add_option("--pictures-every", o->pictures_every,
                     "write ip/<frame>.png for every n-th frame (0 = none)")
@@ -196,7 +141,16 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global) {
         ->check(CLI::Range(10, 100000));
     cmd->add_flag("--no-retrain", o->no_retrain,
                   "train once, from the first frame with usable labels (no retraining trigger)");
-    cmd->callback([o, &global] { run_selfsup(*o, global.quiet); });
+    cmd->add_flag("--grid", o->grid,
+                  "also the bird's-eye occupancy grid of every frame's I_p at its pose "
+                  "(grid.yaml/.pgm) and an A* plan ahead from the last frame (grid_plan.png)");
+    cmd->add_option("--world", o->world,
+                    "with --grid: the simulated world the dataset was rendered from (name or "
+                    "file), to score each local grid against it where the camera sees");
+    cmd->callback([o, &global] {
+        if (!o->world.empty() && !o->grid) throw UsageError("--world needs --grid");
+        run_selfsup(*o, global.quiet);
+    });
 }
 
 }  // namespace monoscan::cli

@@ -8,6 +8,8 @@
 #include "io/frame_labels.hpp"
 #include "jobs.hpp"
 #include "scan_dispatch.hpp"
+#include "selfsup_jobs.hpp"
+#include "train_knn_options.hpp"
 #include "train_autoencoder.hpp"
 
 namespace monoscan::cli {
@@ -17,7 +19,7 @@ using pipeline::PixelLaserModel;
 TrainReport run_train(const TrainOptions& o, bool quiet) {
     if (o.method != "knn")
         throw UsageError("--method '" + o.method +
-                         "' is not available (available: knn, gp, autoencoder)");
+                         "' is not available (available: knn, gp, autoencoder, selfsup)");
     const io::Dataset dataset = io::read_dataset(o.dataset);
     const auto [first, last] =
         io::parse_frame_range(o.frames, static_cast<int>(dataset.frames.size()));
@@ -78,7 +80,8 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--method", o->method,
                     "knn (PixelLaser's kNN ratio), gp (a Gaussian-process range function "
                     "from image columns, Plagemann et al.; docs/gp.md) or autoencoder (Zeltner's "
-                    "unsupervised terrain features; --out is then a folder)")
+                    "unsupervised terrain features; --out is then a folder) or selfsup (Maier et al.'s "
+                    "colour + texture classifiers from range-sensor labels; docs/selfsup.md)")
         ->capture_default_str();
     auto gp = std::make_shared<TrainGpFlags>();
     add_train_gp_options(cmd, *gp);
@@ -129,48 +132,18 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "brightness) or grey (the paper's intensity edge)")
         ->capture_default_str()
         ->check(CLI::IsMember({"colour", "grey"}));
-    cmd->add_option("--thin-contrast", o->thin_contrast,
-                    "a patch is also an obstacle when a vertical bar at most 8 px wide runs "
-                    "through its middle column, every column of it at least this many grey "
-                    "levels above or below the 3 columns on each side (a chair leg too thin to "
-                    "change the patch's features; 0 = off, as the paper)")
-        ->capture_default_str()
-        ->check(at_least(0));
-    cmd->add_option("--side-contrast", o->side_contrast,
-                    "a patch called obstacle still counts as floor when its strongest vertical "
-                    "edge (at least this many levels per pixel of colour contrast) lies more "
-                    "than 2 px beside its middle column and the patch moved to the middle "
-                    "column's side of the nearest such edge on that side is clearly floor, "
-                    "scoring at least twice the threshold (a beam passing beside a leg or a "
-                    "box; 0 = off, as the paper)")
-        ->capture_default_str()
-        ->check(at_least(0));
-    cmd->add_flag("--beam-edges,!--no-beam-edges", o->beam_edges,
-                  "a patch called floor counts as obstacle when a vertical edge strong enough to "
-                  "snap to crosses it within a quarter patch of its middle column and the patch "
-                  "moved to the middle column's side of that edge is obstacle (a beam passing "
-                  "just inside a leg or a box; off by default, as the paper)");
-    cmd->add_flag("--grow-references,!--no-grow-references", o->grow_references,
-                  "the floor patches that the coarse grid's columns passed (two steps or more "
-                  "below where each stopped) join the frame's floor references, and those "
-                  "columns search on from where they stopped (the floor far from the robot, "
-                  "in a shadow; rays only get longer; at most half the training floor samples' "
-                  "count join; off by default, as the paper)");
-    cmd->add_option("--floor-rows", o->floor_rows,
-                    "the patches of this many patch rows at the bottom of each scanned frame "
-                    "join the floor samples for that frame (the floor in front of the robot, in "
-                    "this frame's light; a confident obstacle there is left out, and at most a "
-                    "tenth of the training floor samples' count join; 0 = off, as the paper)")
-        ->capture_default_str()
-        ->check(in_range(0, segment::ColumnSearchConfig::kMaxReferenceRows));
+    add_train_search_options(cmd, *o);  // train_knn_options.cpp
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
     auto ae = std::make_shared<AutoencoderTrainOptions>();
     add_autoencoder_train_options(cmd, *ae);
-    cmd->callback([o, gp, ae, &global, cmd] {
+    auto ss = std::make_shared<SelfSupTrainFlags>();
+    add_train_selfsup_options(cmd, *ss);
+    cmd->callback([o, gp, ae, ss, &global, cmd] {
         if (o->method == "autoencoder") {
             std::cout << run_train_autoencoder(*o, *ae, global.quiet) << "\n";
             return;
         }
+        if (train_selfsup(*cmd, *o, *ss, global.quiet)) return;           // selfsup_jobs.cpp
         if (train_by_other_method(*cmd, *o, *gp, global.quiet)) return;  // scan_dispatch.cpp
         TrainOptions t = *o;
         if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";

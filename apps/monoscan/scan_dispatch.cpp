@@ -12,7 +12,9 @@
 #include "flood_jobs.hpp"
 #include "gp_jobs.hpp"
 #include "io/dataset.hpp"
+#include "io/selfsup_model.hpp"
 #include "io/staged_folder.hpp"
+#include "selfsup_jobs.hpp"
 
 namespace monoscan::cli {
 
@@ -83,7 +85,10 @@ bool scan_by_other_method(const CLI::App& cmd, const ScanOptions& o, const ScanM
     if (flood && !o.model.empty())
         throw UsageError("--method flood needs no --model (it is training-free)");
     if (!flood && o.model.empty()) throw UsageError("--model is required (or --method flood)");
-    if (!flood && !is_gp_model_file(o.model)) return false;
+    const bool selfsup = !flood && io::is_selfsup_model_file(o.model);
+    if (!flood && !selfsup && !is_gp_model_file(o.model)) return false;
+    if (selfsup && (o.pictures || !o.rosbag_out.empty()))
+        throw UsageError("--pictures, --rosbag: not available for selfsup models");
     if (!flood && o.pictures) throw UsageError("--pictures: not available for GP models");
     io::StagedFolder staged(o.out);  // as `scan`: every output moved into place together
     if (flood) {
@@ -95,6 +100,9 @@ bool scan_by_other_method(const CLI::App& cmd, const ScanOptions& o, const ScanM
         f.pictures = o.pictures;
         if (f.pictures) std::filesystem::create_directories(f.out / "pictures");
         run_flood(f, quiet);
+    } else if (selfsup) {  // Maier et al.: I_p -> boundary -> scan (selfsup_jobs.cpp)
+        const int beams = cmd.count("--columns") ? parse_columns(o.columns) : 0;
+        run_selfsup_scan(o.model, o.dataset, o.frames, beams, staged.path(), quiet);
     } else {
         GpScanOptions g;
         g.model = o.model;

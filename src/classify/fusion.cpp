@@ -48,6 +48,34 @@ FusedTrainReport FusedClassifier::train(const cv::Mat& bgr, const Mask& labels) 
     return report;
 }
 
+FusedModelParts FusedClassifier::parts() const {
+    if (!trained()) throw std::invalid_argument("fused classifier: not trained");
+    return {colour_.table().clone(), texture_.parts(), compat_};
+}
+
+void FusedClassifier::restore(const FusedModelParts& parts) {
+    for (const auto& dir : parts.compatibility.r)
+        for (const auto& row : dir)
+            for (const double v : row)
+                if (!std::isfinite(v))
+                    throw std::invalid_argument("compatibility: a non-finite coefficient");
+    for (const double v : parts.compatibility.prior)
+        if (!(v >= 0.0 && v <= 1.0))
+            throw std::invalid_argument("compatibility: prior must be in [0, 1]");
+    if (!parts.colour_table.empty() && parts.colour_table.type() == CV_32FC1)
+        for (int r = 0; r < parts.colour_table.rows; ++r)
+            for (int c = 0; c < parts.colour_table.cols; ++c) {
+                const float v = parts.colour_table.at<float>(r, c);
+                if (!(v >= 0.0f && v <= 1.0f))
+                    throw std::invalid_argument("colour table: a value outside [0, 1]");
+            }
+    ColourClassifier colour(cfg_.colour);
+    colour.set_table(parts.colour_table);
+    texture_.restore(parts.texture);
+    colour_ = colour;
+    compat_ = parts.compatibility;
+}
+
 void FusedClassifier::classify_all(const cv::Mat& bgr, FusedOutput& out) {
     if (!trained()) throw std::invalid_argument("fused classifier: not trained");
     if (bgr.type() != CV_8UC3)

@@ -47,6 +47,13 @@ struct FusedOutput {
     int relaxation_iterations = 0;
 };
 
+/// A trained fused model as plain numbers (model files, io/selfsup_model).
+struct FusedModelParts {
+    cv::Mat colour_table;  ///< ColourClassifier::table()
+    TextureModelParts texture;
+    Compatibility compatibility;
+};
+
 class FusedClassifier : public PixelClassifier {
   public:
     explicit FusedClassifier(FusedConfig cfg = {});
@@ -57,6 +64,12 @@ class FusedClassifier : public PixelClassifier {
     void classify(const cv::Mat& bgr, cv::Mat& probability) override;
     void classify_all(const cv::Mat& bgr, FusedOutput& out);
     const Compatibility& compatibility() const { return compat_; }
+    const FusedConfig& config() const { return cfg_; }
+    /// The trained model's numbers (throws std::invalid_argument when not trained).
+    FusedModelParts parts() const;
+    /// Replaces the model (throws std::invalid_argument naming what is inconsistent: the
+    /// table's size, the texture model, a non-finite compatibility).
+    void restore(const FusedModelParts& parts);
 
   private:
     FusedConfig cfg_;

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <libsvm/svm.h>
@@ -184,6 +187,15 @@ TextureTrainReport TextureClassifier::train(const cv::Mat& bgr, const Mask& labe
     mean_ = mean;
     scale_ = scale;
     grid_ = grid;
+    make_dense();
+    report.cv_accuracy = best_acc;
+    report.support_vectors = model_->l;
+    report.status = {true, ""};
+    return report;
+}
+
+void TextureClassifier::make_dense() {
+    const int d = features::kDctFeatureCount;
     int class_labels[2];
     svm_get_labels(model_, class_labels);
     trav_index_ = class_labels[0] == 1 ? 0 : 1;
@@ -196,14 +208,121 @@ TextureTrainReport TextureClassifier::train(const cv::Mat& bgr, const Mask& labe
             sv_t_.at<float>(n->index - 1, i) = static_cast<float>(n->value);
         coef_.at<float>(0, i) = static_cast<float>(model_->sv_coef[0][i]);
     }
-    gamma_ = param.gamma;
+    gamma_ = model_->param.gamma;
     rho_ = model_->rho[0];
     prob_a_ = model_->probA[0];
     prob_b_ = model_->probB[0];
-    report.cv_accuracy = best_acc;
-    report.support_vectors = model_->l;
-    report.status = {true, ""};
-    return report;
+}
+
+TextureModelParts TextureClassifier::parts() const {
+    if (!trained()) throw std::invalid_argument("texture classifier: not trained");
+    TextureModelParts p;
+    p.grid = grid_;
+    p.mean = mean_;
+    p.scale = scale_;
+    p.c = model_->param.C;
+    p.gamma = model_->param.gamma;
+    p.rho = model_->rho[0];
+    p.prob_a = model_->probA[0];
+    p.prob_b = model_->probB[0];
+    p.labels = {model_->label[0], model_->label[1]};
+    p.class_sv = {model_->nSV[0], model_->nSV[1]};
+    const int d = features::kDctFeatureCount;
+    for (int i = 0; i < model_->l; ++i) {
+        std::vector<double> sv(static_cast<std::size_t>(d), 0.0);
+        for (const svm_node* n = model_->SV[i]; n->index != -1; ++n)
+            sv[static_cast<std::size_t>(n->index - 1)] = n->value;
+        p.support_vectors.push_back(std::move(sv));
+        p.coef.push_back(model_->sv_coef[0][i]);
+    }
+    return p;
+}
+
+namespace {
+template <class T>
+T* c_array(std::size_t n) {  // libsvm frees its model's arrays with free()
+    T* a = static_cast<T*>(std::calloc(n, sizeof(T)));
+    if (!a) throw std::bad_alloc();
+    return a;
+}
+bool all_finite(const std::vector<float>& v) {
+    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+}
+}  // namespace
+
+void TextureClassifier::restore(const TextureModelParts& p) {
+    const auto d = static_cast<std::size_t>(features::kDctFeatureCount);
+    const std::size_t l = p.support_vectors.size();
+    if (p.mean.size() != d || p.scale.size() != d)
+        throw std::invalid_argument("texture model: standardisation must have " +
+                                    std::to_string(d) + " entries");
+    if (!all_finite(p.mean) || !all_finite(p.scale))
+        throw std::invalid_argument("texture model: standardisation is not finite");
+    if (l == 0 || p.coef.size() != l)
+        throw std::invalid_argument("texture model: no support vectors, or coef differs in size");
+    if (p.class_sv[0] < 0 || p.class_sv[1] < 0 ||
+        static_cast<std::size_t>(p.class_sv[0] + p.class_sv[1]) != l)
+        throw std::invalid_argument("texture model: class_sv does not sum to the support vectors");
+    if (!((p.labels[0] == 0 && p.labels[1] == 1) || (p.labels[0] == 1 && p.labels[1] == 0)))
+        throw std::invalid_argument("texture model: labels must be 0 and 1");
+    for (const double v : {p.c, p.gamma, p.rho, p.prob_a, p.prob_b})
+        if (!std::isfinite(v)) throw std::invalid_argument("texture model: a non-finite number");
+    if (!(p.gamma > 0)) throw std::invalid_argument("texture model: gamma must be > 0");
+    if (p.grid.stride_px != cfg_.stride_px || p.grid.patch_px != features::kDctPatchSize)
+        throw std::invalid_argument("texture model: the patch grid differs from the settings");
+    const PatchGrid grid =
+        PatchGrid::over(p.grid.width, p.grid.height, features::kDctPatchSize, cfg_.stride_px);
+    if (grid.nx != p.grid.nx || grid.ny != p.grid.ny)
+        throw std::invalid_argument("texture model: the patch grid does not fit the image size");
+    auto nodes = std::shared_ptr<svm_node[]>(new svm_node[l * kNodes]);
+    for (std::size_t i = 0; i < l; ++i) {
+        if (p.support_vectors[i].size() != d)
+            throw std::invalid_argument("texture model: support vector " + std::to_string(i) +
+                                        " does not have " + std::to_string(d) + " values");
+        svm_node* row = nodes.get() + i * kNodes;
+        for (std::size_t k = 0; k < d; ++k) {
+            if (!std::isfinite(p.support_vectors[i][k]) || !std::isfinite(p.coef[i]))
+                throw std::invalid_argument("texture model: support vector " + std::to_string(i) +
+                                            " is not finite");
+            row[k].index = static_cast<int>(k) + 1;
+            row[k].value = p.support_vectors[i][k];
+        }
+        row[d].index = -1;
+    }
+    // The model libsvm's svm_train would have made (free_sv = 0: the nodes are ours).
+    auto* m = c_array<svm_model>(1);
+    m->param.svm_type = C_SVC;
+    m->param.kernel_type = RBF;
+    m->param.gamma = p.gamma;
+    m->param.C = p.c;
+    m->param.probability = 1;
+    m->nr_class = 2;
+    m->l = static_cast<int>(l);
+    m->SV = c_array<svm_node*>(l);
+    for (std::size_t i = 0; i < l; ++i) m->SV[i] = nodes.get() + i * kNodes;
+    m->sv_coef = c_array<double*>(1);
+    m->sv_coef[0] = c_array<double>(l);
+    std::copy(p.coef.begin(), p.coef.end(), m->sv_coef[0]);
+    m->rho = c_array<double>(1);
+    m->rho[0] = p.rho;
+    m->probA = c_array<double>(1);
+    m->probA[0] = p.prob_a;
+    m->probB = c_array<double>(1);
+    m->probB[0] = p.prob_b;
+    m->label = c_array<int>(2);
+    m->nSV = c_array<int>(2);
+    for (int k = 0; k < 2; ++k) {
+        m->label[k] = p.labels[static_cast<std::size_t>(k)];
+        m->nSV[k] = p.class_sv[static_cast<std::size_t>(k)];
+    }
+    m->free_sv = 0;
+    if (model_) svm_free_and_destroy_model(&model_);
+    model_ = m;
+    nodes_ = nodes;
+    mean_ = p.mean;
+    scale_ = p.scale;
+    grid_ = p.grid;
+    make_dense();
 }
 
 cv::Mat TextureClassifier::patch_probabilities(const cv::Mat& hue) const {

@@ -8,6 +8,7 @@
 // The features are standardised (zero mean, unit variance on the training patches) before the
 // SVM, as libsvm's guide asks for an RBF kernel: the DCT variances span orders of magnitude.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,20 @@ struct TextureTrainReport {
     int support_vectors = 0;
 };
 
+/// A trained texture model as plain numbers (model files, io/selfsup_model): the patch grid,
+/// the standardisation and libsvm's binary RBF model (support vectors ordered by class, as
+/// libsvm keeps them).
+struct TextureModelParts {
+    PatchGrid grid;
+    std::vector<float> mean, scale;  ///< per feature (kDctFeatureCount)
+    double c = 0.0, gamma = 0.0;     ///< the SVM's C (for the record) and RBF gamma
+    double rho = 0.0, prob_a = 0.0, prob_b = 0.0;  ///< decision offset, Platt's sigmoid
+    std::array<int, 2> labels{};                    ///< libsvm's class order (1 = traversable)
+    std::array<int, 2> class_sv{};                  ///< support vectors per class, in that order
+    std::vector<std::vector<double>> support_vectors;  ///< standardised features, each
+    std::vector<double> coef;                          ///< one per support vector
+};
+
 class TextureClassifier : public PixelClassifier {
   public:
     explicit TextureClassifier(TextureConfig cfg = {});
@@ -64,8 +79,14 @@ class TextureClassifier : public PixelClassifier {
     double libsvm_probability(const features::DctFeatures& f) const;
     const PatchGrid& grid() const { return grid_; }
     const TextureConfig& config() const { return cfg_; }
+    /// The trained model's numbers (throws std::invalid_argument when not trained).
+    TextureModelParts parts() const;
+    /// Replaces the model with `parts` (a libsvm model rebuilt in memory). Throws
+    /// std::invalid_argument naming what is inconsistent (sizes, labels, a non-finite number).
+    void restore(const TextureModelParts& parts);
 
   private:
+    void make_dense();  ///< sv_t_, coef_, ... from model_
     TextureConfig cfg_;
     PatchGrid grid_;
     std::vector<float> mean_, scale_;  ///< standardisation of the features

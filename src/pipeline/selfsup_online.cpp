@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "segment/mask_boundary.hpp"
+#include "pipeline/selfsup_scanner.hpp"
 
 namespace monoscan::pipeline {
 
@@ -98,30 +98,10 @@ SelfSupFrame SelfSupRunner::step(int frame, const cv::Mat& bgr, double stamp,
 }
 
 void SelfSupRunner::to_scan(SelfSupFrame& f, double stamp) const {
-    const std::vector<float> rows = segment::boundary_from_probability(f.probability, 0.5f);
-    segment::Boundary b;
-    b.columns = layout_.columns;
-    for (const int c : b.columns) b.rows.push_back(rows[static_cast<std::size_t>(c)]);
-    b.raw_rows = b.rows;
-    f.scan = scan::boundary_to_scan(b, layout_, camera_, cfg_.scan, stamp);
-    // A column whose first non-floor pixel is unknown has no boundary, but nothing says it is
-    // free either: its beam is invalid (NaN), never +inf.
-    for (std::size_t i = 0; i < b.columns.size(); ++i) {
-        if (!std::isnan(b.rows[i])) continue;
-        const int c = b.columns[i];
-        for (int v = f.probability.rows - 1; v >= 0; --v) {
-            const float p = f.probability.at<float>(v, c);
-            if (std::isnan(p)) {
-                f.scan.ranges[i] = std::numeric_limits<float>::quiet_NaN();
-                if (!f.scan.sigmas.empty())
-                    f.scan.sigmas[i] = std::numeric_limits<float>::quiet_NaN();
-                break;
-            }
-            if (p < 0.5f) break;
-        }
-    }
-    f.columns = b.columns;
-    f.rows = b.rows;
+    SelfSupScan s = scan_from_probability(f.probability, layout_, camera_, cfg_.scan, stamp);
+    f.scan = std::move(s.scan);
+    f.columns = std::move(s.columns);
+    f.rows = std::move(s.rows);
 }
 
 }  // namespace monoscan::pipeline
