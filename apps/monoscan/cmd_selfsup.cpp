@@ -107,8 +107,8 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     if (grid) m["grid"] = grid->write(o.out);
     io::write_file_atomic(o.out / "metrics.json", m.dump(2) + "\n");
     std::cout << "selfsup: " << last - first << " frames (" << camera_frames << " from the camera, "
-              << retrainings << " trainings), pixel accuracy " << scores.output.accuracy()
-              << " -> " << o.out.string() << "\n";
+              << retrainings << " trainings), pixel accuracy " << scores.output.accuracy() << " -> "
+              << o.out.string() << "\n";
 }
 
 }  // namespace

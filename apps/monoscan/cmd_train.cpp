@@ -9,8 +9,8 @@
 #include "jobs.hpp"
 #include "scan_dispatch.hpp"
 #include "selfsup_jobs.hpp"
-#include "train_knn_options.hpp"
 #include "train_autoencoder.hpp"
+#include "train_knn_options.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
@@ -77,11 +77,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--dataset", o->dataset, "dataset folder (frames with masks or truth)")
         ->required();
     cmd->add_option("--frames", o->frames, "frames A:B to train on (default: all)");
-    cmd->add_option("--method", o->method,
-                    "knn (PixelLaser's kNN ratio), gp (a Gaussian-process range function "
-                    "from image columns, Plagemann et al.; docs/gp.md) or autoencoder (Zeltner's "
-                    "unsupervised terrain features; --out is then a folder) or selfsup (Maier et al.'s "
-                    "colour + texture classifiers from range-sensor labels; docs/selfsup.md)")
+    cmd->add_option(
+           "--method", o->method,
+           "knn (PixelLaser's kNN ratio), gp (a Gaussian-process range function "
+           "from image columns, Plagemann et al.; docs/gp.md) or autoencoder (Zeltner's "
+           "unsupervised terrain features; --out is then a folder) or selfsup (Maier et al.'s "
+           "colour + texture classifiers from range-sensor labels; docs/selfsup.md)")
         ->capture_default_str();
     auto gp = std::make_shared<TrainGpFlags>();
     add_train_gp_options(cmd, *gp);
@@ -143,7 +144,7 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
             std::cout << run_train_autoencoder(*o, *ae, global.quiet) << "\n";
             return;
         }
-        if (train_selfsup(*cmd, *o, *ss, global.quiet)) return;           // selfsup_jobs.cpp
+        if (train_selfsup(*cmd, *o, *ss, global.quiet)) return;          // selfsup_jobs.cpp
         if (train_by_other_method(*cmd, *o, *gp, global.quiet)) return;  // scan_dispatch.cpp
         TrainOptions t = *o;
         if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";

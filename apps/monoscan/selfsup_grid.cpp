@@ -65,7 +65,9 @@ nlohmann::json SelfSupGridOutput::write(const std::filesystem::path& out) const 
                  {"length_m", plan.result.length_m},
                  {"goal", {plan.goal_m.x(), plan.goal_m.y()}}};
     if (scene_) {
-        const auto or_null = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+        const auto or_null = [](double v) {
+            return std::isnan(v) ? nlohmann::json() : nlohmann::json(v);
+        };
         j["agreement"] = {{"free_seen_cells", agreement_.free_seen},
                           {"free_called_free", or_null(agreement_.free_rate())},
                           {"called_obstacle_cells", agreement_.called_obstacle},

@@ -102,12 +102,11 @@ nlohmann::json classifiers_json(const pipeline::SelfSupPixelScores& s) {
 }
 
 nlohmann::json training_event_json(int frame, const pipeline::SelfSupFrame& f) {
-    nlohmann::json j{
-        {"frame", frame},
-        {"event", f.event},
-        {"model_updated", f.model_updated},
-        {"correlation",
-         std::isnan(f.correlation) ? nlohmann::json() : nlohmann::json(f.correlation)}};
+    nlohmann::json j{{"frame", frame},
+                     {"event", f.event},
+                     {"model_updated", f.model_updated},
+                     {"correlation", std::isnan(f.correlation) ? nlohmann::json()
+                                                               : nlohmann::json(f.correlation)}};
     if (f.train) {
         j["training_error"] = f.train->training_error;
         j["learnable"] = f.train->learnable;
@@ -122,7 +121,7 @@ nlohmann::json training_event_json(int frame, const pipeline::SelfSupFrame& f) {
 }
 
 bool train_selfsup(const CLI::App& cmd, const TrainOptions& o, const SelfSupTrainFlags& flags,
-                   bool quiet) {
+                   bool /*quiet: training shows no progress bar*/) {
     if (o.method != "selfsup") {
         if (cmd.count("--labels") || cmd.count("--classifier"))
             throw UsageError("--labels and --classifier need --method selfsup");
@@ -194,8 +193,7 @@ pipeline::SelfSupScanner make_selfsup_scanner(const fs::path& model_path, const 
     sc.range_min_m = ds.info.range_min_m;
     sc.range_max_m = ds.info.range_max_m;
     try {
-        return pipeline::SelfSupScanner(m.parts, m.config, m.classifier, ds.info.camera, sc,
-                                        beams);
+        return pipeline::SelfSupScanner(m.parts, m.config, m.classifier, ds.info.camera, sc, beams);
     } catch (const std::invalid_argument& e) {
         throw Error(model_path.string(), 0, e.what());
     }
@@ -212,8 +210,8 @@ void run_selfsup_scan(const fs::path& model, const fs::path& dataset, const std:
     io::Progress progress("scan", static_cast<std::size_t>(last - first), quiet);
     for (int i = first; i < last; ++i) {
         const io::FrameRecord& rec = ds.frames[static_cast<std::size_t>(i)];
-        const cv::Mat bgr =
-            io::read_color_image(ds.resolve(rec.image), ds.info.camera.width, ds.info.camera.height);
+        const cv::Mat bgr = io::read_color_image(ds.resolve(rec.image), ds.info.camera.width,
+                                                 ds.info.camera.height);
         pipeline::SelfSupScanner::Result r = scanner.scan(bgr, rec.stamp);
         io::ScanRecord sr;
         sr.frame = i;
@@ -239,10 +237,9 @@ nlohmann::json selfsup_pixel_metrics(const fs::path& model, const io::Dataset& d
         if (rec.mask.empty()) continue;
         const CameraModel& cam = ds.info.camera;
         const Mask truth = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
-        scores.add(
-            scanner.scan(io::read_color_image(ds.resolve(rec.image), cam.width, cam.height),
-                         rec.stamp),
-            truth);
+        scores.add(scanner.scan(io::read_color_image(ds.resolve(rec.image), cam.width, cam.height),
+                                rec.stamp),
+                   truth);
         ++scored;
     }
     progress.finish();

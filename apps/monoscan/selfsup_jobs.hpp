@@ -22,7 +22,7 @@ namespace monoscan::cli {
 
 /// `train`'s options that only `--method selfsup` takes.
 struct SelfSupTrainFlags {
-    std::string labels = "auto";      ///< sweep, depth, mask, truth or auto
+    std::string labels = "auto";       ///< sweep, depth, mask, truth or auto
     std::string classifier = "fused";  ///< colour, texture or fused: which picture is I_p
 };
 void add_train_selfsup_options(CLI::App* cmd, SelfSupTrainFlags& flags);

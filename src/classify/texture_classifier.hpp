@@ -51,11 +51,11 @@ struct TextureTrainReport {
 /// libsvm keeps them).
 struct TextureModelParts {
     PatchGrid grid;
-    std::vector<float> mean, scale;  ///< per feature (kDctFeatureCount)
-    double c = 0.0, gamma = 0.0;     ///< the SVM's C (for the record) and RBF gamma
+    std::vector<float> mean, scale;                ///< per feature (kDctFeatureCount)
+    double c = 0.0, gamma = 0.0;                   ///< the SVM's C (for the record) and RBF gamma
     double rho = 0.0, prob_a = 0.0, prob_b = 0.0;  ///< decision offset, Platt's sigmoid
-    std::array<int, 2> labels{};                    ///< libsvm's class order (1 = traversable)
-    std::array<int, 2> class_sv{};                  ///< support vectors per class, in that order
+    std::array<int, 2> labels{};                   ///< libsvm's class order (1 = traversable)
+    std::array<int, 2> class_sv{};                 ///< support vectors per class, in that order
     std::vector<std::vector<double>> support_vectors;  ///< standardised features, each
     std::vector<double> coef;                          ///< one per support vector
 };

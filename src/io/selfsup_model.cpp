@@ -103,9 +103,7 @@ class Reader {
     std::string file_;
 };
 
-std::vector<float> to_floats(const std::vector<double>& v) {
-    return {v.begin(), v.end()};
-}
+std::vector<float> to_floats(const std::vector<double>& v) { return {v.begin(), v.end()}; }
 
 }  // namespace
 
@@ -226,8 +224,8 @@ SelfSupModel read_selfsup_model(const std::filesystem::path& path) {
     // Colour: the look-up table.
     const ojson& table = rd.at(rd.at(j, "colour", "colour"), "table", "colour.table");
     if (!table.is_array() || static_cast<int>(table.size()) != c.colour.hue_bins)
-        rd.fail("colour.table", "must have hue_bins (" + std::to_string(c.colour.hue_bins) +
-                                    ") rows");
+        rd.fail("colour.table",
+                "must have hue_bins (" + std::to_string(c.colour.hue_bins) + ") rows");
     m.parts.colour_table.create(c.colour.hue_bins, c.colour.sat_bins, CV_32F);
     for (int r = 0; r < c.colour.hue_bins; ++r) {
         const std::string field = "colour.table[" + std::to_string(r) + "]";
@@ -267,7 +265,8 @@ SelfSupModel read_selfsup_model(const std::filesystem::path& path) {
     if (labels.size() != 2) rd.fail("texture.svm.labels", "must have 2 entries");
     if (class_sv.size() != 2) rd.fail("texture.svm.class_sv", "must have 2 entries");
     for (int k = 0; k < 2; ++k) {
-        t.labels[static_cast<std::size_t>(k)] = static_cast<int>(labels[static_cast<std::size_t>(k)]);
+        t.labels[static_cast<std::size_t>(k)] =
+            static_cast<int>(labels[static_cast<std::size_t>(k)]);
         t.class_sv[static_cast<std::size_t>(k)] =
             static_cast<int>(class_sv[static_cast<std::size_t>(k)]);
     }

@@ -10,9 +10,12 @@ namespace monoscan::pipeline {
 
 const char* to_string(SelfSupOutput output) {
     switch (output) {
-        case SelfSupOutput::kColour: return "colour";
-        case SelfSupOutput::kTexture: return "texture";
-        case SelfSupOutput::kFused: break;
+        case SelfSupOutput::kColour:
+            return "colour";
+        case SelfSupOutput::kTexture:
+            return "texture";
+        case SelfSupOutput::kFused:
+            break;
     }
     return "fused";
 }
