@@ -32,6 +32,7 @@ struct SelfSupOptions {
     fs::path dataset, out;
     std::string labels = "auto", frames, world;
     int pictures_every = 1;
+    double grid_range_m = 4.0;
     int relax_iterations = 100, max_patches = 300;
     bool no_retrain = false, grid = false;
 };
@@ -50,7 +51,7 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     pipeline::SelfSupRunner runner(cfg, cam);
     const pipeline::LabelSource source = make_label_source(ds, labels);  // the range sensor
     std::optional<SelfSupGridOutput> grid;
-    if (o.grid) grid.emplace(ds, o.world);
+    if (o.grid) grid.emplace(ds, o.world, o.grid_range_m);
 
     std::vector<io::ScanRecord> records;
     std::string log;
@@ -144,6 +145,10 @@ void register_selfsup(CLI::App& app, const GlobalOptions& global) {
     cmd->add_flag("--grid", o->grid,
                   "also the bird's-eye occupancy grid of every frame's I_p at its pose "
                   "(grid.yaml/.pgm) and an A* plan ahead from the last frame (grid_plan.png)");
+    cmd->add_option("--grid-range", o->grid_range_m,
+                    "with --grid: how far ahead of the robot the local grid reaches, metres")
+        ->capture_default_str()
+        ->check(CLI::Range(0.5, 50.0));
     cmd->add_option("--world", o->world,
                     "with --grid: the simulated world the dataset was rendered from (name or "
                     "file), to score each local grid against it where the camera sees");

@@ -15,9 +15,18 @@
 
 namespace monoscan::cli {
 
-SelfSupGridOutput::SelfSupGridOutput(const io::Dataset& dataset, const std::string& world)
+namespace {
+pipeline::BirdsEyeGridConfig view_to(double range_m) {
+    pipeline::BirdsEyeGridConfig c;
+    c.x_max_m = range_m;
+    return c;
+}
+}  // namespace
+
+SelfSupGridOutput::SelfSupGridOutput(const io::Dataset& dataset, const std::string& world,
+                                     double range_m)
     : camera_(dataset.info.camera),
-      birdseye_(dataset.info.camera),
+      birdseye_(dataset.info.camera, view_to(range_m)),
       grid_(mapping::make_occupancy_grid(mapping_)) {
     if (!world.empty()) scene_ = std::make_unique<sim::Scene>(io::load_world(world));
 }

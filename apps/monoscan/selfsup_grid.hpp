@@ -27,8 +27,9 @@ namespace monoscan::cli {
 
 class SelfSupGridOutput {
   public:
-    /// `world`: a world name or file for the agreement ("" = none). Throws monoscan::Error.
-    SelfSupGridOutput(const io::Dataset& dataset, const std::string& world);
+    /// `world`: a world name or file for the agreement ("" = none); `range_m`: the local
+    /// grid's far edge ahead of the robot. Throws monoscan::Error.
+    SelfSupGridOutput(const io::Dataset& dataset, const std::string& world, double range_m);
     ~SelfSupGridOutput();
     /// One frame's I_p at the frame's true pose (else its odometry; skipped without either).
     void add(const io::FrameRecord& frame, const cv::Mat& probability);
