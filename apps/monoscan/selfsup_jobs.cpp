@@ -1,5 +1,6 @@
 #include "selfsup_jobs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>

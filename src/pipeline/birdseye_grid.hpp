@@ -81,8 +81,8 @@ GridAgreement local_grid_agreement(const LocalTraversability& local, const Pose2
 
 /// Plans on the occupancy grid as IV-E: the costmap from the Euclidean distance transform
 /// (cells nearer an obstacle than the robot radius blocked), then A* from the robot to the
-/// farthest traversable cell straight ahead within `lookahead_m`. Unknown cells are left
-/// traversable unless the config says otherwise (a local planner explores).
+/// farthest traversable cell straight ahead within `lookahead_m`. Unknown cells follow
+/// planning.unknown_is_obstacle (a local planner that explores sets it false).
 struct LocalPlan {
     planning::PlanResult result;
     Eigen::Vector2d start_m{0, 0}, goal_m{0, 0};
