@@ -14,6 +14,7 @@
 #include "camera/noise.hpp"
 #include "classify/roc_auc.hpp"
 #include "pipeline/illumination.hpp"
+#include "segment/raw_rays.hpp"
 
 namespace monoscan::pipeline {
 

@@ -1,5 +1,6 @@
 monoscan_add_module(segment
-  SOURCES mask_boundary.cpp column_search.cpp flood_fill_floor.cpp wall_segments.cpp
+  SOURCES mask_boundary.cpp column_search.cpp edge_snap.cpp column_sums.cpp thin_bars.cpp
+    side_edges.cpp floor_references.cpp raw_rays.cpp flood_fill_floor.cpp wall_segments.cpp
   PUBLIC_DEPS monoscan::classify monoscan::camera ${OpenCV_LIBS})
 # As in src/features: GCC's -O2 cost model leaves loops of unknown trip count scalar, such as the
 # running column sums (add_bytes); the -O3 model vectorises them, with the same integers.

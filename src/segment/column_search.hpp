@@ -20,23 +20,27 @@
 // Full resolution (many columns) uses coarse-to-fine: columns on a coarse grid are searched
 // from the bottom, the others only around the boundary interpolated from their coarse
 // neighbours (DESIGN.md "Where the time goes").
+//
+// One concept per file: the searcher (column_search.cpp), edge snapping (edge_snap.*), thin bars
+// (thin_bars.*, on column_sums.*), side and beam edges (side_edges.cpp), the frame's floor
+// references (floor_references.cpp), and the raw rows that calibrate the raw offset
+// (raw_rays.*).
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "classify/knn_classifier.hpp"
 #include "features/patch_features.hpp"
+#include "segment/boundary.hpp"
+#include "segment/column_sums.hpp"
+#include "segment/edge_snap.hpp"
+#include "segment/thin_bars.hpp"
 
 namespace monoscan::segment {
-
-/// What the edge snap measures. PixelLaser 3.2 snaps to the strongest *intensity* edge (grey);
-/// colour also sees the edges between surfaces of about the same brightness and different
-/// hue (a beige wall over a grey carpet), which a grey image does not show (docs/pixellaser.md).
-enum class SnapEdge { grey, colour };
-const char* snap_edge_name(SnapEdge edge);  ///< "grey", "colour"
-/// "grey" or "colour" -> SnapEdge; throws std::invalid_argument naming what is allowed.
-SnapEdge parse_snap_edge(const std::string& name);
 
 struct ColumnSearchConfig {
     int patch_size = 20;       ///< pixels, square patches (PixelLaser 2.1)
@@ -128,21 +132,6 @@ struct ColumnSearchConfig {
     static constexpr int kMaxThinWidthPx = 32;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
-
-/// The floor boundary per chosen column. rows[i] belongs to columns[i]: the image row of the
-/// first non-floor pixel (as in the truth CSV), NaN = no boundary found (floor reaches the
-/// top of the search region). raw_rows are the rows before edge snapping. edge_rows are where
-/// the snapped edges lie to a fraction of a row (see snap_to_edge), what ranges are taken from;
-/// rows[i] is then that edge's pixel row. Where no edge was snapped to, edge_rows[i] = rows[i];
-/// empty = rows (a boundary made elsewhere).
-struct Boundary {
-    std::vector<int> columns;
-    std::vector<float> rows;
-    std::vector<float> raw_rows;
-    std::vector<float> edge_rows;
-    std::size_t size() const { return columns.size(); }
-};
-
 /// Evenly spaced columns for a column count (0 = every column): column centres of `count`
 /// equal slices of the width, so patches centred on them stay inside the image.
 std::vector<int> evenly_spaced_columns(int width, int count);
@@ -151,68 +140,6 @@ std::vector<int> evenly_spaced_columns(int width, int count);
 /// patches the search classifies in that column (for preparing features on those only).
 int patch_left(int column, int width, int patch_size);
 std::vector<int> patch_lefts(const std::vector<int>& columns, int width, int patch_size);
-
-/// Contrast of a thin vertical bar through column x in rows [top, top + height) (rows clipped
-/// to the image): with m(c) the mean grey level of column c over those rows, the largest
-/// margin by which every column of a bar [a, a + w) containing x, w = 1..max_width, lies above
-/// (or below) every one of the 3 columns on each side of it. A step edge, a bar wider than
-/// max_width and a column beside a bar score 0; bars whose sides leave the image are skipped.
-/// `image` is CV_8UC1 (grey) or CV_8UC3 (BGR, grey by cv::COLOR_BGR2GRAY). Slow, obvious: a pass
-/// over the rows per call (the reference for ColumnGreySums).
-double thin_bar_contrast(const cv::Mat& image, int x, int top, int height, int max_width);
-
-/// Running sums of an 8-bit image's values down each column (every channel of every pixel:
-/// cols x channels values per row), from the bottom row up, so that the sum of a column over
-/// any rows is one difference. Rows are summed lazily, 32 at a time, as queries
-/// reach higher rows: a search that stays low in the frame pays only for the rows it reaches.
-class RunningColumnSums {
-  public:
-    /// The rows to be summed come from `rows` (CV_8UC1 or CV_8UC3, kept as a header: it must
-    /// stay alive and unchanged while the sums are used; std::invalid_argument otherwise).
-    void prepare(const cv::Mat& rows);
-    /// Sums of rows [row, height) of each value; `before_summing(first, top)` is called before
-    /// rows [first, top) are summed (to fill them in `rows`), when a query needs them.
-    template <typename BeforeSumming>
-    const std::int32_t* sums_from(int row, BeforeSumming&& before_summing);
-    const std::int32_t* sums_from(int row);  ///< when `rows` holds every row already
-
-  private:
-    cv::Mat rows_;
-    std::size_t values_ = 0;          // per row
-    int height_ = 0, top_ = 0;        // rows [top_, height_) are summed
-    std::vector<std::int32_t> sums_;  // (height + 1) x values_: rows [r, height) of each value
-};
-
-/// The grey image's running sums down each column, from the bottom row up, so that
-/// thin_bar_contrast takes one difference per column instead of a pass over the rows (what the
-/// search uses; same grey values, so the same contrasts as the free function). The rows are
-/// summed lazily, a chunk at a time, as queries reach higher rows: a search that stays low in
-/// the frame pays only for the rows it reaches.
-class ColumnGreySums {
-  public:
-    /// `image` is CV_8UC1 or CV_8UC3 (BGR; std::invalid_argument otherwise). It must stay alive
-    /// and unchanged while the sums are used.
-    void prepare(const cv::Mat& image);
-    /// The frame `extractor` was last prepared on, through its grey rows (converted once for
-    /// the Laws features and these sums alike).
-    void prepare(features::PatchFeatureExtractor& extractor);
-    double thin_bar_contrast(int x, int top, int height, int max_width);
-    /// thin_bar_contrast(...) >= min_contrast, usually decided without searching every bar.
-    bool thin_bar_reaches(int x, int top, int height, int max_width, double min_contrast);
-
-  private:
-    double bar_search(int x, int top, int height, int max_width, double threshold);
-    // Sums of rows [row, height) of each column; converts and sums the rows up to `row` first
-    // when needed.
-    const std::int32_t* sums_from(int row);
-
-    cv::Mat image_;  // the frame (a header: the caller keeps the pixels)
-    int width_ = 0, height_ = 0;
-    cv::Mat grey_;  // the grey rows of a BGR frame (reused between frames)
-    features::PatchFeatureExtractor* extractor_ = nullptr;  // the grey rows' source, if set
-    RunningColumnSums sums_;
-};
-
 /// Classifies patches and finds boundaries. Holds scratch buffers (reused between frames).
 class ColumnSearcher {
   public:
@@ -293,47 +220,4 @@ class ColumnSearcher {
     classify::FloorReferences references_;  // of the frame being searched (empty when off)
     int width_ = 0, height_ = 0, top_ = 0;
 };
-
-/// A labelled frame's raw rows: the searched columns where both the raw row and the true row
-/// are finite, with those rows.
-struct RawRays {
-    std::vector<int> columns;
-    std::vector<float> raw, truth;
-};
-/// For calibrating ColumnSearchConfig::raw_offset_px on a labelled frame: searches `columns`
-/// evenly spaced columns without snapping and offset, and returns the rays where both rows are
-/// finite. `truth` has one row per image column; the extractor must be prepared on `bgr` (so
-/// that one preparation serves several configs).
-RawRays collect_raw_rays(const cv::Mat& bgr, const std::vector<float>& truth,
-                         features::PatchFeatureExtractor& extractor,
-                         const classify::KnnRatioClassifier& classifier, ColumnSearchConfig config,
-                         int columns);
-/// collect_raw_rays's true - raw of each ray, appended to `offsets`.
-void collect_raw_offsets(const cv::Mat& bgr, const std::vector<float>& truth,
-                         features::PatchFeatureExtractor& extractor,
-                         const classify::KnnRatioClassifier& classifier, ColumnSearchConfig config,
-                         int columns, std::vector<double>& offsets);
-/// Median of the collected offsets (0 when there are none).
-double median_offset(std::vector<double> offsets);
-
-/// PixelLaser 3.2 edge snapping: the strongest edge between rows r and r + 1 of column x
-/// (averaged over columns x-2..x+2, difference of 2-row sums: of the grey level, or for
-/// SnapEdge::colour the root mean square of the B, G and R differences) for r within +-radius
-/// of `row`, where an edge is a peak of that strength inside the window and its strength is
-/// weighted by exp(-(r - row)^2 / (2 radius^2)) (beyond the paper: a nearer edge is the likelier
-/// boundary), among the edges that reach min_gradient (levels per pixel); returns r (the first
-/// non-floor row at that edge), or `row` unchanged when no edge reaches min_gradient. `image` is
-/// CV_8UC1 (grey; both kinds are then the same) or CV_8UC3 (BGR). `edge_row`, when given, receives
-/// where the edge lies to a fraction of a row: r moved to the vertex of the parabola through the
-/// strengths of the edges r - 1, r and r + 1 (at most half a row; an anti-aliased or blurred edge
-/// lies inside a pixel, and at 5 m one row is ~6 cm), or `row` when nothing was snapped. The truth
-/// counts whole rows, so the boundary row is r; ranges come from the fraction
-/// (docs/pixellaser.md, 3.2).
-float snap_to_edge(const cv::Mat& image, int x, float row, int radius_px, double min_gradient,
-                   SnapEdge edge, float* edge_row = nullptr);
-/// snap_to_edge for a whole boundary: b.rows[i] and b.edge_rows[i] from b.raw_rows[i] at column
-/// b.columns[i].
-void snap_boundary(const cv::Mat& image, int radius_px, double min_gradient, SnapEdge edge,
-                   Boundary& b);
-
 }  // namespace monoscan::segment

@@ -1,4 +1,5 @@
 #include "segment/column_search.hpp"
+#include "segment/raw_rays.hpp"
 
 #include <gtest/gtest.h>
 
