@@ -213,17 +213,20 @@ PixelLaserModel train_pixellaser(const std::vector<LabelledFrame>& frames,
 
 namespace detail {
 
-PixelLaserModel train_lit(const std::vector<LabelledFrame>& frames, const PixelLaserConfig& config,
-                          std::uint64_t seed) {
+namespace {
+
+// Training's steps beyond sampling, each a function so that train_lit reads as the list.
+void check_same_size(const std::vector<LabelledFrame>& frames) {
     for (std::size_t i = 1; i < frames.size(); ++i) {
         if (frames[i].bgr.size() != frames[0].bgr.size()) {
             throw std::invalid_argument("training data: frames differ in size");
         }
     }
-    Samples s =
-        sample_features(frames, config.features, config.search.patch_size, config.patches_per_group,
-                        config.augment_gain, config.augment_keep_noise, seed);
-    check_classes(s);
+}
+
+// PixelLaser 2.3: the samples are the classifier (nearest neighbours of each class), with the
+// z-score map of their own mean and deviation when the config standardises.
+PixelLaserModel model_of_samples(Samples s, const PixelLaserConfig& config, cv::Size image) {
     PixelLaserModel model;
     model.config = config;
     model.dims = config.features.dims();
@@ -233,8 +236,26 @@ PixelLaserModel train_lit(const std::vector<LabelledFrame>& frames, const PixelL
         model.standardization =
             classify::Standardization::fit(model.traversable, model.untraversable, model.dims);
     }
-    model.image_width = frames[0].bgr.cols;
-    model.image_height = frames[0].bgr.rows;
+    model.image_width = image.width;
+    model.image_height = image.height;
+    return model;
+}
+
+}  // namespace
+
+PixelLaserModel train_lit(const std::vector<LabelledFrame>& frames, const PixelLaserConfig& config,
+                          std::uint64_t seed) {
+    check_same_size(frames);
+    // 1. PixelLaser 2.1 + 2.2: the patches just above and below each frame's true boundary and
+    // further away (and of its brightness-scaled copies), and their features.
+    Samples s =
+        sample_features(frames, config.features, config.search.patch_size, config.patches_per_group,
+                        config.augment_gain, config.augment_keep_noise, seed);
+    check_classes(s);
+    // 2. PixelLaser 2.3: the kNN ratio classifier's samples and standardisation.
+    PixelLaserModel model = model_of_samples(std::move(s), config, frames[0].bgr.size());
+    // 3. Beyond the paper: the search's raw row offset, measured on the training frames
+    // (raw_offset.cpp).
     model.config.search.raw_offset_px = measure_raw_offset(model, frames);
     return model;
 }
