@@ -58,3 +58,4 @@ if(MONOSCAN_WITH_ROS)
   target_link_libraries(monoscan PRIVATE monoscan::ros1)
   target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_ROS=1)
 endif()
+target_sources(monoscan PRIVATE localize_jobs.cpp slam_jobs.cpp walls_jobs.cpp map_jobs.cpp eval_jobs.cpp)  # the commands' steps

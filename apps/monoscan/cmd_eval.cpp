@@ -11,6 +11,7 @@
 #include "camera/omni.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "eval_jobs.hpp"
 #include "io/atomic_file.hpp"
 #include "io/eval_pictures.hpp"
 #include "io/frame_data.hpp"
@@ -27,26 +28,6 @@ namespace monoscan::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The beams of a scan index the truth by image column, so a scan of images of another width
-// would be scored against the wrong columns without any error. `monoscan scan` lays its beams
-// out with scan::beam_columns, whose first and last beams sit on the rightmost and the leftmost
-// of evenly spaced columns whatever the lens: the scan's must sit there on the dataset's images.
-void check_beams_fit_the_images(const std::vector<int>& columns, const CameraModel& camera,
-                                const std::string& file, int line, const std::string& where) {
-    if (columns.empty()) throw Error(file, line, where + "the scan has no beams");
-    const std::vector<int> expected =
-        scan::beam_columns(camera, static_cast<int>(columns.size()), 0).columns;
-    if (columns.front() != expected.front() || columns.back() != expected.back()) {
-        throw Error(file, line,
-                    where + "its " + std::to_string(columns.size()) + " beams span image columns " +
-                        std::to_string(columns.front()) + ".." + std::to_string(columns.back()) +
-                        ", but on the dataset's " + std::to_string(camera.width) +
-                        "-pixel-wide images they would span " + std::to_string(expected.front()) +
-                        ".." + std::to_string(expected.back()) +
-                        " (scanned from another dataset or image size?)");
-    }
-}
 
 // What one scanned frame adds to the metrics.
 struct FrameEval {
@@ -78,20 +59,8 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     if (panorama_width > 0 && !o.model.empty())
         throw UsageError("--model: an omnidirectional dataset's scans are scored for range only");
     const bool pictures = o.pictures && panorama_width == 0;  // overlays need image columns
-    for (const auto& s : scans) {                             // every check before any work
-        const std::string where = "frame " + std::to_string(s.frame) + ": ";
-        if (s.frame >= static_cast<int>(dataset.frames.size()))
-            throw Error(scans_file, s.line, where + "not in the dataset");
-        if (panorama_width > 0) {
-            for (const int c : s.columns)
-                if (c < 0 || c >= panorama_width)
-                    throw Error(scans_file, s.line, where + "a column outside the panorama");
-        } else {
-            check_beams_fit_the_images(s.columns, cam, scans_file, s.line, where);
-        }
-        io::check_scan_is_of_frame(s, dataset.frames[static_cast<std::size_t>(s.frame)], scans_file,
-                                   (o.dataset / "frames.csv").string());
-    }
+    // Every check before any work.
+    check_scans_fit_dataset(scans, dataset, o.dataset, panorama_width, scans_file);
     // With the model, each frame is scanned again with the scans' beam count, so that its
     // patches are classified in the frame's own state (floor references), as the scan was.
     std::optional<pipeline::PixelLaserModel> model;
@@ -163,30 +132,15 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
         throw Error(scans_file, 0,
                     "no scanned frame in the selection has ground truth (for frames "
                     "without it, scan --pictures shows what was found)");
-    if (pictures) {
-        fs::create_directories(report.picture_dir / "overlays");
-        tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
-            if (!frames[k].scored) return;
-            const io::ScanRecord& s = scans[k];
-            const cv::Mat image =
-                io::load_frame_image(dataset, dataset.frames[static_cast<std::size_t>(s.frame)]);
-            io::write_image_atomic(
-                report.picture_dir / "overlays" / io::frame_file_name(s.frame, ".png"),
-                io::eval_overlay(image, frames[k].truth.columns.boundary_row, s.columns, s.boundary,
-                                 frames[k].wrong));
-        });
-    }
+    if (pictures)
+        write_eval_overlays(
+            report.picture_dir, dataset, scans, [&](std::size_t k) { return frames[k].scored; },
+            [&](std::size_t k, const cv::Mat& image) {
+                return io::eval_overlay(image, frames[k].truth.columns.boundary_row,
+                                        scans[k].columns, scans[k].boundary, frames[k].wrong);
+            });
     report.metrics = io::metrics_json(report.result, config, dataset.root, o.scans);
-    // Over every beam with a true range, +inf on either side as range_max (as `gp eval`);
-    // null without any such beam, the shares null without any beam with a sigma.
-    const auto or_null = [](bool known, double v) { return known ? nlohmann::json(v) : nullptr; };
-    report.metrics["range_m_rmse"] = or_null(range_stats.count > 0, range_stats.rmse());
-    report.metrics["range_within_1sigma"] =
-        or_null(range_stats.with_sigma > 0, range_stats.within1());
-    report.metrics["range_within_2sigma"] =
-        or_null(range_stats.with_sigma > 0, range_stats.within2());
-    report.metrics["range_rmse_beams"] = range_stats.count;
-    report.metrics["range_sigma_beams"] = range_stats.with_sigma;
+    add_range_metrics(report.metrics, range_stats);  // Plagemann V-A's RMSE, the sigmas
     io::write_file_atomic(report.json_path, report.metrics.dump(2) + "\n");
     if (pictures) io::write_error_histograms(report.result, report.picture_dir);
     return report;

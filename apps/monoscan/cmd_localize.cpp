@@ -1,28 +1,21 @@
 // `monoscan localize`: Monte Carlo localization in a known map (docs/spatial.md)
 
-#include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
+#include <memory>
 #include <numbers>
-#include <optional>
-#include <set>
-#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
-#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
-#include "io/map_picture.hpp"
 #include "io/occupancy_map_io.hpp"
-#include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
-#include "io/text.hpp"
+#include "io/trajectory_csv.hpp"
 #include "localization/mcl.hpp"
-#include "localization/odometry_noise.hpp"
-#include "localization/tracking_score.hpp"
+#include "localize_jobs.hpp"
 #include "mapping/scan_cut.hpp"
 
 namespace monoscan::cli {
@@ -41,31 +34,6 @@ struct LocalizeOptions {
     int skip = 20;
     std::uint64_t seed = 1;
 };
-
-std::vector<double> parse_numbers(const std::string& text, const char* option, std::size_t n) {
-    std::vector<double> v;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        try {
-            std::size_t used = 0;
-            v.push_back(std::stod(item, &used));
-            if (used != item.size()) throw std::invalid_argument(item);
-            if (!std::isfinite(v.back()) || std::abs(v.back()) > io::kMaxCoordinateM)
-                throw UsageError(std::string(option) + ": '" + item +
-                                 "' is not finite or beyond the limit of +-" +
-                                 io::format_number(io::kMaxCoordinateM));
-        } catch (const UsageError&) {
-            throw;
-        } catch (const std::exception&) {
-            throw UsageError(std::string(option) + ": '" + item + "' is not a number");
-        }
-    }
-    if (n && v.size() != n)
-        throw UsageError(std::string(option) + ": expected " + std::to_string(n) +
-                         " comma-separated numbers");
-    return v;
-}
 
 void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     if (o.log.empty() == o.dataset.empty())
@@ -90,119 +58,20 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     }
-
     // Odometry: the sequence's own, or synthesized from the reference poses with noise.
-    std::vector<Pose2> odometry;
-    bool have_reference = true;
-    for (int i = first; i < last; ++i)
-        have_reference = have_reference && seq.scans[static_cast<std::size_t>(i)].reference;
-    if (!o.odom_noise.empty()) {
-        const std::vector<double> noise = parse_numbers(o.odom_noise, "--odom-noise", 2);
-        if (!have_reference)
-            throw Error(seq.source, 0, "--odom-noise needs reference poses for every scan");
-        std::vector<Pose2> reference;
-        for (int i = first; i < last; ++i)
-            reference.push_back(*seq.scans[static_cast<std::size_t>(i)].reference);
-        odometry = localization::noisy_odometry(
-            reference, {noise[0], noise[1] * std::numbers::pi / 180.0}, o.seed);
-    } else {
-        for (int i = first; i < last; ++i) {
-            const auto& s = seq.scans[static_cast<std::size_t>(i)];
-            if (!s.odometry)
-                throw Error(seq.source, 0,
-                            "scan " + std::to_string(s.index) +
-                                " has no odometry (use --odom-noise to make it "
-                                "from the reference poses)");
-            odometry.push_back(*s.odometry);
-        }
-    }
-
+    const std::vector<Pose2> odometry = localize_odometry(seq, first, last, o.odom_noise, o.seed);
     const localization::LikelihoodField field(map.grid, map.config, config.max_distance_m);
     localization::MonteCarloLocalizer mcl(config, field);
-    if (o.global) {
-        mcl.initialize_global();
-    } else if (!o.initial.empty()) {
-        const auto v = parse_numbers(o.initial, "--initial", 3);
-        mcl.initialize_pose(Pose2(v[0], v[1], v[2] * std::numbers::pi / 180.0));
-    } else {
-        const auto& s0 = seq.scans[static_cast<std::size_t>(first)];
-        if (!s0.reference)
-            throw UsageError("the first scan has no reference pose: give --initial or --global");
-        mcl.initialize_pose(*s0.reference);
-    }
+    start_filter(mcl, o.global, o.initial, seq, first);
+    const StepPictures pictures(o.png, o.png_steps, map.grid);
 
-    std::set<int> png_steps;
-    if (!o.png.empty())
-        for (double v : parse_numbers(o.png_steps, "--png-steps", 0)) png_steps.insert(int(v));
-    // The known part of the map (plus 1 m), with the estimated track so far (start marked).
-    const io::MapPicture base = io::map_picture(map.grid, 1.0);
-    std::vector<Eigen::Vector2d> track;
-    auto draw_step = [&](int step, const std::optional<Pose2>& truth, const Pose2& estimate) {
-        std::vector<Pose2> poses;
-        std::vector<double> weights;
-        for (const auto& p : mcl.particles()) {
-            poses.push_back(p.pose);
-            weights.push_back(p.weight);
-        }
-        std::filesystem::path file = o.png;
-        file += "_step" + std::to_string(step) + ".png";
-        io::write_image_atomic(
-            file, io::particle_step_picture(base, track, poses, weights, truth, estimate));
-    };
-
-    std::ostringstream csv;
-    csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
-    localization::TrackingScore score({.skip = o.skip});
-    int jumps = 0, no_beams = 0, no_returns = 0;
-    bool converged = false;
-    io::Progress progress("localize", static_cast<std::size_t>(last - first), global.quiet);
-    for (int i = first; i < last; ++i) {
-        progress.tick();
-        const int step = i - first;
-        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
-        RangeScan scan;
-        try {
-            scan = mapping::cut_scan(s.scan, cut);
-        } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, s.line,
-                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
-        }
-        if (step == 0 && png_steps.count(-1)) draw_step(-1, s.reference, mcl.estimate());
-        const localization::UpdateResult r =
-            mcl.update(odometry[static_cast<std::size_t>(step)], scan);
-        bool any_return = false;
-        for (std::size_t b = 0; b < scan.size() && !any_return; ++b) any_return = scan.is_hit(b);
-        jumps += r.status == localization::UpdateStatus::kOdometryJump;
-        no_beams += r.status == localization::UpdateStatus::kNoBeams;
-        no_returns += !any_return && r.status != localization::UpdateStatus::kNoBeams;
-        converged = r.converged;
-        csv << s.index << ',' << scan.stamp << ',' << r.estimate.x << ',' << r.estimate.y << ','
-            << r.estimate.theta << '\n';
-        if (s.reference) score.add(step, r.estimate, *s.reference, r.converged);
-        track.emplace_back(r.estimate.x, r.estimate.y);
-        if (png_steps.count(step)) draw_step(step, s.reference, r.estimate);
-    }
-    progress.finish();
-    io::write_file_atomic(o.out, csv.str());
+    const LocalizeRun run =
+        run_filter(mcl, seq, first, last, odometry, cut, o.skip, pictures, global.quiet);
+    io::write_file_atomic(o.out, io::trajectory_csv_text(run.trajectory, 10));
     std::cout << "localize: " << (last - first) << " scans, " << config.particles << " particles, "
               << (o.global ? "global" : "tracking") << " start; wrote " << o.out.string() << '\n';
-    if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
-    if (no_beams) std::cout << "warning: " << no_beams << " scans without usable beams\n";
-    if (no_returns)
-        std::cout << "note: " << no_returns
-                  << " scans without any return within range (free rays only)\n";
-    const localization::TrackingScoreResult t = score.result();
-    if (t.counted > 0)
-        std::cout << "error after the first " << o.skip << " scans: mean position "
-                  << t.mean_position_m << " m, mean |heading| "
-                  << t.mean_heading_rad * 180.0 / std::numbers::pi << " deg over " << t.counted
-                  << " scans\n";
-    if (have_reference)
-        std::cout << "converged (spread < " << config.converged_spread_m
-                  << " m and error < 0.2 m) at scan "
-                  << (t.converged_at < 0 ? std::string("never") : std::to_string(t.converged_at))
-                  << '\n';
-    std::cout << "status: " << (converged ? "converged" : "lost (particles spread out)") << '\n';
+    print_localize_summary(std::cout, run, o.skip, has_reference_poses(seq, first, last),
+                           config.converged_spread_m);
 }
 
 }  // namespace

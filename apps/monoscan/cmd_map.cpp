@@ -17,6 +17,7 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "map_jobs.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
@@ -44,44 +45,6 @@ std::filesystem::path with_suffix(const std::filesystem::path& prefix, const cha
     return p;
 }
 
-// Before any cell is allocated: the grid that holds every beam end (as the inserter places
-// them: hits at their range, no-return beams at range_max) stays within config.max_cells, else
-// the scan that pushes it past is named by its line.
-void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
-                      const mapping::ScanCut& cut, const mapping::MappingConfig& config) {
-    double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
-    for (int i = first; i < last; ++i) {
-        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
-        const std::optional<Pose2>& pose = gt ? s.reference : s.odometry;
-        if (!pose) continue;
-        RangeScan scan;
-        try {
-            scan = mapping::cut_scan(s.scan, cut);
-        } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, s.line,
-                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
-        }
-        const auto include = [&](double x, double y) {
-            lo_x = std::min(lo_x, x);
-            lo_y = std::min(lo_y, y);
-            hi_x = std::max(hi_x, x);
-            hi_y = std::max(hi_y, y);
-        };
-        include(pose->x, pose->y);
-        for (std::size_t b = 0; b < scan.size(); ++b) {
-            if (!scan.is_hit(b) && !scan.is_free(b)) continue;
-            const double r = scan.is_hit(b) ? scan.ranges[b] : scan.range_max;
-            const double a = pose->theta + scan.angle(b);
-            include(pose->x + r * std::cos(a), pose->y + r * std::sin(a));
-        }
-        if (const std::string problem = mapping::map_extent_problem(lo_x, lo_y, hi_x, hi_y, config);
-            !problem.empty())
-            throw Error(seq.source, s.line,
-                        "scan " + std::to_string(s.index) + ": " + problem +
-                            " (a pose or range far out; or a coarser --resolution)");
-    }
-}
-
 void run_map(const MapOptions& o, const GlobalOptions& global) {
     if (o.log.empty() == o.dataset.empty())
         throw UsageError("give either --log or --dataset (with --scans)");
@@ -99,60 +62,27 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
 
     check_map_extent(seq, first, last, o.poses == "gt", cut, config);
 
-    mapping::LogOddsInserter inserter(config);
-    mapping::OccupancyGrid grid = mapping::make_occupancy_grid(config);
-    mapping::ReflectionMap reflection = mapping::make_reflection_map(config);
-    std::vector<Eigen::Vector2d> path;
-    int inserted = 0, skipped = 0;
-    io::Progress progress("map", static_cast<std::size_t>(last - first), global.quiet);
-    for (int i = first; i < last; ++i) {
-        progress.tick();
-        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
-        const std::optional<Pose2>& pose = o.poses == "gt" ? s.reference : s.odometry;
-        if (!pose) {
-            ++skipped;
-            continue;
-        }
-        RangeScan scan;
-        try {
-            scan = mapping::cut_scan(s.scan, cut);
-            inserter.insert(scan, *pose, grid);
-            if (o.reflection) mapping::insert_reflection_scan(scan, *pose, config, reflection);
-        } catch (const std::invalid_argument& e) {
-            throw Error(seq.source, s.line,
-                        "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
-        }
-        path.emplace_back(pose->x, pose->y);
-        ++inserted;
-    }
-    progress.finish();
-    if (inserted == 0)
+    BuiltMap m =
+        build_map(seq, first, last, o.poses == "gt", cut, config, o.reflection, global.quiet);
+    if (m.inserted == 0)
         throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
 
-    io::write_occupancy_map(o.out, grid, config, path);
-    std::cout << "map: " << inserted << " scans inserted (" << skipped << " without a pose), "
-              << grid.geometry().width() << " x " << grid.geometry().height() << " cells of "
+    io::write_occupancy_map(o.out, m.grid, config, m.path);
+    std::cout << "map: " << m.inserted << " scans inserted (" << m.skipped << " without a pose), "
+              << m.grid.geometry().width() << " x " << m.grid.geometry().height() << " cells of "
               << config.resolution_m << " m\n"
               << "wrote " << with_suffix(o.out, ".yaml").string() << ", "
               << with_suffix(o.out, ".pgm").string() << ", " << with_suffix(o.out, ".png").string()
               << '\n';
     if (o.reflection) {
-        // Reflection probability as grey: black = always reflects, white = never, blue = unseen.
-        const mapping::GridGeometry& g = reflection.geometry();
-        cv::Mat image(g.height(), g.width(), CV_8UC3, cv::Scalar(160, 90, 40));
-        for (int y = 0; y < g.height(); ++y)
-            for (int x = 0; x < g.width(); ++x)
-                if (const auto p = mapping::reflection_probability(reflection.at({x, y}), 0.5)) {
-                    const auto v = static_cast<unsigned char>(std::lround(255.0 * (1.0 - *p)));
-                    image.at<cv::Vec3b>(g.height() - 1 - y, x) = {v, v, v};
-                }
-        io::write_image_atomic(with_suffix(o.out, ".reflection.png"), image);
+        io::write_image_atomic(with_suffix(o.out, ".reflection.png"),
+                               reflection_picture(m.reflection));
         std::cout << "wrote " << with_suffix(o.out, ".reflection.png").string() << '\n';
     }
     if (!o.compare.empty()) {
         const io::LoadedMap truth = io::read_occupancy_map(o.compare);
         const mapping::MapAgreement a = mapping::map_agreement(
-            grid, config, truth.grid, truth.config, path, o.compare_radius_m);
+            m.grid, config, truth.grid, truth.config, m.path, o.compare_radius_m);
         std::cout << "agreement with " << o.compare.string() << " within " << o.compare_radius_m
                   << " m of the path: " << a.agreeing << " / " << a.compared
                   << " cells = " << 100.0 * a.fraction()

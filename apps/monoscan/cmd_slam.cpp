@@ -1,32 +1,28 @@
 // `monoscan slam`: grid SLAM on laser or camera scans (docs/slam.md)
 
-#include <sys/resource.h>
-
-#include <algorithm>
 #include <chrono>
-#include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <map>
+#include <memory>
 #include <numbers>
-#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "commands.hpp"
-#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/occupancy_map_io.hpp"
-#include "io/progress.hpp"
-#include "io/walls_jsonl.hpp"
-#include "localization/trajectory_error.hpp"
-#include "mapping/log_odds_update.hpp"
+#include "io/trajectory_csv.hpp"
+#include "mapping/config.hpp"
 #include "mapping/map_agreement.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
-#include "slam/wall_run_metrics.hpp"
 #include "slam_input.hpp"
+#include "slam_jobs.hpp"
 
 namespace monoscan::cli {
 
@@ -62,121 +58,53 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     in.max_extent_m = rc.max_extent_m;
     const SlamInput input = read_slam_input(in);
     const std::vector<io::PosedScan>& scans = input.scans;
-    const std::vector<Pose2>& odometry = input.odometry;
     if (input.laser_geometry_assumed)
         std::cout << "note: no PARAM laser_front_laser_fov / _resolution in the log: CARMEN's "
                      "180-degree laser is assumed (docs/slam.md)\n";
-
-    // --walls on a dataset's scans from `flood`: the walls of each frame's floor contour
-    // (walls.jsonl, Taylor et al. 5.2), else lines through each scan's points.
-    std::map<int, std::vector<segment::WallSegment>> frame_walls;
-    const std::filesystem::path walls_file = o.input.scans / "walls.jsonl";
-    const bool contour_walls =
-        rc.walls.enabled && !o.input.scans.empty() && std::filesystem::exists(walls_file);
-    if (contour_walls)
-        for (auto& w : io::read_walls_jsonl(walls_file))
-            frame_walls[w.frame] = std::move(w.segments);
     slam::GridSlam rbpf(o.method == "rbpf" ? rc : slam::RbpfConfig{});
     slam::CoreSlam core(cc);
-    std::vector<Pose2> poses;
-    int jumps = 0, few = 0, corrected = 0;
-    double largest_correction_rad = 0.0;
-    const std::vector<segment::WallSegment> no_walls;
-    io::Progress progress("slam", scans.size(), global.quiet);
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-        progress.tick();
-        try {
-            if (o.method == "rbpf") {
-                const auto w = frame_walls.find(scans[i].index);
-                const slam::SlamUpdate u = rbpf.update(
-                    odometry[i], scans[i].scan, Pose2(),
-                    contour_walls ? (w != frame_walls.end() ? &w->second : &no_walls) : nullptr);
-                jumps += u.status == slam::SlamStatus::kOdometryJump;
-                few += u.status == slam::SlamStatus::kFewBeams;
-                corrected += u.walls_applied && u.wall_correction_max_rad > 0.0;
-                largest_correction_rad =
-                    std::max(largest_correction_rad, u.wall_correction_max_rad);
-            } else {
-                const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
-                jumps += u.odometry_jump;
-                few += !u.matched && i > 0;
-            }
-        } catch (const std::invalid_argument& e) {
-            throw Error(input.source, 0,
-                        "scan " + std::to_string(scans[i].index) + ": " + e.what());
-        }
-    }
-    progress.finish();
-    poses = o.method == "rbpf" ? rbpf.trajectory(rbpf.best_particle()) : core.trajectory();
+    const SlamRun run =
+        run_slam_filter(o.method, rbpf, core, input, o.input.scans, rc.walls.enabled, global.quiet);
+    const std::vector<Pose2>& poses = run.poses;
     const double slam_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // The map of the best particle: its poses and the scans through the log-odds inserter.
-    mapping::LogOddsInserter inserter(mc);
-    mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
-    // Grown once to hold every beam (free beams reach range_max), not scan by scan: on intel
-    // the regrowth of a 3700 x 3500 grid was most of this step.
-    Eigen::Vector2d lo(poses[0].x, poses[0].y), hi = lo;
-    for (std::size_t i = 0; i < scans.size(); ++i)
-        for (std::size_t b = 0; b < scans[i].scan.size(); ++b)
-            if (scans[i].scan.is_hit(b) || scans[i].scan.is_free(b)) {
-                const double r =
-                    scans[i].scan.is_hit(b) ? scans[i].scan.ranges[b] : scans[i].scan.range_max;
-                const Eigen::Vector2d e = mapping::beam_end(scans[i].scan, b, poses[i], r);
-                lo = lo.cwiseMin(e), hi = hi.cwiseMax(e);
-            }
-    grid.grow_to_include(lo, hi, mc.growth_margin_cells);
-    std::ostringstream csv;
-    csv << "index,stamp,x,y,theta\n" << std::setprecision(15);  // stamps of 1e9 s to the us
+    const mapping::OccupancyGrid grid = map_along(scans, poses, mc);
+    std::vector<io::TrajectoryRow> rows;
     std::vector<Eigen::Vector2d> path;
     for (std::size_t i = 0; i < scans.size(); ++i) {
-        inserter.insert(scans[i].scan, poses[i], grid);
+        rows.push_back({scans[i].index, scans[i].scan.stamp, poses[i]});
         path.emplace_back(poses[i].x, poses[i].y);
-        csv << scans[i].index << ',' << scans[i].scan.stamp << ',' << poses[i].x << ','
-            << poses[i].y << ',' << poses[i].theta << '\n';
     }
     std::filesystem::path csv_path = o.out;
     csv_path += ".csv";
-    io::write_file_atomic(csv_path, csv.str());
+    io::write_file_atomic(csv_path,
+                          io::trajectory_csv_text(rows, 15));  // stamps of 1e9 s to the us
     io::write_occupancy_map(o.out, grid, mc);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    const double cpu_s =
-        static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-        1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    long peak_kb = 0;
+    const double cpu_s = process_cpu_seconds(&peak_kb);
     std::cout << "slam: " << scans.size() << " scans, " << o.method
               << (o.method == "rbpf" ? " with " + std::to_string(rc.particles) + " particles" : "")
               << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string()
               << " and " << o.out.string() << ".yaml/.pgm/.png\n";
-    if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
-    if (few) std::cout << "warning: " << few << " scans with too few returns to match\n";
+    if (run.jumps) std::cout << "warning: " << run.jumps << " odometry jumps skipped\n";
+    if (run.few) std::cout << "warning: " << run.few << " scans with too few returns to match\n";
     if (rc.walls.enabled)
-        std::cout << "walls: headings corrected on " << corrected << " of " << scans.size()
+        std::cout << "walls: headings corrected on " << run.corrected << " of " << scans.size()
                   << " scans, at most " << std::setprecision(3)
-                  << largest_correction_rad * 180.0 / std::numbers::pi << " deg per scan"
+                  << run.largest_correction_rad * 180.0 / std::numbers::pi << " deg per scan"
                   << (rbpf.wall_axis() ? "" : " (no wall long enough to set the axes)")
-                  << (contour_walls ? "; walls from walls.jsonl" : "; walls from the scans' points")
+                  << (run.contour_walls ? "; walls from walls.jsonl"
+                                        : "; walls from the scans' points")
                   << "\n";
     std::cout << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
-              << ", peak memory " << usage.ru_maxrss / 1024 << " MB"
+              << ", peak memory " << peak_kb / 1024 << " MB"
               << (o.method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count())
                                      : "")
               << ", cpu " << cpu_s << " s (all of the run)\n";
-    if (!input.reference.empty()) {
-        const auto slam_ate = localization::absolute_trajectory_error(poses, input.reference);
-        const auto odom_ate = localization::absolute_trajectory_error(odometry, input.reference);
-        std::cout << std::setprecision(4) << "ATE RMSE: " << slam_ate.rmse_m << " m (max "
-                  << slam_ate.max_m << " m); odometry alone " << odom_ate.rmse_m << " m\n";
-        // Headings with both trajectories started at the first reference pose (nothing fitted).
-        const auto heading = [&](const std::vector<Pose2>& est) {
-            return slam::trajectory_error(slam::anchor_trajectory(est, input.reference.front()),
-                                          input.reference);
-        };
-        const auto sh = heading(poses), oh = heading(odometry);
-        std::cout << "heading error: mean " << sh.heading_mean_deg << " deg (max "
-                  << sh.heading_max_deg << " deg); odometry alone " << oh.heading_mean_deg
-                  << " deg\n";
-    }
+    if (!input.reference.empty())
+        print_trajectory_errors(std::cout, poses, input.odometry, input.reference);
     if (!o.compare.empty()) {
         const io::LoadedMap truth = io::read_occupancy_map(o.compare);
         const auto a =

@@ -6,29 +6,27 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <numbers>
-#include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
-#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
-#include "io/map_render.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/scan_sequence.hpp"
-#include "io/walls_jsonl.hpp"
-#include "localization/odometry_noise.hpp"
+#include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "slam/manhattan_heading.hpp"
 #include "slam/wall_run_metrics.hpp"
+#include "walls_jobs.hpp"
 
 namespace monoscan::cli {
 namespace {
@@ -44,24 +42,6 @@ struct WallsOptions {
     double compare_radius_m = 4.0;
 };
 
-std::vector<double> parse_wall_numbers(const std::string& text, const char* option, std::size_t n) {
-    std::vector<double> v;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');) {
-        std::size_t used = 0;
-        try {
-            v.push_back(std::stod(item, &used));
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size())
-            throw UsageError(std::string(option) + ": '" + item + "' is not a number");
-    }
-    if (v.size() != n)
-        throw UsageError(std::string(option) + ": expected " + std::to_string(n) + " numbers");
-    return v;
-}
-
 void run_walls(const WallsOptions& o, bool) {
     if (o.log.empty() == o.dataset.empty()) throw UsageError("give either --log or --dataset");
     if (!o.dataset.empty() && o.scans.empty()) throw UsageError("--dataset needs --scans");
@@ -74,95 +54,46 @@ void run_walls(const WallsOptions& o, bool) {
     const io::ScanSequence seq = o.log.empty() ? io::read_dataset_sequence(o.dataset, o.scans)
                                                : io::read_carmen_sequence(o.log, 0.0);
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
-    std::vector<Pose2> reference, odometry;
-    for (int i = first; i < last; ++i) {
-        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
-        if (!s.reference)
-            throw Error(seq.source, 0,
-                        "scan " + std::to_string(s.index) + " has no reference pose");
-        if (o.odom_noise.empty() && !s.odometry)
-            throw Error(seq.source, 0,
-                        "scan " + std::to_string(s.index) + " has no odometry (give --odom-noise)");
-        reference.push_back(*s.reference);
-        if (s.odometry) odometry.push_back(*s.odometry);
-    }
-    if (!o.odom_noise.empty()) {  // as `localize --odom-noise`
-        const auto v = parse_wall_numbers(o.odom_noise, "--odom-noise", 2);
-        odometry = localization::noisy_odometry(reference, {v[0], v[1] * kDeg}, o.seed);
-    }
-    // The walls of each frame: from the image contour (walls.jsonl) or the scan's points.
-    const bool image = o.segments == "image" || (o.segments == "auto" && !o.scans.empty() &&
-                                                 fs::exists(o.scans / "walls.jsonl"));
-    std::map<int, std::vector<segment::WallSegment>> by_frame;
-    if (image)
-        for (auto& w : io::read_walls_jsonl(o.scans / "walls.jsonl"))
-            by_frame[w.frame] = std::move(w.segments);
-    std::vector<std::vector<segment::WallSegment>> segments;
-    for (int i = first; i < last; ++i) {
-        const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
-        segments.push_back(image ? by_frame[s.index]
-                                 : segment::walls_from_scan(s.scan, o.walls).segments);
-    }
-
-    const std::vector<Pose2> odom = slam::anchor_trajectory(odometry, reference.front());
+    const WallsRun run =
+        read_walls_run(seq, first, last, o.odom_noise, o.seed, o.segments, o.scans, o.walls);
+    const std::vector<Pose2>& reference = run.reference;
+    const std::vector<Pose2> odom = slam::anchor_trajectory(run.odometry, reference.front());
     std::vector<slam::HeadingCorrection> log;
-    const std::vector<Pose2> walls = slam::correct_headings(odom, segments, o.heading, &log);
+    const std::vector<Pose2> walls = slam::correct_headings(odom, run.segments, o.heading, &log);
 
     mapping::MappingConfig mc;
-    const auto build_map = [&](const std::vector<Pose2>& poses, const std::string& name) {
-        mapping::LogOddsInserter inserter(mc);
-        mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
-        for (std::size_t k = 0; k < poses.size(); ++k)
-            inserter.insert(seq.scans[static_cast<std::size_t>(first) + k].scan, poses[k], grid);
-        io::write_occupancy_map(o.out / name, grid, mc);
-        return grid;
-    };
     io::LoadedMap truth;
     if (!o.compare.empty()) {
         truth = io::read_occupancy_map(o.compare);
     } else {  // a log's reference poses are its corrected poses: their map is the reference
-        truth.grid = build_map(reference, "map-reference");
+        truth.grid = write_run_map(seq, first, reference, mc, o.out, "map-reference");
         truth.config = mc;
     }
     std::vector<Eigen::Vector2d> path;
     for (const Pose2& p : reference) path.emplace_back(p.x, p.y);
-    nlohmann::json summary{
-        {"source", seq.source}, {"scans", last - first}, {"segments", image ? "image" : "scan"}};
+    nlohmann::json summary{{"source", seq.source},
+                           {"scans", last - first},
+                           {"segments", run.image ? "image" : "scan"}};
     std::cout << "walls: " << (last - first) << " scans, walls from the "
-              << (image ? "image contour" : "scan points") << "\n"
+              << (run.image ? "image contour" : "scan points") << "\n"
               << "run        ATE m   heading mean/max deg   map agreement %   wall deg\n";
     int corrected = 0;
     for (const auto& c : log) corrected += c.applied;
-    // maps.png: the true map beside each run's map, one height, named.
-    std::vector<cv::Mat> panels;
-    const auto add_panel = [&](const mapping::OccupancyGrid& grid, const std::string& label) {
-        cv::Mat image = io::render_grid(grid, 1);
-        const int h = 400;
-        cv::resize(image, image, {std::max(1, image.cols * h / std::max(1, image.rows)), h}, 0, 0,
-                   cv::INTER_NEAREST);
-        cv::putText(image, label, {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.7, {0, 0, 255}, 2);
-        cv::copyMakeBorder(image, image, 4, 4, 4, 4, cv::BORDER_CONSTANT, {255, 255, 255});
-        panels.push_back(image);
-    };
-    add_panel(truth.grid, o.compare.empty() ? "reference poses" : "true map");
+    MapSheet sheet;  // maps.png: the true map beside each run's map
+    sheet.add(truth.grid, o.compare.empty() ? "reference poses" : "true map");
     // The reference poses' run: the best these scans and segments can give (the floor of the
     // map agreement and of the mapped wall's direction).
     for (const auto& [name, poses] :
          {std::pair{std::string("odometry"), odom}, std::pair{std::string("walls"), walls},
           std::pair{std::string("reference"), reference}}) {
         const slam::TrajectoryError e = slam::trajectory_error(poses, reference);
-        const mapping::OccupancyGrid grid = build_map(poses, "map-" + name);
-        if (name != "reference" || !o.compare.empty()) add_panel(grid, name);
+        const mapping::OccupancyGrid grid =
+            write_run_map(seq, first, poses, mc, o.out, "map-" + name);
+        if (name != "reference" || !o.compare.empty()) sheet.add(grid, name);
         const mapping::MapAgreement a =
             mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);
-        std::ostringstream csv;
-        csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
-        for (std::size_t k = 0; k < poses.size(); ++k) {
-            const io::PosedScan& s = seq.scans[static_cast<std::size_t>(first) + k];
-            csv << s.index << ',' << s.scan.stamp << ',' << poses[k].x << ',' << poses[k].y << ','
-                << poses[k].theta << '\n';
-        }
-        io::write_file_atomic(o.out / ("trajectory-" + name + ".csv"), csv.str());
+        io::write_file_atomic(o.out / ("trajectory-" + name + ".csv"),
+                              run_trajectory_csv(seq, first, poses));
         nlohmann::json j{
             {"ate_rmse_m", e.ate_rmse_m},           {"heading_mean_deg", e.heading_mean_deg},
             {"heading_max_deg", e.heading_max_deg}, {"final_position_m", e.final_position_m},
@@ -171,7 +102,7 @@ void run_walls(const WallsOptions& o, bool) {
         if (!o.check_wall.empty()) {
             const auto w = parse_wall_numbers(o.check_wall, "--check-wall", 4);
             const Eigen::Vector2d wa(w[0], w[1]), wb(w[2], w[3]);
-            const auto dir = slam::mapped_wall_direction(poses, segments, wa, wb, 0.5);
+            const auto dir = slam::mapped_wall_direction(poses, run.segments, wa, wb, 0.5);
             const double truth_deg = std::atan2(wb.y() - wa.y(), wb.x() - wa.x()) / kDeg;
             j["wall_true_deg"] = truth_deg;
             j["wall_mapped_deg"] = dir ? nlohmann::json(*dir / kDeg) : nlohmann::json(nullptr);
@@ -184,9 +115,7 @@ void run_walls(const WallsOptions& o, bool) {
                   << 100.0 * a.fraction() << wall_text << "\n";
     }
     summary["frames_corrected"] = corrected;
-    cv::Mat sheet;
-    cv::hconcat(panels, sheet);
-    io::write_image_atomic(o.out / "maps.png", sheet);
+    sheet.write(o.out / "maps.png");
     io::write_file_atomic(o.out / "summary.json", summary.dump(2) + "\n");
     std::cout << corrected << " of " << (last - first) << " frames corrected; wrote "
               << (o.out / "summary.json").string()

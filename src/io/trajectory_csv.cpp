@@ -1,5 +1,7 @@
 #include "io/trajectory_csv.hpp"
 
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 #include "core/error.hpp"
@@ -29,6 +31,15 @@ std::vector<TrajectoryRow> read_trajectory_csv(const std::filesystem::path& path
         rows.push_back(r);
     }
     return rows;
+}
+
+std::string trajectory_csv_text(const std::vector<TrajectoryRow>& rows, int digits) {
+    std::ostringstream csv;
+    csv << "index,stamp,x,y,theta\n" << std::setprecision(digits);
+    for (const TrajectoryRow& r : rows)
+        csv << r.index << ',' << r.stamp << ',' << r.pose.x << ',' << r.pose.y << ','
+            << r.pose.theta << '\n';
+    return csv.str();
 }
 
 }  // namespace monoscan::io

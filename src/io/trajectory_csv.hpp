@@ -4,6 +4,7 @@
 // radians). `monoscan report --slam` reads it.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/pose2.hpp"
@@ -19,5 +20,9 @@ struct TrajectoryRow {
 /// Throws monoscan::Error naming the file and line on a missing file, a wrong header, a row
 /// without five fields or a number that is not finite.
 std::vector<TrajectoryRow> read_trajectory_csv(const std::filesystem::path& path);
+
+/// The file's text for `rows`: the header, then one row each, numbers with `digits` significant
+/// digits (10 for `localize`; 15 for `slam`, whose stamps of 1e9 s need them to the us).
+std::string trajectory_csv_text(const std::vector<TrajectoryRow>& rows, int digits);
 
 }  // namespace monoscan::io

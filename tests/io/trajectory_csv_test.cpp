@@ -1,8 +1,11 @@
 #include "io/trajectory_csv.hpp"
 
+#include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -27,6 +30,32 @@ TEST(TrajectoryCsv, ReadsRows) {
     EXPECT_DOUBLE_EQ(rows[0].stamp, 0.5);
     EXPECT_DOUBLE_EQ(rows[0].pose.y, 2.0);
     EXPECT_DOUBLE_EQ(rows[0].pose.theta, 0.25);
+}
+
+TEST(TrajectoryCsv, WrittenTextReadsBack) {
+    const std::vector<TrajectoryRow> rows = {{0, 1.25, Pose2(1.5, -2.0, 0.5)},
+                                             {7, 2.5, Pose2(-0.125, 3.0, -3.0)}};
+    const std::string text = trajectory_csv_text(rows, 10);
+    EXPECT_EQ(text, "index,stamp,x,y,theta\n0,1.25,1.5,-2,0.5\n7,2.5,-0.125,3,-3\n");
+    const auto back = read_trajectory_csv(write("back", text));
+    ASSERT_EQ(back.size(), rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(back[i].index, rows[i].index);
+        EXPECT_DOUBLE_EQ(back[i].stamp, rows[i].stamp);
+        EXPECT_DOUBLE_EQ(back[i].pose.x, rows[i].pose.x);
+        EXPECT_DOUBLE_EQ(back[i].pose.y, rows[i].pose.y);
+        EXPECT_DOUBLE_EQ(back[i].pose.theta, rows[i].pose.theta);
+    }
+}
+
+TEST(TrajectoryCsv, DigitsDecideWhetherALogStampKeepsItsMicroseconds) {
+    // A CARMEN stamp of 1e9 s: 15 digits keep the microseconds (slam), 10 keep whole seconds.
+    const std::vector<TrajectoryRow> rows = {{0, 1234567890.123456, Pose2()}};
+    EXPECT_NEAR(read_trajectory_csv(write("d15", trajectory_csv_text(rows, 15)))[0].stamp,
+                1234567890.123456, 1e-6);
+    EXPECT_GT(std::abs(read_trajectory_csv(write("d10", trajectory_csv_text(rows, 10)))[0].stamp -
+                       1234567890.123456),
+              0.1);
 }
 
 TEST(TrajectoryCsv, RejectsBadInputNamingTheLine) {

@@ -1,0 +1,115 @@
+#include "slam_jobs.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "core/error.hpp"
+#include "io/progress.hpp"
+#include "io/walls_jsonl.hpp"
+#include "localization/trajectory_error.hpp"
+#include "mapping/scan_cut.hpp"
+#include "segment/wall_segments.hpp"
+#include "slam/wall_run_metrics.hpp"
+
+namespace monoscan::cli {
+
+SlamRun run_slam_filter(const std::string& method, slam::GridSlam& rbpf, slam::CoreSlam& core,
+                        const SlamInput& input, const std::filesystem::path& scans_folder,
+                        bool walls, bool quiet) {
+    const std::vector<io::PosedScan>& scans = input.scans;
+    const std::vector<Pose2>& odometry = input.odometry;
+    SlamRun run;
+    // --walls on a dataset's scans from `flood`: the walls of each frame's floor contour
+    // (walls.jsonl, Taylor et al. 5.2), else lines through each scan's points.
+    std::map<int, std::vector<segment::WallSegment>> frame_walls;
+    const std::filesystem::path walls_file = scans_folder / "walls.jsonl";
+    run.contour_walls = walls && !scans_folder.empty() && std::filesystem::exists(walls_file);
+    if (run.contour_walls)
+        for (auto& w : io::read_walls_jsonl(walls_file))
+            frame_walls[w.frame] = std::move(w.segments);
+    const std::vector<segment::WallSegment> no_walls;
+    io::Progress progress("slam", scans.size(), quiet);
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+        progress.tick();
+        try {
+            if (method == "rbpf") {
+                const auto w = frame_walls.find(scans[i].index);
+                const slam::SlamUpdate u = rbpf.update(
+                    odometry[i], scans[i].scan, Pose2(),
+                    run.contour_walls ? (w != frame_walls.end() ? &w->second : &no_walls)
+                                      : nullptr);
+                run.jumps += u.status == slam::SlamStatus::kOdometryJump;
+                run.few += u.status == slam::SlamStatus::kFewBeams;
+                run.corrected += u.walls_applied && u.wall_correction_max_rad > 0.0;
+                run.largest_correction_rad =
+                    std::max(run.largest_correction_rad, u.wall_correction_max_rad);
+            } else {
+                const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
+                run.jumps += u.odometry_jump;
+                run.few += !u.matched && i > 0;
+            }
+        } catch (const std::invalid_argument& e) {
+            throw Error(input.source, 0,
+                        "scan " + std::to_string(scans[i].index) + ": " + e.what());
+        }
+    }
+    progress.finish();
+    run.poses = method == "rbpf" ? rbpf.trajectory(rbpf.best_particle()) : core.trajectory();
+    return run;
+}
+
+mapping::OccupancyGrid map_along(const std::vector<io::PosedScan>& scans,
+                                 const std::vector<Pose2>& poses,
+                                 const mapping::MappingConfig& mc) {
+    mapping::LogOddsInserter inserter(mc);
+    mapping::OccupancyGrid grid = mapping::make_occupancy_grid(mc);
+    // Grown once to hold every beam (free beams reach range_max), not scan by scan: on intel
+    // the regrowth of a 3700 x 3500 grid was most of this step.
+    Eigen::Vector2d lo(poses[0].x, poses[0].y), hi = lo;
+    for (std::size_t i = 0; i < scans.size(); ++i)
+        for (std::size_t b = 0; b < scans[i].scan.size(); ++b)
+            if (scans[i].scan.is_hit(b) || scans[i].scan.is_free(b)) {
+                const double r =
+                    scans[i].scan.is_hit(b) ? scans[i].scan.ranges[b] : scans[i].scan.range_max;
+                const Eigen::Vector2d e = mapping::beam_end(scans[i].scan, b, poses[i], r);
+                lo = lo.cwiseMin(e), hi = hi.cwiseMax(e);
+            }
+    grid.grow_to_include(lo, hi, mc.growth_margin_cells);
+    for (std::size_t i = 0; i < scans.size(); ++i) inserter.insert(scans[i].scan, poses[i], grid);
+    return grid;
+}
+
+void print_trajectory_errors(std::ostream& out, const std::vector<Pose2>& poses,
+                             const std::vector<Pose2>& odometry,
+                             const std::vector<Pose2>& reference) {
+    const auto slam_ate = localization::absolute_trajectory_error(poses, reference);
+    const auto odom_ate = localization::absolute_trajectory_error(odometry, reference);
+    out << std::setprecision(4) << "ATE RMSE: " << slam_ate.rmse_m << " m (max " << slam_ate.max_m
+        << " m); odometry alone " << odom_ate.rmse_m << " m\n";
+    // Headings with both trajectories started at the first reference pose (nothing fitted).
+    const auto heading = [&](const std::vector<Pose2>& est) {
+        return slam::trajectory_error(slam::anchor_trajectory(est, reference.front()), reference);
+    };
+    const auto sh = heading(poses), oh = heading(odometry);
+    out << "heading error: mean " << sh.heading_mean_deg << " deg (max " << sh.heading_max_deg
+        << " deg); odometry alone " << oh.heading_mean_deg << " deg\n";
+}
+
+double process_cpu_seconds(long* peak_memory_kb) {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    if (peak_memory_kb) *peak_memory_kb = usage.ru_maxrss;
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+}  // namespace monoscan::cli
