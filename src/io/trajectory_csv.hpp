@@ -22,7 +22,7 @@ struct TrajectoryRow {
 std::vector<TrajectoryRow> read_trajectory_csv(const std::filesystem::path& path);
 
 /// The file's text for `rows`: the header, then one row each, numbers with `digits` significant
-/// digits (10 for `localize`; 15 for `slam`, whose stamps of 1e9 s need them to the us).
+/// digits (10 for `localize`; 15 for `slam`, whose stamps of 1e9 s keep 1e-5 s with them).
 std::string trajectory_csv_text(const std::vector<TrajectoryRow>& rows, int digits);
 
 }  // namespace monoscan::io

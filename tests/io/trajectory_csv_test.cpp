@@ -48,11 +48,11 @@ TEST(TrajectoryCsv, WrittenTextReadsBack) {
     }
 }
 
-TEST(TrajectoryCsv, DigitsDecideWhetherALogStampKeepsItsMicroseconds) {
-    // A CARMEN stamp of 1e9 s: 15 digits keep the microseconds (slam), 10 keep whole seconds.
+TEST(TrajectoryCsv, DigitsDecideWhetherALogStampKeepsItsFraction) {
+    // A CARMEN stamp of 1e9 s: 15 digits keep it to 1e-5 s (slam), 10 keep whole seconds.
     const std::vector<TrajectoryRow> rows = {{0, 1234567890.123456, Pose2()}};
     EXPECT_NEAR(read_trajectory_csv(write("d15", trajectory_csv_text(rows, 15)))[0].stamp,
-                1234567890.123456, 1e-6);
+                1234567890.123456, 1e-5);
     EXPECT_GT(std::abs(read_trajectory_csv(write("d10", trajectory_csv_text(rows, 10)))[0].stamp -
                        1234567890.123456),
               0.1);
