@@ -28,6 +28,7 @@ set(app ${PROJECT_SOURCE_DIR}/apps/monoscan)
 pybind11_add_module(monoscan_python MODULE NO_EXTRAS monoscan_module.cpp
                     ${app}/cmd_scan.cpp ${app}/cmd_eval.cpp ${app}/job_inputs.cpp
                     ${app}/reporting.cpp)
+target_sources(monoscan_python PRIVATE ${app}/eval_jobs.cpp)  # run_eval's checks and outputs
 set_target_properties(monoscan_python PROPERTIES OUTPUT_NAME monoscan
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                       UNITY_BUILD OFF)
