@@ -1,6 +1,7 @@
 # The scan and eval jobs are compiled once for both the binary and the Python module
 # (python/CMakeLists.txt), which links them (position-independent with it: CMakeLists.txt).
-add_library(monoscan_cli_jobs OBJECT cmd_scan.cpp cmd_eval.cpp job_inputs.cpp reporting.cpp)
+add_library(monoscan_cli_jobs OBJECT cmd_scan.cpp cmd_eval.cpp eval_jobs.cpp job_inputs.cpp
+            reporting.cpp selfsup_jobs.cpp)
 target_link_libraries(monoscan_cli_jobs PUBLIC monoscan::pipeline monoscan::io CLI11::CLI11
                       TBB::tbb)
 target_compile_options(monoscan_cli_jobs PRIVATE -ffunction-sections -fdata-sections)
@@ -22,7 +23,7 @@ target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan repo
 target_sources(monoscan PRIVATE cmd_cluster.cpp cluster_run.cpp cluster_outputs.cpp cmd_fan_test.cpp)  # Zeltner
 target_sources(monoscan PRIVATE scan_dispatch.cpp)  # train --method gp, scan --method flood
 target_sources(monoscan PRIVATE cmd_travel.cpp)  # Maier et al. Table II travel time
-target_sources(monoscan PRIVATE selfsup_jobs.cpp selfsup_grid.cpp train_knn_options.cpp)  # train --method selfsup
+target_sources(monoscan PRIVATE selfsup_grid.cpp train_knn_options.cpp)  # train --method selfsup
 # monoscan label: a local web server, cpp-httplib (Debian libcpp-httplib-dev: a shared library
 # whose pkg-config file gives the defines its ABI was built with); its header is kept out of the
 # unity batches.
@@ -71,3 +72,4 @@ if(MONOSCAN_WITH_ROS)
   target_link_libraries(monoscan PRIVATE monoscan::ros1)
   target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_ROS=1)
 endif()
+target_sources(monoscan PRIVATE localize_jobs.cpp slam_jobs.cpp walls_jobs.cpp map_jobs.cpp)  # the commands' steps
