@@ -37,6 +37,7 @@ TrainReport run_train(const TrainOptions& o, bool quiet) {
     config.augment_gain = o.augment_gain;
     config.augment_keep_noise = o.augment_keep_noise;
     config.lightmap_strength = o.lightmap_strength;
+    config.superpixels.region_size_px = o.superpixel_px;
     config.scan.range_min_m = dataset.info.range_min_m;
     config.scan.range_max_m = dataset.info.range_max_m;
     try {
@@ -107,6 +108,12 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
                     "texture (0 = off, as the paper; 1 = full)")
         ->capture_default_str()
         ->check(in_range(0.0, 1.0));
+    cmd->add_option("--superpixels", o->superpixel_px,
+                    "after the search, SLICO superpixels of about this size (px) each take the "
+                    "decision of most searched columns through them, and a column's boundary "
+                    "follows their borders (0 = off, as the paper; docs/real-rooms.md)")
+        ->capture_default_str()
+        ->check(in_range(0, 200));
     cmd->add_option("--neighbors", o->neighbors, "nearest neighbours per class")
         ->capture_default_str()
         ->check(in_range(1, 128));

@@ -69,6 +69,14 @@ const std::vector<SettingField>& setting_fields() {
         bool_field("augment_keep_noise", [](M& m) -> bool& { return m.config.augment_keep_noise; }),
         double_field("lightmap_strength",
                      [](M& m) -> double& { return m.config.lightmap_strength; }),
+        int_field("superpixels.region_size_px",
+                  [](M& m) -> int& { return m.config.superpixels.region_size_px; }),
+        int_field("superpixels.iterations",
+                  [](M& m) -> int& { return m.config.superpixels.iterations; }),
+        int_field("superpixels.min_columns",
+                  [](M& m) -> int& { return m.config.superpixels.min_columns; }),
+        double_field("superpixels.agreement",
+                     [](M& m) -> double& { return m.config.superpixels.agreement; }),
         int_field("features.hsv_smoothing",
                   [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),
@@ -123,7 +131,9 @@ bool is_scan_option(const std::string& key) {
 
 // Settings added to version 2 after its first files were written: a file without one means
 // what the code did before it existed (each is off by default, so the field keeps it).
-bool added_in_version_2(const std::string& key) { return key == "lightmap_strength"; }
+bool added_in_version_2(const std::string& key) {
+    return key == "lightmap_strength" || key.rfind("superpixels.", 0) == 0;
+}
 
 // Version 1 files omit the settings added after they were written; each is what the code did
 // before the setting existed.

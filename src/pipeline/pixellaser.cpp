@@ -296,6 +296,7 @@ void PixelLaserConfig::validate() const {
     if (!(lightmap_strength >= 0.0 && lightmap_strength <= 1.0)) {
         throw std::invalid_argument("lightmap_strength must be in [0, 1] (0 = off)");
     }
+    superpixels.validate();
 }
 
 void PixelLaserModel::validate() const {
@@ -497,6 +498,9 @@ const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, dou
     m.have_frame = true;
     // PixelLaser 2.4: bottom-up column search with edge snapping.
     m.searcher.search(image, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
+    if (m.config.superpixels.region_size_px > 0)  // beyond the paper: superpixel_vote.hpp
+        segment::superpixel_vote_frame(image, m.searcher.config().top_row, m.config.superpixels,
+                                       m.result.boundary);
     // PixelLaser 2.5: boundary rows -> ranges.
     m.result.scan =
         m.fit ? scan::boundary_to_scan(m.result.boundary, m.layout, *m.fit, m.config.scan, stamp)

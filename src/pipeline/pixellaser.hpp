@@ -26,6 +26,7 @@
 #include "features/patch_features.hpp"
 #include "scan/boundary_to_scan.hpp"
 #include "segment/column_search.hpp"
+#include "segment/superpixel_vote.hpp"
 
 namespace monoscan::pipeline {
 
@@ -56,6 +57,9 @@ struct PixelLaserConfig {
     /// frame by a smooth light divides them by it too). 1 divides by the local light fully.
     /// The study chooses it per environment (feature_study_choosing_light).
     double lightmap_strength = 0.0;
+    /// Beyond the paper (off: region_size_px 0): after the search, each SLICO superpixel votes
+    /// by the decisions of the searched columns through it (segment/superpixel_vote.hpp).
+    segment::SuperpixelVoteConfig superpixels;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 

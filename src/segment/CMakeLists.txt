@@ -6,3 +6,7 @@ monoscan_add_module(segment
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(monoscan_segment PRIVATE -fvect-cost-model=dynamic)
 endif()
+# SLICO superpixels (superpixel_vote.cpp): OpenCV contrib's ximgproc (Debian libopencv-contrib-dev).
+find_package(OpenCV 4 REQUIRED COMPONENTS ximgproc)
+target_sources(monoscan_segment PRIVATE superpixel_vote.cpp)
+target_link_libraries(monoscan_segment PRIVATE opencv_ximgproc)

@@ -1,1 +1,2 @@
 monoscan_add_tests(segment SOURCES mask_boundary_test.cpp column_search_test.cpp flood_fill_floor_test.cpp wall_segments_test.cpp WITHOUT_AVX2_TOO)
+target_sources(test_segment PRIVATE superpixel_vote_test.cpp)
