@@ -77,6 +77,8 @@ const std::vector<SettingField>& setting_fields() {
                   [](M& m) -> int& { return m.config.superpixels.min_columns; }),
         double_field("superpixels.agreement",
                      [](M& m) -> double& { return m.config.superpixels.agreement; }),
+        int_field("superpixels.min_move_px",
+                  [](M& m) -> int& { return m.config.superpixels.min_move_px; }),
         int_field("features.hsv_smoothing",
                   [](M& m) -> int& { return m.config.features.hsv_smoothing; }),
         int_field("knn.neighbors", [](M& m) -> int& { return m.config.knn.neighbors; }),

@@ -499,7 +499,7 @@ const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, dou
     // PixelLaser 2.4: bottom-up column search with edge snapping.
     m.searcher.search(image, m.extractor, m.classifier, m.layout.columns, m.result.boundary);
     if (m.config.superpixels.region_size_px > 0)  // beyond the paper: superpixel_vote.hpp
-        segment::superpixel_vote_frame(image, m.searcher.config().top_row, m.config.superpixels,
+        segment::superpixel_vote_frame(image, m.searcher.config(), m.config.superpixels,
                                        m.result.boundary);
     // PixelLaser 2.5: boundary rows -> ranges.
     m.result.scan =

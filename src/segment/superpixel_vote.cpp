@@ -22,6 +22,7 @@ void SuperpixelVoteConfig::validate() const {
     if (min_columns < 1) throw std::invalid_argument("superpixel min_columns must be >= 1");
     if (!(agreement > 0.5 && agreement <= 1.0))
         throw std::invalid_argument("superpixel agreement must be in (0.5, 1]");
+    if (min_move_px < 0) throw std::invalid_argument("superpixel min_move_px must be >= 0");
 }
 
 cv::Mat superpixel_labels(const cv::Mat& bgr, int top_row, const SuperpixelVoteConfig& config) {
@@ -51,7 +52,7 @@ cv::Mat superpixel_labels(const cv::Mat& bgr, int top_row, const SuperpixelVoteC
 }
 
 std::size_t superpixel_vote(const cv::Mat& labels, int top_row, const SuperpixelVoteConfig& config,
-                            Boundary& b) {
+                            Boundary& b, std::vector<std::size_t>* moved) {
     config.validate();
     if (labels.empty() || labels.type() != CV_32SC1)
         throw std::invalid_argument("superpixel_vote: labels must be CV_32SC1");
@@ -118,18 +119,35 @@ std::size_t superpixel_vote(const cv::Mat& labels, int top_row, const Superpixel
                 break;
             }
         }
-        const bool same = (std::isnan(new_row) && std::isnan(old_row)) || new_row == old_row;
-        if (same) continue;
+        const bool both_none = std::isnan(new_row) && std::isnan(old_row);
+        const bool one_none = std::isnan(new_row) != std::isnan(old_row);
+        if (both_none ||
+            (!one_none && std::abs(new_row - old_row) < static_cast<float>(config.min_move_px)))
+            continue;
         b.rows[i] = new_row;
         if (!b.edge_rows.empty()) b.edge_rows[i] = new_row;
+        if (moved) moved->push_back(i);
         ++changed;
     }
     return changed;
 }
 
-std::size_t superpixel_vote_frame(const cv::Mat& bgr, int top_row,
+std::size_t superpixel_vote_frame(const cv::Mat& bgr, const ColumnSearchConfig& search,
                                   const SuperpixelVoteConfig& config, Boundary& b) {
-    return superpixel_vote(superpixel_labels(bgr, top_row, config), top_row, config, b);
+    std::vector<std::size_t> moved;
+    const std::size_t n = superpixel_vote(superpixel_labels(bgr, search.top_row, config),
+                                          search.top_row, config, b, &moved);
+    // PixelLaser 3.2 for the moved rows: a region's border lies within a few pixels of the edge.
+    if (search.snap_to_edge) {
+        for (const std::size_t i : moved) {
+            if (std::isnan(b.rows[i])) continue;
+            float edge = b.rows[i];
+            b.rows[i] = snap_to_edge(bgr, b.columns[i], b.rows[i], search.snap_radius_px,
+                                     search.snap_min_gradient, search.snap_edge, &edge);
+            if (!b.edge_rows.empty()) b.edge_rows[i] = edge;
+        }
+    }
+    return n;
 }
 
 }  // namespace monoscan::segment

@@ -10,8 +10,12 @@
 //
 //   cv::Mat labels = superpixel_labels(bgr, top_row, config);   // SLICO below top_row
 //   superpixel_vote(labels, top_row, config, boundary);          // rows follow the regions
+//   superpixel_vote_frame(bgr, search_config, config, boundary); // both, then the edge snap
 //
 // No I/O. Off by default (region_size_px = 0).
+
+#include <cstddef>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -36,6 +40,12 @@ struct SuperpixelVoteConfig {
     /// weak or blurred edge: a region that straddles the true boundary holds columns of both
     /// decisions in about equal shares, and a majority would move all of them to its border.
     double agreement = 0.75;
+    /// A column's row moves only when the vote moves it by at least this many rows (or from
+    /// or to no boundary). The vote is for a column's decision, not for where the edge lies:
+    /// a region's border is coarser than the edge the snap (PixelLaser 3.2) found within its
+    /// radius, and on the road frames moving every column to its region's border raised the
+    /// median error from 1 to 3.5 px (docs/real-rooms.md). About the snap radius (10).
+    int min_move_px = 10;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
@@ -49,16 +59,19 @@ cv::Mat superpixel_labels(const cv::Mat& bgr, int top_row, const SuperpixelVoteC
 /// that lie below their column's row (b.rows; NaN = floor up to top_row) is counted; a region
 /// with at least config.min_columns distinct columns is floor when that share reaches
 /// config.agreement and obstacle when it is at most 1 - agreement; a pixel of any other region
-/// keeps its column's decision. Each column's row becomes the first row from the bottom, at or
-/// below top_row, whose pixel is obstacle (NaN when none), and its edge_rows entry that row where
-/// the row changed (raw_rows stay the classifier's). Returns how many columns changed. Throws
-/// std::invalid_argument when labels is not CV_32SC1, a column is outside it, or the sizes of
-/// b's vectors differ.
+/// keeps its column's decision. Each column's voted row is the first row from the bottom, at or
+/// below top_row, whose pixel is obstacle (NaN when none); where it differs from b.rows[i] by at
+/// least config.min_move_px (or one of them is NaN), b.rows[i] and b.edge_rows[i] become it
+/// (raw_rows stay the classifier's) and i is appended to `moved` when given. Returns how many
+/// columns moved. Throws std::invalid_argument when labels is not CV_32SC1, a column is
+/// outside it, or the sizes of b's vectors differ.
 std::size_t superpixel_vote(const cv::Mat& labels, int top_row, const SuperpixelVoteConfig& config,
-                            Boundary& b);
+                            Boundary& b, std::vector<std::size_t>* moved = nullptr);
 
-/// Both: superpixel_vote(superpixel_labels(bgr, top_row, config), top_row, config, b).
-std::size_t superpixel_vote_frame(const cv::Mat& bgr, int top_row,
+/// What the scanner runs after its search: superpixel_labels of the frame below search.top_row,
+/// superpixel_vote, and the moved rows snapped to the strongest edge as the search snaps
+/// (search.snap_to_edge, snap_radius_px, snap_min_gradient, snap_edge; snap_to_edge).
+std::size_t superpixel_vote_frame(const cv::Mat& bgr, const ColumnSearchConfig& search,
                                   const SuperpixelVoteConfig& config, Boundary& b);
 
 }  // namespace monoscan::segment

@@ -109,7 +109,12 @@ TEST(SuperpixelVote, MatchesTheSlowReference) {
         b.edge_rows.erase(b.edge_rows.begin() + 5);
         SuperpixelVoteConfig c = on(1 + trial % 4);
         c.agreement = trial % 2 == 0 ? 0.75 : 0.55;
-        const std::vector<float> expected = reference_vote(labels, 4, c, b);
+        c.min_move_px = trial % 3 * 4;
+        std::vector<float> expected = reference_vote(labels, 4, c, b);
+        for (std::size_t i = 0; i < b.size(); ++i)  // a move shorter than min_move_px is none
+            if (!std::isnan(expected[i]) && !std::isnan(b.rows[i]) &&
+                std::abs(expected[i] - b.rows[i]) < static_cast<float>(c.min_move_px))
+                expected[i] = b.rows[i];
         superpixel_vote(labels, 4, c, b);
         for (std::size_t i = 0; i < b.size(); ++i) {
             if (std::isnan(expected[i]))
@@ -126,7 +131,11 @@ TEST(SuperpixelVote, RegionsWithTooFewColumnsChangeNothingAndTheVoteIsIdempotent
     Boundary b = every_column(12, rows);
     EXPECT_EQ(superpixel_vote(labels, 0, on(13), b), 0u);  // 12 columns < 13: no region votes
     EXPECT_EQ(b.rows, rows);
-    EXPECT_GT(superpixel_vote(labels, 0, on(), b), 0u);
+    std::vector<std::size_t> moved;
+    EXPECT_EQ(superpixel_vote(labels, 0, on(), b, &moved), 3u);  // 30, 5, 33: 11 rows or more
+    EXPECT_EQ(moved, (std::vector<std::size_t>{1, 2, 10}));
+    EXPECT_EQ(b.rows[4], 25.0f);  // 6 and 7 rows off: the edge snap's business, not the vote's
+    EXPECT_EQ(b.rows[7], 12.0f);
     const std::vector<float> once = b.rows;
     EXPECT_EQ(superpixel_vote(labels, 0, on(), b), 0u);
     EXPECT_EQ(b.rows, once);
@@ -149,15 +158,18 @@ TEST(SuperpixelVote, SlicoRegionsFollowTheSurfaceBorder) {
         }
     const int top = 30;
     std::vector<float> rows(width, static_cast<float>(border - 1));
-    std::uniform_int_distribution<int> scatter(-12, 12);
+    std::uniform_int_distribution<int> scatter(10, 16), sign(0, 1);
     int wrong = 0;
-    for (int x = 0; x < width; x += 5) {  // every fifth column off by up to 12 rows
-        rows[static_cast<std::size_t>(x)] = static_cast<float>(border - 1 + scatter(rng));
-        wrong += rows[static_cast<std::size_t>(x)] != static_cast<float>(border - 1);
+    for (int x = 0; x < width; x += 5) {  // every fifth column off by 10 to 16 rows
+        const int off = scatter(rng) * (sign(rng) == 0 ? -1 : 1);
+        rows[static_cast<std::size_t>(x)] = static_cast<float>(border - 1 + off);
+        ++wrong;
     }
     ASSERT_GT(wrong, 20);
     Boundary b = every_column(width, rows);
-    superpixel_vote_frame(bgr, top, on(), b);
+    ColumnSearchConfig search;
+    search.top_row = top;
+    superpixel_vote_frame(bgr, search, on(), b);
     // Most scattered columns come back; the others lie in regions that straddle the border
     // (no clear majority: they keep their rows). No column that was right moves off by more
     // than a row (a region may reach a row past the border).
