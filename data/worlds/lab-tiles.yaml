@@ -7,8 +7,8 @@
 name: lab-tiles
 description: The lab on a patchwork of light and dark tiles with dark grout.
 materials:
-  # Tiles of 0.3 m whose brightness differs by up to a fifth from tile to tile, with dark grout.
-  patchwork_tiles: {type: tiles, color: [0.46, 0.43, 0.39], color2: [0.16, 0.15, 0.14], scale: 0.3, contrast: 1.2, roughness: 0.6}
+  # Tiles of 0.3 m whose brightness differs by up to 17 % from tile to tile, with dark grout.
+  patchwork_tiles: {type: tiles, color: [0.46, 0.43, 0.39], color2: [0.16, 0.15, 0.14], scale: 0.3, contrast: 1.0, roughness: 0.6}
   carpet: {type: carpet, color: [0.33, 0.30, 0.27], color2: [0.62, 0.58, 0.50], scale: 0.15, contrast: 0.35, roughness: 1.0}
   carpet_box: {type: carpet, color: [0.35, 0.30, 0.25], color2: [0.60, 0.56, 0.47], scale: 0.12, contrast: 0.35, roughness: 1.0}
   wall: {type: paint, color: [0.78, 0.77, 0.72], scale: 0.6, contrast: 0.25}
