@@ -48,7 +48,7 @@ struct TrainOptions {
     double augment_gain = pipeline::PixelLaserConfig{}.augment_gain;             ///< 1 = off
     bool augment_keep_noise = pipeline::PixelLaserConfig{}.augment_keep_noise;
     double lightmap_strength = pipeline::PixelLaserConfig{}.lightmap_strength;  ///< 0 = off
-    int superpixel_px = segment::SuperpixelVoteConfig{}.region_size_px;  ///< 0 = off
+    int superpixel_px = segment::SuperpixelVoteConfig{}.region_size_px;         ///< 0 = off
     std::uint64_t seed = 1;
 };
 struct TrainReport {
