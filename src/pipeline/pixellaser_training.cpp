@@ -132,6 +132,7 @@ void PixelLaserConfig::validate() const {
     if (!(lightmap_strength >= 0.0 && lightmap_strength <= 1.0)) {
         throw std::invalid_argument("lightmap_strength must be in [0, 1] (0 = off)");
     }
+    superpixels.validate();
 }
 
 void PixelLaserModel::validate() const {
