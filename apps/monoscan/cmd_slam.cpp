@@ -137,8 +137,12 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     }
     std::filesystem::path csv_path = o.out;
     csv_path += ".csv";
-    io::write_file_atomic(csv_path, csv.str());
-    io::write_occupancy_map(o.out, grid, mc);
+    // The trajectory and the map's three files go into place together (docs/robustness.md): a
+    // killed run leaves the earlier four, never a new trajectory beside an old map.
+    io::AtomicFileSet files;
+    io::add_occupancy_map(files, o.out, grid, mc);
+    files.add_text(csv_path, csv.str());
+    files.commit();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     const double cpu_s =

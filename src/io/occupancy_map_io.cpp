@@ -73,10 +73,17 @@ LoadedMap read_occupancy_map(const std::filesystem::path& yaml) {
 void write_occupancy_map(const std::filesystem::path& prefix, const mapping::OccupancyGrid& grid,
                          const mapping::MappingConfig& config,
                          const std::vector<Eigen::Vector2d>& path) {
-    if (grid.geometry().cell_count() == 0)
-        throw Error(prefix.string(), 0, "the map is empty (no scan was inserted)");
     // The .pgm, .yaml and .png go into place together: a killed run leaves the earlier three.
     AtomicFileSet files;
+    add_occupancy_map(files, prefix, grid, config, path);
+    files.commit();
+}
+
+void add_occupancy_map(AtomicFileSet& files, const std::filesystem::path& prefix,
+                       const mapping::OccupancyGrid& grid, const mapping::MappingConfig& config,
+                       const std::vector<Eigen::Vector2d>& path) {
+    if (grid.geometry().cell_count() == 0)
+        throw Error(prefix.string(), 0, "the map is empty (no scan was inserted)");
     add_map_files(files, prefix, to_map_server(grid, config));
     std::filesystem::path png = prefix;
     png += ".png";
@@ -92,7 +99,6 @@ void write_occupancy_map(const std::filesystem::path& prefix, const mapping::Occ
                                      {cv::Scalar(255, 0, 255), "end (square)"}});
     }
     files.add_image(png, finish_map_picture(pic, legend));
-    files.commit();
 }
 
 }  // namespace monoscan::io

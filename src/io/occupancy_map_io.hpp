@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "io/atomic_file.hpp"
 #include "io/map_server.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
@@ -43,5 +44,11 @@ LoadedMap read_occupancy_map(const std::filesystem::path& yaml);
 void write_occupancy_map(const std::filesystem::path& prefix, const mapping::OccupancyGrid& grid,
                          const mapping::MappingConfig& config,
                          const std::vector<Eigen::Vector2d>& path = {});
+/// The same three files staged in `files` (written under temporary names, not yet in place),
+/// so that a command's other outputs go into place with them at files.commit() (`slam`'s
+/// trajectory).
+void add_occupancy_map(AtomicFileSet& files, const std::filesystem::path& prefix,
+                       const mapping::OccupancyGrid& grid, const mapping::MappingConfig& config,
+                       const std::vector<Eigen::Vector2d>& path = {});
 
 }  // namespace monoscan::io
