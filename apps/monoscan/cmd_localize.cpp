@@ -1,5 +1,6 @@
 // `monoscan localize`: Monte Carlo localization in a known map (docs/spatial.md)
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -24,6 +25,7 @@
 #include "localization/odometry_noise.hpp"
 #include "localization/tracking_score.hpp"
 #include "mapping/scan_cut.hpp"
+#include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
 
@@ -40,6 +42,8 @@ struct LocalizeOptions {
     localization::LocalizationConfig filter;  ///< knobs exposed as options below
     int skip = 20;
     std::uint64_t seed = 1;
+    /// Scans under this confidence do not weight the particles (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
 };
 
 std::vector<double> parse_numbers(const std::string& text, const char* option, std::size_t n) {
@@ -153,7 +157,7 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     std::ostringstream csv;
     csv << "index,stamp,x,y,theta\n" << std::setprecision(10);
     localization::TrackingScore score({.skip = o.skip});
-    int jumps = 0, no_beams = 0, no_returns = 0;
+    int jumps = 0, no_beams = 0, no_returns = 0, unconfident = 0;
     bool converged = false;
     io::Progress progress("localize", static_cast<std::size_t>(last - first), global.quiet);
     for (int i = first; i < last; ++i) {
@@ -167,13 +171,18 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
             throw Error(seq.source, s.line,
                         "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
         }
+        // A degraded frame (pipeline/scan_confidence.hpp) is not trusted: the filter moves
+        // with the odometry and is not weighted by it (every beam invalid).
+        const bool skip = s.confidence && *s.confidence < o.min_confidence;
+        if (skip) std::fill(scan.ranges.begin(), scan.ranges.end(), NAN);
+        unconfident += skip;
         if (step == 0 && png_steps.count(-1)) draw_step(-1, s.reference, mcl.estimate());
         const localization::UpdateResult r =
             mcl.update(odometry[static_cast<std::size_t>(step)], scan);
         bool any_return = false;
         for (std::size_t b = 0; b < scan.size() && !any_return; ++b) any_return = scan.is_hit(b);
         jumps += r.status == localization::UpdateStatus::kOdometryJump;
-        no_beams += r.status == localization::UpdateStatus::kNoBeams;
+        no_beams += r.status == localization::UpdateStatus::kNoBeams && !skip;
         no_returns += !any_return && r.status != localization::UpdateStatus::kNoBeams;
         converged = r.converged;
         csv << s.index << ',' << scan.stamp << ',' << r.estimate.x << ',' << r.estimate.y << ','
@@ -188,6 +197,8 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
               << (o.global ? "global" : "tracking") << " start; wrote " << o.out.string() << '\n';
     if (jumps) std::cout << "warning: " << jumps << " odometry jumps skipped\n";
     if (no_beams) std::cout << "warning: " << no_beams << " scans without usable beams\n";
+    std::cout << "skipped " << unconfident << " scans under confidence " << o.min_confidence
+              << " (odometry only)\n";
     if (no_returns)
         std::cout << "note: " << no_returns
                   << " scans without any return within range (free rays only)\n";
@@ -266,6 +277,11 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
                     "use no-return beams as free rays up to this many metres (0 = off)")
         ->capture_default_str()
         ->check(in_range(0.0, 1000.0));
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "scans whose confidence (scans.jsonl, CARMEN comment) is under this move the "
+                    "particles by odometry only; 0 = use all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--skip", o->skip, "scans left out of the error metric at the start")
         ->capture_default_str()
         ->check(in_range(0, 1000000000));

@@ -17,11 +17,13 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "io/text.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "mapping/reflection_map.hpp"
 #include "mapping/scan_cut.hpp"
+#include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
 
@@ -36,6 +38,8 @@ struct MapOptions {
     double max_range_m = 0.0;
     double compare_radius_m = 4.0;
     bool reflection = false;
+    /// Scans under this confidence are not inserted (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
 };
 
 std::filesystem::path with_suffix(const std::filesystem::path& prefix, const char* suffix) {
@@ -103,7 +107,7 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
     mapping::OccupancyGrid grid = mapping::make_occupancy_grid(config);
     mapping::ReflectionMap reflection = mapping::make_reflection_map(config);
     std::vector<Eigen::Vector2d> path;
-    int inserted = 0, skipped = 0;
+    int inserted = 0, skipped = 0, unconfident = 0;
     io::Progress progress("map", static_cast<std::size_t>(last - first), global.quiet);
     for (int i = first; i < last; ++i) {
         progress.tick();
@@ -111,6 +115,10 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
         const std::optional<Pose2>& pose = o.poses == "gt" ? s.reference : s.odometry;
         if (!pose) {
             ++skipped;
+            continue;
+        }
+        if (s.confidence && *s.confidence < o.min_confidence) {
+            ++unconfident;  // a degraded frame: not trusted (docs/robustness.md)
             continue;
         }
         RangeScan scan;
@@ -126,11 +134,16 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
         ++inserted;
     }
     progress.finish();
+    if (inserted == 0 && unconfident > 0)
+        throw Error(seq.source, 0,
+                    "every scan with a pose has a confidence under --min-confidence " +
+                        io::format_number(o.min_confidence) + ": nothing to map");
     if (inserted == 0)
         throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
 
     io::write_occupancy_map(o.out, grid, config, path);
-    std::cout << "map: " << inserted << " scans inserted (" << skipped << " without a pose), "
+    std::cout << "map: " << inserted << " scans inserted (" << skipped << " without a pose, "
+              << unconfident << " under confidence " << o.min_confidence << "), "
               << grid.geometry().width() << " x " << grid.geometry().height() << " cells of "
               << config.resolution_m << " m\n"
               << "wrote " << with_suffix(o.out, ".yaml").string() << ", "
@@ -185,6 +198,11 @@ void register_map(CLI::App& app, const GlobalOptions& global) {
         ->check(in_range(0.0, 1000.0));
     cmd->add_flag("--reflection", o->reflection,
                   "also build the reflection-probability map (<prefix>.reflection.png)");
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "skip scans whose confidence (scans.jsonl, CARMEN comment) is under this; "
+                    "0 = keep all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement counts cells within this distance of the path, metres")

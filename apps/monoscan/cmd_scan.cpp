@@ -19,6 +19,7 @@
 #include "io/scans_jsonl.hpp"
 #include "io/staged_folder.hpp"
 #include "jobs.hpp"
+#include "pipeline/scan_confidence.hpp"
 #ifdef MONOSCAN_WITH_ROS
 #include "ros1/bag_io.hpp"
 #endif
@@ -39,6 +40,8 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
     tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
         [&] { return make_scanner(model, o.model, dataset, columns); });
     scanners.local() = std::move(checked);
+    // Per-scan confidence (docs/robustness.md): the training set's own distances, once.
+    const pipeline::ScanConfidenceMeter meter(model, dataset.info.camera);
 
     // Frames are independent: each is scanned on any core, into its own slot.
     const auto count = static_cast<std::size_t>(last - first);
@@ -63,6 +66,10 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         sr.columns = result.boundary.columns;
         sr.boundary = result.boundary.rows;
         sr.raw_boundary = result.boundary.raw_rows;
+        // A degraded frame is flagged, and claims no free space it did not see.
+        sr.confidence = meter.assess(*scanners.local(), result).confidence;
+        pipeline::withhold_unseen_free_space(sr.scan, *sr.confidence,
+                                             meter.config().min_confidence);
         if (o.pictures)
             io::write_image_atomic(o.out / "pictures" / io::frame_file_name(i, ".png"),
                                    io::scan_picture(bgr, sr.columns, sr.boundary, sr.scan, i));
@@ -81,6 +88,7 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
         laser.robot_pose = rec.odom.value_or(pose);
         laser.host = "monoscan";
         laser.logger_timestamp = rec.stamp;
+        laser.confidence = records[k].confidence;  // as a `# monoscan_confidence` comment
         log.lasers.push_back(laser);
     }
     log.odometry = io::carmen_odometry(log.lasers, "monoscan");  // for readers of ODOM lines
@@ -101,6 +109,8 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
     r.frames = last - first;
     r.beams = records.empty() ? 0 : records.front().scan.size();
     r.median_ms_per_frame = median(times_ms);
+    for (const auto& rec : records)
+        r.unconfident += *rec.confidence < meter.config().min_confidence;
     return r;
 }
 
@@ -135,7 +145,9 @@ void register_scan(CLI::App& app, const GlobalOptions& global) {
         const ScanReport r = run_scan(staged_options, global.quiet);
         staged.commit("scans.jsonl");
         std::cout << "scanned " << r.frames << " frames, " << r.beams << " beams each, median "
-                  << r.median_ms_per_frame << " ms per frame -> " << o->out.string() << "\n";
+                  << r.median_ms_per_frame << " ms per frame, " << r.unconfident
+                  << " under confidence " << pipeline::ScanConfidenceConfig{}.min_confidence
+                  << " (free beams withheld) -> " << o->out.string() << "\n";
     });
 }
 

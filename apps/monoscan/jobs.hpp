@@ -70,6 +70,7 @@ struct ScanReport {
     int frames = 0;
     std::size_t beams = 0;           ///< per scan
     double median_ms_per_frame = 0;  ///< scan() only (prepare + search + ranges)
+    int unconfident = 0;  ///< scans under the confidence threshold (pipeline/scan_confidence.hpp)
 };
 ScanReport run_scan(const ScanOptions& options, bool quiet);
 

@@ -25,8 +25,8 @@ io::ScanSequence read_log(const std::filesystem::path& path, SlamInput& input) {
     std::vector<Pose2> odom_poses, from_lasers;
     for (const io::CarmenLaser& l : log.lasers) {
         if (l.kind == io::CarmenLaser::Kind::kRear) continue;
-        seq.scans.push_back(
-            {static_cast<int>(seq.scans.size()), l.scan, l.laser_pose, l.robot_pose});
+        seq.scans.push_back({static_cast<int>(seq.scans.size()), l.scan, l.laser_pose, l.robot_pose,
+                             l.line, l.confidence});
         stamps.push_back(l.scan.stamp);
         from_lasers.push_back(l.robot_pose);
     }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -23,6 +24,9 @@ namespace {
 constexpr double kMaxLaserRangeM = 1e4;
 
 constexpr double kDefaultFovDeg = 180.0;
+
+// The comment word before a laser line's confidence (pipeline/scan_confidence.hpp).
+constexpr const char* kConfidenceTag = "monoscan_confidence";
 
 // PARAM names for an old-style laser (FLASER = front, RLASER = rear).
 struct LaserParams {
@@ -264,10 +268,21 @@ CarmenLog read_carmen(const fs::path& path, const CarmenReadOptions& options) {
     // Geometry of old-style lasers depends on the PARAMs so far and the beam count; cache it.
     std::optional<OldGeometry> cached[2];
     std::size_t cached_n[2] = {0, 0};
+    std::optional<double> confidence;  // of the next laser line
     while (reader.next(line)) {
         const int n = reader.line_number();
         const std::vector<std::string_view> fields = split_whitespace(line);
-        if (fields.empty() || fields[0].front() == '#') continue;
+        if (fields.empty()) continue;
+        if (fields[0].front() == '#') {
+            // `# monoscan_confidence C`: the confidence of the laser line that follows.
+            if (fields.size() >= 2 && fields[0] == "#" && fields[1] == kConfidenceTag) {
+                if (fields.size() < 3) throw Error(file, n, "confidence comment: no value");
+                const double c = parse_finite(fields[2], file, n, "confidence");
+                if (c < 0.0 || c > 1.0) throw Error(file, n, "confidence: must be in [0, 1]");
+                confidence = c;
+            }
+            continue;
+        }
         const std::string_view type = fields[0];
         if (type == "PARAM") {
             if (fields.size() < 3)
@@ -294,10 +309,12 @@ CarmenLog read_carmen(const fs::path& path, const CarmenReadOptions& options) {
             log.lasers.push_back(parse_old_laser(
                 t, front ? CarmenLaser::Kind::kFront : CarmenLaser::Kind::kRear, *cached[k]));
             log.lasers.back().line = n;
+            log.lasers.back().confidence = std::exchange(confidence, std::nullopt);
         } else if (type == "ROBOTLASER1") {
             const Tokens t(fields, file, n, "ROBOTLASER1");
             CarmenLaser laser = parse_robot_laser(t);
             laser.line = n;
+            laser.confidence = std::exchange(confidence, std::nullopt);
             log.lasers.push_back(std::move(laser));
         } else if (type == "ODOM") {
             log.odometry.push_back(parse_odom(Tokens(fields, file, n, "ODOM")));
@@ -438,6 +455,12 @@ std::string old_laser_params(const std::vector<CarmenLaser>& lasers, CarmenLaser
 
 void append_laser(std::string& out, const CarmenLaser& l) {
     const RangeScan& s = l.scan;
+    if (l.confidence) {
+        if (!(*l.confidence >= 0.0 && *l.confidence <= 1.0))
+            throw std::invalid_argument("write_carmen: confidence must be in [0, 1]");
+        out += std::string("# ") + kConfidenceTag + " " +
+               format_number(std::round(*l.confidence * 1e4) / 1e4) + "\n";
+    }
     if (l.kind == CarmenLaser::Kind::kRobotLaser1) {
         out += "ROBOTLASER1 " + std::to_string(l.laser_type);
         append(out, s.angle_min);

@@ -7,7 +7,9 @@
 //   ROBOTLASER1 laser_type start_angle fov angular_resolution max_range accuracy remission_mode
 //       n r1..rn m rem1..remm laser_x laser_y laser_theta robot_x robot_y robot_theta
 //       tv rv forward_safety_dist side_safety_dist turn_axis timestamp host logger_timestamp
-// Comments (#) and other messages (SYNC, NEFF, TRUEPOS, RAWLASER*, ...) are skipped.
+// Comments (#) and other messages (SYNC, NEFF, TRUEPOS, RAWLASER*, ...) are skipped, except
+// `# monoscan_confidence C` (C in [0, 1]), the confidence of the laser line that follows
+// (pipeline/scan_confidence.hpp); the writer writes it before each laser that has one.
 //
 // Old-style FLASER/RLASER lines carry no beam geometry; it comes from PARAM lines seen before
 // the line (laser_front_laser_* for FLASER, laser_rear_laser_* for RLASER):
@@ -37,6 +39,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +57,7 @@ struct CarmenLaser {
     std::string host;
     double logger_timestamp = 0.0;
     int line = 0;  ///< read_carmen: the line of the log it came from (not written)
+    std::optional<double> confidence;  ///< `# monoscan_confidence` before the line, if any
 
     // ROBOTLASER1 only (kept so that such lines survive a read/write round trip).
     int laser_type = 0;

@@ -37,6 +37,7 @@ ScanSequence read_carmen_sequence(const std::filesystem::path& log, double max_r
         s.reference = laser.laser_pose;
         s.odometry = laser.robot_pose;
         s.line = laser.line;
+        s.confidence = laser.confidence;
         seq.scans.push_back(std::move(s));
     }
     if (seq.scans.empty()) throw Error(seq.source, 0, "no front laser scans in the log");
@@ -64,6 +65,7 @@ ScanSequence read_dataset_sequence(const std::filesystem::path& dataset_dir,
         s.reference = f.gt_pose;
         s.odometry = f.odom;
         s.line = r.line;
+        s.confidence = r.confidence;
         seq.scans.push_back(std::move(s));
     }
     if (seq.scans.empty()) throw Error(jsonl.string(), 0, "no scans");

@@ -20,6 +20,8 @@ struct PosedScan {
     std::optional<Pose2> reference;  ///< T_world_robot from ground truth / corrected poses
     std::optional<Pose2> odometry;   ///< wheel odometry pose
     int line = 0;                    ///< its line in ScanSequence::source (log or scans.jsonl)
+    /// The scan's confidence (scans.jsonl `confidence`, CARMEN `# monoscan_confidence`), if any.
+    std::optional<double> confidence;
 };
 
 struct ScanSequence {

@@ -1,6 +1,7 @@
 #include "io/scan_service.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -12,6 +13,7 @@
 #include "mapping/config.hpp"
 #include "mapping/grid_geometry.hpp"
 #include "mapping/log_odds_update.hpp"
+#include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::io {
 
@@ -21,6 +23,9 @@ struct FileScanner::Impl {
     Settings settings;
     pipeline::PixelLaserModel model;
     std::unique_ptr<pipeline::PixelLaserScanner> scanner;
+    std::optional<pipeline::ScanConfidenceMeter> meter;
+    RangeScan last;  // the scan with unseen free space withheld
+    double confidence = 0.0;
 
     void make() {
         ScannerSetup setup;
@@ -29,6 +34,7 @@ struct FileScanner::Impl {
         setup.range_max_m = settings.range_max_m;
         scanner = make_pixellaser_scanner(model, settings.model, settings.camera,
                                           settings.camera_source, setup);
+        if (!meter) meter.emplace(model, settings.camera);  // the training distances, once
     }
 };
 
@@ -41,8 +47,16 @@ FileScanner::FileScanner(Settings settings) : impl_(std::make_unique<Impl>()) {
 FileScanner::~FileScanner() = default;
 
 const RangeScan& FileScanner::scan(const cv::Mat& bgr, double stamp) {
-    return impl_->scanner->scan(bgr, stamp).scan;  // the scan carries the stamp
+    Impl& m = *impl_;
+    const auto& result = m.scanner->scan(bgr, stamp);  // the scan carries the stamp
+    // Degraded frames are flagged and claim no free space (pipeline/scan_confidence.hpp).
+    m.confidence = m.meter->assess(*m.scanner, result).confidence;
+    m.last = result.scan;
+    pipeline::withhold_unseen_free_space(m.last, m.confidence, m.meter->config().min_confidence);
+    return m.last;
 }
+
+double FileScanner::last_confidence() const { return impl_->confidence; }
 
 void FileScanner::set_mounting(const CameraMounting& mounting) {
     impl_->settings.camera.mounting = mounting;

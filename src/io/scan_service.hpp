@@ -41,7 +41,11 @@ class FileScanner {
 
     /// The scan of one CV_8UC3 image of the camera's size (std::invalid_argument otherwise).
     /// The reference stays valid until the next call.
+    /// A scan under the confidence threshold (pipeline::ScanConfidenceConfig::min_confidence)
+    /// has its "free to range_max" beams made NaN: it claims no free space it did not see.
     const RangeScan& scan(const cv::Mat& bgr, double stamp);
+    /// The confidence in [0, 1] of the last scan (pipeline/scan_confidence.hpp).
+    double last_confidence() const;
     /// A new mounting (e.g. from tf): the scanner is made again for it. Throws monoscan::Error
     /// as the constructor when the camera then sees no floor.
     void set_mounting(const CameraMounting& mounting);

@@ -48,6 +48,8 @@ void check_record(const ScanRecord& r) {
         fail("raw_boundary and boundary differ in length");
     if (!r.columns.empty() && r.columns.size() != r.scan.ranges.size())
         fail("columns must list one image column per beam");
+    if (r.confidence && !(*r.confidence >= 0.0 && *r.confidence <= 1.0))
+        fail("confidence must be in [0, 1]");
     for (double v : {r.scan.stamp, r.scan.angle_min, r.scan.angle_increment, r.scan.range_min,
                      r.scan.range_max})
         if (!std::isfinite(v)) fail("scan fields must be finite");
@@ -95,8 +97,8 @@ const json& array_field(const json& object, const char* key, const Where& at) {
 
 ScanRecord parse_record(const json& object, const Where& at) {
     static const std::set<std::string> known{
-        "frame",  "stamp",  "angle_min", "angle_increment", "range_min",   "range_max",
-        "ranges", "sigmas", "columns",   "boundary",        "raw_boundary"};
+        "frame",  "stamp",  "angle_min", "angle_increment", "range_min",    "range_max",
+        "ranges", "sigmas", "columns",   "boundary",        "raw_boundary", "confidence"};
     if (!object.is_object()) bad(at, "expected a JSON object");
     for (const auto& item : object.items())
         if (known.count(item.key()) == 0) bad(at, "unknown field '" + item.key() + "'");
@@ -161,6 +163,11 @@ ScanRecord parse_record(const json& object, const Where& at) {
                         std::to_string(boundary.size()));
         rows(raw, "raw_boundary", r.raw_boundary);
     }
+    if (object.contains("confidence")) {
+        const double c = finite_number(object.at("confidence"), "confidence", at);
+        if (c < 0.0 || c > 1.0) bad(at, "confidence: must be in [0, 1]");
+        r.confidence = c;
+    }
     return r;
 }
 
@@ -195,6 +202,8 @@ void write_scans_jsonl(const fs::path& path, const std::vector<ScanRecord>& scan
         line["columns"] = r.columns;
         line["boundary"] = boundary;
         if (!r.raw_boundary.empty()) line["raw_boundary"] = rows(r.raw_boundary);
+        // Rounded to 4 decimals: a scan's confidence is not known better.
+        if (r.confidence) line["confidence"] = std::round(*r.confidence * 1e4) / 1e4;
         text += line.dump();
         text += '\n';
     }

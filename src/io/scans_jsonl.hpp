@@ -1,10 +1,11 @@
 #pragma once
 // scans.jsonl exactly as DESIGN.md specifies: one JSON object per frame with `frame`, `stamp`,
 // `angle_min`, `angle_increment`, `range_min`, `range_max`, `ranges`, `sigmas`, `columns` and
-// `boundary`. +inf ranges are written as the string "inf"; NaN ranges and columns without a
-// boundary as null.
+// `boundary`, and the optional `raw_boundary` and `confidence`. +inf ranges are written as the
+// string "inf"; NaN ranges and columns without a boundary as null.
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "core/range_scan.hpp"
@@ -19,6 +20,9 @@ struct ScanRecord {
     /// Per beam, the classifier's row before edge snapping (`raw_boundary`, written when not
     /// empty: eval reports the boundary error before snapping from it); NaN = none.
     std::vector<float> raw_boundary;
+    /// The scan's confidence in [0, 1] (pipeline/scan_confidence.hpp; `confidence`, written
+    /// when set; scans written before it have none).
+    std::optional<double> confidence;
     int line = 0;  ///< read_scans_jsonl: the record's line in the file (not written)
 };
 

@@ -504,7 +504,9 @@ const PixelLaserScanner::Result& PixelLaserScanner::scan(const cv::Mat& bgr, dou
     return m.result;
 }
 
-double PixelLaserScanner::patch_score(int x, int y) const {
+double PixelLaserScanner::patch_score(int x, int y) const { return patch_details(x, y).score; }
+
+classify::KnnScore PixelLaserScanner::patch_details(int x, int y) const {
     Impl& m = *impl_;
     if (!m.have_frame) throw std::invalid_argument("patch_score: call scan() first");
     const int s = m.config.search.patch_size;
@@ -519,7 +521,7 @@ double PixelLaserScanner::patch_score(int x, int y) const {
     m.extractor.extend_up(y);
     std::vector<float> f(static_cast<std::size_t>(m.extractor.dims()));
     m.extractor.compute(x, y, s, f.data());
-    return m.classifier.score(f.data());
+    return m.classifier.score_details(f.data());
 }
 
 bool PixelLaserScanner::patch_traversable(int x, int y) const {

@@ -128,6 +128,8 @@ class PixelLaserScanner {
     /// of the current frame; prepares the rest of the frame on first use. Throws
     /// std::invalid_argument when the patch does not fit in the image.
     double patch_score(int x, int y) const;
+    /// The same patch's d_trav, d_untrav and score (pipeline/scan_confidence.hpp's novelty).
+    classify::KnnScore patch_details(int x, int y) const;
     bool patch_traversable(int x, int y) const;
 
     const PixelLaserConfig& config() const;

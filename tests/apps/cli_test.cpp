@@ -179,11 +179,15 @@ TEST_F(Cli, ScanAndEvalEndToEnd) {
         const auto j = nlohmann::json::parse(line);
         EXPECT_EQ(j.at("ranges").size(), 16u);
         EXPECT_EQ(j.at("columns").size(), 16u);
-        EXPECT_EQ(j.at("raw_boundary").size(), 16u);  // eval's error before snapping
+        EXPECT_EQ(j.at("raw_boundary").size(), 16u);                 // eval's error before snapping
+        const double confidence = j.at("confidence").get<double>();  // scan_confidence.hpp
+        EXPECT_GE(confidence, 0.0);
+        EXPECT_LE(confidence, 1.0);
         ++records;
     }
     EXPECT_EQ(records, 3);
     EXPECT_NE(slurp(scans / "scans.carmen").find("FLASER 16 "), std::string::npos);
+    EXPECT_NE(slurp(scans / "scans.carmen").find("\n# monoscan_confidence "), std::string::npos);
 
     const fs::path json = work_dir() / "eval" / "metrics.json";
     const CmdResult eval =

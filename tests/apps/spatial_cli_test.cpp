@@ -270,4 +270,48 @@ TEST_F(SpatialCli, LocalizeReportsOdometryJumpsAndEmptyScans) {
     EXPECT_EQ(both.code, 2) << both.err;
 }
 
+// Scans whose confidence (the `# monoscan_confidence` comment `scan` writes before each laser
+// line) is under --min-confidence (default 0.5) are not mapped, and move localize's particles
+// by odometry only (docs/robustness.md, "Per-scan confidence").
+TEST_F(SpatialCli, MapAndLocalizeSkipScansUnderTheConfidenceThreshold) {
+    const std::vector<LogPose> poses = drive();
+    std::istringstream in(carmen_log(poses));
+    std::ostringstream flagged;
+    int laser = 0, low = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("FLASER", 0) == 0) {
+            const bool degraded = laser++ % 4 == 1;  // every fourth scan, from the second
+            low += degraded;
+            flagged << "# monoscan_confidence " << (degraded ? "0.2" : "0.9") << '\n';
+        }
+        flagged << line << '\n';
+    }
+    const fs::path log = work_dir() / "confidence.log";
+    write_text(log, flagged.str());
+    const std::string n = std::to_string(low);
+    const CmdResult map = run("map --log " + quoted(log) + " --out " + quoted(work_dir() / "c"));
+    ASSERT_EQ(map.code, 0) << map.err;
+    EXPECT_NE(map.out.find(std::to_string(laser - low) + " scans inserted (0 without a pose, " + n +
+                           " under confidence 0.5)"),
+              std::string::npos)
+        << map.out;
+    const CmdResult all =
+        run("map --log " + quoted(log) + " --min-confidence 0 --out " + quoted(work_dir() / "c0"));
+    ASSERT_EQ(all.code, 0) << all.err;
+    EXPECT_NE(all.out.find(std::to_string(laser) + " scans inserted"), std::string::npos)
+        << all.out;
+    const fs::path csv = work_dir() / "confidence.csv";
+    const CmdResult loc = run("localize --map " + quoted(yaml()) + " --log " + quoted(log) +
+                              " --particles 200 --out " + quoted(csv));
+    ASSERT_EQ(loc.code, 0) << loc.err;
+    EXPECT_NE(loc.out.find("skipped " + n + " scans under confidence 0.5"), std::string::npos)
+        << loc.out;
+    EXPECT_EQ(lines(slurp(csv)), 1 + laser);  // a pose for every scan, skipped or not
+    EXPECT_NE(loc.out.find("status: converged"), std::string::npos) << loc.out;
+    EXPECT_EQ(
+        run("map --log " + quoted(log) + " --min-confidence 1.5 --out " + quoted(work_dir() / "c2"))
+            .code,
+        2);
+}
+
 }  // namespace

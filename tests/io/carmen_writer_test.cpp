@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -22,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::read_text;
 using testing::scratch_dir;
+using testing::write_text;
 
 CarmenLog one_scan(std::vector<float> ranges, double range_max, double increment_deg = 1.0) {
     CarmenLog log;
@@ -44,6 +46,39 @@ std::vector<std::string> readings(const std::string& text) {
     std::vector<std::string> out(n);
     for (auto& r : out) in >> r;
     return out;
+}
+
+// A laser's confidence goes into a `# monoscan_confidence` comment before its line (other
+// readers skip comments) and comes back on that laser only.
+TEST(CarmenWriter, ConfidenceCommentBeforeTheLaserLine) {
+    const fs::path file = scratch_dir() / "confidence.log";
+    CarmenLog log = one_scan({1.0f, 2.0f, 3.0f}, 8.0);
+    log.lasers.push_back(log.lasers[0]);
+    log.lasers.push_back(log.lasers[0]);
+    log.lasers[0].confidence = 0.25;
+    log.lasers[2].confidence = 1.0;
+    for (std::size_t k = 0; k < 3; ++k) log.lasers[k].scan.stamp = static_cast<double>(k);
+    write_carmen(file, log);
+    const std::string text = read_text(file);
+    EXPECT_NE(text.find("\n# monoscan_confidence 0.25\nFLASER 3 "), std::string::npos) << text;
+    const CarmenLog back = read_carmen(file);
+    ASSERT_EQ(back.lasers.size(), 3u);
+    ASSERT_TRUE(back.lasers[0].confidence);
+    EXPECT_DOUBLE_EQ(*back.lasers[0].confidence, 0.25);
+    EXPECT_FALSE(back.lasers[1].confidence);
+    ASSERT_TRUE(back.lasers[2].confidence);
+    EXPECT_DOUBLE_EQ(*back.lasers[2].confidence, 1.0);
+    // A value outside [0, 1] or not a number names the line; other comments are skipped.
+    for (const char* bad : {"1.5", "nan", "x"}) {
+        std::string t = "# monoscan wrote this\n" + text;
+        const std::size_t at = t.find("0.25");
+        t.replace(at, 4, bad);
+        write_text(file, t);
+        const int line = 1 + static_cast<int>(std::count(t.begin(), t.begin() + at, '\n'));
+        testing::expect_error([&] { read_carmen(file); }, file, line, "confidence");
+    }
+    log.lasers[1].confidence = -0.5;
+    EXPECT_THROW(write_carmen(file, log), std::invalid_argument);
 }
 
 TEST(CarmenWriter, NoReturnIsWrittenAboveTheMaximumAndGmappingsLimit) {

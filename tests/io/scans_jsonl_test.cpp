@@ -68,6 +68,31 @@ TEST(ScansJsonl, RoundTrip) {
     EXPECT_EQ(shifted[1].line, 3);
 }
 
+// The scan's confidence (pipeline/scan_confidence.hpp): written to 4 decimals when set, read
+// back; a record without one has none; outside [0, 1] or not a number is an error.
+TEST(ScansJsonl, ConfidenceRoundTripAndChecks) {
+    const fs::path file = scratch_dir() / "confidence" / "scans.jsonl";
+    std::vector<ScanRecord> scans{record(0), record(1)};
+    scans[0].confidence = 0.831264;
+    write_scans_jsonl(file, scans);
+    EXPECT_NE(read_text(file).find(",\"confidence\":0.8313}"), std::string::npos)
+        << read_text(file);
+    const auto back = read_scans_jsonl(file);
+    ASSERT_EQ(back.size(), 2u);
+    ASSERT_TRUE(back[0].confidence);
+    EXPECT_DOUBLE_EQ(*back[0].confidence, 0.8313);
+    EXPECT_FALSE(back[1].confidence);
+    scans[1].confidence = 1.5;
+    EXPECT_THROW(write_scans_jsonl(file, scans), std::invalid_argument);
+    const std::string good = read_text(file);
+    for (const char* bad : {"1.2", "-0.1", "null", "\"high\""}) {
+        std::string text = good;
+        text.replace(text.find("0.8313"), 6, bad);
+        write_text(file, text);
+        expect_error([&] { read_scans_jsonl(file); }, file, 1, "confidence");
+    }
+}
+
 TEST(ScansJsonl, TextIsDesignMdLayout) {
     const fs::path file = scratch_dir() / "scans.jsonl";
     write_scans_jsonl(file, {record(7)});

@@ -1,0 +1,127 @@
+// The per-scan confidence on the simulator's frames (docs/robustness.md, "Per-scan
+// confidence"): a model trained on the built-in lab world, scanned on clean frames and on the
+// same frames degraded as the issue lists them (blackout, lens cap, heavy blur, overexposure, a
+// 10 degree pitch error in the camera file). Each degraded frame must fall under the threshold
+// and then claim no free space ("inf"); the clean frames must stay above it. The figures are
+// printed (and recorded as test properties) for the docs.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "drive/camera_scans.hpp"
+#include "io/world_yaml.hpp"
+#include "pipeline/pixellaser.hpp"
+#include "pipeline/scan_confidence.hpp"
+#include "sim/builtin_worlds.hpp"
+#include "sim/renderer.hpp"
+#include "sim/trajectory.hpp"
+
+namespace monoscan::pipeline {
+namespace {
+
+struct Condition {
+    std::string name;
+    std::function<cv::Mat(const cv::Mat&)> degrade;  // the frame as the camera delivers it
+    double pitch_error_deg = 0.0;                    // the camera file's pitch minus the true one
+};
+
+struct Figures {
+    double mean = 0.0, min = 1.0, max = 0.0;
+    double inf_share_raw = 0.0;  // of beams, before withholding
+    double inf_share = 0.0;      // after
+};
+
+TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpace) {
+    const auto yaml = sim::builtin_world_yaml("lab");
+    ASSERT_TRUE(yaml);
+    const sim::World world = io::parse_world(*yaml, "lab");
+    const CameraModel camera = drive::scaled_camera(world.camera, 320, 240);
+    const sim::Renderer renderer(world, camera, world.render);
+    const std::vector<Pose2> poses =
+        sim::wander_trajectory(renderer.scene(), world.start, sim::TrajectoryConfig{}, 60, 5);
+    std::vector<LabelledFrame> train;
+    std::vector<cv::Mat> test;
+    for (std::size_t i = 0; i < poses.size(); i += 5) {
+        const sim::RenderedFrame f = renderer.render(poses[i], 0.1 * static_cast<double>(i), i);
+        if ((i / 5) % 2 == 0)
+            train.push_back({f.image, f.boundary_row});
+        else
+            test.push_back(f.image);
+    }
+    const PixelLaserModel model = train_pixellaser(train, PixelLaserConfig{}, 1);
+    const ScanConfidenceMeter meter(model, camera);
+    const double threshold = meter.config().min_confidence;
+
+    std::mt19937 rng(7);
+    const std::vector<Condition> conditions = {
+        {"clean", [](const cv::Mat& m) { return m.clone(); }},
+        {"blackout", [](const cv::Mat& m) { return cv::Mat(m.size(), m.type(), cv::Scalar(0)); }},
+        {"lens cap",  // a dark frame with the sensor's read noise
+         [&](const cv::Mat& m) {
+             cv::Mat noise(m.size(), CV_32FC3);
+             cv::randn(noise, cv::Scalar::all(4.0), cv::Scalar::all(2.0));
+             cv::Mat out;
+             noise.convertTo(out, CV_8UC3);
+             return out;
+         }},
+        {"heavy blur",  // sigma 6 px at 320 x 240 (12 px at 640 x 480)
+         [](const cv::Mat& m) {
+             cv::Mat out;
+             cv::GaussianBlur(m, out, cv::Size(), 6.0);
+             return out;
+         }},
+        {"overexposure",  // 4x the exposure, clipped
+         [](const cv::Mat& m) {
+             cv::Mat out;
+             m.convertTo(out, CV_8UC3, 4.0);
+             return out;
+         }},
+        {"pitch +10 deg", [](const cv::Mat& m) { return m.clone(); }, 10.0},
+        {"pitch -10 deg", [](const cv::Mat& m) { return m.clone(); }, -10.0},
+    };
+    std::printf("%-14s %6s %6s %6s %10s %10s\n", "condition", "mean", "min", "max", "inf raw",
+                "inf after");
+    for (const Condition& c : conditions) {
+        CameraModel believed = camera;
+        believed.mounting.pitch_rad += c.pitch_error_deg * std::numbers::pi / 180.0;
+        PixelLaserScanner scanner(model, believed);
+        Figures f;
+        std::size_t beams = 0, inf_raw = 0, inf_after = 0;
+        for (const cv::Mat& frame : test) {
+            const auto& result = scanner.scan(c.degrade(frame), 0.0);
+            const double conf = meter.assess(scanner, result).confidence;
+            RangeScan scan = result.scan;
+            for (const float r : scan.ranges) inf_raw += r == INFINITY;
+            withhold_unseen_free_space(scan, conf, threshold);
+            for (const float r : scan.ranges) inf_after += r == INFINITY;
+            beams += scan.size();
+            f.mean += conf / static_cast<double>(test.size());
+            f.min = std::min(f.min, conf);
+            f.max = std::max(f.max, conf);
+        }
+        f.inf_share_raw = static_cast<double>(inf_raw) / static_cast<double>(beams);
+        f.inf_share = static_cast<double>(inf_after) / static_cast<double>(beams);
+        std::printf("%-14s %6.3f %6.3f %6.3f %10.3f %10.3f\n", c.name.c_str(), f.mean, f.min, f.max,
+                    f.inf_share_raw, f.inf_share);
+        RecordProperty(c.name + " mean", std::to_string(f.mean));
+        if (c.name == "clean") {
+            EXPECT_GE(f.min, threshold) << "a clean frame was not trusted";
+        } else {
+            EXPECT_LT(f.max, threshold) << c.name << ": a degraded frame was trusted";
+            EXPECT_EQ(f.inf_share, 0.0) << c.name << ": a degraded frame claimed free space";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace monoscan::pipeline
