@@ -85,10 +85,6 @@ ScanConfidence ScanConfidenceMeter::assess(const PixelLaserScanner& scanner,
     const segment::Boundary& b = result.boundary;
     const std::size_t beams = b.size();
     if (beams == 0) return c;
-    std::size_t found = 0;
-    for (const float row : b.rows)
-        if (std::isfinite(row)) ++found;
-    c.decided = static_cast<double>(found) / static_cast<double>(beams);
 
     const int s = scanner.config().search.patch_size;
     const double t = scanner.config().knn.threshold;
@@ -97,13 +93,20 @@ ScanConfidence ScanConfidenceMeter::assess(const PixelLaserScanner& scanner,
     // duplicates; then any distance above 0 is).
     const double novel_beyond = config_.novelty_factor * training_distance_;
     const auto take = static_cast<std::size_t>(config_.sample_columns);
+    const std::size_t columns = std::min(take, beams);
     double margin_sum = 0.0;
-    std::size_t novel = 0;
-    for (std::size_t j = 0; j < std::min(take, beams); ++j) {
+    std::size_t novel = 0, decided = 0;
+    for (std::size_t j = 0; j < columns; ++j) {
         // Evenly over the beams, centred in their slices.
         const std::size_t i = beams <= take ? j : (2 * j + 1) * beams / (2 * take);
         const int x = segment::patch_left(b.columns[i], width_, s);
         const float row = b.rows[i];
+        // Decided: a boundary was found, or the search reached the horizon and the patch just
+        // above it, where the camera sees no floor, is not called floor. Floor above the horizon
+        // says the frame is not what the model and mounting expect (a black frame scores floor
+        // everywhere; a camera pitched up from its file sees floor beyond its believed horizon).
+        // Without a patch row above the horizon there is nothing to check it against.
+        if (std::isfinite(row) || top < s || scanner.patch_details(x, top - s).score < t) ++decided;
         // The search's own patch rows, from the bottom up: every patch below the boundary (they
         // were called floor) and the first one above it (called obstacle); a column without a
         // boundary was floor up to the top of its search region.
@@ -122,6 +125,7 @@ ScanConfidence ScanConfidenceMeter::assess(const PixelLaserScanner& scanner,
             if (!below) break;  // the patch above the boundary: the search stopped there
         }
     }
+    c.decided = static_cast<double>(decided) / static_cast<double>(columns);
     if (c.patches == 0) return c;
     const auto n = static_cast<double>(c.patches);
     c.margin = margin_sum / n;

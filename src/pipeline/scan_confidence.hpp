@@ -4,9 +4,12 @@
 // "Per-scan confidence"). Beyond the papers: PixelLaser has no notion of a frame it cannot
 // read. Three terms, each in [0, 1], measured on the patches the scan's column search saw:
 //
-//  - decided: the share of beams whose column search found a boundary. A frame in which no
-//    column stops (every patch scores floor) claims free space to the horizon everywhere, as a
-//    black frame does when black patches are nearer the dark floor samples than the walls.
+//  - decided: the share of measured beams whose column search found a boundary, or reached the
+//    horizon with the patch just above it (where the camera sees no floor) not called floor. A
+//    frame in which no column stops and the floor seems to go on above the horizon claims free
+//    space it cannot have seen: a black frame (black patches are nearer the dark floor samples
+//    than the walls), or a camera pitched up from what its file says. A column that reached the
+//    horizon below a wall is decided: the wall lies beyond the search, farther than range_max.
 //  - margin: how clearly the kNN ratio (PixelLaser 2.3) decided each patch: below the boundary
 //    ln(score / t) (floor), for the patch above it ln(t / score) (obstacle), each clamped to
 //    [0, margin_full_ln] and scaled to [0, 1], then averaged. Blur pulls scores toward t.
@@ -50,7 +53,7 @@ struct ScanConfidenceConfig {
 
 struct ScanConfidence {
     double confidence = 0.0;  ///< decided x margin x familiar, in [0, 1]
-    double decided = 0.0;     ///< share of beams with a boundary found
+    double decided = 0.0;     ///< share of measured beams with a boundary or a wall above
     double margin = 0.0;      ///< mean scaled decision margin of the measured patches
     double familiar = 0.0;    ///< share of measured patches not novel
     std::size_t patches = 0;  ///< patches measured

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -29,16 +28,33 @@
 namespace monoscan::pipeline {
 namespace {
 
+// What a condition must show.
+enum class Expect {
+    kTrusted,   // clean: every frame at or above the threshold
+    kFlagged,   // degraded: every frame under it, and no "inf" beam left
+    kShorter,   // a camera file pitched down from the truth: the frame is fine, the ranges are
+                // shorter than the truth, so no more free space is claimed than the clean scan's
+    kReported,  // figures only (mild blur)
+};
+
 struct Condition {
     std::string name;
     std::function<cv::Mat(const cv::Mat&)> degrade;  // the frame as the camera delivers it
-    double pitch_error_deg = 0.0;                    // the camera file's pitch minus the true one
+    Expect expect = Expect::kFlagged;
+    double pitch_error_deg = 0.0;  // the camera file's pitch minus the true one
 };
+
+cv::Mat blurred(const cv::Mat& m, double sigma_px) {
+    cv::Mat out;
+    cv::GaussianBlur(m, out, cv::Size(), sigma_px);
+    return out;
+}
 
 struct Figures {
     double mean = 0.0, min = 1.0, max = 0.0;
-    double inf_share_raw = 0.0;  // of beams, before withholding
-    double inf_share = 0.0;      // after
+    double decided = 0.0, margin = 0.0, familiar = 0.0;  // means of the three terms
+    double inf_share_raw = 0.0;                          // of beams, before withholding
+    double inf_share = 0.0;                              // after
 };
 
 TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpace) {
@@ -62,48 +78,66 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
     const ScanConfidenceMeter meter(model, camera);
     const double threshold = meter.config().min_confidence;
 
-    std::mt19937 rng(7);
+    const auto same = [](const cv::Mat& m) { return m.clone(); };
     const std::vector<Condition> conditions = {
-        {"clean", [](const cv::Mat& m) { return m.clone(); }},
+        {"clean", same, Expect::kTrusted},
         {"blackout", [](const cv::Mat& m) { return cv::Mat(m.size(), m.type(), cv::Scalar(0)); }},
         {"lens cap",  // a dark frame with the sensor's read noise
-         [&](const cv::Mat& m) {
+         [](const cv::Mat& m) {
              cv::Mat noise(m.size(), CV_32FC3);
-             cv::randn(noise, cv::Scalar::all(4.0), cv::Scalar::all(2.0));
+             cv::RNG rng(7);
+             rng.fill(noise, cv::RNG::NORMAL, cv::Scalar::all(4.0), cv::Scalar::all(2.0));
              cv::Mat out;
              noise.convertTo(out, CV_8UC3);
              return out;
          }},
-        {"heavy blur",  // sigma 6 px at 320 x 240 (12 px at 640 x 480)
-         [](const cv::Mat& m) {
-             cv::Mat out;
-             cv::GaussianBlur(m, out, cv::Size(), 6.0);
-             return out;
-         }},
+        {"blur 0.5 px", [](const cv::Mat& m) { return blurred(m, 0.5); }, Expect::kReported},
+        {"blur 1 px", [](const cv::Mat& m) { return blurred(m, 1.0); }, Expect::kReported},
+        {"blur 2 px", [](const cv::Mat& m) { return blurred(m, 2.0); }, Expect::kReported},
+        {"blur 3 px", [](const cv::Mat& m) { return blurred(m, 3.0); }, Expect::kReported},
+        // sigma 6 px at 320 x 240 (12 px at 640 x 480)
+        {"heavy blur 6 px", [](const cv::Mat& m) { return blurred(m, 6.0); }},
         {"overexposure",  // 4x the exposure, clipped
          [](const cv::Mat& m) {
              cv::Mat out;
              m.convertTo(out, CV_8UC3, 4.0);
              return out;
          }},
-        {"pitch +10 deg", [](const cv::Mat& m) { return m.clone(); }, 10.0},
-        {"pitch -10 deg", [](const cv::Mat& m) { return m.clone(); }, -10.0},
+        {"pitch +10 deg", same, Expect::kShorter, 10.0},
+        {"pitch -10 deg", same, Expect::kFlagged, -10.0},
     };
-    std::printf("%-14s %6s %6s %6s %10s %10s\n", "condition", "mean", "min", "max", "inf raw",
-                "inf after");
+    std::vector<RangeScan> clean_scans;  // the clean condition's, per test frame
+    double clean_inf_share = 0.0;
+    std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %9s\n", "condition", "mean", "min", "max",
+                "decided", "margin", "familiar", "inf raw", "inf after");
     for (const Condition& c : conditions) {
         CameraModel believed = camera;
         believed.mounting.pitch_rad += c.pitch_error_deg * std::numbers::pi / 180.0;
         PixelLaserScanner scanner(model, believed);
         Figures f;
-        std::size_t beams = 0, inf_raw = 0, inf_after = 0;
-        for (const cv::Mat& frame : test) {
-            const auto& result = scanner.scan(c.degrade(frame), 0.0);
-            const double conf = meter.assess(scanner, result).confidence;
+        std::size_t beams = 0, inf_raw = 0, inf_after = 0, longer = 0, finite = 0;
+        for (std::size_t k = 0; k < test.size(); ++k) {
+            const auto& result = scanner.scan(c.degrade(test[k]), 0.0);
+            const ScanConfidence sc = meter.assess(scanner, result);
+            const double conf = sc.confidence;
+            const auto n = static_cast<double>(test.size());
+            f.decided += sc.decided / n;
+            f.margin += sc.margin / n;
+            f.familiar += sc.familiar / n;
             RangeScan scan = result.scan;
             for (const float r : scan.ranges) inf_raw += r == INFINITY;
             withhold_unseen_free_space(scan, conf, threshold);
             for (const float r : scan.ranges) inf_after += r == INFINITY;
+            if (c.expect == Expect::kTrusted) clean_scans.push_back(scan);
+            if (c.expect == Expect::kShorter) {
+                const RangeScan& truth = clean_scans.at(k);
+                for (std::size_t b = 0; b < scan.size(); ++b) {
+                    if (!scan.is_hit(b)) continue;
+                    ++finite;
+                    // 5 cm or 5 %: a boundary row that snapped to another edge
+                    longer += truth.is_hit(b) && scan.ranges[b] > 1.05f * truth.ranges[b] + 0.05f;
+                }
+            }
             beams += scan.size();
             f.mean += conf / static_cast<double>(test.size());
             f.min = std::min(f.min, conf);
@@ -111,14 +145,26 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         }
         f.inf_share_raw = static_cast<double>(inf_raw) / static_cast<double>(beams);
         f.inf_share = static_cast<double>(inf_after) / static_cast<double>(beams);
-        std::printf("%-14s %6.3f %6.3f %6.3f %10.3f %10.3f\n", c.name.c_str(), f.mean, f.min, f.max,
-                    f.inf_share_raw, f.inf_share);
+        std::printf("%-16s %6.3f %6.3f %6.3f %8.3f %8.3f %8.3f %8.3f %9.3f\n", c.name.c_str(),
+                    f.mean, f.min, f.max, f.decided, f.margin, f.familiar, f.inf_share_raw,
+                    f.inf_share);
         RecordProperty(c.name + " mean", std::to_string(f.mean));
-        if (c.name == "clean") {
-            EXPECT_GE(f.min, threshold) << "a clean frame was not trusted";
-        } else {
-            EXPECT_LT(f.max, threshold) << c.name << ": a degraded frame was trusted";
-            EXPECT_EQ(f.inf_share, 0.0) << c.name << ": a degraded frame claimed free space";
+        switch (c.expect) {
+            case Expect::kTrusted:
+                EXPECT_GE(f.min, threshold) << "a clean frame was not trusted";
+                clean_inf_share = f.inf_share;
+                break;
+            case Expect::kFlagged:
+                EXPECT_LT(f.max, threshold) << c.name << ": a degraded frame was trusted";
+                EXPECT_EQ(f.inf_share, 0.0) << c.name << ": a degraded frame claimed free space";
+                break;
+            case Expect::kShorter:
+                EXPECT_LE(f.inf_share, clean_inf_share) << c.name;
+                EXPECT_GT(finite, 0u);
+                EXPECT_LE(longer, finite / 20) << c.name << ": ranges longer than the truth";
+                break;
+            case Expect::kReported:
+                break;
         }
     }
 }
