@@ -52,7 +52,7 @@ std::vector<std::string> readings(const std::string& text) {
 // readers skip comments) and comes back on that laser only.
 TEST(CarmenWriter, ConfidenceCommentBeforeTheLaserLine) {
     const fs::path file = scratch_dir() / "confidence.log";
-    CarmenLog log = one_scan({1.0f, 2.0f, 3.0f}, 8.0);
+    CarmenLog log = one_scan(std::vector<float>(10, 2.0f), 8.0);
     log.lasers.push_back(log.lasers[0]);
     log.lasers.push_back(log.lasers[0]);
     log.lasers[0].confidence = 0.25;
@@ -60,7 +60,7 @@ TEST(CarmenWriter, ConfidenceCommentBeforeTheLaserLine) {
     for (std::size_t k = 0; k < 3; ++k) log.lasers[k].scan.stamp = static_cast<double>(k);
     write_carmen(file, log);
     const std::string text = read_text(file);
-    EXPECT_NE(text.find("\n# monoscan_confidence 0.25\nFLASER 3 "), std::string::npos) << text;
+    EXPECT_NE(text.find("\n# monoscan_confidence 0.25\nFLASER 10 "), std::string::npos) << text;
     const CarmenLog back = read_carmen(file);
     ASSERT_EQ(back.lasers.size(), 3u);
     ASSERT_TRUE(back.lasers[0].confidence);
