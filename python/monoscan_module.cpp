@@ -30,6 +30,7 @@
 #include "io/pixellaser_model.hpp"
 #include "io/world_yaml.hpp"
 #include "jobs.hpp"
+#include "pipeline/scan_confidence.hpp"
 #include "sim/renderer.hpp"
 
 namespace py = pybind11;
@@ -169,20 +170,29 @@ class Scanner {
   public:
     Scanner(const fs::path& model, const fs::path& dataset, const py::object& columns)
         : dataset_(io::read_dataset(dataset)) {
-        scanner_ = cli::make_scanner(io::load_pixellaser_model(model), model, dataset_,
-                                     cli::parse_columns(columns_text(columns)));
+        pipeline::PixelLaserModel m = io::load_pixellaser_model(model);
+        scanner_ = cli::make_scanner(m, model, dataset_, cli::parse_columns(columns_text(columns)));
+        meter_.emplace(m, dataset_.info.camera);  // the confidence `monoscan scan` writes
     }
     py::dict scan(const py::array& image, double stamp) {
         const CameraModel& cam = dataset_.info.camera;
         const cv::Mat bgr = bgr_image(image, cam.width, cam.height);
         std::unique_lock lock(mutex_, std::defer_lock);
         const pipeline::PixelLaserScanner::Result* r = nullptr;
+        RangeScan scan;
+        double confidence = 0.0;
         {
             py::gil_scoped_release release;
             lock.lock();  // one scanner keeps per-frame buffers: one scan at a time
             r = &scanner_->scan(bgr, stamp);
+            confidence = meter_->assess(*scanner_, *r).confidence;
+            scan = r->scan;
+            // As `monoscan scan`: a degraded frame claims no free space (scan_confidence.hpp).
+            pipeline::withhold_unseen_free_space(scan, confidence, meter_->config().min_confidence);
         }
-        return scan_dict(r->scan, r->boundary);
+        py::dict d = scan_dict(scan, r->boundary);
+        d["confidence"] = confidence;
+        return d;
     }
     int width() const { return dataset_.info.camera.width; }
     int height() const { return dataset_.info.camera.height; }
@@ -190,6 +200,7 @@ class Scanner {
   private:
     io::Dataset dataset_;
     std::unique_ptr<pipeline::PixelLaserScanner> scanner_;
+    std::optional<pipeline::ScanConfidenceMeter> meter_;
     std::mutex mutex_;
 };
 
@@ -268,10 +279,12 @@ PYBIND11_MODULE(monoscan, m) {
              py::arg("dataset"), py::arg("columns") = py::int_(32),
              "model: from monoscan train; dataset: the folder whose camera and range limits "
              "the images have; columns: beams per scan (int or 'all'), as scan --columns")
-        .def("scan", &Scanner::scan, py::arg("image"), py::arg("stamp") = 0.0,
-             "a dict: ranges, sigmas (float32, metres), boundary, raw_boundary (image rows, "
-             "float32, NaN = none), columns (int32), angle_min, angle_increment, range_min, "
-             "range_max, stamp; +inf = no obstacle within range, NaN = invalid")
+        .def(
+            "scan", &Scanner::scan, py::arg("image"), py::arg("stamp") = 0.0,
+            "a dict: ranges, sigmas (float32, metres), boundary, raw_boundary (image rows, "
+            "float32, NaN = none), columns (int32), angle_min, angle_increment, range_min, "
+            "range_max, stamp, confidence (0-1; under 0.5 the +inf beams are NaN, as scan writes); "
+            "+inf = no obstacle within range, NaN = invalid")
         .def_property_readonly("width", &Scanner::width)
         .def_property_readonly("height", &Scanner::height);
 

@@ -66,6 +66,8 @@ void spatial(std::vector<Case>& out) {
     usage(out, "map_dataset_without_scans", "map --dataset {data} --out {dir}/m",
           "--dataset needs --scans");
     usage(out, "map_poses_unknown", map + "--poses best", "--poses must be gt or odom");
+    usage(out, "map_min_confidence_above_one", map + "--min-confidence 2",
+          "--min-confidence: must be in [0, 1], got 2");
     // The issue: "cut_scan: no beam inside the field of view" had no line and an internal name.
     const auto four_beams = [](const fs::path& dir, const Fixture&) {
         write_text(dir / "four.log",
@@ -107,6 +109,8 @@ void spatial(std::vector<Case>& out) {
     usage(out, "localize_sigma_nan", loc + "--sigma-hit nan",
           "--sigma-hit: not a finite number: nan");
     usage(out, "localize_no_source", "localize --map {map} --out {dir}/t.csv", "give either");
+    usage(out, "localize_min_confidence_nan", loc + "--min-confidence nan",
+          "--min-confidence: not a finite number: nan");
 
     const std::string plan = "plan --map {map} --out {dir}/p.csv ";
     usage(out, "plan_start_1e300", plan + "--start 1e300,1 --goal 3,3",

@@ -43,6 +43,7 @@ def test_scans_equal_the_cli_to_the_float(lab):
         assert same_floats(result["sigmas"], as_float32(rec["sigmas"])), rec["frame"]
         assert same_floats(result["boundary"], as_float32(rec["boundary"])), rec["frame"]
         assert list(result["columns"]) == rec["columns"]
+        assert abs(result["confidence"] - rec["confidence"]) <= 5e-5  # scans.jsonl: 4 decimals
         assert result["angle_min"] == rec["angle_min"]
         assert result["angle_increment"] == rec["angle_increment"]
         assert result["range_max"] == rec["range_max"]
