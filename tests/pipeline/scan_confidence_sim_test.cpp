@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -106,6 +107,8 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         {"pitch +10 deg", same, Expect::kShorter, 10.0},
         {"pitch -10 deg", same, Expect::kFlagged, -10.0},
     };
+    double assess_ms = 0.0;  // the cost of the confidence, for the docs
+    int assessed = 0;
     std::vector<RangeScan> clean_scans;  // the clean condition's, per test frame
     double clean_inf_share = 0.0;
     std::printf("%-16s %6s %6s %6s %8s %8s %8s %8s %9s\n", "condition", "mean", "min", "max",
@@ -118,7 +121,12 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         std::size_t beams = 0, inf_raw = 0, inf_after = 0, longer = 0, finite = 0;
         for (std::size_t k = 0; k < test.size(); ++k) {
             const auto& result = scanner.scan(c.degrade(test[k]), 0.0);
+            const auto t0 = std::chrono::steady_clock::now();
             const ScanConfidence sc = meter.assess(scanner, result);
+            assess_ms +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
+            ++assessed;
             const double conf = sc.confidence;
             const auto n = static_cast<double>(test.size());
             f.decided += sc.decided / n;
@@ -167,6 +175,8 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
                 break;
         }
     }
+    std::printf("confidence: %.2f ms per frame (mean of %d, 320 x 240, 32 beams)\n",
+                assess_ms / assessed, assessed);
 }
 
 }  // namespace
