@@ -176,6 +176,9 @@ cv::FileStorage open_storage(const fs::path& path) {
         storage.open(file, cv::FileStorage::READ);
     } catch (const cv::Exception& e) {
         throw storage_error(file, e, "cannot parse as an OpenCV YAML/XML/JSON file: ");
+    } catch (const std::exception&) {
+        // OpenCV's parser lets std::length_error out of some damaged files (found by fuzzing).
+        throw Error(file, 0, "cannot parse as an OpenCV YAML/XML/JSON file");
     }
     if (!storage.isOpened()) throw Error(file, 0, "cannot open as an OpenCV file storage");
     return storage;

@@ -222,6 +222,9 @@ std::vector<ScanRecord> read_scans_jsonl(const fs::path& path) {
             object = json::parse(line);
         } catch (const json::parse_error& e) {
             bad(at, std::string("invalid JSON (truncated line?): ") + e.what());
+        } catch (const json::exception& e) {
+            // e.g. out_of_range for a number beyond a double (found by fuzzing)
+            bad(at, std::string("invalid JSON: ") + e.what());
         }
         try {
             scans.push_back(parse_record(object, at));
