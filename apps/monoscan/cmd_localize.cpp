@@ -17,6 +17,7 @@
 #include "localization/mcl.hpp"
 #include "localize_jobs.hpp"
 #include "mapping/scan_cut.hpp"
+#include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
 
@@ -33,6 +34,8 @@ struct LocalizeOptions {
     localization::LocalizationConfig filter;  ///< knobs exposed as options below
     int skip = 20;
     std::uint64_t seed = 1;
+    /// Scans under this confidence do not weight the particles (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
 };
 
 void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
@@ -65,13 +68,13 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     start_filter(mcl, o.global, o.initial, seq, first);
     const StepPictures pictures(o.png, o.png_steps, map.grid);
 
-    const LocalizeRun run =
-        run_filter(mcl, seq, first, last, odometry, cut, o.skip, pictures, global.quiet);
+    const LocalizeRun run = run_filter(mcl, seq, first, last, odometry, cut, o.skip,
+                                       o.min_confidence, pictures, global.quiet);
     io::write_file_atomic(o.out, io::trajectory_csv_text(run.trajectory, 10));
     std::cout << "localize: " << (last - first) << " scans, " << config.particles << " particles, "
               << (o.global ? "global" : "tracking") << " start; wrote " << o.out.string() << '\n';
-    print_localize_summary(std::cout, run, o.skip, has_reference_poses(seq, first, last),
-                           config.converged_spread_m);
+    print_localize_summary(std::cout, run, o.skip, o.min_confidence,
+                           has_reference_poses(seq, first, last), config.converged_spread_m);
 }
 
 }  // namespace
@@ -135,6 +138,11 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
                     "use no-return beams as free rays up to this many metres (0 = off)")
         ->capture_default_str()
         ->check(in_range(0.0, 1000.0));
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "scans whose confidence (scans.jsonl, CARMEN comment) is under this move the "
+                    "particles by odometry only; 0 = use all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--skip", o->skip, "scans left out of the error metric at the start")
         ->capture_default_str()
         ->check(in_range(0, 1000000000));

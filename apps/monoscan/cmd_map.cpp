@@ -17,12 +17,14 @@
 #include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "io/text.hpp"
 #include "map_jobs.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "mapping/reflection_map.hpp"
 #include "mapping/scan_cut.hpp"
+#include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
 
@@ -37,6 +39,8 @@ struct MapOptions {
     double max_range_m = 0.0;
     double compare_radius_m = 4.0;
     bool reflection = false;
+    /// Scans under this confidence are not inserted (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
 };
 
 std::filesystem::path with_suffix(const std::filesystem::path& prefix, const char* suffix) {
@@ -62,13 +66,18 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
 
     check_map_extent(seq, first, last, o.poses == "gt", cut, config);
 
-    BuiltMap m =
-        build_map(seq, first, last, o.poses == "gt", cut, config, o.reflection, global.quiet);
+    BuiltMap m = build_map(seq, first, last, o.poses == "gt", cut, config, o.min_confidence,
+                           o.reflection, global.quiet);
+    if (m.inserted == 0 && m.unconfident > 0)
+        throw Error(seq.source, 0,
+                    "every scan with a pose has a confidence under --min-confidence " +
+                        io::format_number(o.min_confidence) + ": nothing to map");
     if (m.inserted == 0)
         throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
 
     io::write_occupancy_map(o.out, m.grid, config, m.path);
-    std::cout << "map: " << m.inserted << " scans inserted (" << m.skipped << " without a pose), "
+    std::cout << "map: " << m.inserted << " scans inserted (" << m.skipped << " without a pose, "
+              << m.unconfident << " under confidence " << o.min_confidence << "), "
               << m.grid.geometry().width() << " x " << m.grid.geometry().height() << " cells of "
               << config.resolution_m << " m\n"
               << "wrote " << with_suffix(o.out, ".yaml").string() << ", "
@@ -115,6 +124,11 @@ void register_map(CLI::App& app, const GlobalOptions& global) {
         ->check(in_range(0.0, 1000.0));
     cmd->add_flag("--reflection", o->reflection,
                   "also build the reflection-probability map (<prefix>.reflection.png)");
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "skip scans whose confidence (scans.jsonl, CARMEN comment) is under this; "
+                    "0 = keep all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement counts cells within this distance of the path, metres")

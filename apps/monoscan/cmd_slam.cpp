@@ -79,9 +79,12 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     }
     std::filesystem::path csv_path = o.out;
     csv_path += ".csv";
-    io::write_file_atomic(csv_path,
-                          io::trajectory_csv_text(rows, 15));  // stamps of 1e9 s to the us
-    io::write_occupancy_map(o.out, grid, mc);
+    // The trajectory and the map's three files go into place together (docs/robustness.md): a
+    // killed run leaves the earlier four, never a new trajectory beside an old map.
+    io::AtomicFileSet files;
+    io::add_occupancy_map(files, o.out, grid, mc);
+    files.add_text(csv_path, io::trajectory_csv_text(rows, 15));  // stamps of 1e9 s to the us
+    files.commit();
     long peak_kb = 0;
     const double cpu_s = process_cpu_seconds(&peak_kb);
     std::cout << "slam: " << scans.size() << " scans, " << o.method

@@ -1,5 +1,6 @@
 #include "localize_jobs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <numbers>
@@ -116,8 +117,8 @@ void StepPictures::draw(int step, const localization::MonteCarloLocalizer& mcl,
 
 LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSequence& seq,
                        int first, int last, const std::vector<Pose2>& odometry,
-                       const mapping::ScanCut& cut, int skip, const StepPictures& pictures,
-                       bool quiet) {
+                       const mapping::ScanCut& cut, int skip, double min_confidence,
+                       const StepPictures& pictures, bool quiet) {
     LocalizeRun run;
     localization::TrackingScore score({.skip = skip});
     std::vector<Eigen::Vector2d> track;
@@ -133,6 +134,11 @@ LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSeq
             throw Error(seq.source, s.line,
                         "scan " + std::to_string(s.index) + ": " + cut_scan_message(e.what()));
         }
+        // A degraded frame (pipeline/scan_confidence.hpp) is not trusted: the filter moves
+        // with the odometry and is not weighted by it (every beam invalid).
+        const bool unconfident = s.confidence && *s.confidence < min_confidence;
+        if (unconfident) std::fill(scan.ranges.begin(), scan.ranges.end(), NAN);
+        run.unconfident += unconfident;
         if (step == 0 && pictures.wanted(-1))
             pictures.draw(-1, mcl, track, s.reference, mcl.estimate());
         const localization::UpdateResult r =
@@ -140,7 +146,7 @@ LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSeq
         bool any_return = false;
         for (std::size_t b = 0; b < scan.size() && !any_return; ++b) any_return = scan.is_hit(b);
         run.jumps += r.status == localization::UpdateStatus::kOdometryJump;
-        run.no_beams += r.status == localization::UpdateStatus::kNoBeams;
+        run.no_beams += r.status == localization::UpdateStatus::kNoBeams && !unconfident;
         run.no_returns += !any_return && r.status != localization::UpdateStatus::kNoBeams;
         run.converged = r.converged;
         run.trajectory.push_back({s.index, scan.stamp, r.estimate});
@@ -154,9 +160,11 @@ LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSeq
 }
 
 void print_localize_summary(std::ostream& out, const LocalizeRun& run, int skip,
-                            bool have_reference, double converged_spread_m) {
+                            double min_confidence, bool have_reference, double converged_spread_m) {
     if (run.jumps) out << "warning: " << run.jumps << " odometry jumps skipped\n";
     if (run.no_beams) out << "warning: " << run.no_beams << " scans without usable beams\n";
+    out << "skipped " << run.unconfident << " scans under confidence " << min_confidence
+        << " (odometry only)\n";
     if (run.no_returns)
         out << "note: " << run.no_returns
             << " scans without any return within range (free rays only)\n";

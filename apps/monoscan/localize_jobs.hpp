@@ -67,18 +67,20 @@ struct LocalizeRun {
     std::vector<io::TrajectoryRow> trajectory;
     localization::TrackingScoreResult score;
     int jumps = 0, no_beams = 0, no_returns = 0;
+    int unconfident = 0;  ///< scans under min_confidence: odometry only
     bool converged = false;
 };
 /// The filter over scans [first, last), scan i moved by odometry[i - first] and cut to `cut`;
-/// the error is scored after the first `skip` steps. Throws monoscan::Error naming the
-/// sequence's file and line for a scan the cut refuses.
+/// the error is scored after the first `skip` steps. A scan whose confidence is under
+/// `min_confidence` (pipeline/scan_confidence.hpp) moves the particles by odometry only.
+/// Throws monoscan::Error naming the sequence's file and line for a scan the cut refuses.
 LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSequence& seq,
                        int first, int last, const std::vector<Pose2>& odometry,
-                       const mapping::ScanCut& cut, int skip, const StepPictures& pictures,
-                       bool quiet);
+                       const mapping::ScanCut& cut, int skip, double min_confidence,
+                       const StepPictures& pictures, bool quiet);
 
 /// The summary lines of a run (warnings, the error after `skip` scans, convergence).
 void print_localize_summary(std::ostream& out, const LocalizeRun& run, int skip,
-                            bool have_reference, double converged_spread_m);
+                            double min_confidence, bool have_reference, double converged_spread_m);
 
 }  // namespace monoscan::cli

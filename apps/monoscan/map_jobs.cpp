@@ -50,10 +50,9 @@ void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
 
 BuiltMap build_map(const io::ScanSequence& seq, int first, int last, bool gt,
                    const mapping::ScanCut& cut, const mapping::MappingConfig& config,
-                   bool reflection, bool quiet) {
+                   double min_confidence, bool reflection, bool quiet) {
     mapping::LogOddsInserter inserter(config);
-    BuiltMap m{
-        mapping::make_occupancy_grid(config), mapping::make_reflection_map(config), {}, 0, 0};
+    BuiltMap m{mapping::make_occupancy_grid(config), mapping::make_reflection_map(config), {}};
     io::Progress progress("map", static_cast<std::size_t>(last - first), quiet);
     for (int i = first; i < last; ++i) {
         progress.tick();
@@ -61,6 +60,10 @@ BuiltMap build_map(const io::ScanSequence& seq, int first, int last, bool gt,
         const std::optional<Pose2>& pose = gt ? s.reference : s.odometry;
         if (!pose) {
             ++m.skipped;
+            continue;
+        }
+        if (s.confidence && *s.confidence < min_confidence) {
+            ++m.unconfident;  // a degraded frame: not trusted (docs/robustness.md)
             continue;
         }
         RangeScan scan;

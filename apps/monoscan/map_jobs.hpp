@@ -24,17 +24,18 @@ void check_map_extent(const io::ScanSequence& seq, int first, int last, bool gt,
                       const mapping::ScanCut& cut, const mapping::MappingConfig& config);
 
 /// The scans [first, last) cut to `cut` and inserted at their reference (`gt`) or odometry
-/// poses; scans without that pose are skipped.
+/// poses; scans without that pose are skipped, and scans whose confidence is under
+/// `min_confidence` (pipeline/scan_confidence.hpp: degraded frames) are not trusted.
 struct BuiltMap {
     mapping::OccupancyGrid grid;
     mapping::ReflectionMap reflection;  ///< filled with `reflection` only
     std::vector<Eigen::Vector2d> path;  ///< the poses of the inserted scans
-    int inserted = 0, skipped = 0;
+    int inserted = 0, skipped = 0, unconfident = 0;
 };
 /// Throws monoscan::Error naming the scan's line for a scan the cut refuses.
 BuiltMap build_map(const io::ScanSequence& seq, int first, int last, bool gt,
                    const mapping::ScanCut& cut, const mapping::MappingConfig& config,
-                   bool reflection, bool quiet);
+                   double min_confidence, bool reflection, bool quiet);
 
 /// Reflection probability as grey: black = always reflects, white = never, blue = unseen.
 cv::Mat reflection_picture(const mapping::ReflectionMap& reflection);
