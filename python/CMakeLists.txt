@@ -26,16 +26,17 @@ endif()
 
 set(app ${PROJECT_SOURCE_DIR}/apps/monoscan)
 pybind11_add_module(monoscan_python MODULE NO_EXTRAS monoscan_module.cpp
-                    $<TARGET_OBJECTS:monoscan_cli_jobs>)
+                    $<TARGET_OBJECTS:monoscan_cli_jobs> ${app}/cmd_scan.cpp)
 set_target_properties(monoscan_python PROPERTIES OUTPUT_NAME monoscan
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                       UNITY_BUILD OFF)
 target_include_directories(monoscan_python PRIVATE ${app})
 target_link_libraries(monoscan_python PRIVATE monoscan::pipeline monoscan::io CLI11::CLI11
                       TBB::tbb)
-# reporting.cpp's print_feature_study needs cmd_features.cpp, which the module does not use:
-# unused functions (monoscan_cli_jobs has a section each) are left out at link time rather
-# than that file pulled in.
+# reporting.cpp's print_feature_study needs cmd_features.cpp, and cmd_scan.cpp's other
+# methods scan_dispatch.cpp, which the module does not use: unused functions (a section each,
+# as in monoscan_cli_jobs) are left out at link time rather than those files pulled in.
+target_compile_options(monoscan_python PRIVATE -ffunction-sections -fdata-sections)
 target_link_options(monoscan_python PRIVATE -Wl,--gc-sections)
 monoscan_set_warnings(monoscan_python)
 set(MONOSCAN_PYTHON_BUILT ON PARENT_SCOPE)

@@ -1,7 +1,8 @@
-# The scan and eval jobs are compiled once for both the binary and the Python module
+# The eval jobs are compiled once for both the binary and the Python module
 # (python/CMakeLists.txt), which links them (position-independent with it: CMakeLists.txt).
-add_library(monoscan_cli_jobs OBJECT cmd_scan.cpp cmd_eval.cpp eval_jobs.cpp job_inputs.cpp
-            reporting.cpp selfsup_jobs.cpp)
+# cmd_scan.cpp is compiled for each: the binary's has `--rosbag-out` (MONOSCAN_WITH_ROS).
+add_library(monoscan_cli_jobs OBJECT cmd_eval.cpp eval_jobs.cpp job_inputs.cpp reporting.cpp
+            selfsup_jobs.cpp)
 target_link_libraries(monoscan_cli_jobs PUBLIC monoscan::pipeline monoscan::io CLI11::CLI11
                       TBB::tbb)
 target_compile_options(monoscan_cli_jobs PRIVATE -ffunction-sections -fdata-sections)
@@ -11,7 +12,7 @@ set_target_properties(monoscan_cli_jobs PROPERTIES CXX_VISIBILITY_PRESET hidden
 monoscan_set_warnings(monoscan_cli_jobs)
 
 add_executable(monoscan
-  main.cpp $<TARGET_OBJECTS:monoscan_cli_jobs>
+  main.cpp $<TARGET_OBJECTS:monoscan_cli_jobs> cmd_scan.cpp
   cmd_sim.cpp cmd_train.cpp cmd_features.cpp cmd_fit_range.cpp
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
   cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp

@@ -150,27 +150,27 @@ void model(std::vector<Case>& out) {
     };
     // The issue's worst: a NaN mean made every beam "inf", all free.
     edit("model_mean_nan", "mean: [", "mean: [.nan, ",
-         "36: standardization.mean holds a non-finite value");
+         "41: standardization.mean holds a non-finite value");
     edit("model_mean_inf", "mean: [", "mean: [-.inf, ",
-         "36: standardization.mean holds a non-finite value");
+         "41: standardization.mean holds a non-finite value");
     edit("model_scale_nan", "scale: [", "scale: [.nan, ",
-         "37: standardization.scale holds a non-finite value");
-    edit("model_mean_text", "mean: [", "mean: [abc, ", "36: bad value for standardization.mean");
+         "42: standardization.scale holds a non-finite value");
+    edit("model_mean_text", "mean: [", "mean: [abc, ", "41: bad value for standardization.mean");
     edit("model_version", "version: 2", "version: 99",
          "2: model file version 99 is not supported (expected 1 to 2)");
     edit("model_format", "format: monoscan-model", "format: other", "1: format is 'other'");
     edit("model_unknown_key", "format: monoscan-model", "format: monoscan-model\ncolour: red",
          "2: unknown key 'colour'");
     edit("model_setting_nan", "knn.threshold: ", "knn.threshold: nan #",
-         "14: knn.threshold: NaN is not allowed");
+         "19: knn.threshold: NaN is not allowed");
     edit("model_setting_inf", "knn.threshold: ", "knn.threshold: inf #",
-         "14: knn.threshold: infinite value is not allowed");
+         "19: knn.threshold: infinite value is not allowed");
     edit("model_setting_text", "knn.neighbors: ", "knn.neighbors: many #",
-         "13: knn.neighbors: expected an integer, got 'many'");
+         "18: knn.neighbors: expected an integer, got 'many'");
     edit("model_setting_unknown", "settings:\n", "settings:\n  warp.speed: 9\n",
          "6: unknown setting 'warp.speed'");
-    edit("model_count_wrong", "    count: ", "    count: 1", "45: samples.traversable holds");
-    edit("model_data_not_base64", "data: ", "data: $", "45: samples.traversable.data: not base64");
+    edit("model_count_wrong", "    count: ", "    count: 1", "50: samples.traversable holds");
+    edit("model_data_not_base64", "data: ", "data: $", "50: samples.traversable.data: not base64");
     const auto file = [&](std::string name, std::string text, std::string message) {
         out.push_back(text_case(std::move(name), "m.yaml", std::move(text), scan, 1,
                                 "{dir}/m.yaml:" + message));

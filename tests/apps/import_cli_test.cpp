@@ -640,7 +640,10 @@ TEST(ImportVideo, ScansOfAVideoCarryItsTimes) {
         for (std::size_t b = 0; b < v.ranges[k].size(); ++b) {
             const double x = v.ranges[k][b], y = f.ranges[k][b];
             ++beams;
-            agree += (std::isinf(x) && std::isinf(y)) || std::abs(x - y) <= 0.1;
+            // Both free, both withheld (NaN: a frame under the confidence threshold, whose free
+            // beams scan does not claim), or the same range.
+            agree += (std::isinf(x) && std::isinf(y)) || (std::isnan(x) && std::isnan(y)) ||
+                     std::abs(x - y) <= 0.1;
         }
     }
     EXPECT_GE(agree, beams * 9 / 10) << agree << " of " << beams;
