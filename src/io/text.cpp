@@ -20,11 +20,13 @@ void require_file(const fs::path& path) {
     if (fs::is_directory(status)) throw Error(path.string(), 0, "is a folder, expected a file");
 }
 
-LineReader::LineReader(const fs::path& path) : file_(path.string()), buffer_(1 << 16) {
+LineReader::LineReader(const fs::path& path) : file_(path.string()), buffer_(1 << 12) {
     require_file(path);
     gzFile gz = gzopen(file_.c_str(), "rb");
     if (gz == nullptr) throw Error(file_, 0, "cannot open file");
-    gzbuffer(gz, 1 << 17);
+    // 32 kB (zlib allocates three times this): opening one of a dataset's many small files stays
+    // cheap.
+    gzbuffer(gz, 1 << 15);
     gz_ = gz;
 }
 
