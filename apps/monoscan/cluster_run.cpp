@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -33,6 +34,7 @@ ClusterRun::ClusterRun(const io::Dataset& dataset, const ClusterRunOptions& opti
     : dataset_(dataset), options_(options) {
     options_.lookup.validate();
     options_.movement.validate();
+    options_.regions.validate();
     const auto [first, last] =
         io::parse_frame_range(options.frames, static_cast<int>(dataset.frames.size()));
     channels_ = io::network_channels(dataset, first, last);  // checks depth, infrared all or none
@@ -98,6 +100,13 @@ void ClusterRun::add_frame(int i, const cluster::FeatureEncoder& encoder,
     }
     cluster::add_evidence(evidence_, labels, cell_px_, fov_, geometry, f.depth_mm, moving,
                           options_.lookup);
+    if (options_.fan_evidence != cluster::FanEvidence::kCluster) {
+        cluster::FrameRegions regions =
+            cluster::find_regions(labels, cell_px_, fov_, geometry, f.depth_mm, moving,
+                                  options_.lookup, options_.regions);
+        cluster::add_region_votes(votes_, regions);
+        if (options_.fan_evidence == cluster::FanEvidence::kFrame) regions_[i] = std::move(regions);
+    }
     // Truth per cell: the simulator's materials, else the dataset's mask (import rgbd derives
     // it from the depth's floor plane), else the ground-plane labels of the geometry above.
     const std::optional<Mask> mask =
@@ -116,7 +125,9 @@ void ClusterRun::add_frame(int i, const cluster::FeatureEncoder& encoder,
 }
 
 cluster::ClusterLookup ClusterRun::decide() const {
-    return cluster::classify_clusters(evidence_, options_.lookup);
+    return options_.fan_evidence == cluster::FanEvidence::kCluster
+               ? cluster::classify_clusters(evidence_, options_.lookup)
+               : cluster::classify_by_votes(evidence_, votes_, options_.lookup);
 }
 
 void ClusterRun::write_frames(const fs::path& out, const cluster::ClusterLookup& lookup,
@@ -134,8 +145,10 @@ void ClusterRun::write_frames(const fs::path& out, const cluster::ClusterLookup&
         const int i = order_[k];
         const Loaded f = load(i);
         const cv::Mat& labels = labels_.at(i);
-        const cv::Mat mask = cluster::traversability_mask(labels, cell_px_, fov_, f.depth_mm.size(),
-                                                          geometry_.at(i), lookup);
+        cv::Mat mask = cluster::traversability_mask(labels, cell_px_, fov_, f.depth_mm.size(),
+                                                    geometry_.at(i), lookup);
+        if (const auto it = regions_.find(i); it != regions_.end())
+            cluster::apply_region_decisions(mask, it->second, cell_px_, fov_);
         const cv::Mat ids = pixel_ids(labels, cell_px_, fov_, f.depth_mm.size());
         const cv::Mat picture = cluster_picture(ids);
         io::write_image_atomic(out / "masks" / io::frame_file_name(i, ".png"), mask);
@@ -212,6 +225,7 @@ nlohmann::json ClusterRun::metrics(const cluster::ClusterLookup& lookup,
                                       {"drivable", it->second[2]}};
         }
     }
+    j["fan_evidence"] = cluster::fan_evidence_name(options_.fan_evidence);
     j["fan_tests"] = fan_tests_;
     j["fan_unknown"] = fan_unknown_;
     int counts[3] = {0, 0, 0};

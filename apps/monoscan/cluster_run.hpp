@@ -16,6 +16,7 @@
 #include "cluster/cluster_builder.hpp"
 #include "cluster/feature_encoder.hpp"
 #include "cluster/movement.hpp"
+#include "cluster/region_evidence.hpp"
 #include "cluster/terrain_lookup.hpp"
 #include "cluster_outputs.hpp"
 #include "io/dataset.hpp"
@@ -27,11 +28,16 @@ struct ClusterRunOptions {
     std::string encoder = "cells";
     std::string builder_name = "kmeans";  // the best of the garden table (docs/cluster.md)
     std::string search_name = "fd";
-    std::string frames;  // A:B
+    std::string fan_evidence_name = "frame";  // parsed into fan_evidence
+    std::string frames;                       // A:B
     bool reverse = false;
     int figure_frames = 6;
     cluster::ClusterConfig cluster;
     cluster::LookupConfig lookup;
+    /// Per connected region, its decision kept in the frame's mask (the garden table,
+    /// docs/cluster.md "The fan's evidence per region").
+    cluster::FanEvidence fan_evidence = cluster::FanEvidence::kFrame;
+    cluster::RegionConfig regions;
     cluster::MovementConfig movement;
 };
 
@@ -75,6 +81,8 @@ class ClusterRun {
     std::vector<int> order_;
     std::unique_ptr<cluster::FanController> fan_;
     std::map<int, cluster::ClusterEvidence> evidence_;
+    std::map<int, cluster::RegionVotes> votes_;
+    std::map<int, cluster::FrameRegions> regions_;  ///< per frame, kFrame only
     std::map<int, cv::Mat> labels_, geometry_;
     std::vector<int> cell_ids_, cell_truth_;
     bool material_truth_ = false;

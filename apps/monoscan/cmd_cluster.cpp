@@ -49,6 +49,9 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     const auto search = cluster::search_from_name(o.search_name);
     if (!builder) throw UsageError("--builder must be fixed, averaging, kmeans or simple");
     if (!search) throw UsageError("--search must be fd, bd, bcs or bas");
+    const auto fan_evidence = cluster::fan_evidence_from_name(o.fan_evidence_name);
+    if (!fan_evidence) throw UsageError("--fan-evidence must be cluster, vote or frame");
+    o.fan_evidence = *fan_evidence;
     o.cluster.builder = *builder;
     o.cluster.search = *search;
     try {
@@ -136,6 +139,14 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
                     "share of a candidate's tested pixels that must move for drivable")
         ->capture_default_str()
         ->check(bounds_check(0.0, true, 1.0));
+    cmd->add_option("--fan-evidence", o->fan_evidence_name,
+                    "the fan test decides per cluster, or per connected region voting for its "
+                    "cluster (vote), or also for that frame's mask (frame)")
+        ->capture_default_str();
+    cmd->add_option("--region-min-tested", o->regions.min_tested,
+                    "tested pixels a region needs for its own decision")
+        ->capture_default_str()
+        ->check(in_range(1, 1000000));
     cmd->add_option("--fan-device", o->fan_device,
                     "serial device of the fan (default: the simulated fan)");
     cmd->add_option("--fan-reply", o->fan_reply, "read the fan's answers from this file");
