@@ -147,6 +147,15 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
                     "tested pixels a region needs for its own decision")
         ->capture_default_str()
         ->check(in_range(1, 1000000));
+    cmd->add_option(
+           "--region-still-reach-mm", o->regions.still_reach_mm,
+           "a region that does not move is an obstacle only from its pixels nearer than this")
+        ->capture_default_str()
+        ->check(in_range(1, 65535));
+    cmd->add_option("--region-tested-share", o->regions.min_tested_share,
+                    "share of a region's off-ground pixels that must be tested for its decision")
+        ->capture_default_str()
+        ->check(bounds_check(0.0, false, 1.0));
     cmd->add_option("--fan-device", o->fan_device,
                     "serial device of the fan (default: the simulated fan)");
     cmd->add_option("--fan-reply", o->fan_reply, "read the fan's answers from this file");

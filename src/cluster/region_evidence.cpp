@@ -1,5 +1,6 @@
 #include "cluster/region_evidence.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -29,6 +30,7 @@ std::optional<FanEvidence> fan_evidence_from_name(const std::string& name) {
 
 void RegionConfig::validate() const {
     if (min_tested < 1) throw std::invalid_argument("RegionConfig.min_tested must be >= 1");
+    if (still_reach_mm < 1) throw std::invalid_argument("RegionConfig.still_reach_mm must be >= 1");
 }
 
 namespace {
@@ -54,8 +56,11 @@ FrameRegions find_regions(const cv::Mat& labels, int cell_px, const cv::Rect& fo
         for (int c = 0; c < labels.cols; ++c)
             cell_index.at<std::int32_t>(r, c) =
                 labels.at<std::int32_t>(r, c) < 0 ? -1 : r * labels.cols + c;
-    std::map<int, ClusterEvidence> cells;
+    std::map<int, ClusterEvidence> cells, near;
     add_evidence(cells, cell_index, cell_px, fov, geometry, depth_mm, moving, lookup);
+    LookupConfig near_rules = lookup;
+    near_rules.fan_reach_mm = std::min(lookup.fan_reach_mm, config.still_reach_mm);
+    add_evidence(near, cell_index, cell_px, fov, geometry, depth_mm, moving, near_rules);
     auto candidate = [&](int r, int c) {
         const auto it = cells.find(r * labels.cols + c);
         if (it == cells.end() || it->second.pixels == 0) return false;
@@ -81,6 +86,7 @@ FrameRegions find_regions(const cv::Mat& labels, int cell_px, const cv::Rect& fo
                 stack.pop_back();
                 ++region.cells;
                 add_counts(region.pixels, cells.at(r * labels.cols + c));
+                add_counts(region.near, near.at(r * labels.cols + c));
                 const int nr[4] = {r - 1, r + 1, r, r};
                 const int nc[4] = {c, c, c - 1, c + 1};
                 for (int k = 0; k < 4; ++k) {
@@ -95,13 +101,21 @@ FrameRegions find_regions(const cv::Mat& labels, int cell_px, const cv::Rect& fo
                 }
             }
             // Zeltner 3.2.4, per region: "pseudo-objects will move when the fans blow against
-            // them while actual obstacles, such as trees, will not".
-            const ClusterEvidence& e = region.pixels;
-            if (e.tested >= config.min_tested)
-                region.terrain = static_cast<double>(e.moving) >=
-                                         lookup.moving_share * static_cast<double>(e.tested)
-                                     ? Terrain::kDrivable
-                                     : Terrain::kObstacle;
+            // them while actual obstacles, such as trees, will not"; "will not" is only seen
+            // where the air stream still moves vegetation visibly (still_reach_mm).
+            const auto enough = [&](const ClusterEvidence& e) {
+                return e.tested >= config.min_tested &&
+                       static_cast<double>(e.tested) >=
+                           config.min_tested_share * static_cast<double>(region.pixels.above);
+            };
+            const auto moved = [&](const ClusterEvidence& e) {
+                return enough(e) && static_cast<double>(e.moving) >=
+                                        lookup.moving_share * static_cast<double>(e.tested);
+            };
+            if (moved(region.pixels) || moved(region.near))
+                region.terrain = Terrain::kDrivable;
+            else if (enough(region.near))
+                region.terrain = Terrain::kObstacle;
             out.regions.push_back(region);
         }
     return out;

@@ -37,6 +37,7 @@ struct RegionEvidence {
     int cluster = -1;
     int cells = 0;
     ClusterEvidence pixels;               ///< the region's pixels, counted as add_evidence does
+    ClusterEvidence near;                 ///< the same within RegionConfig::still_reach_mm
     Terrain terrain = Terrain::kUnknown;  ///< kUnknown: too few tested pixels
 };
 
@@ -51,15 +52,28 @@ struct RegionConfig {
     /// A region with fewer tested pixels is not decided (one 8x8 cell holds 64; the erosion
     /// removes a moving region's rim, so half a cell is the smallest object the test can see).
     long long min_tested = 32;
+    /// A region that does not move is an obstacle only from its pixels nearer than this. The
+    /// sway falls off with distance: on the garden, vegetation regions beyond 2.5 m moved on a
+    /// median 1.3 % of their tested pixels, rigid ones on 0 %: indistinguishable there, while
+    /// movement, where it is seen, is evidence at any distance within the fan's reach
+    /// (docs/cluster.md, "The fan's evidence per region").
+    int still_reach_mm = 2000;
+    /// A region's decision stands for all its cells, so the tested pixels must cover at least
+    /// this share of its pixels off the ground (a wall 4 m away whose nearest corner is within
+    /// the reach is not decided by that corner).
+    double min_tested_share = 0.5;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 
 /// The regions of one frame: a cell is a candidate when at least `lookup.candidate_share` of
 /// its pixels with a geometry label are off the ground plane; candidate cells of the same id
 /// that touch (4-neighbourhood) form a region. Pixels count as in add_evidence (tested: within
-/// `lookup.fan_reach_mm`, with a reading, and a movement mask present); a region with at least
-/// `config.min_tested` tested pixels is drivable when at least `lookup.moving_share` of them
-/// moved, else an obstacle. Same arguments and checks as add_evidence.
+/// `lookup.fan_reach_mm`, with a reading, and a movement mask present). A region is drivable
+/// when at least `lookup.moving_share` of its tested pixels moved, or of those within
+/// `config.still_reach_mm`; else an obstacle when enough of its pixels within
+/// `config.still_reach_mm` were tested; else undecided. Enough: at least `config.min_tested`
+/// and `config.min_tested_share` of the region's pixels off the ground. Same arguments and checks
+/// as add_evidence.
 [[nodiscard]] FrameRegions find_regions(const cv::Mat& labels, int cell_px, const cv::Rect& fov,
                                         const cv::Mat& geometry, const cv::Mat& depth_mm,
                                         const cv::Mat& moving, const LookupConfig& lookup = {},

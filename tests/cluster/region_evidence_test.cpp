@@ -131,6 +131,47 @@ TEST(RegionEvidence, UntestedRegionsAreUndecidedAndLeaveTheMask) {
         Terrain::kUnknown);
 }
 
+// Beyond still_reach_mm (2 m) only movement decides: a still region there is undecided, a
+// moving one drivable. A region only partly tested (its near corner) is not decided by it.
+TEST(RegionEvidence, StillnessCountsOnlyNearAndTheTestMustCoverTheRegion) {
+    const TwoRegionFrame f;
+    const cv::Mat mid(16, 32, CV_16UC1, cv::Scalar(2500));  // within the 3 m reach, beyond 2 m
+    const FrameRegions regions =
+        find_regions(f.labels, 8, {}, f.geometry, mid, f.moving, test_lookup());
+    const auto terrain_at = [&](int r, int c) {
+        return regions.regions
+            .at(static_cast<std::size_t>(regions.cell_region.at<std::int32_t>(r, c)))
+            .terrain;
+    };
+    EXPECT_EQ(terrain_at(0, 0), Terrain::kDrivable);  // the bush moves
+    EXPECT_EQ(terrain_at(0, 3), Terrain::kUnknown);   // the hedge: too far to call it still
+    RegionConfig farther;
+    farther.still_reach_mm = 3000;
+    const FrameRegions decided =
+        find_regions(f.labels, 8, {}, f.geometry, mid, f.moving, test_lookup(), farther);
+    EXPECT_EQ(
+        decided.regions.at(static_cast<std::size_t>(decided.cell_region.at<std::int32_t>(0, 3)))
+            .terrain,
+        Terrain::kObstacle);
+
+    // The hedge's column: only its top 3 pixel rows are near (48 of 128 pixels tested, over 32
+    // but under half); with the share lowered to 1/4 they decide it.
+    cv::Mat corner = mid.clone();
+    corner(cv::Rect(24, 0, 8, 6)).setTo(1500);
+    const auto hedge = [&](const RegionConfig& config) {
+        const FrameRegions r =
+            find_regions(f.labels, 8, {}, f.geometry, corner, f.moving, test_lookup(), config);
+        const RegionEvidence& e =
+            r.regions.at(static_cast<std::size_t>(r.cell_region.at<std::int32_t>(0, 3)));
+        EXPECT_EQ(e.near.tested, 48);
+        return e.terrain;
+    };
+    EXPECT_EQ(hedge({}), Terrain::kUnknown);
+    RegionConfig quarter;
+    quarter.min_tested_share = 0.25;
+    EXPECT_EQ(hedge(quarter), Terrain::kObstacle);
+}
+
 // Against a slow obvious reference: the regions are the 4-connected components of each id's
 // candidate cells (cv::connectedComponents), and their pixels add up to the candidates' own.
 TEST(RegionEvidence, RegionsAreTheConnectedComponentsOfEachIdsCandidates) {
