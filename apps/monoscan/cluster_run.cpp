@@ -67,13 +67,27 @@ ClusterRun::Loaded ClusterRun::load(int i) const {
     return out;
 }
 
-cv::Mat ClusterRun::label_frame(const Loaded& f, const cluster::FeatureEncoder& encoder,
-                                cluster::ClusterBuilder& builder, int i) const {
+cluster::FeatureMap ClusterRun::encode_frame(int i, const cluster::FeatureEncoder& encoder) const {
+    return encode_loaded(load(i), encoder, i);
+}
+
+cluster::FeatureMap ClusterRun::encode_loaded(const Loaded& f,
+                                              const cluster::FeatureEncoder& encoder, int i) const {
     cluster::NetworkInputConfig input;
     input.common_fov = fov_;
     try {
-        return builder.label(encoder.encode(
-            cluster::prepare_network_input({f.colour, f.depth_mm, f.infrared}, input)));
+        return encoder.encode(
+            cluster::prepare_network_input({f.colour, f.depth_mm, f.infrared}, input));
+    } catch (const std::invalid_argument& e) {
+        throw Error(csv_name(dataset_), i + 2, "frame " + std::to_string(i) + ": " + e.what());
+    }
+}
+
+cv::Mat ClusterRun::label_frame(const Loaded& f, const cluster::FeatureEncoder& encoder,
+                                cluster::ClusterBuilder& builder, int i) const {
+    const cluster::FeatureMap features = encode_loaded(f, encoder, i);
+    try {
+        return builder.label(features);
     } catch (const std::invalid_argument& e) {
         throw Error(csv_name(dataset_), i + 2, "frame " + std::to_string(i) + ": " + e.what());
     }

@@ -31,6 +31,7 @@ struct ClusterRunOptions {
     std::string fan_evidence_name = "frame";  // parsed into fan_evidence
     std::string frames;                       // A:B
     bool reverse = false;
+    bool standardise = false;  // features per dimension to mean 0, spread 1 (feature_scaling)
     int figure_frames = 6;
     cluster::ClusterConfig cluster;
     cluster::LookupConfig lookup;
@@ -49,6 +50,9 @@ class ClusterRun {
     [[nodiscard]] int channels() const { return channels_; }
     [[nodiscard]] const std::vector<int>& order() const { return order_; }
 
+    /// Frame i's features (for fitting a FeatureScaling before the run).
+    [[nodiscard]] cluster::FeatureMap encode_frame(int i,
+                                                   const cluster::FeatureEncoder& encoder) const;
     /// Encodes and clusters frame i, and adds its geometry and fan-test evidence.
     void add_frame(int i, const cluster::FeatureEncoder& encoder, cluster::ClusterBuilder& builder);
     /// The lookup table from all the evidence (Zeltner 3.2.4).
@@ -70,6 +74,9 @@ class ClusterRun {
         cv::Mat colour, depth_mm, infrared, material, depth_fan;
     };
     [[nodiscard]] Loaded load(int i) const;
+    [[nodiscard]] cluster::FeatureMap encode_loaded(const Loaded& f,
+                                                    const cluster::FeatureEncoder& encoder,
+                                                    int i) const;
     [[nodiscard]] cv::Mat label_frame(const Loaded& f, const cluster::FeatureEncoder& encoder,
                                       cluster::ClusterBuilder& builder, int i) const;
 

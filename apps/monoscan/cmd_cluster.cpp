@@ -8,11 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autoencoder_module.hpp"
 #include "cluster/cell_stats_encoder.hpp"
 #include "cluster/cluster_builder.hpp"
+#include "cluster/feature_scaling.hpp"
 #include "cluster_outputs.hpp"
 #include "cluster_run.hpp"
 #include "commands.hpp"
@@ -61,7 +63,17 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     }
     const io::Dataset dataset = io::read_dataset(o.dataset);
     ClusterRun run(dataset, o);  // checks every frame's files before any work
-    const auto encoder = make_encoder(o, run.channels());
+    std::unique_ptr<cluster::FeatureEncoder> encoder = make_encoder(o, run.channels());
+    if (o.standardise) {
+        // Fitted once on up to 10 frames spread over the run, then fixed for every frame.
+        std::vector<cluster::FeatureMap> sample;
+        const std::size_t n = run.order().size(), picks = std::min<std::size_t>(10, n);
+        for (std::size_t k = 0; k < picks; ++k)
+            sample.push_back(run.encode_frame(run.order()[k * n / picks], *encoder));
+        cluster::FeatureScaling scaling = cluster::FeatureScaling::fit(sample);
+        encoder =
+            std::make_unique<cluster::StandardisedEncoder>(std::move(encoder), std::move(scaling));
+    }
     auto clusters = cluster::make_cluster_builder(o.cluster);
 
     io::Progress progress("cluster", run.order().size(), quiet);
@@ -85,6 +97,7 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     nlohmann::json metrics = run.metrics(lookup, *clusters);
     metrics["stability"] = run.stability(*encoder, *clusters);  // after: it labels again
     metrics["encoder"] = o.model.empty() ? o.encoder : "autoencoder";
+    metrics["standardised"] = o.standardise;
     io::write_file_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
     std::cout << "clustered " << run.order().size() << " frames with "
               << cluster::builder_name(o.cluster.builder) << "/"
@@ -118,6 +131,8 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--frames", o->frames, "frame range A:B (Python slice)");
     cmd->add_flag("--reverse", o->reverse, "process the frames in reverse order");
+    cmd->add_flag("--standardise", o->standardise,
+                  "scale each feature dimension to mean 0 and spread 1 (fitted on 10 frames)");
     cmd->add_option("--k", o->cluster.init_k, "k-means clusters (init, kmeans builder)")
         ->capture_default_str()
         ->check(in_range(1, 1000));
