@@ -68,6 +68,7 @@ TEST(ClusterCli, ClustersWritesMasksPicturesGridsAndMetrics) {
     EXPECT_LE(m.at("purity").get<double>(), 1.0);
     EXPECT_EQ(m.at("fan_tests"), 4);
     EXPECT_EQ(m.at("fan_unknown"), 0);
+    EXPECT_EQ(m.at("fan_evidence"), "frame");  // the default: per region, in the frame's mask
     EXPECT_NE(slurp(out / "lookup.csv").find("id,terrain"), std::string::npos);
 }
 
@@ -77,6 +78,9 @@ TEST(ClusterCli, TableThreeOneAndTheAutoencoderAreChecked) {
     const CmdResult table = run(base + " --builder fixed --search bcs");
     EXPECT_EQ(table.code, 2);
     EXPECT_NE(table.err.find("Table 3.1"), std::string::npos) << table.err;
+    const CmdResult evidence = run(base + " --fan-evidence pixels");
+    EXPECT_EQ(evidence.code, 2);
+    EXPECT_NE(evidence.err.find("--fan-evidence"), std::string::npos) << evidence.err;
     const CmdResult model = run(base + " --model '" + (work_dir() / "m").string() + "'");
     EXPECT_EQ(model.code, 1);
     // With libtorch: the missing model folder is named; without: the build says it has none.
