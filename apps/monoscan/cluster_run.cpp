@@ -162,7 +162,7 @@ void ClusterRun::write_frames(const fs::path& out, const cluster::ClusterLookup&
         cv::Mat mask = cluster::traversability_mask(labels, cell_px_, fov_, f.depth_mm.size(),
                                                     geometry_.at(i), lookup);
         if (const auto it = regions_.find(i); it != regions_.end())
-            cluster::apply_region_decisions(mask, it->second, cell_px_, fov_);
+            cluster::apply_region_decisions(mask, it->second, cell_px_, fov_, geometry_.at(i));
         const cv::Mat ids = pixel_ids(labels, cell_px_, fov_, f.depth_mm.size());
         const cv::Mat picture = cluster_picture(ids);
         io::write_image_atomic(out / "masks" / io::frame_file_name(i, ".png"), mask);

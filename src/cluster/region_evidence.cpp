@@ -147,8 +147,10 @@ ClusterLookup classify_by_votes(const std::map<int, ClusterEvidence>& evidence,
 }
 
 void apply_region_decisions(cv::Mat& mask, const FrameRegions& frame, int cell_px,
-                            const cv::Rect& fov) {
+                            const cv::Rect& fov, const cv::Mat& geometry) {
     if (mask.type() != CV_8UC1) throw std::invalid_argument("the mask must be CV_8UC1");
+    if (geometry.type() != CV_8UC1 || geometry.size() != mask.size())
+        throw std::invalid_argument("geometry must be CV_8UC1 of the mask's size");
     if (frame.cell_region.type() != CV_32SC1)
         throw std::invalid_argument("the regions' cell image must be CV_32SC1");
     const cv::Rect crop = fov.empty() ? cv::Rect(0, 0, mask.cols, mask.rows) : fov;
@@ -162,8 +164,8 @@ void apply_region_decisions(cv::Mat& mask, const FrameRegions& frame, int cell_p
             if (index < 0) continue;
             const Terrain t = frame.regions.at(static_cast<std::size_t>(index)).terrain;
             if (t == Terrain::kUnknown) continue;
-            mask(cv::Rect(crop.x + c * cell_px, crop.y + r * cell_px, cell_px, cell_px))
-                .setTo(t == Terrain::kDrivable ? 255 : 0);
+            const cv::Rect cell(crop.x + c * cell_px, crop.y + r * cell_px, cell_px, cell_px);
+            mask(cell).setTo(t == Terrain::kDrivable ? 255 : 0, geometry(cell) == 0);
         }
 }
 

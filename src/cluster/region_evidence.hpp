@@ -94,10 +94,11 @@ void add_region_votes(std::map<int, RegionVotes>& votes, const FrameRegions& fra
                                               const std::map<int, RegionVotes>& votes,
                                               const LookupConfig& config = {});
 
-/// Writes the decided regions' cells into a traversability mask (Mask convention: drivable
-/// 255, obstacle 0) made by traversability_mask for the same labels, cell_px and fov; the
-/// cells of undecided regions keep their value.
+/// Writes the decided regions into a traversability mask (Mask convention: drivable 255,
+/// obstacle 0) made by traversability_mask for the same labels, cell_px and fov: in a decided
+/// region's cells, the pixels off the ground plane (`geometry` 0, the pixels the test looked
+/// at) take the region's answer; its pixels on the plane and undecided regions keep theirs.
 void apply_region_decisions(cv::Mat& mask, const FrameRegions& frame, int cell_px,
-                            const cv::Rect& fov);
+                            const cv::Rect& fov, const cv::Mat& geometry);
 
 }  // namespace monoscan::cluster

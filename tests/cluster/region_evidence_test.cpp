@@ -74,12 +74,20 @@ TEST(RegionEvidence, TwoRegionsOfOneClusterAreDecidedApart) {
     // The frame's mask keeps each region's decision.
     cv::Mat mask = traversability_mask(f.labels, 8, {}, f.geometry.size(), f.geometry, pooled);
     EXPECT_EQ(mask.at<std::uint8_t>(4, 28), 255);
-    apply_region_decisions(mask, regions, 8, {});
+    apply_region_decisions(mask, regions, 8, {}, f.geometry);
     EXPECT_EQ(mask.at<std::uint8_t>(4, 4), 255);  // the bush
     EXPECT_EQ(mask.at<std::uint8_t>(12, 4), 255);
     EXPECT_EQ(mask.at<std::uint8_t>(4, 28), 0);     // the hedge
     EXPECT_EQ(mask.at<std::uint8_t>(12, 20), 0);    // the rock's cell
     EXPECT_EQ(mask.at<std::uint8_t>(12, 12), 255);  // the lawn
+    // Only the pixels off the plane take a region's answer: a pixel of the hedge's cell on the
+    // plane (the foot of the thing) keeps what the lookup and the geometry gave it.
+    cv::Mat foot = f.geometry.clone();
+    foot.at<std::uint8_t>(7, 28) = 255;
+    cv::Mat mask2 = traversability_mask(f.labels, 8, {}, f.geometry.size(), foot, pooled);
+    apply_region_decisions(mask2, regions, 8, {}, foot);
+    EXPECT_EQ(mask2.at<std::uint8_t>(7, 28), 255);
+    EXPECT_EQ(mask2.at<std::uint8_t>(6, 28), 0);
 
     // Votes: equal tested pixels on either side keep cluster 0 an obstacle (the safe side);
     // the flat cluster stays drivable whatever its candidate cells voted.
@@ -108,7 +116,7 @@ TEST(RegionEvidence, UntestedRegionsAreUndecidedAndLeaveTheMask) {
         ASSERT_EQ(regions.regions.size(), 3u);
         for (const RegionEvidence& r : regions.regions) EXPECT_EQ(r.terrain, Terrain::kUnknown);
         cv::Mat mask(16, 32, CV_8UC1, cv::Scalar(128));
-        apply_region_decisions(mask, regions, 8, {});
+        apply_region_decisions(mask, regions, 8, {}, f.geometry);
         EXPECT_EQ(cv::countNonZero(mask != 128), 0);
         std::map<int, RegionVotes> votes;
         add_region_votes(votes, regions);
@@ -240,9 +248,12 @@ TEST(RegionEvidence, BadInputIsRefused) {
     RegionConfig bad;
     bad.min_tested = 0;
     EXPECT_THROW(bad.validate(), std::invalid_argument);
-    cv::Mat mask(8, 8, CV_8UC1, cv::Scalar(128));
-    EXPECT_THROW(apply_region_decisions(
-                     mask, find_regions(f.labels, 8, {}, f.geometry, f.depth, f.moving), 8, {}),
+    const FrameRegions regions = find_regions(f.labels, 8, {}, f.geometry, f.depth, f.moving);
+    cv::Mat small_mask(8, 8, CV_8UC1, cv::Scalar(128));
+    EXPECT_THROW(apply_region_decisions(small_mask, regions, 8, {}, cv::Mat(8, 8, CV_8UC1)),
+                 std::invalid_argument);
+    cv::Mat mask(16, 32, CV_8UC1, cv::Scalar(128));
+    EXPECT_THROW(apply_region_decisions(mask, regions, 8, {}, cv::Mat(8, 8, CV_8UC1)),
                  std::invalid_argument);
     EXPECT_EQ(fan_evidence_from_name("frame"), FanEvidence::kFrame);
     EXPECT_FALSE(fan_evidence_from_name("pixels").has_value());
