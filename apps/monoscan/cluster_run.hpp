@@ -16,6 +16,7 @@
 #include "cluster/cluster_builder.hpp"
 #include "cluster/feature_encoder.hpp"
 #include "cluster/movement.hpp"
+#include "cluster/region_evidence.hpp"
 #include "cluster/terrain_lookup.hpp"
 #include "cluster_outputs.hpp"
 #include "io/dataset.hpp"
@@ -27,11 +28,17 @@ struct ClusterRunOptions {
     std::string encoder = "cells";
     std::string builder_name = "kmeans";  // the best of the garden table (docs/cluster.md)
     std::string search_name = "fd";
-    std::string frames;  // A:B
+    std::string fan_evidence_name = "frame";  // parsed into fan_evidence
+    std::string frames;                       // A:B
     bool reverse = false;
+    bool standardise = false;  // features per dimension to mean 0, spread 1 (feature_scaling)
     int figure_frames = 6;
     cluster::ClusterConfig cluster;
     cluster::LookupConfig lookup;
+    /// Per connected region, its decision kept in the frame's mask (the garden table,
+    /// docs/cluster.md "The fan's evidence per region").
+    cluster::FanEvidence fan_evidence = cluster::FanEvidence::kFrame;
+    cluster::RegionConfig regions;
     cluster::MovementConfig movement;
 };
 
@@ -43,6 +50,9 @@ class ClusterRun {
     [[nodiscard]] int channels() const { return channels_; }
     [[nodiscard]] const std::vector<int>& order() const { return order_; }
 
+    /// Frame i's features (for fitting a FeatureScaling before the run).
+    [[nodiscard]] cluster::FeatureMap encode_frame(int i,
+                                                   const cluster::FeatureEncoder& encoder) const;
     /// Encodes and clusters frame i, and adds its geometry and fan-test evidence.
     void add_frame(int i, const cluster::FeatureEncoder& encoder, cluster::ClusterBuilder& builder);
     /// The lookup table from all the evidence (Zeltner 3.2.4).
@@ -64,6 +74,9 @@ class ClusterRun {
         cv::Mat colour, depth_mm, infrared, material, depth_fan;
     };
     [[nodiscard]] Loaded load(int i) const;
+    [[nodiscard]] cluster::FeatureMap encode_loaded(const Loaded& f,
+                                                    const cluster::FeatureEncoder& encoder,
+                                                    int i) const;
     [[nodiscard]] cv::Mat label_frame(const Loaded& f, const cluster::FeatureEncoder& encoder,
                                       cluster::ClusterBuilder& builder, int i) const;
 
@@ -75,6 +88,8 @@ class ClusterRun {
     std::vector<int> order_;
     std::unique_ptr<cluster::FanController> fan_;
     std::map<int, cluster::ClusterEvidence> evidence_;
+    std::map<int, cluster::RegionVotes> votes_;
+    std::map<int, cluster::FrameRegions> regions_;  ///< per frame, kFrame only
     std::map<int, cv::Mat> labels_, geometry_;
     std::vector<int> cell_ids_, cell_truth_;
     bool material_truth_ = false;

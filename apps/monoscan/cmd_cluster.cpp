@@ -8,11 +8,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "autoencoder_module.hpp"
 #include "cluster/cell_stats_encoder.hpp"
 #include "cluster/cluster_builder.hpp"
+#include "cluster/feature_scaling.hpp"
 #include "cluster_outputs.hpp"
 #include "cluster_run.hpp"
 #include "commands.hpp"
@@ -49,6 +51,9 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     const auto search = cluster::search_from_name(o.search_name);
     if (!builder) throw UsageError("--builder must be fixed, averaging, kmeans or simple");
     if (!search) throw UsageError("--search must be fd, bd, bcs or bas");
+    const auto fan_evidence = cluster::fan_evidence_from_name(o.fan_evidence_name);
+    if (!fan_evidence) throw UsageError("--fan-evidence must be cluster, vote or frame");
+    o.fan_evidence = *fan_evidence;
     o.cluster.builder = *builder;
     o.cluster.search = *search;
     try {
@@ -58,7 +63,17 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     }
     const io::Dataset dataset = io::read_dataset(o.dataset);
     ClusterRun run(dataset, o);  // checks every frame's files before any work
-    const auto encoder = make_encoder(o, run.channels());
+    std::unique_ptr<cluster::FeatureEncoder> encoder = make_encoder(o, run.channels());
+    if (o.standardise) {
+        // Fitted once on up to 10 frames spread over the run, then fixed for every frame.
+        std::vector<cluster::FeatureMap> sample;
+        const std::size_t n = run.order().size(), picks = std::min<std::size_t>(10, n);
+        for (std::size_t k = 0; k < picks; ++k)
+            sample.push_back(run.encode_frame(run.order()[k * n / picks], *encoder));
+        cluster::FeatureScaling scaling = cluster::FeatureScaling::fit(sample);
+        encoder =
+            std::make_unique<cluster::StandardisedEncoder>(std::move(encoder), std::move(scaling));
+    }
     auto clusters = cluster::make_cluster_builder(o.cluster);
 
     io::Progress progress("cluster", run.order().size(), quiet);
@@ -82,6 +97,7 @@ void run_cluster(ClusterRunOptions o, bool quiet) {
     nlohmann::json metrics = run.metrics(lookup, *clusters);
     metrics["stability"] = run.stability(*encoder, *clusters);  // after: it labels again
     metrics["encoder"] = o.model.empty() ? o.encoder : "autoencoder";
+    metrics["standardised"] = o.standardise;
     io::write_file_atomic(o.out / "metrics.json", metrics.dump(2) + "\n");
     std::cout << "clustered " << run.order().size() << " frames with "
               << cluster::builder_name(o.cluster.builder) << "/"
@@ -115,6 +131,8 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
         ->capture_default_str();
     cmd->add_option("--frames", o->frames, "frame range A:B (Python slice)");
     cmd->add_flag("--reverse", o->reverse, "process the frames in reverse order");
+    cmd->add_flag("--standardise", o->standardise,
+                  "scale each feature dimension to mean 0 and spread 1 (fitted on 10 frames)");
     cmd->add_option("--k", o->cluster.init_k, "k-means clusters (init, kmeans builder)")
         ->capture_default_str()
         ->check(in_range(1, 1000));
@@ -136,6 +154,23 @@ void register_cluster(CLI::App& app, const GlobalOptions& global) {
                     "share of a candidate's tested pixels that must move for drivable")
         ->capture_default_str()
         ->check(bounds_check(0.0, true, 1.0));
+    cmd->add_option("--fan-evidence", o->fan_evidence_name,
+                    "the fan test decides per cluster, or per connected region voting for its "
+                    "cluster (vote), or also for that frame's mask (frame)")
+        ->capture_default_str();
+    cmd->add_option("--region-min-tested", o->regions.min_tested,
+                    "tested pixels a region needs for its own decision")
+        ->capture_default_str()
+        ->check(in_range(1, 1000000));
+    cmd->add_option(
+           "--region-still-reach-mm", o->regions.still_reach_mm,
+           "a region that does not move is an obstacle only from its pixels nearer than this")
+        ->capture_default_str()
+        ->check(in_range(1, 65535));
+    cmd->add_option("--region-tested-share", o->regions.min_tested_share,
+                    "share of a region's off-ground pixels that must be tested for its decision")
+        ->capture_default_str()
+        ->check(bounds_check(0.0, false, 1.0));
     cmd->add_option("--fan-device", o->fan_device,
                     "serial device of the fan (default: the simulated fan)");
     cmd->add_option("--fan-reply", o->fan_reply, "read the fan's answers from this file");
