@@ -33,7 +33,7 @@ set_target_properties(monoscan_python PROPERTIES OUTPUT_NAME monoscan
 target_include_directories(monoscan_python PRIVATE ${app})
 target_link_libraries(monoscan_python PRIVATE monoscan::pipeline monoscan::io CLI11::CLI11
                       TBB::tbb)
-# reporting.cpp's print_feature_study needs cmd_features.cpp, and cmd_scan.cpp's other
+# reporting.cpp's print_feature_study needs feature_study_jobs.cpp, and cmd_scan.cpp's other
 # methods scan_dispatch.cpp, which the module does not use: unused functions (a section each,
 # as in monoscan_cli_jobs) are left out at link time rather than those files pulled in.
 target_compile_options(monoscan_python PRIVATE -ffunction-sections -fdata-sections)

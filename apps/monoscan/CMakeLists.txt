@@ -74,3 +74,7 @@ if(MONOSCAN_WITH_ROS)
   target_compile_definitions(monoscan PRIVATE MONOSCAN_WITH_ROS=1)
 endif()
 target_sources(monoscan PRIVATE localize_jobs.cpp slam_jobs.cpp walls_jobs.cpp map_jobs.cpp)  # the commands' steps
+# The commands' work moved out of their cmd_*.cpp files (docs/experiments/2026-12-24-command-files.md).
+target_sources(monoscan PRIVATE sim_jobs.cpp drive_jobs.cpp travel_jobs.cpp mount_jobs.cpp
+               camera_info_jobs.cpp flood_jobs.cpp feature_study_jobs.cpp)
+target_sources(monoscan_cli_jobs PRIVATE scan_carmen_log.cpp)  # cmd_scan.cpp's, in both targets

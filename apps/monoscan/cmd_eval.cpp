@@ -1,12 +1,13 @@
 // `monoscan eval`: PixelLaser's accuracy metrics of scans against a dataset's ground truth
 
+#include <cstddef>
+#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <utility>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "camera/omni.hpp"
 #include "commands.hpp"
@@ -14,32 +15,19 @@
 #include "eval_jobs.hpp"
 #include "io/atomic_file.hpp"
 #include "io/eval_pictures.hpp"
-#include "io/frame_data.hpp"
-#include "io/frame_labels.hpp"
 #include "io/metrics_json.hpp"
-#include "io/progress.hpp"
+#include "io/pixellaser_model.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/scans_jsonl.hpp"
 #include "io/selfsup_model.hpp"
 #include "jobs.hpp"
-#include "pipeline/patch_evaluation.hpp"
+#include "pipeline/evaluation.hpp"
+#include "pipeline/frame_truth.hpp"
 #include "scan/gp_range.hpp"
 #include "selfsup_jobs.hpp"
 
 namespace monoscan::cli {
 namespace fs = std::filesystem;
-
-namespace {
-
-// What one scanned frame adds to the metrics.
-struct FrameEval {
-    bool scored = false;  // the frame has labels
-    pipeline::FrameTruth truth;
-    std::vector<pipeline::PatchOutcome> patches;
-    std::vector<cv::Rect> wrong;  // the misclassified patches, for the overlay
-};
-
-}  // namespace
 
 EvalReport run_eval(const EvalOptions& o, bool quiet) {
     const io::Dataset dataset = io::read_dataset(o.dataset);
@@ -68,46 +56,12 @@ EvalReport run_eval(const EvalOptions& o, bool quiet) {
     std::optional<pipeline::PixelLaserModel> model;
     const bool selfsup = !o.model.empty() && io::is_selfsup_model_file(o.model);  // per pixel
     if (!o.model.empty() && !selfsup) model = io::load_pixellaser_model(o.model);
-    const int beams = scans.empty() ? 0 : static_cast<int>(scans.front().columns.size());
-    tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
-        [&] { return make_scanner(*model, o.model, dataset, beams); });
-    if (model) scanners.local() = make_scanner(*model, o.model, dataset, beams);
-
     EvalReport report;
     report.json_path = o.json.empty() ? o.scans / "metrics.json" : o.json;
     report.picture_dir = o.json.empty() ? o.scans : o.json.parent_path();
     // Every frame's labels and patches first: a bad file stops eval before it writes anything.
-    std::vector<FrameEval> frames(scans.size());
-    io::Progress progress("eval", scans.size(), quiet);
-    std::mutex progress_mutex;
-    tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
-        const io::ScanRecord& s = scans[k];
-        const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
-        FrameEval& f = frames[k];
-        if (panorama_width > 0) {
-            if (!rec.truth.empty()) {
-                io::ColumnTruth t =
-                    io::read_column_truth(dataset.resolve(rec.truth), panorama_width);
-                f.truth.known = true;
-                f.truth.columns.boundary_row = std::move(t.boundary_row);
-                f.truth.columns.floor_range_m = std::move(t.floor_range_m);
-            }
-        } else {
-            f.truth = io::load_frame_labels(dataset, rec);
-        }
-        f.scored = f.truth.known;
-        if (f.scored && model) {
-            auto& scanner = *scanners.local();
-            scanner.scan(io::load_frame_image(dataset, rec), rec.stamp);
-            auto scores =
-                pipeline::score_frame_patches(scanner, f.truth, cam.width, cam.height, s.frame);
-            f.patches = std::move(scores.outcomes);
-            f.wrong = std::move(scores.wrong);
-        }
-        const std::lock_guard lock(progress_mutex);
-        progress.tick();
-    });
-    progress.finish();
+    const std::vector<FrameEval> frames =
+        evaluate_frames(dataset, scans, panorama_width, model, o.model, quiet);
 
     pipeline::EvaluationConfig config;
     config.range_max_m = dataset.info.range_max_m;

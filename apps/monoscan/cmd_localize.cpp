@@ -4,7 +4,6 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,16 +50,8 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
     const mapping::ScanCut cut{o.fov_deg * std::numbers::pi / 180.0, o.max_range_m};
 
-    localization::LocalizationConfig config = o.filter;
-    config.particles = o.particles;
-    config.beams = o.beams;
-    config.seed = o.seed;
-    if (o.sigma_hit_m > 0) config.sigma_hit_m = o.sigma_hit_m;
-    try {
-        config.validate();
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    const localization::LocalizationConfig config =
+        localize_config(o.filter, o.particles, o.beams, o.seed, o.sigma_hit_m);
     // Odometry: the sequence's own, or synthesized from the reference poses with noise.
     const std::vector<Pose2> odometry = localize_odometry(seq, first, last, o.odom_noise, o.seed);
     const localization::LikelihoodField field(map.grid, map.config, config.max_distance_m);

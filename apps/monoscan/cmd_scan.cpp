@@ -23,6 +23,7 @@
 #ifdef MONOSCAN_WITH_ROS
 #include "ros1/bag_io.hpp"
 #endif
+#include "scan_carmen_log.hpp"
 #include "scan_dispatch.hpp"
 
 namespace monoscan::cli {
@@ -79,16 +80,10 @@ ScanReport run_scan(const ScanOptions& o, bool quiet) {
     progress.finish();
 
     io::CarmenLog log;  // the writer puts the beams in CARMEN's counter-clockwise order
-    for (std::size_t k = 0; k < count; ++k) {
-        const auto& rec = dataset.frames[static_cast<std::size_t>(records[k].frame)];
-        io::CarmenLaser laser;
-        laser.scan = records[k].scan;
-        const Pose2 pose = rec.gt_pose ? *rec.gt_pose : rec.odom.value_or(Pose2{});
-        laser.laser_pose = pose;
-        laser.robot_pose = rec.odom.value_or(pose);
-        laser.host = "monoscan";
-        laser.logger_timestamp = rec.stamp;
-        laser.confidence = records[k].confidence;  // as a `# monoscan_confidence` comment
+    for (const io::ScanRecord& r : records) {
+        io::CarmenLaser laser =
+            frame_carmen_laser(dataset.frames[static_cast<std::size_t>(r.frame)], r.scan);
+        laser.confidence = r.confidence;  // as a `# monoscan_confidence` comment
         log.lasers.push_back(laser);
     }
     log.odometry = io::carmen_odometry(log.lasers, "monoscan");  // for readers of ODOM lines

@@ -55,9 +55,7 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
 
     std::vector<io::ScanRecord> records;
     std::string log;
-    pipeline::SelfSupPixelScores scores;
-    int scored = 0, retrainings = 0, camera_frames = 0;
-    double ms_total = 0;
+    SelfSupRunTally tally;  // for metrics.json
     io::Progress progress("selfsup", static_cast<std::size_t>(last - first), quiet);
     for (int i = first; i < last; ++i) {
         const io::FrameRecord& rec = ds.frames[static_cast<std::size_t>(i)];
@@ -69,23 +67,17 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
                 .count();
         if (f.trained_here || !f.event.empty()) {
             log += training_event_json(i, f).dump() + "\n";
-            retrainings += f.model_updated;
+            tally.retrainings += f.model_updated;
         }
         if (f.mode == pipeline::FrameMode::kCamera) {
-            ++camera_frames;
-            ms_total += ms;
+            ++tally.camera_frames;
+            tally.ms_total += ms;
         }
         // Every frame the model was not trained on is scored against the dataset's mask; the
         // classifiers whenever there is a model, even while the range sensor decides (a floor
         // judged unlearnable still gets its Table I row).
-        if (!f.trained_here && !rec.mask.empty()) {
-            const Mask truth = io::read_mask(ds.resolve(rec.mask), cam.width, cam.height);
-            if (!f.images.relaxed.empty()) {
-                scores.add_stages(f.images, truth);
-                ++scored;
-            }
-            scores.output.add(f.probability, truth);
-        }
+        if (!f.trained_here && !rec.mask.empty())
+            tally.add_scored(f, io::read_mask(ds.resolve(rec.mask), cam.width, cam.height));
         if (grid) grid->add(rec, f.probability);
         records.push_back({i, f.scan, f.columns, f.rows, {}, 0});
         if (o.pictures_every > 0 && (i - first) % o.pictures_every == 0)
@@ -96,20 +88,12 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
     progress.finish();
     io::write_scans_jsonl(o.out / "scans.jsonl", records);
     io::write_file_atomic(o.out / "retraining.jsonl", log);
-    nlohmann::json m = confusion_json(scores.output);
-    m["confusion_labels"] = {"traversable", "obstacle"};
-    m["labels"] = labels;
-    m["frames"] = last - first;
-    m["camera_frames"] = camera_frames;
-    m["scored_frames"] = scored;
-    m["trainings"] = retrainings;
-    m["ms_per_camera_frame"] = camera_frames ? ms_total / camera_frames : 0.0;
-    m["classifiers"] = classifiers_json(scores);
+    nlohmann::json m = selfsup_run_metrics(tally, labels, last - first);
     if (grid) m["grid"] = grid->write(o.out);
     io::write_file_atomic(o.out / "metrics.json", m.dump(2) + "\n");
-    std::cout << "selfsup: " << last - first << " frames (" << camera_frames << " from the camera, "
-              << retrainings << " trainings), pixel accuracy " << scores.output.accuracy() << " -> "
-              << o.out.string() << "\n";
+    std::cout << "selfsup: " << last - first << " frames (" << tally.camera_frames
+              << " from the camera, " << tally.retrainings << " trainings), pixel accuracy "
+              << tally.scores.output.accuracy() << " -> " << o.out.string() << "\n";
 }
 
 }  // namespace

@@ -1,12 +1,10 @@
 // `monoscan slam`: grid SLAM on laser or camera scans (docs/slam.md)
 
 #include <chrono>
-#include <cstddef>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,10 +12,10 @@
 #include <Eigen/Core>
 
 #include "commands.hpp"
-#include "io/atomic_file.hpp"
+#include "core/pose2.hpp"
 #include "io/occupancy_map_io.hpp"
-#include "io/trajectory_csv.hpp"
 #include "mapping/config.hpp"
+#include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
@@ -71,44 +69,13 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
 
     // The map of the best particle: its poses and the scans through the log-odds inserter.
     const mapping::OccupancyGrid grid = map_along(scans, poses, mc);
-    std::vector<io::TrajectoryRow> rows;
-    std::vector<Eigen::Vector2d> path;
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-        rows.push_back({scans[i].index, scans[i].scan.stamp, poses[i]});
-        path.emplace_back(poses[i].x, poses[i].y);
-    }
-    std::filesystem::path csv_path = o.out;
-    csv_path += ".csv";
-    // The trajectory and the map's three files go into place together (docs/robustness.md): a
-    // killed run leaves the earlier four, never a new trajectory beside an old map.
-    io::AtomicFileSet files;
-    io::add_occupancy_map(files, o.out, grid, mc);
-    files.add_text(csv_path, io::trajectory_csv_text(rows, 15));  // stamps of 1e9 s to the us
-    files.commit();
-    long peak_kb = 0;
-    const double cpu_s = process_cpu_seconds(&peak_kb);
-    std::cout << "slam: " << scans.size() << " scans, " << o.method
-              << (o.method == "rbpf" ? " with " + std::to_string(rc.particles) + " particles" : "")
-              << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string()
-              << " and " << o.out.string() << ".yaml/.pgm/.png\n";
-    if (run.jumps) std::cout << "warning: " << run.jumps << " odometry jumps skipped\n";
-    if (run.few) std::cout << "warning: " << run.few << " scans with too few returns to match\n";
-    if (rc.walls.enabled)
-        std::cout << "walls: headings corrected on " << run.corrected << " of " << scans.size()
-                  << " scans, at most " << std::setprecision(3)
-                  << run.largest_correction_rad * 180.0 / std::numbers::pi << " deg per scan"
-                  << (rbpf.wall_axis() ? "" : " (no wall long enough to set the axes)")
-                  << (run.contour_walls ? "; walls from walls.jsonl"
-                                        : "; walls from the scans' points")
-                  << "\n";
-    std::cout << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
-              << ", peak memory " << peak_kb / 1024 << " MB"
-              << (o.method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count())
-                                     : "")
-              << ", cpu " << cpu_s << " s (all of the run)\n";
+    write_slam_outputs(o.out, scans, poses, grid, mc);
+    print_slam_summary(std::cout, o.method, rc, rbpf, input, run, o.out, slam_s);
     if (!input.reference.empty())
         print_trajectory_errors(std::cout, poses, input.odometry, input.reference);
     if (!o.compare.empty()) {
+        std::vector<Eigen::Vector2d> path;
+        for (const Pose2& p : poses) path.emplace_back(p.x, p.y);
         const io::LoadedMap truth = io::read_occupancy_map(o.compare);
         const auto a =
             mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);

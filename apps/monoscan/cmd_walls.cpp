@@ -2,12 +2,11 @@
 // cheap cameras" 5.2, "wall constraints alone", Fig. 8) against odometry alone (Fig. 5): the
 // trajectories, their maps, and their errors against the reference poses and the true map.
 
-#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -18,12 +17,12 @@
 
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
-#include "io/dataset.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/scan_sequence.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
+#include "segment/wall_segments.hpp"
 #include "slam/manhattan_heading.hpp"
 #include "slam/wall_run_metrics.hpp"
 #include "walls_jobs.hpp"
@@ -31,7 +30,6 @@
 namespace monoscan::cli {
 namespace {
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct WallsOptions {
     fs::path log, dataset, scans, out, compare;
@@ -62,13 +60,7 @@ void run_walls(const WallsOptions& o, bool) {
     const std::vector<Pose2> walls = slam::correct_headings(odom, run.segments, o.heading, &log);
 
     mapping::MappingConfig mc;
-    io::LoadedMap truth;
-    if (!o.compare.empty()) {
-        truth = io::read_occupancy_map(o.compare);
-    } else {  // a log's reference poses are its corrected poses: their map is the reference
-        truth.grid = write_run_map(seq, first, reference, mc, o.out, "map-reference");
-        truth.config = mc;
-    }
+    const io::LoadedMap truth = read_or_write_true_map(o.compare, seq, first, reference, mc, o.out);
     std::vector<Eigen::Vector2d> path;
     for (const Pose2& p : reference) path.emplace_back(p.x, p.y);
     nlohmann::json summary{{"source", seq.source},
@@ -98,16 +90,7 @@ void run_walls(const WallsOptions& o, bool) {
             {"ate_rmse_m", e.ate_rmse_m},           {"heading_mean_deg", e.heading_mean_deg},
             {"heading_max_deg", e.heading_max_deg}, {"final_position_m", e.final_position_m},
             {"map_agreement", a.fraction()},        {"map_cells_compared", a.compared}};
-        std::string wall_text = "-";
-        if (!o.check_wall.empty()) {
-            const auto w = parse_wall_numbers(o.check_wall, "--check-wall", 4);
-            const Eigen::Vector2d wa(w[0], w[1]), wb(w[2], w[3]);
-            const auto dir = slam::mapped_wall_direction(poses, run.segments, wa, wb, 0.5);
-            const double truth_deg = std::atan2(wb.y() - wa.y(), wb.x() - wa.x()) / kDeg;
-            j["wall_true_deg"] = truth_deg;
-            j["wall_mapped_deg"] = dir ? nlohmann::json(*dir / kDeg) : nlohmann::json(nullptr);
-            if (dir) wall_text = std::to_string(*dir / kDeg).substr(0, 6);
-        }
+        const std::string wall_text = add_checked_wall(j, o.check_wall, poses, run.segments);
         summary[name] = j;
         std::cout << std::left << std::setw(10) << name << std::fixed << std::setprecision(3)
                   << std::setw(8) << e.ate_rmse_m << std::setprecision(2) << e.heading_mean_deg

@@ -1,14 +1,22 @@
 #include "eval_jobs.hpp"
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
+#include <utility>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "core/camera_model.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/frame_data.hpp"
+#include "io/frame_labels.hpp"
+#include "io/progress.hpp"
 #include "io/scan_sequence.hpp"
+#include "jobs.hpp"
+#include "pipeline/patch_evaluation.hpp"
 #include "scan/boundary_to_scan.hpp"
 
 namespace monoscan::cli {
@@ -79,6 +87,50 @@ void write_eval_overlays(const std::filesystem::path& dir, const io::Dataset& da
         io::write_image_atomic(dir / "overlays" / io::frame_file_name(s.frame, ".png"),
                                overlay(k, image));
     });
+}
+
+std::vector<FrameEval> evaluate_frames(const io::Dataset& dataset,
+                                       const std::vector<io::ScanRecord>& scans, int panorama_width,
+                                       const std::optional<pipeline::PixelLaserModel>& model,
+                                       const std::filesystem::path& model_path, bool quiet) {
+    const CameraModel& cam = dataset.info.camera;
+    const int beams = scans.empty() ? 0 : static_cast<int>(scans.front().columns.size());
+    tbb::enumerable_thread_specific<std::unique_ptr<pipeline::PixelLaserScanner>> scanners(
+        [&] { return make_scanner(*model, model_path, dataset, beams); });
+    if (model) scanners.local() = make_scanner(*model, model_path, dataset, beams);
+
+    std::vector<FrameEval> frames(scans.size());
+    io::Progress progress("eval", scans.size(), quiet);
+    std::mutex progress_mutex;
+    tbb::parallel_for(std::size_t{0}, scans.size(), [&](std::size_t k) {
+        const io::ScanRecord& s = scans[k];
+        const auto& rec = dataset.frames[static_cast<std::size_t>(s.frame)];
+        FrameEval& f = frames[k];
+        if (panorama_width > 0) {
+            if (!rec.truth.empty()) {
+                io::ColumnTruth t =
+                    io::read_column_truth(dataset.resolve(rec.truth), panorama_width);
+                f.truth.known = true;
+                f.truth.columns.boundary_row = std::move(t.boundary_row);
+                f.truth.columns.floor_range_m = std::move(t.floor_range_m);
+            }
+        } else {
+            f.truth = io::load_frame_labels(dataset, rec);
+        }
+        f.scored = f.truth.known;
+        if (f.scored && model) {
+            auto& scanner = *scanners.local();
+            scanner.scan(io::load_frame_image(dataset, rec), rec.stamp);
+            auto scores =
+                pipeline::score_frame_patches(scanner, f.truth, cam.width, cam.height, s.frame);
+            f.patches = std::move(scores.outcomes);
+            f.wrong = std::move(scores.wrong);
+        }
+        const std::lock_guard lock(progress_mutex);
+        progress.tick();
+    });
+    progress.finish();
+    return frames;
 }
 
 }  // namespace monoscan::cli

@@ -1,10 +1,12 @@
 #pragma once
 // The checks and outputs of `monoscan eval` that its command (cmd_eval.cpp, run_eval) calls:
-// that the scans fit the dataset, the range metrics of Plagemann V-A, the overlay pictures.
+// that the scans fit the dataset, each frame's truth and patch outcomes, the range metrics of
+// Plagemann V-A, the overlay pictures.
 
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,9 @@
 
 #include "io/dataset.hpp"
 #include "io/scans_jsonl.hpp"
+#include "pipeline/evaluation.hpp"
+#include "pipeline/frame_truth.hpp"
+#include "pipeline/pixellaser.hpp"
 #include "scan/gp_range.hpp"
 
 namespace monoscan::cli {
@@ -36,5 +41,23 @@ void write_eval_overlays(const std::filesystem::path& dir, const io::Dataset& da
                          const std::vector<io::ScanRecord>& scans,
                          const std::function<bool(std::size_t)>& wanted,
                          const std::function<cv::Mat(std::size_t, const cv::Mat&)>& overlay);
+
+/// What one scanned frame adds to the metrics.
+struct FrameEval {
+    bool scored = false;  // the frame has labels
+    pipeline::FrameTruth truth;
+    std::vector<pipeline::PatchOutcome> patches;
+    std::vector<cv::Rect> wrong;  // the misclassified patches, for the overlay
+};
+
+/// Each scan's frame truth (per panorama column for an omnidirectional dataset, panorama_width
+/// > 0, else its labels) and, with a model, the outcomes of PixelLaser 2.1's patch sample: each
+/// frame is scanned again with the scans' beam count, so that its patches are classified in the
+/// frame's own state (floor references), as the scan was. On every core; a model that does not
+/// fit the dataset is refused (monoscan::Error naming model_path) before any frame is read.
+std::vector<FrameEval> evaluate_frames(const io::Dataset& dataset,
+                                       const std::vector<io::ScanRecord>& scans, int panorama_width,
+                                       const std::optional<pipeline::PixelLaserModel>& model,
+                                       const std::filesystem::path& model_path, bool quiet);
 
 }  // namespace monoscan::cli

@@ -1,8 +1,9 @@
 #pragma once
 // The bodies of the PixelLaser commands (train, scan, eval, features) as functions, so that
 // `monoscan demo` runs exactly what the commands run, without spawning processes. Each is
-// defined in its command's file (run_scan in cmd_scan.cpp, ...) and orchestrates: io reads and
-// writes, pipeline computes. The terminal tables are in reporting.cpp.
+// defined in its command's file (run_scan in cmd_scan.cpp, ...; the feature study's in
+// feature_study_jobs.cpp) and orchestrates: io reads and writes, pipeline computes. The
+// terminal tables are in reporting.cpp.
 //
 // Errors: bad input throws monoscan::Error naming the file; wrong argument combinations throw
 // cli::UsageError.

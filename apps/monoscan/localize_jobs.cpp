@@ -45,6 +45,21 @@ std::vector<double> parse_option_numbers(const std::string& text, const char* op
     return v;
 }
 
+localization::LocalizationConfig localize_config(localization::LocalizationConfig config,
+                                                 int particles, int beams, std::uint64_t seed,
+                                                 double sigma_hit_m) {
+    config.particles = particles;
+    config.beams = beams;
+    config.seed = seed;
+    if (sigma_hit_m > 0) config.sigma_hit_m = sigma_hit_m;
+    try {
+        config.validate();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    return config;
+}
+
 bool has_reference_poses(const io::ScanSequence& seq, int first, int last) {
     bool have_reference = true;
     for (int i = first; i < last; ++i)

@@ -17,6 +17,7 @@
 #include "io/map_picture.hpp"
 #include "io/scan_sequence.hpp"
 #include "io/trajectory_csv.hpp"
+#include "localization/config.hpp"
 #include "localization/mcl.hpp"
 #include "localization/tracking_score.hpp"
 #include "mapping/log_odds_update.hpp"
@@ -28,6 +29,13 @@ namespace monoscan::cli {
 /// naming the option when one is not a number, not finite or beyond +-io::kMaxCoordinateM.
 std::vector<double> parse_option_numbers(const std::string& text, const char* option,
                                          std::size_t n);
+
+/// The filter's settings: `config` (the knobs given as options) with the particle and beam
+/// counts, the seed and `sigma_hit_m` (<= 0: the default). UsageError naming the field when
+/// they are not valid.
+localization::LocalizationConfig localize_config(localization::LocalizationConfig config,
+                                                 int particles, int beams, std::uint64_t seed,
+                                                 double sigma_hit_m);
 
 /// The odometry of scans [first, last): the sequence's own, or with `noise` ("fraction,
 /// deg_per_m", "" = none) made from the reference poses (localization::noisy_odometry, `seed`).

@@ -102,6 +102,28 @@ nlohmann::json classifiers_json(const pipeline::SelfSupPixelScores& s) {
             {"combined", confusion_json(s.combined)}};
 }
 
+void SelfSupRunTally::add_scored(const pipeline::SelfSupFrame& f, const Mask& truth) {
+    if (!f.images.relaxed.empty()) {
+        scores.add_stages(f.images, truth);
+        ++scored;
+    }
+    scores.output.add(f.probability, truth);
+}
+
+nlohmann::json selfsup_run_metrics(const SelfSupRunTally& t, const std::string& labels,
+                                   int frames) {
+    nlohmann::json m = confusion_json(t.scores.output);
+    m["confusion_labels"] = {"traversable", "obstacle"};
+    m["labels"] = labels;
+    m["frames"] = frames;
+    m["camera_frames"] = t.camera_frames;
+    m["scored_frames"] = t.scored;
+    m["trainings"] = t.retrainings;
+    m["ms_per_camera_frame"] = t.camera_frames ? t.ms_total / t.camera_frames : 0.0;
+    m["classifiers"] = classifiers_json(t.scores);
+    return m;
+}
+
 nlohmann::json training_event_json(int frame, const pipeline::SelfSupFrame& f) {
     nlohmann::json j{{"frame", frame},
                      {"event", f.event},

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "classify/pixel_confusion.hpp"
+#include "core/mask.hpp"
 #include "io/dataset.hpp"
 #include "jobs.hpp"
 #include "pipeline/selfsup_online.hpp"
@@ -44,6 +45,20 @@ pipeline::LabelSource make_label_source(const io::Dataset& dataset, const std::s
 nlohmann::json confusion_json(const classify::PixelConfusion& c);
 /// {colour, texture, mean, combined: confusion_json} (Table I's columns).
 nlohmann::json classifiers_json(const pipeline::SelfSupPixelScores& s);
+
+/// What `monoscan selfsup` counts over its frames for its metrics.json.
+struct SelfSupRunTally {
+    pipeline::SelfSupPixelScores scores;  ///< frames not trained on, against their masks
+    int scored = 0;                       ///< frames whose classifier stages were scored
+    int retrainings = 0, camera_frames = 0;
+    double ms_total = 0;  ///< milliseconds of the camera frames' steps
+    /// A frame the model was not trained on against its mask: the output I_p, and each
+    /// classifier stage when the frame has them.
+    void add_scored(const pipeline::SelfSupFrame& f, const Mask& truth);
+};
+/// `selfsup`'s metrics.json (without the grid): confusion_json of the output I_p, with the
+/// labels, the frame counts, the trainings, ms per camera frame and the classifiers' columns.
+nlohmann::json selfsup_run_metrics(const SelfSupRunTally& t, const std::string& labels, int frames);
 
 /// A line of `selfsup`'s retraining.jsonl: why frame i trained, fell back or skipped.
 nlohmann::json training_event_json(int frame, const pipeline::SelfSupFrame& f);

@@ -4,16 +4,23 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <filesystem>
 #include <iomanip>
 #include <map>
+#include <numbers>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/occupancy_map_io.hpp"
 #include "io/progress.hpp"
+#include "io/trajectory_csv.hpp"
 #include "io/walls_jsonl.hpp"
 #include "localization/trajectory_error.hpp"
 #include "mapping/scan_cut.hpp"
@@ -102,6 +109,48 @@ void print_trajectory_errors(std::ostream& out, const std::vector<Pose2>& poses,
     const auto sh = heading(poses), oh = heading(odometry);
     out << "heading error: mean " << sh.heading_mean_deg << " deg (max " << sh.heading_max_deg
         << " deg); odometry alone " << oh.heading_mean_deg << " deg\n";
+}
+
+void write_slam_outputs(const std::filesystem::path& prefix,
+                        const std::vector<io::PosedScan>& scans, const std::vector<Pose2>& poses,
+                        const mapping::OccupancyGrid& grid, const mapping::MappingConfig& mc) {
+    std::vector<io::TrajectoryRow> rows;
+    for (std::size_t i = 0; i < scans.size(); ++i)
+        rows.push_back({scans[i].index, scans[i].scan.stamp, poses[i]});
+    std::filesystem::path csv_path = prefix;
+    csv_path += ".csv";
+    // The trajectory and the map's three files go into place together (docs/robustness.md): a
+    // killed run leaves the earlier four, never a new trajectory beside an old map.
+    io::AtomicFileSet files;
+    io::add_occupancy_map(files, prefix, grid, mc);
+    files.add_text(csv_path, io::trajectory_csv_text(rows, 15));  // stamps of 1e9 s to the us
+    files.commit();
+}
+
+void print_slam_summary(std::ostream& out, const std::string& method, const slam::RbpfConfig& rc,
+                        const slam::GridSlam& rbpf, const SlamInput& input, const SlamRun& run,
+                        const std::filesystem::path& prefix, double slam_s) {
+    std::filesystem::path csv_path = prefix;
+    csv_path += ".csv";
+    long peak_kb = 0;
+    const double cpu_s = process_cpu_seconds(&peak_kb);
+    out << "slam: " << input.scans.size() << " scans, " << method
+        << (method == "rbpf" ? " with " + std::to_string(rc.particles) + " particles" : "")
+        << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string() << " and "
+        << prefix.string() << ".yaml/.pgm/.png\n";
+    if (run.jumps) out << "warning: " << run.jumps << " odometry jumps skipped\n";
+    if (run.few) out << "warning: " << run.few << " scans with too few returns to match\n";
+    if (rc.walls.enabled)
+        out << "walls: headings corrected on " << run.corrected << " of " << input.scans.size()
+            << " scans, at most " << std::setprecision(3)
+            << run.largest_correction_rad * 180.0 / std::numbers::pi << " deg per scan"
+            << (rbpf.wall_axis() ? "" : " (no wall long enough to set the axes)")
+            << (run.contour_walls ? "; walls from walls.jsonl" : "; walls from the scans' points")
+            << "\n";
+    out << "time: " << std::fixed << std::setprecision(2) << slam_s << " s (reading and SLAM)"
+        << ", peak memory " << peak_kb / 1024 << " MB"
+        << (method == "rbpf" ? ", resamplings " + std::to_string(rbpf.resample_count()) : "")
+        << ", cpu " << cpu_s << " s (all of the run)\n";
 }
 
 double process_cpu_seconds(long* peak_memory_kb) {

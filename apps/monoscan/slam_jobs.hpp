@@ -1,6 +1,7 @@
 #pragma once
 // The steps of `monoscan slam` (cmd_slam.cpp orchestrates them): the filter over the scans, the
-// map along the trajectory it found, and the errors against the reference poses.
+// map along the trajectory it found, the written trajectory and map, the summary, and the
+// errors against the reference poses.
 
 #include <filesystem>
 #include <iosfwd>
@@ -43,6 +44,19 @@ mapping::OccupancyGrid map_along(const std::vector<io::PosedScan>& scans,
 void print_trajectory_errors(std::ostream& out, const std::vector<Pose2>& poses,
                              const std::vector<Pose2>& odometry,
                              const std::vector<Pose2>& reference);
+
+/// The trajectory (<prefix>.csv: index, stamp, pose per scan) and the map's three files
+/// (<prefix>.yaml/.pgm/.png), put into place together.
+void write_slam_outputs(const std::filesystem::path& prefix,
+                        const std::vector<io::PosedScan>& scans, const std::vector<Pose2>& poses,
+                        const mapping::OccupancyGrid& grid, const mapping::MappingConfig& mc);
+
+/// The summary lines of a run written to <prefix>.csv and <prefix>.yaml/.pgm/.png: what it
+/// read, the warnings, the wall corrections (rbpf with walls), the time of `slam_s` (reading and
+/// SLAM), the peak memory and the CPU time of the whole process so far.
+void print_slam_summary(std::ostream& out, const std::string& method, const slam::RbpfConfig& rc,
+                        const slam::GridSlam& rbpf, const SlamInput& input, const SlamRun& run,
+                        const std::filesystem::path& prefix, double slam_s);
 
 /// CPU seconds of the process so far (user and system).
 double process_cpu_seconds(long* peak_memory_kb = nullptr);

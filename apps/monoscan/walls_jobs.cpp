@@ -1,21 +1,29 @@
 #include "walls_jobs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "io/atomic_file.hpp"
 #include "io/map_render.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/walls_jsonl.hpp"
 #include "localization/odometry_noise.hpp"
+#include "slam/wall_run_metrics.hpp"
 
 namespace monoscan::cli {
 
@@ -87,6 +95,21 @@ mapping::OccupancyGrid write_run_map(const io::ScanSequence& seq, int first,
     return grid;
 }
 
+io::LoadedMap read_or_write_true_map(const std::filesystem::path& compare,
+                                     const io::ScanSequence& seq, int first,
+                                     const std::vector<Pose2>& reference,
+                                     const mapping::MappingConfig& mc,
+                                     const std::filesystem::path& out) {
+    io::LoadedMap truth;
+    if (!compare.empty()) {
+        truth = io::read_occupancy_map(compare);
+    } else {  // a log's reference poses are its corrected poses: their map is the reference
+        truth.grid = write_run_map(seq, first, reference, mc, out, "map-reference");
+        truth.config = mc;
+    }
+    return truth;
+}
+
 std::string run_trajectory_csv(const io::ScanSequence& seq, int first,
                                const std::vector<Pose2>& poses) {
     std::vector<io::TrajectoryRow> rows;
@@ -95,6 +118,22 @@ std::string run_trajectory_csv(const io::ScanSequence& seq, int first,
         rows.push_back({s.index, s.scan.stamp, poses[k]});
     }
     return io::trajectory_csv_text(rows, 10);
+}
+
+std::string add_checked_wall(nlohmann::json& scores, const std::string& check_wall,
+                             const std::vector<Pose2>& poses,
+                             const std::vector<std::vector<segment::WallSegment>>& segments) {
+    std::string wall_text = "-";
+    if (!check_wall.empty()) {
+        const auto w = parse_wall_numbers(check_wall, "--check-wall", 4);
+        const Eigen::Vector2d wa(w[0], w[1]), wb(w[2], w[3]);
+        const auto dir = slam::mapped_wall_direction(poses, segments, wa, wb, 0.5);
+        const double truth_deg = std::atan2(wb.y() - wa.y(), wb.x() - wa.x()) / kDeg;
+        scores["wall_true_deg"] = truth_deg;
+        scores["wall_mapped_deg"] = dir ? nlohmann::json(*dir / kDeg) : nlohmann::json(nullptr);
+        if (dir) wall_text = std::to_string(*dir / kDeg).substr(0, 6);
+    }
+    return wall_text;
 }
 
 void MapSheet::add(const mapping::OccupancyGrid& grid, const std::string& label) {

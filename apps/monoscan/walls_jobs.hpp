@@ -45,9 +45,25 @@ mapping::OccupancyGrid write_run_map(const io::ScanSequence& seq, int first,
                                      const mapping::MappingConfig& mc,
                                      const std::filesystem::path& out, const std::string& name);
 
+/// The map the runs are scored against: `compare`'s map_server map, else (a log's reference
+/// poses are its corrected poses) the map of the reference poses, written as
+/// <out>/map-reference.{yaml,pgm,png}.
+io::LoadedMap read_or_write_true_map(const std::filesystem::path& compare,
+                                     const io::ScanSequence& seq, int first,
+                                     const std::vector<Pose2>& reference,
+                                     const mapping::MappingConfig& mc,
+                                     const std::filesystem::path& out);
+
 /// The trajectory CSV of the run's scans at `poses`.
 std::string run_trajectory_csv(const io::ScanSequence& seq, int first,
                                const std::vector<Pose2>& poses);
+
+/// --check-wall "x1,y1,x2,y2" ("" = none): the true wall's direction and the one the walls
+/// mapped at `poses` give it (null when none), as wall_true_deg and wall_mapped_deg into
+/// `scores`. Returns the mapped direction in degrees for the table, "-" when there is none.
+std::string add_checked_wall(nlohmann::json& scores, const std::string& check_wall,
+                             const std::vector<Pose2>& poses,
+                             const std::vector<std::vector<segment::WallSegment>>& segments);
 
 /// maps.png: maps side by side at one height, each named.
 class MapSheet {

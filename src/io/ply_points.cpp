@@ -115,11 +115,12 @@ std::vector<Eigen::Vector3f> read_ply_points(const std::filesystem::path& path) 
     return points;
 }
 
-void write_ply_points(const std::filesystem::path& path,
-                      const std::vector<Eigen::Vector3f>& points) {
-    std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " +
-                      std::to_string(points.size()) +
-                      "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+void write_ply_points(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points,
+                      const std::string& comment) {
+    std::string out = "ply\nformat binary_little_endian 1.0\n";
+    if (!comment.empty()) out += "comment " + comment + "\n";
+    out += "element vertex " + std::to_string(points.size()) +
+           "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
     for (const auto& p : points)
         for (int k = 0; k < 3; ++k) {
             const auto bits = std::bit_cast<std::uint32_t>(p[k]);

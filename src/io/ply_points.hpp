@@ -4,6 +4,7 @@
 // the same three properties is read too.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,8 +16,9 @@ namespace monoscan::io {
 /// truncated, or holds a non-finite coordinate.
 std::vector<Eigen::Vector3f> read_ply_points(const std::filesystem::path& path);
 
-/// Writes points as binary little-endian PLY (float x, y, z), atomically.
-void write_ply_points(const std::filesystem::path& path,
-                      const std::vector<Eigen::Vector3f>& points);
+/// Writes points as binary little-endian PLY (float x, y, z), atomically; a non-empty
+/// `comment` (one line) goes into the header as a `comment` line.
+void write_ply_points(const std::filesystem::path& path, const std::vector<Eigen::Vector3f>& points,
+                      const std::string& comment = "");
 
 }  // namespace monoscan::io

@@ -21,6 +21,20 @@ TEST(PlyPoints, RoundTripBinaryAndAscii) {
     EXPECT_TRUE(read_ply_points(dir / "empty.ply").empty());
 }
 
+TEST(PlyPoints, CommentGoesIntoTheHeader) {
+    const auto dir = testing::scratch_dir();
+    const std::vector<Eigen::Vector3f> pts{{1.0f, 2.0f, 3.0f}};
+    write_ply_points(dir / "c.ply", pts, "robot frame, metres");
+    const std::string bytes = testing::read_text(dir / "c.ply");
+    EXPECT_EQ(bytes.rfind("ply\nformat binary_little_endian 1.0\ncomment robot frame, metres\n"
+                          "element vertex 1\n",
+                          0),
+              0u);
+    EXPECT_EQ(read_ply_points(dir / "c.ply"), pts);
+    write_ply_points(dir / "none.ply", pts);  // no comment: no comment line
+    EXPECT_EQ(testing::read_text(dir / "none.ply").find("comment"), std::string::npos);
+}
+
 TEST(PlyPoints, BadFilesNameTheProblem) {
     const auto dir = testing::scratch_dir();
     write_ply_points(dir / "a.ply", {{1, 2, 3}, {4, 5, 6}});
