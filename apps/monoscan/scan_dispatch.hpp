@@ -2,7 +2,7 @@
 // The common commands' dispatch to the methods that have their own commands: `train --method
 // gp` runs `gp train`, `scan` with a GP model file runs `gp scan`, `scan --method flood` runs
 // `flood` (the training-free segmentation). cmd_train.cpp and cmd_scan.cpp call these; the
-// work itself stays in gp_jobs.cpp and cmd_flood.cpp.
+// work itself stays in gp_jobs.cpp and flood_jobs.cpp.
 
 #include <filesystem>
 #include <string>
