@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "io/atomic_file.hpp"
+#include "io/dataset.hpp"
 #include "io/occupancy_map_io.hpp"
 #include "io/scan_sequence.hpp"
 #include "mapping/config.hpp"
