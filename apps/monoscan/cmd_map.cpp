@@ -76,10 +76,14 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
         throw Error(seq.source, 0, "no scan has a '" + o.poses + "' pose: nothing to map");
 
     io::write_occupancy_map(o.out, m.grid, config, m.path);
-    std::cout << "map: " << m.inserted << " scans inserted (" << m.skipped << " without a pose, "
-              << m.unconfident << " under confidence " << o.min_confidence << "), "
-              << m.grid.geometry().width() << " x " << m.grid.geometry().height() << " cells of "
-              << config.resolution_m << " m\n"
+    // The confidence count only where some scan carries one: a laser log's scans do not.
+    std::cout << "map: " << m.inserted << " scans inserted (" << m.skipped << " without a pose"
+              << (m.with_confidence > 0
+                      ? ", " + std::to_string(m.unconfident) + " under confidence " +
+                            io::format_number(o.min_confidence)
+                      : std::string())
+              << "), " << m.grid.geometry().width() << " x " << m.grid.geometry().height()
+              << " cells of " << config.resolution_m << " m\n"
               << "wrote " << with_suffix(o.out, ".yaml").string() << ", "
               << with_suffix(o.out, ".pgm").string() << ", " << with_suffix(o.out, ".png").string()
               << '\n';

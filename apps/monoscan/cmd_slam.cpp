@@ -19,6 +19,7 @@
 #include "io/trajectory_csv.hpp"
 #include "mapping/config.hpp"
 #include "mapping/map_agreement.hpp"
+#include "pipeline/scan_confidence.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
 #include "slam_input.hpp"
@@ -35,6 +36,8 @@ struct SlamOptions {
     slam::RbpfConfig rbpf;
     slam::CoreSlamConfig core;
     double map_resolution_m = 0.05, compare_radius_m = 4.0;
+    /// Scans under this confidence are withheld (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
     std::uint64_t seed = 1, noise_seed = 0;
 };
 
@@ -56,6 +59,7 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     SlamInputOptions in = o.input;
     in.noise_seed = o.noise_seed ? o.noise_seed : o.seed;
     in.max_extent_m = rc.max_extent_m;
+    in.min_confidence = o.min_confidence;
     const SlamInput input = read_slam_input(in);
     const std::vector<io::PosedScan>& scans = input.scans;
     if (input.laser_geometry_assumed)
@@ -92,6 +96,9 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
               << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string()
               << " and " << o.out.string() << ".yaml/.pgm/.png\n";
     if (run.jumps) std::cout << "warning: " << run.jumps << " odometry jumps skipped\n";
+    if (input.with_confidence > 0)  // a laser log's scans carry no confidence: nothing to say
+        std::cout << "skipped " << input.unconfident << " scans under confidence "
+                  << o.min_confidence << " (odometry only, not mapped)\n";
     if (run.few) std::cout << "warning: " << run.few << " scans with too few returns to match\n";
     if (rc.walls.enabled)
         std::cout << "walls: headings corrected on " << run.corrected << " of " << scans.size()
@@ -169,6 +176,11 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--frames", o->input.frames, "scans A:B only (0-based, like a Python slice)");
     cmd->add_option("--resolution", o->map_resolution_m, "cell size of the written map, metres")
         ->capture_default_str();
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "scans whose confidence (scans.jsonl, CARMEN comment) is under this move the "
+                    "particles by odometry only and are not mapped; 0 = use all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement within this distance of the path, metres")

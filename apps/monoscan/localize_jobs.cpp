@@ -139,6 +139,7 @@ LocalizeRun run_filter(localization::MonteCarloLocalizer& mcl, const io::ScanSeq
         const bool unconfident = s.confidence && *s.confidence < min_confidence;
         if (unconfident) std::fill(scan.ranges.begin(), scan.ranges.end(), NAN);
         run.unconfident += unconfident;
+        run.with_confidence += s.confidence.has_value();
         if (step == 0 && pictures.wanted(-1))
             pictures.draw(-1, mcl, track, s.reference, mcl.estimate());
         const localization::UpdateResult r =
@@ -163,8 +164,9 @@ void print_localize_summary(std::ostream& out, const LocalizeRun& run, int skip,
                             double min_confidence, bool have_reference, double converged_spread_m) {
     if (run.jumps) out << "warning: " << run.jumps << " odometry jumps skipped\n";
     if (run.no_beams) out << "warning: " << run.no_beams << " scans without usable beams\n";
-    out << "skipped " << run.unconfident << " scans under confidence " << min_confidence
-        << " (odometry only)\n";
+    if (run.with_confidence > 0)  // a laser log's scans carry no confidence: nothing to say
+        out << "skipped " << run.unconfident << " scans under confidence " << min_confidence
+            << " (odometry only)\n";
     if (run.no_returns)
         out << "note: " << run.no_returns
             << " scans without any return within range (free rays only)\n";

@@ -67,7 +67,8 @@ struct LocalizeRun {
     std::vector<io::TrajectoryRow> trajectory;
     localization::TrackingScoreResult score;
     int jumps = 0, no_beams = 0, no_returns = 0;
-    int unconfident = 0;  ///< scans under min_confidence: odometry only
+    int unconfident = 0;      ///< scans under min_confidence: odometry only
+    int with_confidence = 0;  ///< scans that carry a confidence at all (a laser's do not)
     bool converged = false;
 };
 /// The filter over scans [first, last), scan i moved by odometry[i - first] and cut to `cut`;

@@ -57,6 +57,7 @@ BuiltMap build_map(const io::ScanSequence& seq, int first, int last, bool gt,
     for (int i = first; i < last; ++i) {
         progress.tick();
         const io::PosedScan& s = seq.scans[static_cast<std::size_t>(i)];
+        m.with_confidence += s.confidence.has_value();
         const std::optional<Pose2>& pose = gt ? s.reference : s.odometry;
         if (!pose) {
             ++m.skipped;

@@ -31,6 +31,7 @@ struct BuiltMap {
     mapping::ReflectionMap reflection;  ///< filled with `reflection` only
     std::vector<Eigen::Vector2d> path;  ///< the poses of the inserted scans
     int inserted = 0, skipped = 0, unconfident = 0;
+    int with_confidence = 0;  ///< scans that carry a confidence at all (a laser's do not)
 };
 /// Throws monoscan::Error naming the scan's line for a scan the cut refuses.
 BuiltMap build_map(const io::ScanSequence& seq, int first, int last, bool gt,

@@ -78,6 +78,17 @@ SlamInput read_slam_input(const SlamInputOptions& o) {
     const auto [first, last] = io::parse_frame_range(o.frames, static_cast<int>(seq.scans.size()));
     input.scans.assign(seq.scans.begin() + first, seq.scans.begin() + last);
     if (input.scans.empty()) throw Error(input.source, 0, "--frames selects no scan");
+    // A degraded frame is not trusted (docs/robustness.md, "Per-scan confidence"), as in map and
+    // localize: every beam NaN, so the filter moves by odometry only and no map inserts it.
+    input.withheld.assign(input.scans.size(), false);
+    for (std::size_t i = 0; i < input.scans.size(); ++i) {
+        io::PosedScan& s = input.scans[i];
+        input.with_confidence += s.confidence.has_value();
+        if (!s.confidence || *s.confidence >= o.min_confidence) continue;
+        std::fill(s.scan.ranges.begin(), s.scan.ranges.end(), NAN);
+        input.withheld[i] = true;
+        ++input.unconfident;
+    }
     for (const auto& s : input.scans)
         if (s.reference) input.reference.push_back(*s.reference);
     if (input.reference.size() != input.scans.size()) input.reference.clear();

@@ -48,14 +48,14 @@ SlamRun run_slam_filter(const std::string& method, slam::GridSlam& rbpf, slam::C
                     run.contour_walls ? (w != frame_walls.end() ? &w->second : &no_walls)
                                       : nullptr);
                 run.jumps += u.status == slam::SlamStatus::kOdometryJump;
-                run.few += u.status == slam::SlamStatus::kFewBeams;
+                run.few += u.status == slam::SlamStatus::kFewBeams && !input.withheld[i];
                 run.corrected += u.walls_applied && u.wall_correction_max_rad > 0.0;
                 run.largest_correction_rad =
                     std::max(run.largest_correction_rad, u.wall_correction_max_rad);
             } else {
                 const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
                 run.jumps += u.odometry_jump;
-                run.few += !u.matched && i > 0;
+                run.few += !u.matched && i > 0 && !input.withheld[i];
             }
         } catch (const std::invalid_argument& e) {
             throw Error(input.source, 0,

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -108,6 +109,68 @@ TEST(SlamCli, BadInputGetsOneLineOrADocumentedSkip) {
             q(out));
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("1 scans with too few returns"), std::string::npos) << r.out;
+}
+
+// Every fourth scan from the second marked degraded by the `# monoscan_confidence` comment that
+// `scan` writes (0.2, the others 0.9); its 180 readings replaced by `reading` (0.5: a phantom
+// wall half a metre ahead; 0: no reading, NaN). `comments` false: no comment at all.
+fs::path degrade_log(const fs::path& clean, const std::string& name, const std::string& reading,
+                     bool comments, int* degraded) {
+    std::istringstream in(slurp(clean));
+    std::ostringstream out;
+    int k = 0;
+    *degraded = 0;
+    for (std::string line; std::getline(in, line); ++k) {
+        const bool bad = k % 4 == 1;
+        if (comments) out << "# monoscan_confidence " << (bad ? "0.2" : "0.9") << '\n';
+        if (bad) {
+            ++*degraded;
+            std::istringstream f(line);
+            std::vector<std::string> t;
+            for (std::string w; f >> w;) t.push_back(w);
+            for (int i = 0; i < 180; ++i) t[static_cast<std::size_t>(2 + i)] = reading;
+            line.clear();
+            for (const std::string& w : t) line += (line.empty() ? "" : " ") + w;
+        }
+        out << line << '\n';
+    }
+    const fs::path p = work_dir() / name;
+    std::ofstream(p, std::ios::binary) << out.str();
+    return p;
+}
+
+// Scans under --min-confidence (default 0.5) move the particles by odometry only and are not
+// mapped, as in map and localize (docs/robustness.md, "Per-scan confidence"): the output is the
+// same as for a log whose degraded scans have no reading at all, and the count is printed; a
+// laser log without confidences prints no count.
+TEST(SlamCli, ScansUnderTheConfidenceThresholdAreWithheld) {
+    const fs::path clean = write_log("clean.log", 12);
+    int degraded = 0;
+    const fs::path phantom = degrade_log(clean, "phantom.log", "0.5", true, &degraded);
+    const fs::path empty = degrade_log(clean, "empty.log", "0", false, &degraded);
+    ASSERT_EQ(degraded, 3);
+    const fs::path a = work_dir() / "conf_a", b = work_dir() / "conf_b", c = work_dir() / "conf_c";
+    for (const char* method : {"rbpf", "coreslam"}) {
+        const std::string m = std::string(" --particles 8 --method ") + method + " --out ";
+        const CmdResult withheld = run("slam --log " + q(phantom) + m + q(a));
+        ASSERT_EQ(withheld.code, 0) << withheld.err;
+        EXPECT_NE(withheld.out.find("skipped 3 scans under confidence 0.5 (odometry only, not "
+                                    "mapped)"),
+                  std::string::npos)
+            << withheld.out;
+        EXPECT_EQ(withheld.out.find("too few returns"), std::string::npos) << withheld.out;
+        const CmdResult none = run("slam --log " + q(empty) + m + q(b));
+        ASSERT_EQ(none.code, 0) << none.err;
+        EXPECT_EQ(none.out.find("under confidence"), std::string::npos) << none.out;
+        EXPECT_EQ(slurp(a.string() + ".csv"), slurp(b.string() + ".csv")) << method;
+        EXPECT_EQ(slurp(a.string() + ".pgm"), slurp(b.string() + ".pgm")) << method;
+        // --min-confidence 0 trusts them: the phantom wall goes into the map.
+        const CmdResult all = run("slam --log " + q(phantom) + " --min-confidence 0" + m + q(c));
+        ASSERT_EQ(all.code, 0) << all.err;
+        EXPECT_NE(all.out.find("skipped 0 scans under confidence 0"), std::string::npos) << all.out;
+        EXPECT_NE(slurp(a.string() + ".pgm"), slurp(c.string() + ".pgm")) << method;
+    }
+    EXPECT_EQ(run("slam --log " + q(phantom) + " --min-confidence 1.5 --out " + q(a)).code, 2);
 }
 
 }  // namespace

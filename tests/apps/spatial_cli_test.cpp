@@ -99,6 +99,9 @@ class SpatialCli : public ::testing::Test {
         write_text(log(), carmen_log(drive()));
         const CmdResult map = run("map --log " + quoted(log()) + " --out " + quoted(prefix()));
         ASSERT_EQ(map.code, 0) << map.err;
+        // A laser log's scans carry no confidence: no count of scans under it.
+        EXPECT_NE(map.out.find("scans inserted (0 without a pose), "), std::string::npos)
+            << map.out;
     }
     static fs::path log() { return work_dir() / "room.log"; }
     static fs::path prefix() { return work_dir() / "room"; }
@@ -229,6 +232,7 @@ TEST_F(SpatialCli, LocalizeTracksAndDrawsTheParticleCloud) {
     EXPECT_EQ(text.rfind("index,stamp,x,y,theta\n", 0), 0u);
     EXPECT_EQ(lines(text), 1 + static_cast<int>(drive().size()));
     EXPECT_NE(r.out.find("status: converged"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("under confidence"), std::string::npos) << r.out;  // a laser log
     const auto at = r.out.find("mean position ");
     ASSERT_NE(at, std::string::npos) << r.out;
     EXPECT_LT(std::stod(r.out.substr(at + 14)), 0.1) << r.out;
