@@ -28,11 +28,19 @@ int line_of(const YAML::Node& node) { return node.Mark().line + 1; }
     throw Error(path.string(), node.IsDefined() ? line_of(node) : 0, what);
 }
 
+// A key that is itself a map, a list or empty (YAML's `? ` keys) names nothing; yaml-cpp's
+// as<std::string> on it threw its own TypedBadConversion out of the reader (a libFuzzer finding,
+// fuzz/corpus/model_file/crash-complex-key.yaml).
+std::string key_name(const fs::path& path, const YAML::Node& key, const std::string& where) {
+    if (!key.IsScalar()) fail(path, key, "a key in " + where + " is not a plain name");
+    return key.Scalar();
+}
+
 void check_keys(const fs::path& path, const YAML::Node& map, const std::set<std::string>& known,
                 const std::string& where) {
     if (!map.IsMap()) fail(path, map, where + " must be a map");
     for (const auto& kv : map) {
-        const auto key = kv.first.as<std::string>();
+        const std::string key = key_name(path, kv.first, where);
         if (!known.count(key)) fail(path, kv.first, "unknown key '" + key + "' in " + where);
     }
 }
@@ -244,7 +252,7 @@ ModelFile read_model_file(const fs::path& path) {
     if (!settings.IsMap()) fail(path, settings, "settings must be a map");
     for (const auto& kv : settings) {
         ModelSetting s;
-        s.key = kv.first.as<std::string>();
+        s.key = key_name(path, kv.first, "settings");
         s.value = scalar<std::string>(path, kv.second, "setting '" + s.key + "'");
         s.line = line_of(kv.second);
         if (m.find_setting(s.key)) fail(path, kv.first, "duplicate setting '" + s.key + "'");

@@ -35,9 +35,16 @@ class WorldReader {
         if (!node.IsMap()) fail(node, item, "must be a map");
         const std::set<std::string> allowed(keys.begin(), keys.end());
         for (const auto& kv : node) {
-            const auto key = kv.first.as<std::string>();
+            const std::string key = key_name(kv.first, item);
             if (!allowed.count(key)) fail(kv.first, item, "unknown key '" + key + "'");
         }
+    }
+
+    /// A key that is a map, a list or empty (YAML's `? ` keys) names nothing: refused here,
+    /// not left to yaml-cpp's "bad conversion".
+    std::string key_name(const YAML::Node& key, const std::string& item) const {
+        if (!key.IsScalar()) fail(key, item, "a key is not a plain name");
+        return key.Scalar();
     }
 
     double number(const YAML::Node& node, const std::string& item, const char* key) const {
@@ -106,7 +113,7 @@ void read_materials(WorldReader& r, const YAML::Node& node, sim::World& w) {
     if (!node || !node.IsMap()) r.fail(node, "materials", "must be a map of name: {type, ...}");
     for (const auto& kv : node) {
         sim::Material m;
-        m.name = kv.first.as<std::string>();
+        m.name = r.key_name(kv.first, "materials");
         const std::string item = "materials." + m.name;
         const YAML::Node& v = kv.second;
         r.only_keys(v, item,

@@ -126,6 +126,26 @@ TEST_F(BadModelFile, UnknownKey) {
     EXPECT_NE(msg.find("unknown key 'colour'"), std::string::npos) << msg;
 }
 
+// Keys that are maps or lists (YAML's `? ` keys), at the top and among the settings: one line at
+// the key. The first libFuzzer input of this kind (fuzz/corpus/model_file/crash-complex-key.yaml)
+// let yaml-cpp's TypedBadConversion out of the reader.
+TEST_F(BadModelFile, KeysThatAreNotNames) {
+    auto msg = error_for(good_ + "? [colour, blue]\n: 1\n");
+    EXPECT_NE(msg.find("a key in the model file is not a plain name"), std::string::npos) << msg;
+    const std::string at = "settings:\n";
+    ASSERT_NE(good_.find(at), std::string::npos);
+    msg = error_for(testing::replace_once(good_, at, at + "  ? {a: 1}\n  : 2\n"));
+    EXPECT_NE(msg.find("a key in settings is not a plain name"), std::string::npos) << msg;
+    const fs::path found =
+        fs::path(MONOSCAN_TEST_DATA) / "../../fuzz/corpus/model_file/crash-complex-key.yaml";
+    try {
+        read_model_file(found);
+        ADD_FAILURE() << "accepted " << found;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not a plain name"), std::string::npos) << e.what();
+    }
+}
+
 TEST_F(BadModelFile, FeatureSetDoesNotMatchData) {
     // One feature name fewer: standardisation and samples no longer match.
     const auto msg = error_for(testing::replace_once(good_, "red_mean, ", ""));

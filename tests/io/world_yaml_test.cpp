@@ -91,6 +91,11 @@ TEST(WorldYaml, ErrorsNameFileLineAndItem) {
     EXPECT_EQ(error_of(replace(kMinimal, "radius: 0.015", "radius: thin")),
               "w.yaml:12: cylinders[0]: radius must be a number");
     EXPECT_NE(error_of("name: [unclosed").find("w.yaml:"), std::string::npos);
+    // Keys that are lists (YAML's `? ` keys): one line at the key, not yaml-cpp's conversion.
+    EXPECT_EQ(error_of(replace(kMinimal, "  paint: {type", "  ? [paint]\n  : {type")),
+              "w.yaml:4: materials: a key is not a plain name");
+    EXPECT_EQ(error_of(replace(kMinimal, "yaw_deg: 30", "? [yaw]\n    : 30")),
+              "w.yaml:9: boxes[0]: a key is not a plain name");
     EXPECT_NE(error_of(replace(kMinimal, "floor: {material: rug}", "")).find("floor"),
               std::string::npos);
 }
