@@ -17,6 +17,7 @@
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
 #include "mapping/map_agreement.hpp"
+#include "pipeline/scan_confidence.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
 #include "slam_input.hpp"
@@ -33,6 +34,8 @@ struct SlamOptions {
     slam::RbpfConfig rbpf;
     slam::CoreSlamConfig core;
     double map_resolution_m = 0.05, compare_radius_m = 4.0;
+    /// Scans under this confidence are withheld (pipeline/scan_confidence.hpp).
+    double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
     std::uint64_t seed = 1, noise_seed = 0;
 };
 
@@ -54,6 +57,7 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     SlamInputOptions in = o.input;
     in.noise_seed = o.noise_seed ? o.noise_seed : o.seed;
     in.max_extent_m = rc.max_extent_m;
+    in.min_confidence = o.min_confidence;
     const SlamInput input = read_slam_input(in);
     const std::vector<io::PosedScan>& scans = input.scans;
     if (input.laser_geometry_assumed)
@@ -70,7 +74,7 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     // The map of the best particle: its poses and the scans through the log-odds inserter.
     const mapping::OccupancyGrid grid = map_along(scans, poses, mc);
     write_slam_outputs(o.out, scans, poses, grid, mc);
-    print_slam_summary(std::cout, o.method, rc, rbpf, input, run, o.out, slam_s);
+    print_slam_summary(std::cout, o.method, rc, rbpf, input, run, o.out, slam_s, o.min_confidence);
     if (!input.reference.empty())
         print_trajectory_errors(std::cout, poses, input.odometry, input.reference);
     if (!o.compare.empty()) {
@@ -136,6 +140,11 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--frames", o->input.frames, "scans A:B only (0-based, like a Python slice)");
     cmd->add_option("--resolution", o->map_resolution_m, "cell size of the written map, metres")
         ->capture_default_str();
+    cmd->add_option("--min-confidence", o->min_confidence,
+                    "scans whose confidence (scans.jsonl, CARMEN comment) is under this move the "
+                    "particles by odometry only and are not mapped; 0 = use all")
+        ->capture_default_str()
+        ->check(in_range(0.0, 1.0));
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement within this distance of the path, metres")

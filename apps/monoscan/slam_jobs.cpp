@@ -55,14 +55,14 @@ SlamRun run_slam_filter(const std::string& method, slam::GridSlam& rbpf, slam::C
                     run.contour_walls ? (w != frame_walls.end() ? &w->second : &no_walls)
                                       : nullptr);
                 run.jumps += u.status == slam::SlamStatus::kOdometryJump;
-                run.few += u.status == slam::SlamStatus::kFewBeams;
+                run.few += u.status == slam::SlamStatus::kFewBeams && !input.withheld[i];
                 run.corrected += u.walls_applied && u.wall_correction_max_rad > 0.0;
                 run.largest_correction_rad =
                     std::max(run.largest_correction_rad, u.wall_correction_max_rad);
             } else {
                 const slam::CoreSlamUpdate u = core.update(odometry[i], scans[i].scan);
                 run.jumps += u.odometry_jump;
-                run.few += !u.matched && i > 0;
+                run.few += !u.matched && i > 0 && !input.withheld[i];
             }
         } catch (const std::invalid_argument& e) {
             throw Error(input.source, 0,
@@ -129,7 +129,7 @@ void write_slam_outputs(const std::filesystem::path& prefix,
 
 void print_slam_summary(std::ostream& out, const std::string& method, const slam::RbpfConfig& rc,
                         const slam::GridSlam& rbpf, const SlamInput& input, const SlamRun& run,
-                        const std::filesystem::path& prefix, double slam_s) {
+                        const std::filesystem::path& prefix, double slam_s, double min_confidence) {
     std::filesystem::path csv_path = prefix;
     csv_path += ".csv";
     long peak_kb = 0;
@@ -139,6 +139,9 @@ void print_slam_summary(std::ostream& out, const std::string& method, const slam
         << ", odometry from " << input.odometry_from << "; wrote " << csv_path.string() << " and "
         << prefix.string() << ".yaml/.pgm/.png\n";
     if (run.jumps) out << "warning: " << run.jumps << " odometry jumps skipped\n";
+    if (input.with_confidence > 0)  // a laser log's scans carry no confidence: nothing to say
+        out << "skipped " << input.unconfident << " scans under confidence " << min_confidence
+            << " (odometry only, not mapped)\n";
     if (run.few) out << "warning: " << run.few << " scans with too few returns to match\n";
     if (rc.walls.enabled)
         out << "walls: headings corrected on " << run.corrected << " of " << input.scans.size()

@@ -56,7 +56,7 @@ void write_slam_outputs(const std::filesystem::path& prefix,
 /// SLAM), the peak memory and the CPU time of the whole process so far.
 void print_slam_summary(std::ostream& out, const std::string& method, const slam::RbpfConfig& rc,
                         const slam::GridSlam& rbpf, const SlamInput& input, const SlamRun& run,
-                        const std::filesystem::path& prefix, double slam_s);
+                        const std::filesystem::path& prefix, double slam_s, double min_confidence);
 
 /// CPU seconds of the process so far (user and system).
 double process_cpu_seconds(long* peak_memory_kb = nullptr);
