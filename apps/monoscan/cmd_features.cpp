@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "features/feature_set.hpp"
 #include "io/frame_labels.hpp"
 #include "io/progress.hpp"
 #include "io/text.hpp"
@@ -30,17 +31,26 @@ constexpr int kMaxStudyFrames = 20;
 // floor references taken for the model, except where a flag was given. Returns what it chose.
 }  // namespace
 
+bool is_auto_features(const std::string& features) {
+    return features == "auto" || features == "auto,hs_hist" || features == "auto+hs_hist";
+}
+
 std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet) {
     const io::Dataset d = io::read_dataset(t.dataset);
     const auto [a, b] = t.frames.empty()
                             ? std::pair<int, int>{0, static_cast<int>(d.frames.size())}
                             : io::parse_frame_range(t.frames, static_cast<int>(d.frames.size()));
+    FeatureStudyOptions so;
+    if (t.features != "auto") {  // the hue-saturation histogram's bins, chosen or always
+        const auto& bins = features::hs_histogram_features();
+        so.pool.extra.assign(bins.begin(), bins.end());
+        so.pool.always = t.features == "auto+hs_hist";
+    }
     if (b - a < kMinStudyFrames) {
-        t.features = "paper";
+        t.features = so.pool.always ? "paper,hs_hist" : "paper";
         return "features: paper (the feature study needs " + std::to_string(kMinStudyFrames) +
                " training frames, the dataset gives " + std::to_string(b - a) + ")";
     }
-    FeatureStudyOptions so;
     so.dataset = t.dataset;
     const int end = std::min(b, a + kMaxStudyFrames), mid = a + (end - a) / 2;
     so.frames = std::to_string(a) + ":" + std::to_string(mid);
@@ -111,7 +121,7 @@ pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& o, bool quie
     try {
         pipeline::FeatureStudy study = pipeline::feature_study_choosing_light(
             train_frames, test_frames, config, o.augment_gain, o.lightmap_strength, o.seed, given,
-            [&progress] { progress.tick(); });
+            [&progress] { progress.tick(); }, o.pool);
         study.floor_reference_rows = o.floor_rows;
         study.beam_edges = o.beam_edges;
         study.grow_floor_references = o.grow_references;
@@ -169,8 +179,21 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
                   "whether the suggestion passes train --grow-references (on by default; the "
                   "study's own searches run without them)");
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback(
-        [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });
+    auto hs_hist = std::make_shared<std::string>("no");
+    cmd->add_option("--hs-hist", *hs_hist,
+                    "the hue-saturation histogram's bins (hs_hist_*, Maier et al.): 'no' (the "
+                    "default), 'choose' (in the pool the study chooses from) or 'always' (added "
+                    "to every set it tries); train --features auto,hs_hist or auto+hs_hist")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"no", "choose", "always"}));
+    cmd->callback([o, hs_hist, &global] {
+        if (*hs_hist != "no") {
+            const auto& bins = features::hs_histogram_features();
+            o->pool.extra.assign(bins.begin(), bins.end());
+            o->pool.always = *hs_hist == "always";
+        }
+        print_feature_study(std::cout, run_feature_study(*o, global.quiet));
+    });
 }
 
 }  // namespace monoscan::cli

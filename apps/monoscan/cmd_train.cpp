@@ -91,7 +91,9 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--features", o->features,
                     "feature set: 'auto' (the feature study's choice on the training frames, with "
                     "its search settings), 'paper' (PixelLaser's six and its rules) or "
-                    "comma-separated names (see 'monoscan features')")
+                    "comma-separated names (see 'monoscan features'; 'hs_hist' = the seven "
+                    "hue-saturation histogram bins); 'auto,hs_hist': the study may choose those "
+                    "bins, 'auto+hs_hist': its choice and the bins")
         ->default_str("auto");
     o->features = "auto";
     add_hsv_smoothing_option(cmd, o->hsv_smoothing);
@@ -154,7 +156,8 @@ void register_train(CLI::App& app, const GlobalOptions& global) {
         if (train_selfsup(*cmd, *o, *ss, global.quiet)) return;          // selfsup_jobs.cpp
         if (train_by_other_method(*cmd, *o, *gp, global.quiet)) return;  // scan_dispatch.cpp
         TrainOptions t = *o;
-        if (t.features == "auto") std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
+        if (is_auto_features(t.features))
+            std::cout << choose_by_study(t, *cmd, global.quiet) << "\n";
         const TrainReport r = run_train(t, global.quiet);
         std::cout << "trained on " << r.frames << " frames: " << r.traversable << " traversable + "
                   << r.untraversable << " obstacle patches -> " << o->out.string() << " ("

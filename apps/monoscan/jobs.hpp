@@ -117,6 +117,9 @@ struct FeatureStudyOptions {
     /// Whether the suggestion grows floor references (see FeatureStudy::kGrowFloorReferences).
     bool grow_references = pipeline::FeatureStudy::kGrowFloorReferences;
     std::uint64_t seed = 1;
+    /// Features besides PixelLaser's for the study (`--hs-hist`, train `--features auto,hs_hist`
+    /// or `auto+hs_hist`); empty: none.
+    pipeline::StudyPool pool;
 };
 pipeline::FeatureStudy run_feature_study(const FeatureStudyOptions& options, bool quiet);
 void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study);
@@ -125,6 +128,9 @@ void print_feature_study(std::ostream& out, const pipeline::FeatureStudy& study)
 /// rule, snap radius, augmentation and floor references written into `t`, except where `cmd`
 /// was given the flag. Below two training frames, the paper's method. Returns what it chose.
 std::string choose_by_study(TrainOptions& t, const CLI::App& cmd, bool quiet);
+/// Whether `features` asks for the study: "auto", "auto,hs_hist" (the study may choose the
+/// hue-saturation histogram's bins) or "auto+hs_hist" (its choice and every bin).
+bool is_auto_features(const std::string& features);
 /// The set the study suggests (FeatureStudy::suggested_features) as `train --features` text;
 /// "" when the study is empty. The suggested search settings are study.search.front().
 std::string suggested_features(const pipeline::FeatureStudy& study);

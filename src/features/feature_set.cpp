@@ -8,7 +8,7 @@ namespace monoscan::features {
 
 namespace {
 
-constexpr std::array<std::string_view, kFeatureCount> kNames = {
+constexpr std::array<std::string_view, kAllFeatureCount> kNames = {
     "red_mean",        "red_var",
     "green_mean",      "green_var",
     "blue_mean",       "blue_var",
@@ -24,7 +24,12 @@ constexpr std::array<std::string_view, kFeatureCount> kNames = {
     "laws_s3l3_var",   "laws_s3l3_kurtosis",
     "laws_s3e3_var",   "laws_s3e3_kurtosis",
     "laws_s3s3_var",   "laws_s3s3_kurtosis",
+    "hs_hist_red",     "hs_hist_yellow",
+    "hs_hist_green",   "hs_hist_cyan",
+    "hs_hist_blue",    "hs_hist_magenta",
+    "hs_hist_grey",
 };
+constexpr std::string_view kHsHistGroup = "hs_hist";
 
 std::string trim(const std::string& s) {
     const auto first = s.find_first_not_of(" \t");
@@ -44,10 +49,19 @@ const std::array<Feature, kFeatureCount>& all_features() {
     return all;
 }
 
+const std::array<Feature, kHsHistogramBins>& hs_histogram_features() {
+    static const std::array<Feature, kHsHistogramBins> bins = [] {
+        std::array<Feature, kHsHistogramBins> a{};
+        for (int i = 0; i < kHsHistogramBins; ++i) a[i] = static_cast<Feature>(kFeatureCount + i);
+        return a;
+    }();
+    return bins;
+}
+
 std::string_view feature_name(Feature f) { return kNames.at(static_cast<std::size_t>(f)); }
 
 Feature parse_feature(std::string_view name) {
-    for (int i = 0; i < kFeatureCount; ++i) {
+    for (int i = 0; i < kAllFeatureCount; ++i) {
         if (kNames[i] == name) return static_cast<Feature>(i);
     }
     std::string valid;
@@ -56,13 +70,17 @@ Feature parse_feature(std::string_view name) {
         valid += n;
     }
     throw std::invalid_argument("unknown feature '" + std::string(name) + "' (valid: " + valid +
-                                ")");
+                                ", or " + std::string(kHsHistGroup) + " for the hs_hist_ bins)");
 }
 
 FeatureInfo feature_info(Feature f) {
     const int i = static_cast<int>(f);
     FeatureInfo info;
-    if (i < 12) {
+    if (i >= kFeatureCount) {
+        info.channel = Channel::H;  // read from the HSV frame
+        info.hs_bin = i - kFeatureCount;
+        info.moment = 1;
+    } else if (i < 12) {
         info.channel = static_cast<Channel>(i / 2);
         info.moment = (i % 2 == 0) ? 1 : 2;
     } else {
@@ -102,7 +120,14 @@ FeatureSet FeatureSet::parse(const std::string& text) {
         const std::string item = trim(
             text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         if (item.empty()) throw std::invalid_argument("empty feature name in '" + text + "'");
-        set.features.push_back(parse_feature(item));
+        if (item == "paper" && start == 0) {
+            set.features = paper_default().features;
+        } else if (item == kHsHistGroup) {
+            const auto& bins = hs_histogram_features();
+            set.features.insert(set.features.end(), bins.begin(), bins.end());
+        } else {
+            set.features.push_back(parse_feature(item));
+        }
         if (comma == std::string::npos) break;
         start = comma + 1;
     }

@@ -61,11 +61,32 @@ enum class Feature {
     S3E3Kurt,
     S3S3Var,
     S3S3Kurt,
+    // Beyond PixelLaser: the hue-saturation histogram of the patch (Maier et al. IV-B.2), one
+    // feature per bin, the share of the patch's pixels in it (the bins sum to 1). Six hue bins
+    // centred on red, yellow, green, cyan, blue and magenta, each pixel's weight its saturation
+    // S / 255 split linearly between the two nearest hue centres, and one grey bin of weight
+    // 1 - S / 255 (see patch_features.cpp). Not in FeatureSet::all(): the study chooses among
+    // them only when asked (StudyPool).
+    HsRed,
+    HsYellow,
+    HsGreen,
+    HsCyan,
+    HsBlue,
+    HsMagenta,
+    HsGrey,
 };
+/// PixelLaser 2.2's features (the first kFeatureCount of the enum).
 inline constexpr int kFeatureCount = 30;
+/// The hue-saturation histogram's bins, after them.
+inline constexpr int kHsHistogramBins = 7;
+inline constexpr int kHsHueBins = 6;  ///< the chromatic bins; the last bin is grey
+inline constexpr int kAllFeatureCount = kFeatureCount + kHsHistogramBins;
 
-/// All features in enum order.
+/// PixelLaser 2.2's features in enum order (the feature study's pool).
 const std::array<Feature, kFeatureCount>& all_features();
+/// The hue-saturation histogram's bins in enum order (HsRed .. HsGrey); `hs_hist` on the
+/// command line.
+const std::array<Feature, kHsHistogramBins>& hs_histogram_features();
 /// Stable text name, e.g. "red_mean", "laws_e3s3_kurtosis".
 std::string_view feature_name(Feature f);
 /// Inverse of feature_name; throws std::invalid_argument listing the valid names when unknown.
@@ -77,6 +98,7 @@ struct FeatureInfo {
     Channel channel = Channel::R;        ///< when !is_laws
     LawsFilter laws = LawsFilter::L3L3;  ///< when is_laws
     int moment = 1;                      ///< 1 mean, 2 variance, 4 kurtosis
+    int hs_bin = -1;  ///< >= 0: a hue-saturation histogram bin (0..5 hue, 6 grey), moment 1
 };
 FeatureInfo feature_info(Feature f);
 
@@ -99,9 +121,10 @@ struct FeatureSet {
     static FeatureSet all();
     /// Comma-separated names, e.g. "red_mean,red_var,...".
     std::string to_string() const;
-    /// Parses to_string()'s format (spaces around names allowed) and the word "paper" (the
-    /// default set). Throws std::invalid_argument on an unknown name, a duplicate or an empty
-    /// list.
+    /// Parses to_string()'s format (spaces around names allowed), the word "paper" (the
+    /// default set) in place of the list or as its first item, and the word "hs_hist" for the
+    /// seven histogram bins (e.g. "paper,hs_hist"). Throws std::invalid_argument on an unknown
+    /// name, a duplicate or an empty list.
     static FeatureSet parse(const std::string& text);
 
     int dims() const { return static_cast<int>(features.size()); }

@@ -1,5 +1,7 @@
 #include "features/hs_histogram.hpp"
 
+#include "features/feature_set.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -71,6 +73,32 @@ cv::Mat hs_joint_histogram(const cv::Mat& hsv, int hue_bins, int sat_bins) {
                            sat_bin(px[u][1], sat_bins)) += 1.0f;
     }
     return hist;
+}
+
+// Patch features (features::Feature HsRed..HsGrey). Maier et al. IV-B.2 classify by hue and
+// saturation histograms, "to be less sensitive to illumination changes". What they leave open for a
+// patch feature: the bins, and the hue of a pixel without colour (undefined at saturation 0 and
+// mostly noise near it). We choose a joint hue-saturation histogram of two saturation levels, whose
+// low level is one grey bin (its hue carries no information) and whose high level has six hue bins
+// centred on red, yellow, green, cyan, blue and magenta (OpenCV hue 0, 30, ..., 150). Each pixel
+// adds weight S to the hue bins, split linearly between the two centres nearest its hue (the paper
+// smooths its bins with a Gaussian; linear soft binning is that smoothing at the scale of a bin,
+// and keeps the feature continuous in hue), and 255 - S to the grey bin: the seven weights sum to
+// 255 exactly, so a patch's bin means / 255 sum to 1. H and S do not change when R, G and B are
+// scaled together, so neither do the bins (up to the 8-bit rounding of the HSV conversion). Writes
+// the seven weights of n pixels of 8-bit HSV into planes[0..6].
+void hs_histogram_weights(const std::uint8_t* hsv, int n, std::uint8_t* const* planes) {
+    constexpr int kBinWidth = 180 / kHsHueBins;  // 30 hue steps between centres
+    for (int c = 0; c < n; ++c) {
+        const int h = std::min<int>(hsv[3 * c], 179), sat = hsv[3 * c + 1];
+        const int k0 = h / kBinWidth, t = h - k0 * kBinWidth;
+        const int k1 = (k0 + 1) % kHsHueBins;
+        const int upper = (sat * t + kBinWidth / 2) / kBinWidth;  // rounded share of k1
+        for (int k = 0; k < kHsHueBins; ++k) planes[k][c] = 0;
+        planes[k0][c] = static_cast<std::uint8_t>(sat - upper);
+        planes[k1][c] = static_cast<std::uint8_t>(planes[k1][c] + upper);
+        planes[kHsHueBins][c] = static_cast<std::uint8_t>(255 - sat);
+    }
 }
 
 }  // namespace monoscan::features

@@ -2,6 +2,7 @@
 // Hue and saturation histograms (Maier et al. IV-B.2 and IV-D) of an HSV image (OpenCV's
 // 8-bit HSV: hue 0..179, saturation 0..255), over all pixels or those a selection marks.
 
+#include <cstdint>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -31,5 +32,10 @@ std::vector<double> smooth_normalise(const std::vector<double>& counts, double s
 /// The joint hue-saturation histogram of the whole image (CV_32FC1, hue_bins x sat_bins), for
 /// comparing frames with cv::compareHist.
 cv::Mat hs_joint_histogram(const cv::Mat& hsv, int hue_bins, int sat_bins);
+
+/// The weights of the patch features' hue-saturation histogram (features::Feature HsRed ..
+/// HsGrey; hs_histogram.cpp says how they are chosen) of n pixels of 8-bit HSV (3 bytes each):
+/// planes[k][c] for bin k in [0, 7) and pixel c; the seven weights of a pixel sum to 255.
+void hs_histogram_weights(const std::uint8_t* hsv, int n, std::uint8_t* const* planes);
 
 }  // namespace monoscan::features

@@ -10,22 +10,31 @@
 #include <opencv2/imgproc.hpp>
 
 #include "features/binomial_rows.hpp"
+#include "features/hs_histogram.hpp"
+#include "features/power_moments.hpp"
 #include "features/reflect101.hpp"
 #include "features/strip_sums.hpp"
 
 namespace monoscan::features {
 
+using detail::feature_from_sums;
+
 namespace {
 
 constexpr int kLawsBase = 6;  // plane sources 0..5 are colour channels, 6..14 Laws filters
+constexpr int kHistBase = kLawsBase + 9;  // 15..21 the hue-saturation histogram bins
+constexpr int kSources = kHistBase + kHsHistogramBins;
 
 // PixelLaser 2.2 / Laws: L3 = [1 2 1], E3 = [-1 0 1], S3 = [-1 2 -1], applied as correlation
 // (like cv::filter2D). Index = LawsFilter / 3 (vertical factor) and % 3 (horizontal factor).
 constexpr int kLaws1d[3][3] = {{1, 2, 1}, {-1, 0, 1}, {-1, 2, -1}};
 
 int source_of(const FeatureInfo& info) {
+    if (info.hs_bin >= 0) return kHistBase + info.hs_bin;
     return info.is_laws ? kLawsBase + static_cast<int>(info.laws) : static_cast<int>(info.channel);
 }
+
+bool is_laws_source(int src) { return src >= kLawsBase && src < kHistBase; }
 
 void check_image(const cv::Mat& bgr) {
     if (bgr.empty() || bgr.type() != CV_8UC3) {
@@ -37,46 +46,12 @@ void check_image(const cv::Mat& bgr) {
     }
 }
 
-// Mean, variance and kurtosis from exact integer power sums of n values (see header).
-struct Moments {
-    double mean, var, kurt;
-};
-inline Moments moments_from_sums(std::uint64_t s1u, std::uint64_t s2u, std::uint64_t s3u,
-                                 std::uint64_t s4u, int n, bool want_kurtosis) {
-    const auto nn = static_cast<std::uint64_t>(n);
-    const auto s1 = static_cast<std::int64_t>(s1u);  // true sum fits; two's complement
-    // n * S2 - S1^2 >= 0 and < 2^64, so modular arithmetic gives it exactly.
-    const std::uint64_t var_num = nn * s2u - s1u * s1u;
-    const double dn = static_cast<double>(n);
-    Moments m{};
-    m.mean = static_cast<double>(s1) / dn;
-    m.var = static_cast<double>(var_num) / (dn * dn);
-    m.kurt = 0.0;
-    if (want_kurtosis && var_num != 0) {
-        const double mu = m.mean;
-        const double e2 = static_cast<double>(s2u) / dn;
-        const double e3 = static_cast<double>(static_cast<std::int64_t>(s3u)) / dn;
-        const double e4 = static_cast<double>(s4u) / dn;
-        const double m4 = e4 - 4.0 * mu * e3 + 6.0 * mu * mu * e2 - 3.0 * mu * mu * mu * mu;
-        m.kurt = std::max(0.0, m4) / (m.var * m.var);
-    }
-    return m;
-}
-
-// The float feature of one moment (1 mean, 2 variance, 4 kurtosis) from its power sums.
-inline float feature_from_sums(const std::uint64_t* sums, int n, int moment) {
-    const bool fourth = moment == 4;
-    const Moments m =
-        moments_from_sums(sums[0], sums[1], fourth ? sums[2] : 0, fourth ? sums[3] : 0, n, fourth);
-    return static_cast<float>(moment == 1 ? m.mean : moment == 2 ? m.var : m.kurt);
-}
-
 }  // namespace
 
 PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(set)) {
     set_.validate();
     // One plane per source channel used, keeping the powers its features need.
-    std::vector<int> plane_of_source(kLawsBase + 9, -1);
+    std::vector<int> plane_of_source(kSources, -1);
     for (const Feature f : set_.features) {
         const FeatureInfo info = feature_info(f);
         const int src = source_of(info);
@@ -91,6 +66,8 @@ PatchFeatureExtractor::PatchFeatureExtractor(FeatureSet set) : set_(std::move(se
         }
         feature_plane_.push_back(plane_of_source[src]);
         feature_moment_.push_back(info.moment);
+        feature_scale_.push_back(info.hs_bin >= 0 ? 1.0 / 255.0 : 1.0);
+        if (info.hs_bin >= 0) need_hist_ = true;
         if (info.is_laws) {
             need_grey_ = true;
             need_vertical_[static_cast<int>(info.laws) / 3] = true;
@@ -114,6 +91,8 @@ void PatchFeatureExtractor::allocate(int width, int height) {
     if (need_hsv_) hsv_.create(height, width, CV_8UC3);
     if (need_hsv_ && set_.hsv_smoothing > 1) smoothed_.create(height, width, CV_8UC3);
     if (need_grey_) grey_.create(height, width, CV_8UC1);
+    if (need_hist_)
+        for (cv::Mat& plane : hist8_) plane.create(height, width, CV_8UC1);
 }
 
 void PatchFeatureExtractor::begin_frame(const cv::Mat& bgr) {
@@ -226,6 +205,11 @@ void PatchFeatureExtractor::fill_row_values(int r) {
             for (int c = 0; c < w; ++c) out[c] = base[3 * c];
             continue;
         }
+        if (src >= kHistBase) {
+            const std::uint8_t* bin = hist8_[src - kHistBase].ptr<std::uint8_t>(r);
+            for (int c = 0; c < w; ++c) out[c] = bin[c];
+            continue;
+        }
         if (!vertical_done) {
             // Vertical L3, E3, S3 combinations of grey rows r-1, r, r+1 (reflect-101).
             const std::uint8_t* up = grey_.ptr<std::uint8_t>(reflect101(r - 1, height_));
@@ -287,7 +271,7 @@ namespace {
 // Largest |value| of a plane's source: 8-bit channels, or the Laws response bounded by 255 x
 // the absolute sums of its two 1-D factors.
 int max_abs_value(int source) {
-    if (source < kLawsBase) return 255;
+    if (!is_laws_source(source)) return 255;
     const auto abs_sum = [](const int* k) {
         return std::abs(k[0]) + std::abs(k[1]) + std::abs(k[2]);
     };
@@ -385,6 +369,11 @@ void PatchFeatureExtractor::accumulate_sparse_strip_row(int r) {
                                       dst + off, below + off, slots);
             continue;
         }
+        if (src >= kHistBase) {
+            strip_sums::accumulate_u8(hist8_[src - kHistBase].ptr<std::uint8_t>(r), lefts, n,
+                                      strip_size_, dst + off, below + off, slots);
+            continue;
+        }
         const int filter = src - kLawsBase;
         strip_sums::laws_row(grey_.ptr<std::uint8_t>(reflect101(r - 1, height_)),
                              grey_.ptr<std::uint8_t>(r),
@@ -425,6 +414,13 @@ void PatchFeatureExtractor::process_rows(int row_begin, int row_end) {
         const cv::Range rows(row_begin, row_end);
         cv::Mat dst = hsv_.rowRange(rows);
         cv::cvtColor(smoothed_rows(row_begin, row_end), dst, cv::COLOR_BGR2HSV);
+    }
+    if (need_hist_) {
+        for (int r = row_begin; r < row_end; ++r) {
+            std::uint8_t* planes[kHsHistogramBins];
+            for (int k = 0; k < kHsHistogramBins; ++k) planes[k] = hist8_[k].ptr<std::uint8_t>(r);
+            hs_histogram_weights(hsv_.ptr<std::uint8_t>(r), width_, planes);
+        }
     }
     if (need_grey_) grey_rows_from(row_begin - 1);  // the Laws rows read one row above
     if (strip_size_ > 0 && strip_sparse_) {
@@ -483,7 +479,7 @@ void PatchFeatureExtractor::compute(int x, int y, int size, float* out) const {
             const int k = off + e;
             sums[e] = a_right ? a_right[k] - a[k] - b_right[k] + b[k] : a[k] - b[k];
         }
-        out[i] = feature_from_sums(sums, n, feature_moment_[i]);
+        out[i] = feature_from_sums(sums, n, feature_moment_[i], feature_scale_[i]);
     }
 }
 
@@ -497,7 +493,7 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
     // integrals hold them; a plane's values are made once, as fill_row_values makes them, a
     // block of columns of a row at a time.
     constexpr int kBlock = 64;
-    std::array<std::array<std::uint64_t, 4>, kLawsBase + 9> plane_sums{};
+    std::array<std::array<std::uint64_t, 4>, kSources> plane_sums{};
     std::array<std::int32_t, kBlock> values{};
     std::array<std::int32_t, kBlock + 2> vertical{};  // a Laws plane's columns c - 1 .. c + n
     for (std::size_t p = 0; p < channel_of_plane_.size(); ++p) {
@@ -512,6 +508,9 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
                     const std::uint8_t* base = src < 3 ? bgr_.ptr<std::uint8_t>(r) + (2 - src)
                                                        : hsv_.ptr<std::uint8_t>(r) + (src - 3);
                     for (int i = 0; i < n; ++i) values[i] = base[3 * (c0 + i)];
+                } else if (src >= kHistBase) {
+                    const std::uint8_t* bin = hist8_[src - kHistBase].ptr<std::uint8_t>(r);
+                    for (int i = 0; i < n; ++i) values[i] = bin[c0 + i];
                 } else {
                     const int* vk = kLaws1d[(src - kLawsBase) / 3];  // vertical factor
                     const int* hk = kLaws1d[(src - kLawsBase) % 3];  // horizontal
@@ -539,7 +538,7 @@ void PatchFeatureExtractor::compute_direct(int x, int y, int size, float* out) c
     }
     for (std::size_t i = 0; i < feature_plane_.size(); ++i) {
         out[i] = feature_from_sums(plane_sums[static_cast<std::size_t>(feature_plane_[i])].data(),
-                                   size * size, feature_moment_[i]);
+                                   size * size, feature_moment_[i], feature_scale_[i]);
     }
 }
 
@@ -572,7 +571,7 @@ void PatchFeatureExtractor::compute_from_columns(int x, int y, int size, float* 
                     static_cast<std::int64_t>(static_cast<std::int32_t>(sum)));
             }
         }
-        out[i] = feature_from_sums(sums, size * size, feature_moment_[i]);
+        out[i] = feature_from_sums(sums, size * size, feature_moment_[i], feature_scale_[i]);
     }
 }
 

@@ -104,6 +104,11 @@ class PatchFeatureExtractor {
     std::vector<std::uint64_t> integral_;  // (height+1) x (width+1) x slots_, bottom-up
     // Where each output feature reads: plane index and moment.
     std::vector<int> feature_plane_, feature_moment_;
+    std::vector<double> feature_scale_;  // 1, or 1 / 255 for a histogram bin's share
+    // The hue-saturation histogram's weights per bin (features::Feature HsRed..HsGrey, from the
+    // HSV frame; filled for the prepared rows), when the set uses a bin.
+    bool need_hist_ = false;
+    cv::Mat hist8_[kHsHistogramBins];
     std::vector<std::int32_t> row_values_;  // scratch: one row of channel values per plane
     std::vector<int> vertical_;             // scratch: vertical L3, E3, S3 sums of one row
     // Strip mode: strip_size_ > 0; strip_of_left_[x] = strip index or -1; with few lefts

@@ -1,5 +1,7 @@
 #include "features/patch_features_reference.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -20,6 +22,18 @@ constexpr int kLawsFactors[3][3] = {{1, 2, 1}, {-1, 0, 1}, {-1, 2, -1}};
 void check_reference_image(const cv::Mat& bgr, const char* what) {
     if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols < 3 || bgr.rows < 3)
         throw std::invalid_argument(std::string(what) + ": the image must be 8-bit BGR, >= 3x3");
+}
+
+// The share of one pixel in hue-saturation bin `bin` (0..5: hue centred on 30 * bin of OpenCV's
+// 0..179 hue, 6: grey), in [0, 1], by the definition (features::Feature HsRed): the pixel's
+// saturation times a triangle of one bin's half-width on the circular hue distance; grey gets
+// 1 - S / 255. No integer rounding, so the extractor differs from it by at most 0.5 / 255.
+double hs_bin_share(const cv::Vec3b& hsv, int bin) {
+    const double sat = hsv[1] / 255.0;
+    if (bin == kHsHueBins) return 1.0 - sat;
+    double d = std::fabs(static_cast<double>(hsv[0]) - 30.0 * bin);
+    d = std::min(d, 180.0 - d);
+    return sat * std::max(0.0, 1.0 - d / 30.0);
 }
 
 }  // namespace
@@ -70,7 +84,9 @@ std::vector<float> reference_patch_features(const cv::Mat& bgr, const FeatureSet
         for (int r = y; r < y + size; ++r) {
             for (int c = x; c < x + size; ++c) {
                 double v = 0.0;
-                if (!info.is_laws) {
+                if (info.hs_bin >= 0) {
+                    v = hs_bin_share(hsv.at<cv::Vec3b>(r, c), info.hs_bin);
+                } else if (!info.is_laws) {
                     const int ch = static_cast<int>(info.channel);
                     v = ch < 3 ? bgr.at<cv::Vec3b>(r, c)[2 - ch] : hsv.at<cv::Vec3b>(r, c)[ch - 3];
                 } else {

@@ -54,13 +54,18 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train_in,
                            const std::vector<LabelledFrame>& test_in,
                            const PixelLaserConfig& config, std::uint64_t seed,
                            const std::vector<features::Feature>& search_set,
-                           const StudyProgress& progress) {
+                           const StudyProgress& progress, const StudyPool& pool) {
     config.validate();
     // The frames once normalised (lightmap_strength), then every step of the study uses them.
     const std::vector<LabelledFrame> train = with_illumination(train_in, config.lightmap_strength);
     const std::vector<LabelledFrame> test = with_illumination(test_in, config.lightmap_strength);
     features::FeatureSet all = features::FeatureSet::all();
     all.hsv_smoothing = config.features.hsv_smoothing;
+    const auto has = [](const std::vector<features::Feature>& set, features::Feature f) {
+        return std::find(set.begin(), set.end(), f) != set.end();
+    };
+    for (const features::Feature f : pool.extra)
+        if (!pool.always && !has(all.features, f)) all.features.push_back(f);
     const int s = config.search.patch_size;
     // The test patches are the frames as they are: augmentation is part of the training.
     const detail::Samples tr =
@@ -157,6 +162,10 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train_in,
             if (std::none_of(candidates.begin(), candidates.end(), same_set))
                 candidates.push_back(std::move(set));
         }
+        if (pool.always)  // each candidate with the extras appended
+            for (auto& set : candidates)
+                for (const features::Feature f : pool.extra)
+                    if (!has(set, f)) set.push_back(f);
     } else {
         candidates.push_back(search_set);
     }
@@ -194,14 +203,15 @@ FeatureStudy feature_study_choosing_augmentation(const std::vector<LabelledFrame
                                                  const PixelLaserConfig& config, double gain,
                                                  std::uint64_t seed,
                                                  const std::vector<features::Feature>& search_set,
-                                                 const StudyProgress& progress) {
+                                                 const StudyProgress& progress,
+                                                 const StudyPool& pool) {
     PixelLaserConfig off = config;
     off.augment_gain = 1.0;
-    FeatureStudy best = feature_study(train, test, off, seed, search_set, progress);
+    FeatureStudy best = feature_study(train, test, off, seed, search_set, progress, pool);
     if (gain == 1.0) return best;
     PixelLaserConfig on = config;
     on.augment_gain = gain;
-    FeatureStudy augmented = feature_study(train, test, on, seed, search_set, progress);
+    FeatureStudy augmented = feature_study(train, test, on, seed, search_set, progress, pool);
     const auto error = [](const FeatureStudy& s) { return best_error(s.search); };
     std::vector<FeatureStudy::AugmentScore> scores = {{1.0, error(best)}, {gain, error(augmented)}};
     if (error(augmented) < error(best)) best = std::move(augmented);

@@ -42,20 +42,20 @@ FeatureStudy feature_study_choosing_light(const std::vector<LabelledFrame>& trai
                                           const PixelLaserConfig& config, double gain,
                                           double strength, std::uint64_t seed,
                                           const std::vector<features::Feature>& search_set,
-                                          const StudyProgress& progress) {
+                                          const StudyProgress& progress, const StudyPool& pool) {
     if (strength == 0.0)
         return feature_study_choosing_augmentation(train, test, config, gain, seed, search_set,
-                                                   progress);
+                                                   progress, pool);
     PixelLaserConfig off = config;
     off.lightmap_strength = 0.0;
-    FeatureStudy best =
-        feature_study_choosing_augmentation(train, test, off, gain, seed, search_set, progress);
+    FeatureStudy best = feature_study_choosing_augmentation(train, test, off, gain, seed,
+                                                            search_set, progress, pool);
     // Without augmentation: the normalised frames' brightness barely changes with the light
     // (a darker copy is normalised back), so the two would answer the same thing twice.
     PixelLaserConfig on = config;
     on.augment_gain = 1.0;
     on.lightmap_strength = strength;
-    FeatureStudy lit = feature_study(train, test, on, seed, search_set, progress);
+    FeatureStudy lit = feature_study(train, test, on, seed, search_set, progress, pool);
     // The two-fold error of the study's best search setting (HUGE_VAL when it has none).
     const auto error = [](const FeatureStudy& s) {
         return s.search.empty() ? HUGE_VAL : s.search.front().mean_error_px;

@@ -41,6 +41,7 @@ FeatureStudy feature_study_choosing_light(const std::vector<LabelledFrame>& trai
                                           const PixelLaserConfig& config, double gain,
                                           double strength, std::uint64_t seed,
                                           const std::vector<features::Feature>& search_set = {},
-                                          const StudyProgress& progress = {});
+                                          const StudyProgress& progress = {},
+                                          const StudyPool& pool = {});
 
 }  // namespace monoscan::pipeline

@@ -289,6 +289,16 @@ struct FeatureStudy {
     /// there are no pairs.
     std::vector<features::Feature> suggested_features() const;
 };
+/// Beyond PixelLaser 2.2: features besides features::all_features() for the study (the
+/// hue-saturation histogram's bins, features::hs_histogram_features()). `always` false: they
+/// join the pool the singles, pairs and forward selections choose from; true: every candidate
+/// set gets them appended before its search study (the pool stays PixelLaser's). Empty: the
+/// study as before.
+struct StudyPool {
+    std::vector<features::Feature> extra;
+    bool always = false;
+};
+
 /// Progress of a study: called once per candidate slot (FeatureStudy::kForwardStarts per study
 /// run) when its search study ends, or at once for a slot without its own set (a repeated set,
 /// a given set's other slots). From any thread, never two calls at a time.
@@ -302,7 +312,7 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
                            const std::vector<LabelledFrame>& test, const PixelLaserConfig& config,
                            std::uint64_t seed,
                            const std::vector<features::Feature>& search_set = {},
-                           const StudyProgress& progress = {});
+                           const StudyProgress& progress = {}, const StudyPool& pool = {});
 
 /// Beyond the paper: brightness augmentation (PixelLaserConfig::augment_gain) chosen per
 /// environment, as the thin bars are. Runs feature_study without augmentation and with
@@ -314,7 +324,8 @@ FeatureStudy feature_study(const std::vector<LabelledFrame>& train,
 FeatureStudy feature_study_choosing_augmentation(
     const std::vector<LabelledFrame>& train, const std::vector<LabelledFrame>& test,
     const PixelLaserConfig& config, double gain, std::uint64_t seed,
-    const std::vector<features::Feature>& search_set = {}, const StudyProgress& progress = {});
+    const std::vector<features::Feature>& search_set = {}, const StudyProgress& progress = {},
+    const StudyPool& pool = {});
 
 /// Beyond the paper: the stopping rule's three settings and the snap radius chosen per
 /// environment, as the features are. A model with `config`'s features is trained on `train`
