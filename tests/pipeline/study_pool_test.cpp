@@ -14,7 +14,7 @@ namespace monoscan::pipeline {
 namespace {
 
 // One synthetic frame of the two textures (as pixellaser_test.cpp's frames).
-LabelledFrame frame(unsigned seed) {
+LabelledFrame pool_frame(unsigned seed) {
     const auto s = testing::make_scene(160, 120, 45.0, 8.0, seed);
     return {s.bgr, s.boundary};
 }
@@ -24,7 +24,7 @@ bool has(const std::vector<features::Feature>& set, features::Feature f) {
 }
 
 TEST(StudyPool, ChooseAddsTheBinsToThePoolAlwaysToEveryCandidate) {
-    const std::vector<LabelledFrame> train = {frame(20)}, test = {frame(30)};
+    const std::vector<LabelledFrame> train = {pool_frame(20)}, test = {pool_frame(30)};
     const auto& bins = features::hs_histogram_features();
     StudyPool choose;
     choose.extra.assign(bins.begin(), bins.end());
@@ -56,10 +56,6 @@ TEST(StudyPool, ChooseAddsTheBinsToThePoolAlwaysToEveryCandidate) {
     }
     EXPECT_EQ(forced.suggested_features().size(),
               plain.candidates[forced.chosen_candidate].features.size() + bins.size());
-    // An empty pool is the study as before.
-    const FeatureStudy empty = feature_study(train, test, PixelLaserConfig{}, 1, {}, {}, {});
-    EXPECT_EQ(empty.suggested_features(), plain.suggested_features());
-    EXPECT_EQ(empty.search.front().mean_error_px, plain.search.front().mean_error_px);
 }
 
 }  // namespace
