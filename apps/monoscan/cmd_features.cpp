@@ -3,8 +3,10 @@
 
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
+#include "features/feature_set.hpp"
 #include "jobs.hpp"
 #include "segment/column_search.hpp"
 
@@ -49,8 +51,21 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
                   "whether the suggestion passes train --grow-references (on by default; the "
                   "study's own searches run without them)");
     cmd->add_option("--seed", o->seed, "patch sampling seed")->capture_default_str();
-    cmd->callback(
-        [o, &global] { print_feature_study(std::cout, run_feature_study(*o, global.quiet)); });
+    auto hs_hist = std::make_shared<std::string>("no");
+    cmd->add_option("--hs-hist", *hs_hist,
+                    "the hue-saturation histogram's bins (hs_hist_*, Maier et al.): 'no' (the "
+                    "default), 'choose' (in the pool the study chooses from) or 'always' (added "
+                    "to every set it tries); train --features auto,hs_hist or auto+hs_hist")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"no", "choose", "always"}));
+    cmd->callback([o, hs_hist, &global] {
+        if (*hs_hist != "no") {
+            const auto& bins = features::hs_histogram_features();
+            o->pool.extra.assign(bins.begin(), bins.end());
+            o->pool.always = *hs_hist == "always";
+        }
+        print_feature_study(std::cout, run_feature_study(*o, global.quiet));
+    });
 }
 
 }  // namespace monoscan::cli
