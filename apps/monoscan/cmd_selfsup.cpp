@@ -79,7 +79,8 @@ void run_selfsup(const SelfSupOptions& o, bool quiet) {
         if (!f.trained_here && !rec.mask.empty())
             tally.add_scored(f, io::read_mask(ds.resolve(rec.mask), cam.width, cam.height));
         if (grid) grid->add(rec, f.probability);
-        records.push_back({i, f.scan, f.columns, f.rows, {}, 0});
+        // No confidence (that rates the kNN scanner): map, localize and slam keep every scan.
+        records.push_back({i, f.scan, f.columns, f.rows, {}, {}});
         if (o.pictures_every > 0 && (i - first) % o.pictures_every == 0)
             io::write_image_atomic(o.out / "ip" / io::frame_file_name(i, ".png"),
                                    io::probability_picture(bgr, f.probability));

@@ -82,7 +82,8 @@ void run_flood(const FloodOptions& o, bool quiet) {
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());
         ++status_count[static_cast<std::size_t>(r.status)];
-        records.push_back({i, r.scan, r.boundary.columns, r.boundary.rows, {}, 0});
+        // No confidence (that rates the kNN scanner): map, localize and slam keep every scan.
+        records.push_back({i, r.scan, r.boundary.columns, r.boundary.rows, {}, {}});
         walls.push_back(
             {i, segment::flood_status_name(r.status), r.unknown_beams, r.walls.segments});
         segments += r.walls.segments.size();
