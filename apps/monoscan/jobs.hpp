@@ -33,7 +33,9 @@ struct TrainOptions {
     std::string frames;  ///< "A:B", "" = all
     std::string method = "knn";
     std::filesystem::path out;
-    std::string features = "paper";                            ///< FeatureSet::parse text
+    std::string features = "paper";  ///< FeatureSet::parse text
+    // The settings by name, as the feature study (choose_by_study) and `demo` set them; the
+    // command line and --config go through `settings` below instead.
     int hsv_smoothing = features::FeatureSet{}.hsv_smoothing;  ///< see FeatureSet
     int neighbors = 10;
     double threshold = 0.8;
@@ -50,6 +52,10 @@ struct TrainOptions {
     double lightmap_strength = pipeline::PixelLaserConfig{}.lightmap_strength;  ///< 0 = off
     int superpixel_px = segment::SuperpixelVoteConfig{}.region_size_px;         ///< 0 = off
     std::uint64_t seed = 1;
+    std::filesystem::path config;  ///< --config: a training config file ("" = none)
+    /// Settings by the table's keys (io/pixellaser_settings.hpp), applied in order over the
+    /// named fields above: the --config file's (line > 0), then the flags given (line 0).
+    std::vector<io::ModelSetting> settings;
 };
 struct TrainReport {
     int frames = 0;

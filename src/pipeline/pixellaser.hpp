@@ -60,6 +60,10 @@ struct PixelLaserConfig {
     /// Beyond the paper (off: region_size_px 0): after the search, each SLICO superpixel votes
     /// by the decisions of the searched columns through it (segment/superpixel_vote.hpp).
     segment::SuperpixelVoteConfig superpixels;
+    /// Beyond the paper, training only: with enough training frames the search's raw row offset
+    /// may be the one fitted to the snapped rows instead of the median of true - raw
+    /// (raw_offset.cpp); false keeps the median. The model keeps the offset, not this switch.
+    bool fit_raw_offset = true;
     void validate() const;  ///< throws std::invalid_argument naming the field
 };
 

@@ -149,6 +149,7 @@ double measure_raw_offset(const PixelLaserModel& model, const std::vector<Labell
     std::vector<double> offsets;
     const std::vector<FrameRays> rays = collect_raw_rays(model, frames, offsets);
     const double median = segment::median_offset(std::move(offsets));
+    if (!model.config.fit_raw_offset) return median;
     return fit_offset_to_snapped_rows(rays, median, model.config.search);
 }
 

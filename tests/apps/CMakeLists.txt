@@ -134,3 +134,12 @@ target_compile_definitions(test_apps_dispatch PRIVATE MONOSCAN_BIN="$<TARGET_FIL
 add_dependencies(test_apps_dispatch monoscan)
 monoscan_set_warnings(test_apps_dispatch)
 monoscan_register_tests(test_apps_dispatch)
+
+# `monoscan train --config` and `--print-config` end to end: config file and flags train the
+# same bytes, bad config files are refused by line and key (docs/cli.md, "train --config").
+add_executable(test_apps_config train_config_cli_test.cpp)
+target_link_libraries(test_apps_config PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_apps_config PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
+add_dependencies(test_apps_config monoscan)
+monoscan_set_warnings(test_apps_config)
+monoscan_register_tests(test_apps_config)
