@@ -1,6 +1,6 @@
 #pragma once
-// Model files <-> PixelLaserModel: which key in a model file's `settings` is which field of
-// PixelLaserConfig, and the checks that a file fits the model it describes (io/model_file
+// Model files <-> PixelLaserModel: the settings through io/pixellaser_settings' table, the
+// version 1 migration, and the checks that a file fits the model it describes (io/model_file
 // knows the file's layout, this file what its settings mean).
 
 #include <filesystem>
