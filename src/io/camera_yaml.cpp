@@ -3,10 +3,12 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <set>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
 #include <opencv2/core.hpp>
 
 #include "core/error.hpp"
@@ -166,8 +168,30 @@ int find_yaml_key_line(const fs::path& path, const std::string& key) {
 
 namespace {
 
+// OpenCV 4.6's YAML parser never returns on some damaged files (found by fuzzing: the
+// hang-*.yml inputs of fuzz/corpus/camera_yaml), so yaml-cpp checks a YAML file's shape first,
+// with OpenCV's "%YAML:1.0" line (not YAML 1.2 syntax) read as a comment. XML and JSON storages
+// go to OpenCV as they are.
+void check_yaml_shape(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t directive = text.find_first_not_of(" \t\r\n");
+    if (directive == std::string::npos || text.compare(directive, 5, "%YAML") != 0) return;
+    text[directive] = '#';
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(path.string(), e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML: " + e.msg);
+    }
+    // A camera file is a mapping of keys; OpenCV hangs on some that are not (one text scalar).
+    if (!root.IsMap())
+        throw Error(path.string(), 0, "YAML: expected a mapping of keys at the top level");
+}
+
 cv::FileStorage open_storage(const fs::path& path) {
     require_file(path);
+    check_yaml_shape(path);
     const std::string file = path.string();
     cv::FileStorage storage;
     try {

@@ -208,6 +208,14 @@ TEST_F(BadCameraYaml, TruncatedOrGarbageOrMissing) {
                  "file not found");
 }
 
+// OpenCV's YAML parser does not return on this file (fuzzing found it): it must be refused
+// before OpenCV sees it, with the line yaml-cpp stops at.
+TEST_F(BadCameraYaml, FileThatHangsOpenCvIsRefused) {
+    write_text(file, "%YAML:1.\n s:d\n_d\n-");
+    expect_error([&] { read_camera_yaml(file); }, file, 0, "YAML:");
+    expect_error([&] { read_calibration_record(file); }, file, 0, "YAML:");
+}
+
 }  // namespace
 }  // namespace monoscan::io
 
