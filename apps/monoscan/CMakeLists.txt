@@ -21,7 +21,7 @@ add_executable(monoscan
   cmd_slam.cpp slam_input.cpp cmd_selfsup.cpp
   cmd_gp.cpp gp_jobs.cpp cmd_flood.cpp cmd_walls.cpp)
 target_sources(monoscan PRIVATE cmd_report.cpp report_data.cpp)  # monoscan report
-target_sources(monoscan PRIVATE cmd_cluster.cpp cluster_run.cpp cluster_outputs.cpp cmd_fan_test.cpp)  # Zeltner
+target_sources(monoscan PRIVATE cmd_cluster.cpp cluster_jobs.cpp cluster_run.cpp cluster_outputs.cpp cmd_fan_test.cpp)  # Zeltner
 target_sources(monoscan PRIVATE scan_dispatch.cpp)  # train --method gp, scan --method flood
 target_sources(monoscan PRIVATE cmd_travel.cpp)  # Maier et al. Table II travel time
 target_sources(monoscan PRIVATE selfsup_grid.cpp train_knn_options.cpp)  # train --method selfsup

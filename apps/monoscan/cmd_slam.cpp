@@ -2,21 +2,16 @@
 
 #include <chrono>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "commands.hpp"
 #include "core/pose2.hpp"
-#include "io/occupancy_map_io.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
-#include "mapping/map_agreement.hpp"
 #include "pipeline/scan_confidence.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
@@ -77,15 +72,8 @@ void run_slam(const SlamOptions& o, const GlobalOptions& global) {
     print_slam_summary(std::cout, o.method, rc, rbpf, input, run, o.out, slam_s, o.min_confidence);
     if (!input.reference.empty())
         print_trajectory_errors(std::cout, poses, input.odometry, input.reference);
-    if (!o.compare.empty()) {
-        std::vector<Eigen::Vector2d> path;
-        for (const Pose2& p : poses) path.emplace_back(p.x, p.y);
-        const io::LoadedMap truth = io::read_occupancy_map(o.compare);
-        const auto a =
-            mapping::map_agreement(grid, mc, truth.grid, truth.config, path, o.compare_radius_m);
-        std::cout << std::setprecision(2) << "map agreement with " << o.compare.string() << ": "
-                  << 100.0 * a.fraction() << " % of " << a.compared << " cells\n";
-    }
+    if (!o.compare.empty())
+        print_map_agreement(std::cout, grid, mc, poses, o.compare, o.compare_radius_m);
 }
 
 }  // namespace

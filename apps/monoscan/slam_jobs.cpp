@@ -23,6 +23,7 @@
 #include "io/trajectory_csv.hpp"
 #include "io/walls_jsonl.hpp"
 #include "localization/trajectory_error.hpp"
+#include "mapping/map_agreement.hpp"
 #include "mapping/scan_cut.hpp"
 #include "segment/wall_segments.hpp"
 #include "slam/wall_run_metrics.hpp"
@@ -162,6 +163,17 @@ double process_cpu_seconds(long* peak_memory_kb) {
     if (peak_memory_kb) *peak_memory_kb = usage.ru_maxrss;
     return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+void print_map_agreement(std::ostream& out, const mapping::OccupancyGrid& grid,
+                         const mapping::MappingConfig& mc, const std::vector<Pose2>& poses,
+                         const std::filesystem::path& compare, double radius_m) {
+    std::vector<Eigen::Vector2d> path;
+    for (const Pose2& p : poses) path.emplace_back(p.x, p.y);
+    const io::LoadedMap truth = io::read_occupancy_map(compare);
+    const auto a = mapping::map_agreement(grid, mc, truth.grid, truth.config, path, radius_m);
+    out << std::setprecision(2) << "map agreement with " << compare.string() << ": "
+        << 100.0 * a.fraction() << " % of " << a.compared << " cells\n";
 }
 
 }  // namespace monoscan::cli

@@ -58,6 +58,11 @@ void print_slam_summary(std::ostream& out, const std::string& method, const slam
                         const slam::GridSlam& rbpf, const SlamInput& input, const SlamRun& run,
                         const std::filesystem::path& prefix, double slam_s, double min_confidence);
 
+/// `--compare`: the share of cells within `radius_m` of the path that agree with the map file.
+void print_map_agreement(std::ostream& out, const mapping::OccupancyGrid& grid,
+                         const mapping::MappingConfig& mc, const std::vector<Pose2>& poses,
+                         const std::filesystem::path& compare, double radius_m);
+
 /// CPU seconds of the process so far (user and system).
 double process_cpu_seconds(long* peak_memory_kb = nullptr);
 
