@@ -178,6 +178,16 @@ void check_yaml_shape(const fs::path& path) {
     const std::size_t directive = text.find_first_not_of(" \t\r\n");
     if (directive == std::string::npos || text.compare(directive, 5, "%YAML") != 0) return;
     text[directive] = '#';
+    // A camera file is text: OpenCV also hangs on some files with control bytes in them.
+    int line = 1;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte == '\n') ++line;
+        if ((byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') || byte == 0x7f)
+            throw Error(
+                path.string(), line,
+                "not a text file (control byte " + std::to_string(static_cast<int>(byte)) + ")");
+    }
     YAML::Node root;
     try {
         root = YAML::Load(text);

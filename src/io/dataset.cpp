@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -16,6 +17,12 @@ namespace monoscan::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A name the system refuses (too long) is not a file there: false, not a filesystem_error.
+bool is_regular_file_noexcept(const fs::path& path) {
+    std::error_code ec;
+    return fs::is_regular_file(path, ec);
+}
 
 constexpr const char* kDatasetFormat = "monoscan-dataset";
 constexpr int kVersion = 1;
@@ -207,7 +214,7 @@ DatasetInfo parse_dataset_yaml(const fs::path& path, const fs::path& root) {
                 throw Error(file, line, "depth_scale_m: must be positive (metres per unit)");
         } else if (key == "laser_log") {
             info.laser_log = yaml_string(value, file, key);
-            if (!info.laser_log.empty() && !fs::is_regular_file(root / info.laser_log))
+            if (!info.laser_log.empty() && !is_regular_file_noexcept(root / info.laser_log))
                 throw Error(file, line, "laser_log: file not found: " + info.laser_log);
         } else if (key == "omni") {
             info.omni = parse_omni(value, file);
@@ -314,7 +321,7 @@ std::optional<Pose2> parse_pose(const std::vector<std::string_view>& fields, std
 void check_listed_file(const fs::path& root, const std::string& relative, const std::string& file,
                        int line, const char* column) {
     if (relative.empty()) return;
-    if (!fs::is_regular_file(root / relative))
+    if (!is_regular_file_noexcept(root / relative))
         throw Error(file, line, std::string(column) + ": file not found: " + relative);
 }
 
@@ -419,7 +426,8 @@ std::string frames_csv_text(const std::vector<FrameRecord>& frames) {
 }  // namespace
 
 Dataset read_dataset(const fs::path& dir) {
-    if (!fs::is_directory(dir)) throw Error(dir.string(), 0, "dataset folder not found");
+    std::error_code ec;  // a name the system refuses (too long) is not found, not a crash
+    if (!fs::is_directory(dir, ec)) throw Error(dir.string(), 0, "dataset folder not found");
     Dataset dataset;
     dataset.root = dir;
     dataset.info = parse_dataset_yaml(dir / "dataset.yaml", dir);

@@ -148,7 +148,8 @@ MapServerMap read_map(const fs::path& yaml) {
     check_thresholds(map.free_thresh, map.occupied_thresh, file, thresh_line);
 
     const fs::path image_path = yaml.parent_path() / image;
-    if (!fs::is_regular_file(image_path))
+    std::error_code ec;  // a name the system refuses (too long) is not found, not a crash
+    if (!fs::is_regular_file(image_path, ec))
         throw Error(file, image_line, "image file not found: " + image_path.string());
     std::optional<cv::Mat> p5 = read_p5(image_path);
     const cv::Mat pixels = p5 ? *p5 : read_image_unchanged(image_path);

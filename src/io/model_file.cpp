@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -213,7 +214,8 @@ std::vector<float> decode_floats_base64(const std::string& text) {
 }
 
 ModelFile read_model_file(const fs::path& path) {
-    if (!fs::exists(path)) throw Error(path.string(), 0, "no such model file");
+    std::error_code ec;  // a name the system refuses (too long) is not found, not a crash
+    if (!fs::exists(path, ec)) throw Error(path.string(), 0, "no such model file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path.string(), 0, "cannot open the model file");
     std::ostringstream text;

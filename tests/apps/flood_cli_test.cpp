@@ -39,6 +39,8 @@ TEST(FloodCli, ScansTheRealFramesForEvalAndWalls) {
     const CmdResult f = run("flood --dataset '" + d.string() + "' --out '" + scans.string() + "'");
     ASSERT_EQ(f.code, 0) << f.err;
     EXPECT_EQ(lines(slurp(scans / "scans.jsonl")), 2);
+    // No confidence (it rates kNN scans): a 0 there would make map and slam skip every scan.
+    EXPECT_EQ(slurp(scans / "scans.jsonl").find("confidence"), std::string::npos);
     EXPECT_EQ(lines(slurp(scans / "walls.jsonl")), 2);
     EXPECT_TRUE(fs::exists(scans / "scans.carmen"));
     const CmdResult e = run("eval --dataset '" + d.string() + "' --scans '" + scans.string() + "'");

@@ -216,6 +216,11 @@ TEST_F(BadCameraYaml, FileThatHangsOpenCvIsRefused) {
     expect_error([&] { read_calibration_record(file); }, file, 0, "YAML:");
 }
 
+TEST_F(BadCameraYaml, ControlBytesAreRefusedWithTheirLine) {  // another file OpenCV hangs on
+    write_text(file, std::string("%YAML:1.0\n---\nimage_width: 3\x01\n", 30));
+    expect_error([&] { read_camera_yaml(file); }, file, 3, "not a text file (control byte 1)");
+}
+
 }  // namespace
 }  // namespace monoscan::io
 

@@ -184,6 +184,9 @@ TEST_F(BadMap, UnknownKeyAndBadValues) {
 TEST_F(BadMap, MissingOrUnreadableImage) {
     yaml("image: other.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
     expect_error([&] { read_map(dir / "m.yaml"); }, "m.yaml", 1, "image file not found");
+    // A name longer than the system allows (fuzzing found it): not found, not a crash.
+    yaml("image: " + std::string(300, 'i') + ".pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+    expect_error([&] { read_map(dir / "m.yaml"); }, "m.yaml", 1, "image file not found");
     write_text(dir / "bad.pgm", "P5\n3 2\n255\n\x01");  // truncated pixel data
     yaml("image: bad.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
     expect_error([&] { read_map(dir / "m.yaml"); }, "bad.pgm", 0,
