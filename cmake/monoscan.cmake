@@ -5,8 +5,9 @@ function(monoscan_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wconversion
                          -Wno-sign-conversion $<$<BOOL:${MONOSCAN_WERROR}>:-Werror>
                          # GCC 12 reports false maybe-uninitialized warnings inside libstdc++
-                         # (std::regex, std::function) when the sanitizers instrument the code.
-                         $<$<BOOL:${MONOSCAN_SANITIZE}>:-Wno-maybe-uninitialized>
+                         # (std::regex, std::function) when the sanitizers instrument the
+                         # code (clang, of the fuzz build, has no such option).
+                         $<$<AND:$<BOOL:${MONOSCAN_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>
                          # GCC 12 in C++20 mode at -O3 (CMake's Release default; scripts/test
                          # builds -O2) reports false -Wrestrict overlaps inside std::string's
                          # "literal" + std::string, a known false positive of that version.

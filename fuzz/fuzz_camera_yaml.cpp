@@ -1,4 +1,5 @@
-// Camera files: OpenCV's layout (cv::FileStorage) and plain YAML / ROS camera_info (yaml-cpp).
+// Camera files: YAML, OpenCV's layout and ROS camera_info (yaml-cpp), and OpenCV's XML and
+// JSON storages (cv::FileStorage).
 #include "fuzz_util.hpp"
 #include "io/camera_yaml.hpp"
 

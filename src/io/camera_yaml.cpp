@@ -168,49 +168,18 @@ int find_yaml_key_line(const fs::path& path, const std::string& key) {
 
 namespace {
 
-// OpenCV 4.6's YAML parser never returns on some damaged files (found by fuzzing: the
-// hang-*.yml inputs of fuzz/corpus/camera_yaml), so yaml-cpp checks a YAML file's shape first,
-// with OpenCV's "%YAML:1.0" line (not YAML 1.2 syntax) read as a comment. XML and JSON storages
-// go to OpenCV as they are.
-void check_yaml_shape(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::size_t directive = text.find_first_not_of(" \t\r\n");
-    if (directive == std::string::npos || text.compare(directive, 5, "%YAML") != 0) return;
-    text[directive] = '#';
-    // A camera file is text: OpenCV also hangs on some files with control bytes in them.
-    int line = 1;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte == '\n') ++line;
-        if ((byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') || byte == 0x7f)
-            throw Error(
-                path.string(), line,
-                "not a text file (control byte " + std::to_string(static_cast<int>(byte)) + ")");
-    }
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        throw Error(path.string(), e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML: " + e.msg);
-    }
-    // A camera file is a mapping of keys; OpenCV hangs on some that are not (one text scalar).
-    if (!root.IsMap())
-        throw Error(path.string(), 0, "YAML: expected a mapping of keys at the top level");
-}
-
+// XML and JSON only: YAML files go to yaml-cpp (camera_yaml_read.cpp).
 cv::FileStorage open_storage(const fs::path& path) {
     require_file(path);
-    check_yaml_shape(path);
     const std::string file = path.string();
     cv::FileStorage storage;
     try {
         storage.open(file, cv::FileStorage::READ);
     } catch (const cv::Exception& e) {
-        throw storage_error(file, e, "cannot parse as an OpenCV YAML/XML/JSON file: ");
+        throw storage_error(file, e, "cannot parse as an OpenCV XML/JSON file: ");
     } catch (const std::exception&) {
         // OpenCV's parser lets std::length_error out of some damaged files (found by fuzzing).
-        throw Error(file, 0, "cannot parse as an OpenCV YAML/XML/JSON file");
+        throw Error(file, 0, "cannot parse as an OpenCV XML/JSON file");
     }
     if (!storage.isOpened()) throw Error(file, 0, "cannot open as an OpenCV file storage");
     return storage;
@@ -220,7 +189,7 @@ cv::FileStorage open_storage(const fs::path& path) {
 
 CalibrationRecord read_calibration_record(const fs::path& path) {
     require_file(path);
-    if (is_plain_yaml_camera_file(path)) return read_camera_plain_yaml(path).record;
+    if (is_yaml_camera_file(path)) return read_yaml_camera_file(path).record;
     cv::FileStorage storage = open_storage(path);
     const std::string file = path.string();
     CalibrationRecord record;
@@ -248,7 +217,7 @@ CalibrationRecord read_calibration_record(const fs::path& path) {
 
 CameraModel read_camera_yaml(const fs::path& path) {
     require_file(path);
-    if (is_plain_yaml_camera_file(path)) return read_camera_plain_yaml(path).camera;
+    if (is_yaml_camera_file(path)) return read_yaml_camera_file(path).camera;
     cv::FileStorage storage = open_storage(path);
     const std::string file = path.string();
 

@@ -1,7 +1,8 @@
 #pragma once
-// Camera intrinsics in OpenCV's YAML layout (camera_matrix, distortion_coefficients,
-// image_width, image_height), read and written through cv::FileStorage; plain YAML files
-// without "%YAML:1.0" (ROS camera_info) are read with yaml-cpp (camera_yaml_ros.cpp); plus
+// Camera intrinsics in OpenCV's layout (camera_matrix, distortion_coefficients, image_width,
+// image_height), written through cv::FileStorage; YAML files, OpenCV's ("%YAML:1.0") and plain
+// ones (ROS camera_info), are read with yaml-cpp (camera_yaml_read.cpp), OpenCV's XML and JSON
+// storages through cv::FileStorage; plus
 // monoscan's optional mounting keys (mount_height_m, mount_pitch_deg, mount_roll_deg,
 // mount_yaw_deg, mount_x_m, mount_y_m). Other keys OpenCV's calibration sample writes
 // (calibration_time, nr_of_frames, avg_reprojection_error, ...) are accepted and ignored; any other
@@ -43,19 +44,19 @@ CalibrationRecord read_calibration_record(const std::filesystem::path& path);
 void write_camera_yaml(const std::filesystem::path& path, const CameraModel& camera,
                        const CalibrationRecord& record = {});
 
-/// The layout of a camera file: true for plain YAML (no "%YAML:1.0" line, e.g. a ROS
-/// camera_info file), read with yaml-cpp; false for OpenCV's storages (YAML with "%YAML:1.0",
-/// XML, JSON), read with cv::FileStorage. read_camera_yaml and read_calibration_record pick.
-bool is_plain_yaml_camera_file(const std::filesystem::path& path);
-/// A plain-YAML camera file: ROS camera_info's keys (image_width, image_height, camera_name,
-/// camera_matrix {rows, cols, data}, distortion_model plumb_bob or rational_polynomial,
-/// distortion_coefficients, rectification_matrix, projection_matrix; the last three ignored)
-/// plus OpenCV's and monoscan's mounting keys.
-struct PlainCameraFile {
+/// The layout of a camera file: true for YAML (OpenCV's with "%YAML:1.0", or plain, e.g. a ROS
+/// camera_info file), read with yaml-cpp; false for OpenCV's XML and JSON storages, read with
+/// cv::FileStorage. read_camera_yaml and read_calibration_record pick.
+bool is_yaml_camera_file(const std::filesystem::path& path);
+/// A YAML camera file: OpenCV's keys, ROS camera_info's (image_width, image_height,
+/// camera_name, camera_matrix {rows, cols, data}, distortion_model plumb_bob or
+/// rational_polynomial, distortion_coefficients, rectification_matrix, projection_matrix; the
+/// last three ignored) and monoscan's mounting keys. A repeated key is an error.
+struct YamlCameraFile {
     CameraModel camera;
     CalibrationRecord record;
 };
-PlainCameraFile read_camera_plain_yaml(const std::filesystem::path& path);
+YamlCameraFile read_yaml_camera_file(const std::filesystem::path& path);
 
 /// One mounting key, shared by camera YAML files and dataset.yaml: the key, the field it sets
 /// and the factor from the file's unit (degrees or metres) to the field's (radians, metres).

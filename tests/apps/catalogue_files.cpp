@@ -192,11 +192,12 @@ void camera(std::vector<Case>& out) {
         out.push_back(text_case(std::move(name), "c.yml", std::move(text),
                                 "camera-info --camera {dir}/c.yml", 1, "{dir}/c.yml:" + message));
     };
-    cv("camera_fx_nan", camera_opencv(".nan"), "5: camera_matrix: NaN is not allowed");
-    cv("camera_fx_inf", camera_opencv(".inf"), "5: camera_matrix: infinite value is not allowed");
+    cv("camera_fx_nan", camera_opencv(".nan"), "9: camera_matrix.data: NaN is not allowed");
+    cv("camera_fx_inf", camera_opencv(".inf"),
+       "9: camera_matrix.data: infinite value is not allowed");
     cv("camera_fx_zero", camera_opencv("0."), "5: camera: fx must be a positive number");
     cv("camera_skew", camera_opencv("200., 5."),
-       "5: camera_matrix: rows x cols does not match the data length");
+       "9: camera_matrix: rows x cols (3 x 3) does not match the 10 numbers of data");
     cv("camera_width_zero", replace_first(camera_opencv(), "image_width: 160", "image_width: 0"),
        "3: image_width: expected a positive whole number of pixels");
     cv("camera_width_huge",

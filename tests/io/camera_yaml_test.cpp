@@ -80,6 +80,26 @@ TEST(CameraYaml, RoundTripAndOpenCvCanReadIt) {
     EXPECT_NEAR(static_cast<double>(fs["mount_pitch_deg"]), 20.0, 1e-12);
 }
 
+// OpenCV's XML and JSON storages are still read through cv::FileStorage, YAML through yaml-cpp.
+TEST(CameraYaml, XmlAndJsonStoragesRoundTrip) {
+    const CameraModel c = sample();
+    const fs::path dir = scratch_dir();
+    for (const char* name : {"cam.xml", "cam.json", "cam.yml"}) {
+        const fs::path file = dir / name;
+        write_camera_yaml(file, c);
+        EXPECT_EQ(is_yaml_camera_file(file), std::string(name) == "cam.yml") << name;
+        const CameraModel r = read_camera_yaml(file);
+        EXPECT_EQ(r.width, c.width) << name;
+        EXPECT_DOUBLE_EQ(r.fx, c.fx) << name;
+        EXPECT_DOUBLE_EQ(r.distortion[4], c.distortion[4]) << name;
+        EXPECT_NEAR(r.mounting.pitch_rad, c.mounting.pitch_rad, 1e-12) << name;
+        // The content decides, not the name (the fuzz target's inputs are all "camera.yaml").
+        const fs::path renamed = dir / (std::string(name) + ".yaml");
+        fs::copy_file(file, renamed, fs::copy_options::overwrite_existing);
+        EXPECT_DOUBLE_EQ(read_camera_yaml(renamed).fx, c.fx) << name;
+    }
+}
+
 TEST(CameraYaml, CalibrationRecordRoundTrip) {
     const fs::path dir = scratch_dir();
     // Without a record, no record keys.
@@ -199,6 +219,17 @@ TEST_F(BadCameraYaml, WrongMatrixShapeOrMissing) {
     expect_error([&] { read_camera_yaml(file); }, file, 0, "5-term");
 }
 
+// In OpenCV's layout too, matrix errors and repeated keys name their line (yaml-cpp's marks).
+TEST_F(BadCameraYaml, OpenCvLayoutErrorsHaveTheirLine) {
+    replace("rows: 3", "rows: 1");
+    expect_error([&] { read_camera_yaml(file); }, file, line_of("camera_matrix") + 4,
+                 "camera_matrix: rows x cols (1 x 3) does not match the 9 numbers of data");
+    write_text(file, text + "mount_x_m: 0.5\n");
+    expect_error([&] { read_camera_yaml(file); }, file,
+                 static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1,
+                 "duplicate key 'mount_x_m'");
+}
+
 TEST_F(BadCameraYaml, TruncatedOrGarbageOrMissing) {
     write_text(file, text.substr(0, text.find("data:") + 12));
     expect_error([&] { read_camera_yaml(file); }, file, 0, "");
@@ -208,12 +239,12 @@ TEST_F(BadCameraYaml, TruncatedOrGarbageOrMissing) {
                  "file not found");
 }
 
-// OpenCV's YAML parser does not return on this file (fuzzing found it): it must be refused
-// before OpenCV sees it, with the line yaml-cpp stops at.
+// OpenCV's YAML parser does not return on this file (fuzzing found it); yaml-cpp reads it as
+// one text scalar, not a mapping of keys.
 TEST_F(BadCameraYaml, FileThatHangsOpenCvIsRefused) {
     write_text(file, "%YAML:1.\n s:d\n_d\n-");
-    expect_error([&] { read_camera_yaml(file); }, file, 0, "YAML:");
-    expect_error([&] { read_calibration_record(file); }, file, 0, "YAML:");
+    expect_error([&] { read_camera_yaml(file); }, file, 2, "expected a mapping of keys");
+    expect_error([&] { read_calibration_record(file); }, file, 2, "expected a mapping of keys");
 }
 
 TEST_F(BadCameraYaml, ControlBytesAreRefusedWithTheirLine) {  // another file OpenCV hangs on

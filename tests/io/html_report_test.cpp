@@ -5,14 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_util.hpp"
+
 namespace monoscan::io {
 namespace {
-
-int count(const std::string& s, const std::string& what) {
-    int n = 0;
-    for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-    return n;
-}
 
 ReportContent content() {
     ReportContent c;
@@ -45,13 +41,14 @@ TEST(HtmlReportPage, MetricsCarryTheirKeysAndFullPrecisionValues) {
 
 TEST(HtmlReportPage, OneHiddenFramePerFrameWithItsNumberAndStamp) {
     const std::string page = html_report_page(content());
-    EXPECT_EQ(count(page, "<div class=\"frame\" hidden"), 2);
+    EXPECT_EQ(testing::count_occurrences(page, "<div class=\"frame\" hidden"), 2);
     EXPECT_NE(page.find("data-frame=\"7\" data-stamp=\"3.250\""), std::string::npos);
     EXPECT_NE(page.find("frame 3, stamp 1.500 s. a&amp;b"), std::string::npos);
     EXPECT_NE(page.find("id=\"slider\""), std::string::npos);
     // Nothing from the network: no http(s) URL but the SVG namespace.
     EXPECT_EQ(page.find("https://"), std::string::npos);
-    EXPECT_EQ(count(page, "http://"), count(page, "http://www.w3.org/2000/svg"));
+    EXPECT_EQ(testing::count_occurrences(page, "http://"),
+              testing::count_occurrences(page, "http://www.w3.org/2000/svg"));
 }
 
 TEST(HtmlReportPage, NoViewerWithoutFrames) {

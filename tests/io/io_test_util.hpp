@@ -86,6 +86,13 @@ void expect_error(F&& f, const std::filesystem::path& file, int line, const std:
     }
 }
 
+/// How many times `what` occurs in `s` (overlapping occurrences too).
+inline int count_occurrences(const std::string& s, const std::string& what) {
+    int n = 0;
+    for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+    return n;
+}
+
 /// `count` damaged copies of `text` (deterministic): bytes flipped, deleted, duplicated, the
 /// text cut short. Readers must reject each with monoscan::Error or accept it, never crash.
 inline std::vector<std::string> mutations(const std::string& text, int count, unsigned seed = 1) {

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_util.hpp"
+
 namespace monoscan::io {
 namespace {
 
@@ -25,12 +27,6 @@ std::vector<double> attribute_values(const std::string& svg, const std::string& 
             out.push_back(std::stod(m[1].str()));
     }
     return out;
-}
-
-int count(const std::string& s, const std::string& what) {
-    int n = 0;
-    for (auto at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
-    return n;
 }
 
 TEST(XmlEscape, EscapesMarkupCharacters) {
@@ -102,7 +98,7 @@ TEST(SvgScan, HitsSitWhereTheScanPlotFramePutsThem) {
     EXPECT_NEAR(cy[0], p0.y, 0.06);
     EXPECT_NEAR(cx[1], p2.x, 0.06);
     EXPECT_NEAR(cy[1], p2.y, 0.06);
-    EXPECT_EQ(count(svg, "stroke=\"#aae6aa\""), 1);  // the one free beam
+    EXPECT_EQ(testing::count_occurrences(svg, "stroke=\"#aae6aa\""), 1);  // the one free beam
     EXPECT_THROW(svg_scan(scan, 32), std::invalid_argument);
     scan.range_max = std::numeric_limits<double>::infinity();
     EXPECT_THROW(svg_scan(scan, 200), std::invalid_argument);
@@ -117,9 +113,10 @@ TEST(SvgBoundaryOverlay, NanBreaksTheLineAndSparseBeamsAreDots) {
     const std::string svg =
         svg_boundary_overlay("frames/a&b.jpg", 64, 48, cols, rows, beams, found);
     EXPECT_NE(svg.find("href=\"frames/a&amp;b.jpg\""), std::string::npos);
-    EXPECT_EQ(count(svg, "<polyline fill=\"none\" stroke=\"#00c800\""), 2);  // broken at NaN
+    EXPECT_EQ(testing::count_occurrences(svg, "<polyline fill=\"none\" stroke=\"#00c800\""),
+              2);  // broken at NaN
     // A dot per found beam (sparse), and each lone point between breaks as a dot.
-    EXPECT_EQ(count(svg, "<circle"), 2 + 2);
+    EXPECT_EQ(testing::count_occurrences(svg, "<circle"), 2 + 2);
     EXPECT_NE(svg.find("viewBox=\"0 0 64 48\""), std::string::npos);
 }
 
@@ -133,9 +130,9 @@ TEST(SvgTrajectories, CropsToTheTracksAndMarksStartAndEnd) {
     ASSERT_EQ(w.size(), 1u);
     EXPECT_NEAR(w[0], 200 * 620.0 / 6.0, 0.01);
     EXPECT_NE(svg.find("viewBox=\"0 0 640 "), std::string::npos);
-    EXPECT_EQ(count(svg, "r=\"6\""), 1);                  // start circle
-    EXPECT_EQ(count(svg, "height=\"10\""), 1);            // end square
-    EXPECT_NE(svg.find(" m</text>"), std::string::npos);  // scale bar
+    EXPECT_EQ(testing::count_occurrences(svg, "r=\"6\""), 1);        // start circle
+    EXPECT_EQ(testing::count_occurrences(svg, "height=\"10\""), 1);  // end square
+    EXPECT_NE(svg.find(" m</text>"), std::string::npos);             // scale bar
     EXPECT_NE(svg.find("truth (circle: start, square: end)"), std::string::npos);
     EXPECT_THROW(svg_trajectories({}, std::nullopt), std::invalid_argument);
 }

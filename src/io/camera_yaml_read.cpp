@@ -1,9 +1,12 @@
-// Camera files in plain YAML (no "%YAML:1.0" line), which cv::FileStorage refuses: the ROS
-// camera_info layout (camera_calibration_parsers) and hand-written files with the same keys as
-// OpenCV's. Read with yaml-cpp, so every error has the key's line.
+// Camera files in YAML, read with yaml-cpp so that every error has the key's line: OpenCV's
+// layout (its "%YAML:1.0" line read as a comment), the ROS camera_info layout
+// (camera_calibration_parsers, which cv::FileStorage refuses) and hand-written files with the
+// same keys. cv::FileStorage reads only XML and JSON: its YAML parser does not return on some
+// damaged files (found by fuzzing: the hang-*.yml inputs of fuzz/corpus/camera_yaml).
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,7 +23,33 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A matrix as ROS writes it ({rows, cols, data}), with OpenCV's dt, or a flat list.
+// The whole file as YAML. OpenCV's first line "%YAML:1.0" is not YAML 1.2 syntax: it becomes
+// a comment. A camera file is text, so a control byte is refused with its line.
+YAML::Node load_camera_yaml(const fs::path& path) {
+    require_file(path);
+    const std::string file = path.string();
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    int line = 1;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte == '\n') ++line;
+        if ((byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') || byte == 0x7f)
+            throw Error(
+                file, line,
+                "not a text file (control byte " + std::to_string(static_cast<int>(byte)) + ")");
+    }
+    const std::size_t start = text.find_first_not_of(" \t\r\n");
+    if (start != std::string::npos && text.compare(start, 6, "%YAML:") == 0) text[start] = '#';
+    try {
+        return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw Error(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML: " + e.msg);
+    }
+}
+
+// A matrix as OpenCV writes it (!!opencv-matrix {rows, cols, dt, data}; yaml-cpp keeps the tag
+// apart), as ROS writes it ({rows, cols, data}), or a flat list.
 std::vector<double> plain_values(const YAML::Node& node, const std::string& file,
                                  const std::string& what) {
     if (node.IsSequence()) return yaml_number_list(node, file, what);
@@ -47,24 +76,24 @@ std::vector<double> plain_values(const YAML::Node& node, const std::string& file
 
 }  // namespace
 
-bool is_plain_yaml_camera_file(const fs::path& path) {
+bool is_yaml_camera_file(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
     while (std::getline(in, line)) {
         const std::string_view t = trim(line);
         if (t.empty() || t.front() == '#') continue;
-        // OpenCV's storages: "%YAML:1.0" (YAML), "<?xml" (XML), "{" (JSON).
-        return !(t.starts_with("%YAML") || t.front() == '<' || t.front() == '{');
+        // OpenCV's other storages: "<?xml" (XML), "{" (JSON).
+        return !(t.front() == '<' || t.front() == '{');
     }
-    return true;  // empty: yaml-cpp's reader says so with the file name
+    return true;  // empty: the YAML reader says so with the file name
 }
 
-PlainCameraFile read_camera_plain_yaml(const fs::path& path) {
+YamlCameraFile read_yaml_camera_file(const fs::path& path) {
     const std::string file = path.string();
-    const YAML::Node root = load_yaml_file(file);
+    const YAML::Node root = load_camera_yaml(path);
     if (!root.IsMap())
         throw Error(file, yaml_line(root), "expected a mapping of keys at the top level");
-    PlainCameraFile out;
+    YamlCameraFile out;
     CameraModel& camera = out.camera;
     std::vector<double> K, D;
     int k_line = 0, d_line = 0;
