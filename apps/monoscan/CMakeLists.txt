@@ -15,7 +15,7 @@ add_executable(monoscan
   main.cpp $<TARGET_OBJECTS:monoscan_cli_jobs> cmd_scan.cpp
   cmd_sim.cpp cmd_train.cpp cmd_features.cpp cmd_fit_range.cpp
   cmd_import.cpp cmd_calibrate.cpp cmd_mount.cpp cmd_camera_info.cpp cmd_map.cpp
-  cmd_localize.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
+  cmd_localize.cpp motion_check.cpp cmd_plan.cpp cmd_drive.cpp cmd_demo.cpp
   importers.cpp import_common.cpp import_rgbd.cpp import_kitti.cpp
   import_images.cpp video_reader.cpp
   cmd_slam.cpp slam_input.cpp cmd_selfsup.cpp

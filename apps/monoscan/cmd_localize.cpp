@@ -16,6 +16,7 @@
 #include "localization/mcl.hpp"
 #include "localize_jobs.hpp"
 #include "mapping/scan_cut.hpp"
+#include "motion_check.hpp"
 #include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
@@ -25,9 +26,8 @@ namespace {
 struct LocalizeOptions {
     std::filesystem::path map, log, dataset, scans, out, png;
     std::string frames, odom_noise, initial, png_steps = "0,5,10,20";
-    int particles = 500;
-    int beams = 60;
-    bool global = false;
+    int particles = 500, beams = 60;
+    bool global = false, no_motion_check = false;
     double fov_deg = 0.0, max_range_m = 0.0;
     double sigma_hit_m = -1.0;
     localization::LocalizationConfig filter;  ///< knobs exposed as options below
@@ -54,6 +54,9 @@ void run_localize(const LocalizeOptions& o, const GlobalOptions& global) {
         localize_config(o.filter, o.particles, o.beams, o.seed, o.sigma_hit_m);
     // Odometry: the sequence's own, or synthesized from the reference poses with noise.
     const std::vector<Pose2> odometry = localize_odometry(seq, first, last, o.odom_noise, o.seed);
+    if (!o.dataset.empty() && !o.no_motion_check)  // camera scans (a laser's follow the motion)
+        require_scans_follow_motion(seq.source, std::span(seq.scans).subspan(first, last - first),
+                                    odometry, o.min_confidence, "odom");
     const localization::LikelihoodField field(map.grid, map.config, config.max_distance_m);
     localization::MonteCarloLocalizer mcl(config, field);
     start_filter(mcl, o.global, o.initial, seq, first);
@@ -134,6 +137,7 @@ void register_localize(CLI::App& app, const GlobalOptions& global) {
                     "particles by odometry only; 0 = use all")
         ->capture_default_str()
         ->check(in_range(0.0, 1.0));
+    add_motion_check_flag(*cmd, o->no_motion_check);
     cmd->add_option("--skip", o->skip, "scans left out of the error metric at the start")
         ->capture_default_str()
         ->check(in_range(0, 1000000000));

@@ -24,6 +24,7 @@
 #include "mapping/map_agreement.hpp"
 #include "mapping/reflection_map.hpp"
 #include "mapping/scan_cut.hpp"
+#include "motion_check.hpp"
 #include "pipeline/scan_confidence.hpp"
 
 namespace monoscan::cli {
@@ -39,6 +40,7 @@ struct MapOptions {
     double max_range_m = 0.0;
     double compare_radius_m = 4.0;
     bool reflection = false;
+    bool no_motion_check = false;
     /// Scans under this confidence are not inserted (pipeline/scan_confidence.hpp).
     double min_confidence = pipeline::ScanConfidenceConfig{}.min_confidence;
 };
@@ -65,6 +67,8 @@ void run_map(const MapOptions& o, const GlobalOptions& global) {
     const mapping::ScanCut cut{o.fov_deg * std::numbers::pi / 180.0, o.max_range_m};
 
     check_map_extent(seq, first, last, o.poses == "gt", cut, config);
+    if (!o.dataset.empty() && !o.no_motion_check)  // camera scans (a laser's follow the motion)
+        require_scans_follow_motion(seq, first, last, o.poses == "gt", o.min_confidence);
 
     BuiltMap m = build_map(seq, first, last, o.poses == "gt", cut, config, o.min_confidence,
                            o.reflection, global.quiet);
@@ -133,6 +137,7 @@ void register_map(CLI::App& app, const GlobalOptions& global) {
                     "0 = keep all")
         ->capture_default_str()
         ->check(in_range(0.0, 1.0));
+    add_motion_check_flag(*cmd, o->no_motion_check);
     cmd->add_option("--compare", o->compare, "true map (map_server YAML) to measure agreement");
     cmd->add_option("--compare-radius", o->compare_radius_m,
                     "agreement counts cells within this distance of the path, metres")

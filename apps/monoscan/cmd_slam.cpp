@@ -12,6 +12,7 @@
 #include "core/pose2.hpp"
 #include "mapping/config.hpp"
 #include "mapping/log_odds_update.hpp"
+#include "motion_check.hpp"
 #include "pipeline/scan_confidence.hpp"
 #include "slam/coreslam.hpp"
 #include "slam/rbpf.hpp"
@@ -128,6 +129,7 @@ void register_slam(CLI::App& app, const GlobalOptions& global) {
     cmd->add_option("--frames", o->input.frames, "scans A:B only (0-based, like a Python slice)");
     cmd->add_option("--resolution", o->map_resolution_m, "cell size of the written map, metres")
         ->capture_default_str();
+    add_motion_check_flag(*cmd, o->input.no_motion_check);
     cmd->add_option("--min-confidence", o->min_confidence,
                     "scans whose confidence (scans.jsonl, CARMEN comment) is under this move the "
                     "particles by odometry only and are not mapped; 0 = use all")

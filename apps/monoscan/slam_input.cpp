@@ -11,6 +11,7 @@
 #include "io/carmen.hpp"
 #include "io/dataset.hpp"
 #include "localization/odometry_noise.hpp"
+#include "motion_check.hpp"
 #include "slam/odometry_source.hpp"
 
 namespace monoscan::cli {
@@ -110,6 +111,9 @@ SlamInput read_slam_input(const SlamInputOptions& o) {
             input.odometry.push_back(*s.odometry);
         }
     }
+    if (!o.dataset.empty() && !o.no_motion_check)  // camera scans (a laser's follow the motion)
+        require_scans_follow_motion(input.source, input.scans, input.odometry, o.min_confidence,
+                                    "odom");
     for (std::size_t i = 0; i < input.odometry.size(); ++i) {
         const Pose2& p = input.odometry[i];
         if (!(std::abs(p.x) <= o.max_extent_m && std::abs(p.y) <= o.max_extent_m &&

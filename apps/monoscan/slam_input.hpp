@@ -20,6 +20,7 @@ struct SlamInputOptions {
     double max_extent_m = 5000.0;  ///< odometry beyond this is an input error
     /// Scans whose confidence (pipeline/scan_confidence.hpp) is under this are withheld; 0 = none.
     double min_confidence = 0.0;
+    bool no_motion_check = false;  ///< camera scans that do not follow the odometry are used
 };
 
 struct SlamInput {

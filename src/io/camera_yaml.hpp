@@ -1,12 +1,11 @@
 #pragma once
 // Camera intrinsics in OpenCV's layout (camera_matrix, distortion_coefficients, image_width,
-// image_height), written through cv::FileStorage; YAML files, OpenCV's ("%YAML:1.0") and plain
-// ones (ROS camera_info), are read with yaml-cpp (camera_yaml_read.cpp), OpenCV's XML and JSON
-// storages through cv::FileStorage; plus
-// monoscan's optional mounting keys (mount_height_m, mount_pitch_deg, mount_roll_deg,
-// mount_yaw_deg, mount_x_m, mount_y_m). Other keys OpenCV's calibration sample writes
-// (calibration_time, nr_of_frames, avg_reprojection_error, ...) are accepted and ignored; any other
-// key is an error.
+// image_height), written as OpenCV's YAML through cv::FileStorage and read with yaml-cpp
+// (camera_yaml_read.cpp): OpenCV's YAML ("%YAML:1.0") and JSON layouts and plain YAML (ROS
+// camera_info); XML is refused. Plus monoscan's optional mounting keys (mount_height_m,
+// mount_pitch_deg, mount_roll_deg, mount_yaw_deg, mount_x_m, mount_y_m). Other keys OpenCV's
+// calibration sample writes (calibration_time, nr_of_frames, avg_reprojection_error, ...) are
+// accepted and ignored; any other key is an error.
 //
 // camera_matrix may be an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data), a plain
 // mapping with rows, cols and data (ROS camera_info files) or a flat list of 9 numbers,
@@ -39,24 +38,19 @@ struct CalibrationRecord {
 /// the file and line as read_camera_yaml does (unreadable file, a key that is not a number >= 0).
 CalibrationRecord read_calibration_record(const std::filesystem::path& path);
 
-/// Writes atomically; the extension picks cv::FileStorage's format (.yml/.yaml -> YAML). The
-/// record's keys are written when set (std::invalid_argument for a negative error).
+/// Writes OpenCV's YAML layout atomically, whatever the extension. The record's keys are written
+/// when set (std::invalid_argument for a negative error).
 void write_camera_yaml(const std::filesystem::path& path, const CameraModel& camera,
                        const CalibrationRecord& record = {});
 
-/// The layout of a camera file: true for YAML (OpenCV's with "%YAML:1.0", or plain, e.g. a ROS
-/// camera_info file), read with yaml-cpp; false for OpenCV's XML and JSON storages, read with
-/// cv::FileStorage. read_camera_yaml and read_calibration_record pick.
-bool is_yaml_camera_file(const std::filesystem::path& path);
-/// A YAML camera file: OpenCV's keys, ROS camera_info's (image_width, image_height,
-/// camera_name, camera_matrix {rows, cols, data}, distortion_model plumb_bob or
-/// rational_polynomial, distortion_coefficients, rectification_matrix, projection_matrix; the
-/// last three ignored) and monoscan's mounting keys. A repeated key is an error.
-struct YamlCameraFile {
+/// What read_camera_yaml and read_calibration_record read, in one pass: ROS camera_info's keys
+/// too (camera_name, distortion_model plumb_bob or rational_polynomial, rectification_matrix,
+/// projection_matrix; all but distortion_model ignored). A repeated key is an error.
+struct CameraFile {
     CameraModel camera;
     CalibrationRecord record;
 };
-YamlCameraFile read_yaml_camera_file(const std::filesystem::path& path);
+CameraFile read_camera_yaml_file(const std::filesystem::path& path);
 
 /// One mounting key, shared by camera YAML files and dataset.yaml: the key, the field it sets
 /// and the factor from the file's unit (degrees or metres) to the field's (radians, metres).
@@ -77,9 +71,5 @@ const std::set<std::string>& calibration_extra_keys();
 /// checks described above. Throws monoscan::Error(file, line, ...) when they do not fit.
 void set_intrinsics(CameraModel& camera, const std::vector<double>& camera_matrix,
                     const std::vector<double>& distortion, const std::string& file, int line);
-
-/// The 1-based line where top-level key `key` starts in the YAML text of `path`, or 0.
-/// cv::FileStorage keeps no line numbers, so errors look the key up in the text.
-int find_yaml_key_line(const std::filesystem::path& path, const std::string& key);
 
 }  // namespace monoscan::io

@@ -1,9 +1,10 @@
-// Camera files in YAML, read with yaml-cpp so that every error has the key's line: OpenCV's
-// layout (its "%YAML:1.0" line read as a comment), the ROS camera_info layout
-// (camera_calibration_parsers, which cv::FileStorage refuses) and hand-written files with the
-// same keys. cv::FileStorage reads only XML and JSON: its YAML parser does not return on some
-// damaged files (found by fuzzing: the hang-*.yml inputs of fuzz/corpus/camera_yaml).
+// Reading camera files, with yaml-cpp so that every error has its line: OpenCV's YAML layout
+// (its "%YAML:1.0" line taken as a comment), the ROS camera_info layout (plain YAML, which
+// cv::FileStorage refuses), hand-written files with the same keys, and OpenCV's JSON layout
+// (JSON is YAML). No file reaches OpenCV's parsers: its YAML parser hangs and its XML parser
+// crashes on some damaged files (found by fuzzing: fuzz/corpus/camera_yaml), so XML is refused.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -23,11 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The whole file as YAML. OpenCV's first line "%YAML:1.0" is not YAML 1.2 syntax: it becomes
-// a comment. A camera file is text, so a control byte is refused with its line.
-YAML::Node load_camera_yaml(const fs::path& path) {
+// A camera file is text: a control byte (besides tab, CR, LF) is refused with its line.
+std::string read_camera_text(const fs::path& path) {
     require_file(path);
-    const std::string file = path.string();
     std::ifstream in(path, std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     int line = 1;
@@ -36,15 +35,27 @@ YAML::Node load_camera_yaml(const fs::path& path) {
         if (byte == '\n') ++line;
         if ((byte < 0x20 && byte != '\n' && byte != '\r' && byte != '\t') || byte == 0x7f)
             throw Error(
-                file, line,
+                path.string(), line,
                 "not a text file (control byte " + std::to_string(static_cast<int>(byte)) + ")");
     }
+    return text;
+}
+
+// The whole file as YAML. OpenCV's first line "%YAML:1.0" is not YAML 1.2 syntax: it becomes
+// a comment.
+YAML::Node load_camera_yaml(const fs::path& path) {
+    std::string text = read_camera_text(path);
     const std::size_t start = text.find_first_not_of(" \t\r\n");
+    if (start != std::string::npos && text[start] == '<')
+        throw Error(path.string(),
+                    1 + static_cast<int>(std::count(text.begin(), text.begin() + start, '\n')),
+                    "an XML file: camera files are read as YAML (OpenCV's or ROS camera_info "
+                    "layout) or OpenCV's JSON; save the calibration as .yml");
     if (start != std::string::npos && text.compare(start, 6, "%YAML:") == 0) text[start] = '#';
     try {
         return YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        throw Error(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML: " + e.msg);
+        throw Error(path.string(), e.mark.line >= 0 ? e.mark.line + 1 : 0, "YAML: " + e.msg);
     }
 }
 
@@ -57,7 +68,8 @@ std::vector<double> plain_values(const YAML::Node& node, const std::string& file
         throw Error(file, yaml_line(node), what + ": expected a matrix or a list of numbers");
     for (const auto& kv : node) {
         const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "";
-        if (key != "rows" && key != "cols" && key != "data" && key != "dt")
+        // type_id: OpenCV's JSON layout ("opencv-matrix"), where YAML has the tag
+        if (key != "rows" && key != "cols" && key != "data" && key != "dt" && key != "type_id")
             throw Error(file, yaml_line(kv.first), what + ": unknown key '" + key + "'");
     }
     if (!node["data"]) throw Error(file, yaml_line(node), what + ": matrix without a 'data' list");
@@ -76,24 +88,12 @@ std::vector<double> plain_values(const YAML::Node& node, const std::string& file
 
 }  // namespace
 
-bool is_yaml_camera_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    while (std::getline(in, line)) {
-        const std::string_view t = trim(line);
-        if (t.empty() || t.front() == '#') continue;
-        // OpenCV's other storages: "<?xml" (XML), "{" (JSON).
-        return !(t.front() == '<' || t.front() == '{');
-    }
-    return true;  // empty: the YAML reader says so with the file name
-}
-
-YamlCameraFile read_yaml_camera_file(const fs::path& path) {
+CameraFile read_camera_yaml_file(const fs::path& path) {
     const std::string file = path.string();
     const YAML::Node root = load_camera_yaml(path);
     if (!root.IsMap())
         throw Error(file, yaml_line(root), "expected a mapping of keys at the top level");
-    YamlCameraFile out;
+    CameraFile out;
     CameraModel& camera = out.camera;
     std::vector<double> K, D;
     int k_line = 0, d_line = 0;
@@ -162,6 +162,12 @@ YamlCameraFile read_yaml_camera_file(const fs::path& path) {
         throw Error(file, k_line, e.what());
     }
     return out;
+}
+
+CameraModel read_camera_yaml(const fs::path& path) { return read_camera_yaml_file(path).camera; }
+
+CalibrationRecord read_calibration_record(const fs::path& path) {
+    return read_camera_yaml_file(path).record;
 }
 
 }  // namespace monoscan::io

@@ -24,7 +24,10 @@ target_include_directories(test_apps_spatial PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(test_apps_spatial PRIVATE MONOSCAN_BIN="$<TARGET_FILE:monoscan>")
 add_dependencies(test_apps_spatial monoscan)
 monoscan_set_warnings(test_apps_spatial)
-monoscan_register_tests(test_apps_spatial)
+# The motion check's case renders, trains and scans a 30-frame run (11 s in Release); under the
+# sanitizers test_pipeline's MotionAgreement cases cover the check itself.
+monoscan_register_tests(test_apps_spatial SANITIZED_EXCLUDE
+                        SpatialCliMotion.ScansOfAWronglyPitchedCameraAreRefused)
 
 # `monoscan sim` end to end: byte-identical output for equal arguments, seeds, bad input.
 add_executable(test_apps_sim sim_cli_test.cpp)

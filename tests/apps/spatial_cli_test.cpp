@@ -318,4 +318,57 @@ TEST_F(SpatialCli, MapAndLocalizeSkipScansUnderTheConfidenceThreshold) {
         2);
 }
 
+// A camera file pitched 10 deg down from the truth: every frame scans with full confidence and
+// short ranges, which do not follow the robot's motion (docs/robustness.md, "Scans against the
+// motion"). map, localize and slam refuse them, naming --no-motion-check; the right file passes.
+// 320 x 240 frames as scripts/degraded-frames (at 160 x 120 too few beams hit a wall).
+TEST(SpatialCliMotion, ScansOfAWronglyPitchedCameraAreRefused) {
+    const fs::path dir = work_dir() / "motion";
+    fs::create_directories(dir);
+    const fs::path clean = dir / "clean", pitched = dir / "pitched", model = dir / "model.yaml";
+    ASSERT_EQ(run("-q sim --world lab --frames 30 --size 320x240 --no-sweep --sheet-frames 0 "
+                  "--seed 3 --out " +
+                  quoted(clean))
+                  .code,
+              0);
+    ASSERT_EQ(
+        run("-q train --dataset " + quoted(clean) + " --frames 0:10 --out " + quoted(model)).code,
+        0);
+    fs::copy(clean, pitched, fs::copy_options::recursive);
+    std::string yaml = slurp(pitched / "dataset.yaml");
+    const std::size_t at = yaml.find("mount_pitch_deg:");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t end = yaml.find('\n', at);
+    const double pitch = std::stod(yaml.substr(at + 16, end - at - 16));
+    yaml.replace(at, end - at, "mount_pitch_deg: " + std::to_string(pitch + 10.0));
+    write_text(pitched / "dataset.yaml", yaml);
+    for (const fs::path& d : {clean, pitched})
+        ASSERT_EQ(run("-q scan --model " + quoted(model) + " --dataset " + quoted(d) +
+                      " --frames 10: --out " + quoted(fs::path(d.string() + "-scans")))
+                      .code,
+                  0);
+    const auto input = [&](const fs::path& d) {
+        return " --dataset " + quoted(d) + " --scans " + quoted(fs::path(d.string() + "-scans"));
+    };
+    const CmdResult own = run("map" + input(clean) + " --out " + quoted(dir / "clean-map"));
+    ASSERT_EQ(own.code, 0) << own.err;  // the right camera file: no false alarm
+    const fs::path map = dir / "map";
+    for (const std::string& command :
+         {"map" + input(pitched) + " --out " + quoted(map),
+          "localize --map " + quoted(dir / "clean-map.yaml") + input(pitched) + " --out " +
+              quoted(dir / "track.csv"),
+          "slam" + input(pitched) + " --out " + quoted(dir / "slam")}) {
+        const CmdResult r = run(command);
+        EXPECT_EQ(r.code, 1) << command << "\n" << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find("the scans do not follow the "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--no-motion-check"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "map.yaml"));
+    EXPECT_FALSE(fs::exists(dir / "track.csv"));
+    EXPECT_FALSE(fs::exists(dir / "slam.csv"));
+    EXPECT_EQ(run("map" + input(pitched) + " --no-motion-check --out " + quoted(map)).code, 0);
+    EXPECT_EQ(run("slam" + input(clean) + " --out " + quoted(dir / "slam-clean")).code, 0);
+}
+
 }  // namespace

@@ -80,23 +80,34 @@ TEST(CameraYaml, RoundTripAndOpenCvCanReadIt) {
     EXPECT_NEAR(static_cast<double>(fs["mount_pitch_deg"]), 20.0, 1e-12);
 }
 
-// OpenCV's XML and JSON storages are still read through cv::FileStorage, YAML through yaml-cpp.
-TEST(CameraYaml, XmlAndJsonStoragesRoundTrip) {
+// Written as OpenCV's YAML whatever the name; OpenCV's JSON layout is read (JSON is YAML), its
+// XML is refused: OpenCV's XML parser crashes on damaged files (fuzz/corpus/camera_yaml).
+TEST(CameraYaml, JsonIsReadXmlIsRefused) {
     const CameraModel c = sample();
     const fs::path dir = scratch_dir();
-    for (const char* name : {"cam.xml", "cam.json", "cam.yml"}) {
-        const fs::path file = dir / name;
-        write_camera_yaml(file, c);
-        EXPECT_EQ(is_yaml_camera_file(file), std::string(name) == "cam.yml") << name;
+    for (const char* name : {"cam.xml", "cam.json", "cam.txt"}) {
+        write_camera_yaml(dir / name, c);
+        EXPECT_EQ(read_text(dir / name).rfind("%YAML:1.0", 0), 0u) << name;
+        EXPECT_DOUBLE_EQ(read_camera_yaml(dir / name).fx, c.fx) << name;
+    }
+    for (const char* format : {"xml", "json"}) {
+        const fs::path file = dir / (std::string("opencv.") + format);
+        {
+            cv::FileStorage out(file.string(), cv::FileStorage::WRITE);
+            out << "image_width" << c.width << "image_height" << c.height;
+            out << "camera_matrix" << cv::Mat(cv::Matx33d(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1));
+            out << "distortion_coefficients"
+                << cv::Mat(cv::Matx<double, 5, 1>(c.distortion.data()));
+            out << "mount_pitch_deg" << 20.0;
+        }
+        if (std::string(format) == "xml") {
+            expect_error([&] { read_camera_yaml(file); }, file, 1, "an XML file");
+            continue;
+        }
         const CameraModel r = read_camera_yaml(file);
-        EXPECT_EQ(r.width, c.width) << name;
-        EXPECT_DOUBLE_EQ(r.fx, c.fx) << name;
-        EXPECT_DOUBLE_EQ(r.distortion[4], c.distortion[4]) << name;
-        EXPECT_NEAR(r.mounting.pitch_rad, c.mounting.pitch_rad, 1e-12) << name;
-        // The content decides, not the name (the fuzz target's inputs are all "camera.yaml").
-        const fs::path renamed = dir / (std::string(name) + ".yaml");
-        fs::copy_file(file, renamed, fs::copy_options::overwrite_existing);
-        EXPECT_DOUBLE_EQ(read_camera_yaml(renamed).fx, c.fx) << name;
+        EXPECT_DOUBLE_EQ(r.fx, c.fx);
+        EXPECT_DOUBLE_EQ(r.distortion[4], c.distortion[4]);
+        EXPECT_NEAR(r.mounting.pitch_rad, c.mounting.pitch_rad, 1e-12);
     }
 }
 

@@ -58,7 +58,6 @@ projection_matrix:
 TEST(RosCameraInfo, IsReadWithoutTheOpenCvHeader) {
     const fs::path file = scratch_dir() / "camera_info.yaml";
     write_text(file, kRosCameraInfo);
-    EXPECT_TRUE(is_yaml_camera_file(file));
     const CameraModel c = read_camera_yaml(file);
     EXPECT_EQ(c.width, 640);
     EXPECT_EQ(c.height, 480);
@@ -100,7 +99,6 @@ TEST(RosCameraInfo, OpenCvsLayoutIsStillWritten) {
     const CameraModel c = read_camera_yaml(ros);
     write_camera_yaml(out, c);
     EXPECT_EQ(testing::read_text(out).rfind("%YAML:1.0", 0), 0u);
-    EXPECT_TRUE(is_yaml_camera_file(out));  // read with yaml-cpp too
     const CameraModel back = read_camera_yaml(out);
     EXPECT_DOUBLE_EQ(back.fx, c.fx);
     EXPECT_DOUBLE_EQ(back.distortion[1], c.distortion[1]);

@@ -20,6 +20,7 @@
 
 #include "drive/camera_scans.hpp"
 #include "io/world_yaml.hpp"
+#include "pipeline/motion_agreement.hpp"
 #include "pipeline/pixellaser.hpp"
 #include "pipeline/scan_confidence.hpp"
 #include "sim/builtin_worlds.hpp"
@@ -68,12 +69,13 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         sim::wander_trajectory(renderer.scene(), world.start, sim::TrajectoryConfig{}, 60, 5);
     std::vector<LabelledFrame> train;
     std::vector<cv::Mat> test;
+    std::vector<Pose2> test_poses;
     for (std::size_t i = 0; i < poses.size(); i += 5) {
         const sim::RenderedFrame f = renderer.render(poses[i], 0.1 * static_cast<double>(i), i);
         if ((i / 5) % 2 == 0)
             train.push_back({f.image, f.boundary_row});
         else
-            test.push_back(f.image);
+            test.push_back(f.image), test_poses.push_back(poses[i]);
     }
     const PixelLaserModel model = train_pixellaser(train, PixelLaserConfig{}, 1);
     const ScanConfidenceMeter meter(model, camera);
@@ -119,6 +121,7 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         PixelLaserScanner scanner(model, believed);
         Figures f;
         std::size_t beams = 0, inf_raw = 0, inf_after = 0, longer = 0, finite = 0;
+        std::vector<RangeScan> run;  // as scanned, for the check against the motion
         for (std::size_t k = 0; k < test.size(); ++k) {
             const auto& result = scanner.scan(c.degrade(test[k]), 0.0);
             const auto t0 = std::chrono::steady_clock::now();
@@ -133,6 +136,7 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
             f.margin += sc.margin / n;
             f.familiar += sc.familiar / n;
             RangeScan scan = result.scan;
+            run.push_back(scan);
             for (const float r : scan.ranges) inf_raw += r == INFINITY;
             withhold_unseen_free_space(scan, conf, threshold);
             for (const float r : scan.ranges) inf_after += r == INFINITY;
@@ -151,6 +155,9 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
             f.min = std::min(f.min, conf);
             f.max = std::max(f.max, conf);
         }
+        const MotionAgreement motion = motion_agreement(run, test_poses);
+        std::printf("%-16s motion: %d pairs, disagreement %.3f\n", c.name.c_str(), motion.pairs,
+                    motion.disagreement);
         f.inf_share_raw = static_cast<double>(inf_raw) / static_cast<double>(beams);
         f.inf_share = static_cast<double>(inf_after) / static_cast<double>(beams);
         std::printf("%-16s %6.3f %6.3f %6.3f %8.3f %8.3f %8.3f %8.3f %9.3f\n", c.name.c_str(),
@@ -160,6 +167,9 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
         switch (c.expect) {
             case Expect::kTrusted:
                 EXPECT_GE(f.min, threshold) << "a clean frame was not trusted";
+                // Six frames, mostly free beams: too few pairs for a verdict (docs/robustness.md
+                // has the runs of scripts/degraded-frames), but never a false alarm.
+                EXPECT_FALSE(motion.disagrees({})) << motion.disagreement;
                 clean_inf_share = f.inf_share;
                 break;
             case Expect::kFlagged:
@@ -167,6 +177,8 @@ TEST(ScanConfidenceSim, DegradedLabFramesFallUnderTheThresholdAndClaimNoFreeSpac
                 EXPECT_EQ(f.inf_share, 0.0) << c.name << ": a degraded frame claimed free space";
                 break;
             case Expect::kShorter:
+                // Each frame looks fine; the run does not follow the motion (motion_agreement).
+                EXPECT_TRUE(motion.disagrees({})) << c.name << ": " << motion.disagreement;
                 EXPECT_LE(f.inf_share, clean_inf_share) << c.name;
                 EXPECT_GT(finite, 0u);
                 EXPECT_LE(longer, finite / 20) << c.name << ": ranges longer than the truth";
