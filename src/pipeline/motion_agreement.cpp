@@ -60,8 +60,11 @@ MotionAgreement motion_agreement(std::span<const RangeScan> scans, std::span<con
     if (scans.size() != poses.size())
         throw std::invalid_argument("motion_agreement: one pose per scan");
     std::vector<double> per_pair;
-    for (std::size_t i = 0; i < scans.size(); ++i) {
-        for (std::size_t j = i + 1; j < scans.size(); ++j) {
+    // The search for scan i's partner starts where scan i-1's ended, so a run that stands still
+    // for long costs one pass, not one per scan.
+    std::size_t j = 1;
+    for (std::size_t i = 0; i + 1 < scans.size(); ++i) {
+        for (j = std::max(j, i + 1); j < scans.size(); ++j) {
             const Pose2 T_j_i = poses[j].between(poses[i]);
             if (std::hypot(T_j_i.x, T_j_i.y) < config.min_move_m) continue;
             if (const auto e = pair_disagreement(scans[i], scans[j], T_j_i, config.min_beams))

@@ -5,7 +5,8 @@
 // full confidence. Over a run the error shows: moving 0.3 m toward a wall 2 m away must shorten
 // its range by 0.3 m, and compressed ranges do not change that much. Beyond the papers.
 //
-// For each scan i, the first later scan j at least min_move_m away (by the poses): every hit of
+// For each scan i, the first later scan j at least min_move_m away (by the poses; searched from
+// scan i-1's partner on, so the cost is linear in the scans): every hit of
 // scan i is moved into scan j's frame by the poses, and where scan j's beam in that direction
 // hits too, |r_j - d| / d is its disagreement (d: the predicted range). A pair's figure is the
 // median over its beams (at least min_beams), the run's the median over its pairs (at least

@@ -109,6 +109,23 @@ TEST(MotionAgreement, TurningOnTheSpotGivesNoVerdict) {
     EXPECT_FALSE(m.disagrees({}));
 }
 
+// A robot that stands still for 100,000 scans, then drives: one pass, not a search per scan
+// (a quadratic search would take minutes here).
+TEST(MotionAgreement, ALongStopCostsOnePass) {
+    PosedRun run;
+    const RangeScan still = room_scan(Pose2(1.0, 2.0, 0.0));
+    run.scans.assign(100000, still);
+    run.poses.assign(100000, Pose2(1.0, 2.0, 0.0));
+    for (int k = 1; k <= 10; ++k) {
+        const Pose2 pose(1.0 + 0.1 * k, 2.0, 0.0);
+        run.scans.push_back(room_scan(pose));
+        run.poses.push_back(pose);
+    }
+    const MotionAgreement m = motion_agreement(run.scans, run.poses);
+    EXPECT_GE(m.pairs, 3);
+    EXPECT_LT(m.disagreement, 1e-3);
+}
+
 TEST(MotionAgreement, FreeAndUnknownBeamsAreNotMeasured) {
     PosedRun run = drive();
     for (RangeScan& s : run.scans)
