@@ -5,20 +5,16 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/statistics.hpp"
+
 namespace monoscan::pipeline {
 
 namespace {
-
-double median(std::vector<double>& v) {
-    const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-    std::nth_element(v.begin(), mid, v.end());
-    if (v.size() % 2 == 1) return *mid;
-    return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
 
 // The median disagreement of scan a's hits seen from scan b, or nothing with too few beams.
 std::optional<double> pair_disagreement(const RangeScan& a, const RangeScan& b, const Pose2& T_b_a,
@@ -40,7 +36,7 @@ std::optional<double> pair_disagreement(const RangeScan& a, const RangeScan& b, 
         if (b.is_hit(beam)) errors.push_back(std::abs(b.ranges[beam] - d) / d);
     }
     if (errors.size() < static_cast<std::size_t>(min_beams)) return std::nullopt;
-    return median(errors);
+    return median(std::move(errors));
 }
 
 }  // namespace
@@ -74,7 +70,7 @@ MotionAgreement motion_agreement(std::span<const RangeScan> scans, std::span<con
     }
     MotionAgreement out;
     out.pairs = static_cast<int>(per_pair.size());
-    if (!per_pair.empty()) out.disagreement = median(per_pair);
+    if (!per_pair.empty()) out.disagreement = median(std::move(per_pair));
     return out;
 }
 
